@@ -1,0 +1,147 @@
+"""Building figures: each one computed, rendered and written atomically, in parallel if asked.
+
+A figure is written to ``<out>/<id>.png`` through a temporary file in the same folder and an
+atomic rename, so an error or Ctrl-C never leaves a half-written image. A failing figure does not
+stop the others.
+"""
+
+from __future__ import annotations
+
+import os
+import sys
+import time
+import traceback
+from concurrent.futures import ProcessPoolExecutor, as_completed
+from dataclasses import dataclass
+from pathlib import Path
+
+from bsviz.errors import BsvizError
+from bsviz.figure import FigureSpec
+
+
+@dataclass
+class Result:
+    id: str
+    ok: bool
+    seconds: float
+    path: str | None = None
+    error: str | None = None
+
+
+def prepare_out_dir(out) -> Path:
+    """Create the output folder, or raise a one-line error if it cannot be written."""
+    out = Path(out)
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise BsvizError(
+            f"cannot create output folder {out}: {exc.strerror}; choose another with --out"
+        ) from None
+    if not os.access(out, os.W_OK | os.X_OK):
+        raise BsvizError(f"cannot write to output folder {out}; choose another with --out")
+    return out
+
+
+def write_atomically(path: Path, write) -> None:
+    """Call ``write(tmp)`` on a temporary file beside ``path``, then rename it into place."""
+    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp{path.suffix}")
+    try:
+        write(tmp)
+        os.replace(tmp, path)
+    finally:
+        if tmp.exists():
+            tmp.unlink()
+
+
+def build_one(spec: FigureSpec, out: Path) -> Result:
+    """Compute, render and write one figure."""
+    from bsviz.render import render_png
+
+    start = time.perf_counter()
+    path = Path(out) / f"{spec.id}.png"
+    try:
+        content = spec.make()
+        write_atomically(path, lambda tmp: render_png(content, tmp))
+    except Exception as exc:  # a failing figure is reported, the others go on
+        detail = "".join(traceback.format_exception_only(type(exc), exc)).strip()
+        return Result(spec.id, False, time.perf_counter() - start, error=detail)
+    return Result(spec.id, True, time.perf_counter() - start, path=str(path))
+
+
+def _build_in_worker(lesson_path: str, figure_id: str, out: str) -> Result:
+    from bsviz.lessons import load_lesson
+
+    spec = next(s for s in load_lesson(Path(lesson_path)) if s.id == figure_id)
+    return build_one(spec, Path(out))
+
+
+def build(specs: list[FigureSpec], out, jobs: int = 1, on_done=None) -> list[Result]:
+    """Build ``specs`` into ``out`` with ``jobs`` processes; ``on_done(result)`` after each."""
+    out = prepare_out_dir(out)
+    results: list[Result] = []
+    if jobs <= 1 or len(specs) <= 1:
+        for spec in specs:
+            results.append(build_one(spec, out))
+            if on_done:
+                on_done(results[-1])
+        return results
+    with ProcessPoolExecutor(max_workers=jobs) as pool:
+        futures = {
+            pool.submit(_build_in_worker, s.lesson_path, s.id, str(out)): s.id for s in specs
+        }
+        for future in as_completed(futures):
+            try:
+                result = future.result()
+            except Exception as exc:  # the worker itself died
+                result = Result(futures[future], False, 0.0, error=f"worker failed: {exc}")
+            results.append(result)
+            if on_done:
+                on_done(result)
+    order = {s.id: k for k, s in enumerate(specs)}
+    return sorted(results, key=lambda r: order[r.id])
+
+
+def build_cli(patterns, out, jobs, figures=None, quiet: bool = False) -> int:
+    """The ``build`` command: progress bar, closing summary, exit status (0, 1 or 2)."""
+    from rich.console import Console
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn
+
+    from bsviz.lessons import select
+
+    console = Console(stderr=True)
+    try:
+        if jobs is not None and jobs < 1:
+            raise BsvizError(f"--jobs must be at least 1, got {jobs}")
+        specs = select(list(patterns or []), figures)
+        jobs = jobs or os.cpu_count() or 1
+        with Progress(
+            TextColumn("[bold]building"),
+            BarColumn(),
+            MofNCompleteColumn(),
+            TextColumn("{task.description}"),
+            console=console,
+            disable=quiet or not console.is_terminal,
+        ) as progress:
+            task = progress.add_task("", total=len(specs))
+
+            def done(r: Result) -> None:
+                progress.update(task, advance=1, description=r.id)
+
+            results = build(specs, out, jobs, on_done=done)
+    except BsvizError as exc:
+        print(f"bsviz: error: {exc}", file=sys.stderr)
+        return 2
+    failed = [r for r in results if not r.ok]
+    total = sum(r.seconds for r in results)
+    if not quiet:
+        print(
+            f"built {len(results) - len(failed)} of {len(results)} figures into {out} "
+            f"({total:.1f} s of figure time, jobs={jobs})"
+        )
+    for r in failed:
+        print(f"bsviz: figure {r.id} failed: {r.error}", file=sys.stderr)
+    if failed:
+        print(f"bsviz: {len(failed)} figure(s) failed: {', '.join(r.id for r in failed)}",
+              file=sys.stderr)
+        return 1
+    return 0

@@ -1,0 +1,155 @@
+"""A figure as data: what to draw, computed from the mathematics, before any pixel exists.
+
+A lesson function returns one of the *content* types below; ``bsviz.render`` turns it into a PNG
+(matplotlib for :class:`Graph` and :class:`Diagram`, PyVista for scenes). Tests check the numbers
+in these objects directly, without rendering.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass, field
+
+import numpy as np
+
+__all__ = [
+    "Source",
+    "Series",
+    "Panel",
+    "Graph",
+    "Node",
+    "Link",
+    "Diagram",
+    "FigureSpec",
+]
+
+
+@dataclass(frozen=True)
+class Source:
+    """Where a figure comes from: document key, its figure number and (for Hovey) the PDF page."""
+
+    document: str
+    figure: str
+    page: int | None = None
+
+    def __str__(self) -> str:
+        names = {
+            "hovey": "Hovey, B-Spline Geometry",
+            "sederberg": "Sederberg, ch. 5",
+            "cao": "Cao, Courbes de Bézier et B-splines",
+            "extra": "bsviz extra",
+        }
+        text = f"{names.get(self.document, self.document)}, Fig. {self.figure}"
+        return text + (f", p. {self.page}" if self.page else "")
+
+
+@dataclass
+class Series:
+    """One graph of a function: y over x.
+
+    ``index`` picks the basis-function colour and line style (one per N_i, the same in every
+    figure); ``color``/``linestyle`` override it. ``marker='.'`` draws the samples as dots (Hovey
+    draws piecewise constants so, which shows the half-open ends). ``role`` tells tests what a
+    series is (e.g. ``"basis"``, ``"sum"``, ``"bernstein"``).
+    """
+
+    x: np.ndarray
+    y: np.ndarray
+    label: str | None = None
+    index: int | None = None
+    color: str | None = None
+    linestyle: str | None = None
+    marker: str | None = None
+    linewidth: float | None = None
+    role: str = "basis"
+    meta: dict = field(default_factory=dict)
+
+
+@dataclass
+class Panel:
+    """One set of axes."""
+
+    series: list[Series]
+    xlabel: str = "$t$"
+    ylabel: str = ""
+    xlim: tuple[float, float] | None = None
+    ylim: tuple[float, float] | None = None
+    xticks: list[float] | None = None
+    yticks: list[float] | None = None
+    legend: bool = False
+    legend_columns: int = 1
+    title: str | None = None
+    xscale: str = "linear"
+    yscale: str = "linear"
+    knots: list[float] | None = None  # drawn as light vertical lines
+
+
+@dataclass
+class Graph:
+    """Graphs of functions on one or more panels, stacked in ``rows`` × ``cols``."""
+
+    panels: list[Panel]
+    rows: int = 1
+    cols: int = 1
+    size: tuple[float, float] | None = None  # inches; None: the style's default for the layout
+
+
+@dataclass
+class Node:
+    """A cell of a recursion diagram at grid position (col, row), row 0 at the top.
+
+    ``degree``/``index`` name N_index^degree (``degree=None`` for a knot cell T_index); ``curve``
+    is that basis function sampled on ``Diagram.x`` (drawn as a small graph in the cell).
+    """
+
+    col: float
+    row: float
+    text: str
+    degree: int | None = None
+    index: int | None = None
+    curve: np.ndarray | None = None
+
+
+@dataclass
+class Link:
+    """A dependency of the Cox–de Boor recursion: ``child`` is built from ``parent``.
+
+    ``weight`` is the recursion coefficient of Hovey eq. 1.8 sampled on ``Diagram.x`` (or None
+    where the figure shows no coefficient); ``label`` is how it is written on the link.
+    """
+
+    child: int
+    parent: int
+    style: str = "dots"  # "dots" (Fig. 1.5) or "arrow" (Figs. 1.6, 1.9)
+    label: str | None = None
+    weight: np.ndarray | None = None
+
+
+@dataclass
+class Diagram:
+    """A symbolic diagram of the recursion: nodes on a grid, links between them, header columns."""
+
+    nodes: list[Node]
+    links: list[Link]
+    x: np.ndarray | None = None  # the t values of every node's curve
+    knots: list[float] | None = None  # the knot vector the curves are drawn on
+    columns: list[tuple[str, dict[float, str]]] = field(default_factory=list)  # header, row->text
+    banner: str | None = None  # a formula shown above the diagram
+    size: tuple[float, float] = (12.0, 8.0)
+
+
+Content = Graph | Diagram
+
+
+@dataclass
+class FigureSpec:
+    """A figure declared by a lesson: catalogue id, title, caption, source, and its function."""
+
+    id: str
+    title: str
+    caption: str
+    source: Source
+    make: Callable[[], Content]
+    lesson: str = ""
+    lesson_path: str = ""
+    data_files: tuple[str, ...] = ()

@@ -1,0 +1,21 @@
+"""Turning figure descriptions into pixels. The only part of bsviz that imports drawing libraries."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from bsviz.figure import Diagram, Graph
+
+
+def render_png(content, path: str | Path) -> None:
+    """Render one figure description into the PNG file ``path``."""
+    if isinstance(content, Graph):
+        from bsviz.render.graphs import render_graph
+
+        render_graph(content, path)
+    elif isinstance(content, Diagram):
+        from bsviz.render.graphs import render_diagram
+
+        render_diagram(content, path)
+    else:
+        raise TypeError(f"no renderer for {type(content).__name__}")
