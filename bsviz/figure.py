@@ -135,7 +135,8 @@ class Diagram:
     knots: list[float] | None = None  # the knot vector the curves are drawn on
     columns: list[tuple[str, dict[float, str]]] = field(default_factory=list)  # header, row->text
     banner: str | None = None  # a formula shown above the diagram
-    size: tuple[float, float] = (12.0, 8.0)
+    col_pitch: float = 2.0  # inches between cell centres
+    row_pitch: float = 1.9
 
 
 Content = Graph | Diagram

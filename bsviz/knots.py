@@ -60,7 +60,7 @@ def validate_knots(knots, degree=None, n_control: int | None = None) -> np.ndarr
     bad = np.flatnonzero(~np.isfinite(T))
     if bad.size:
         i = int(bad[0])
-        raise BsvizError(f"knot {i} is {T[i]!r}: every knot must be a finite number")
+        raise BsvizError(f"knot {i} is {float(T[i])}: every knot must be a finite number")
     drops = np.flatnonzero(np.diff(T) < 0)
     if drops.size:
         i = int(drops[0]) + 1

@@ -207,7 +207,7 @@ def fig_1_5():
         links.append(
             Link(k, above(c + 1), "dots", weight=None if q == 0 else right_coefficient(t, c, q))
         )
-    return Diagram(nodes, links, x=t, knots=DIAGRAM_KNOTS, size=(12.0, 9.6))
+    return Diagram(nodes, links, x=t, knots=DIAGRAM_KNOTS, col_pitch=2.1, row_pitch=1.9)
 
 
 def _grid(with_coefficients: bool) -> Diagram:
@@ -259,9 +259,9 @@ def _grid(with_coefficients: bool) -> Diagram:
         if with_coefficients
         else None
     )
-    size = (15.0, 11.5) if with_coefficients else (13.0, 9.0)
+    col_pitch, row_pitch = (2.75, 2.3) if with_coefficients else (2.1, 1.9)
     return Diagram(nodes, links, x=t, knots=DIAGRAM_KNOTS, columns=columns, banner=banner,
-                   size=size)
+                   col_pitch=col_pitch, row_pitch=row_pitch)
 
 
 @figure(

@@ -88,121 +88,97 @@ def render_graph(graph: Graph, path) -> None:
 
 
 # -- recursion diagrams -------------------------------------------------------------------------
+# Geometry in inches: a cell is a label with a small graph under it; links run in the gaps.
 
-CELL_W = 1.0
-CELL_H = 1.0
+LABEL_DY = 0.55  # label centre above the cell centre
+GRAPH_W, GRAPH_H = 1.3, 0.72  # the cell's graph
+GRAPH_TOP = 0.28  # graph top above the cell centre
+TICKS_BELOW = 0.2  # room taken by the graph's tick labels
+HEADER_W = 1.15  # width of each header column
 
 
-def _cell_center(diagram: Diagram, node) -> tuple[float, float]:
-    return node.col * CELL_W, -node.row * CELL_H
+def _coef_box() -> dict:
+    return {"boxstyle": "square,pad=0.25", "fc": "white", "ec": "#707070", "lw": 0.8}
 
 
 def render_diagram(diagram: Diagram, path) -> None:
     """Draw a Cox–de Boor recursion diagram: labelled cells with small graphs, and their links."""
+    cp, rp = diagram.col_pitch, diagram.row_pitch
+    cols = [n.col for n in diagram.nodes]
+    rows = [n.row for n in diagram.nodes]
+    left = 0.3 + HEADER_W * len(diagram.columns) + GRAPH_W / 2 + 0.2
+    top = 0.35 + (0.95 if diagram.banner else 0.0) + LABEL_DY + 0.25
+    width = left + (max(cols) - min(cols)) * cp + GRAPH_W / 2 + 0.5
+    bottom_pad = GRAPH_H - GRAPH_TOP + TICKS_BELOW + 0.3
+    height = top + (max(rows) - min(rows)) * rp + bottom_pad
+
+    def centre(node):
+        return left + (node.col - min(cols)) * cp, height - top - (node.row - min(rows)) * rp
+
     with rc_context(style.MPL_RC):
-        fig = Figure(figsize=diagram.size)
+        fig = Figure(figsize=(width, height))
         ax = fig.add_axes((0, 0, 1, 1))
         ax.set_axis_off()
-        cols = [n.col for n in diagram.nodes]
-        rows = [n.row for n in diagram.nodes]
-        n_head = len(diagram.columns)
-        x0 = min(cols) - 0.5 - 0.75 * n_head
-        x1 = max(cols) + 0.6
-        y1 = -min(rows) + 0.55 + (0.6 if diagram.banner else 0.0)
-        y0 = -max(rows) - 0.55
-        ax.set_xlim(x0, x1)
-        ax.set_ylim(y0, y1)
-        fig_w, fig_h = diagram.size
-        sx = fig_w / (x1 - x0)  # inches per data unit
-        sy = fig_h / (y1 - y0)
-
-        def to_fig(x, y):
-            return (x - x0) / (x1 - x0), (y - y0) / (y1 - y0)
+        ax.set_xlim(0, width)
+        ax.set_ylim(0, height)
+        fs = style.FONT_SIZE
 
         if diagram.banner:
-            ax.text(
-                (x0 + x1) / 2,
-                y1 - 0.3,
-                diagram.banner,
-                ha="center",
-                va="center",
-                fontsize=style.FONT_SIZE + 3,
-                bbox={"boxstyle": "round,pad=0.4", "fc": "#eeeeee", "ec": "#999999"},
-            )
+            ax.text(width / 2, height - 0.6, diagram.banner, ha="center", va="center",
+                    fontsize=fs + 3,
+                    bbox={"boxstyle": "round,pad=0.4", "fc": "#eeeeee", "ec": "#999999"})
         for h, (header, values) in enumerate(diagram.columns):
-            hx = x0 + 0.45 + 0.75 * h
-            ax.text(hx, 0.0, header, ha="center", va="center", fontsize=style.FONT_SIZE + 1)
-            ax.plot([hx - 0.3, hx + 0.3], [-0.22, -0.22], color=style.TEXT, lw=1.0)
+            hx = 0.3 + HEADER_W * (h + 0.5)
+            y_head = height - top + LABEL_DY
+            ax.text(hx, y_head, header, ha="center", va="center", fontsize=fs + 1)
+            ax.plot([hx - 0.45, hx + 0.45], [y_head - 0.2] * 2, color=style.TEXT, lw=1.0)
             for row, v in values.items():
-                ax.text(hx, -row * CELL_H + 0.3, v, ha="center", va="center",
-                        fontsize=style.FONT_SIZE + 1)
+                y = height - top - (row - min(rows)) * rp + LABEL_DY
+                ax.text(hx, y, v, ha="center", va="center", fontsize=fs + 2)
 
-        # the cells
-        gw, gh = 0.62, 0.42  # graph size in data units
         for node in diagram.nodes:
-            cx, cy = _cell_center(diagram, node)
-            is_knot = node.degree is None
-            ax.text(
-                cx,
-                cy + (0.0 if is_knot else 0.3),
-                node.text,
-                ha="center",
-                va="center",
-                fontsize=style.FONT_SIZE + (4 if is_knot else 3),
-                color=style.KNOT if is_knot else style.basis_color(node.index or 0),
-                zorder=5,
-            )
-            if node.curve is not None and diagram.x is not None:
-                fx, fy = to_fig(cx - gw / 2, cy - 0.38)
-                inset = fig.add_axes((fx, fy, gw * sx / fig_w, gh * sy / fig_h))
-                inset.plot(diagram.x, node.curve, color=style.basis_color(node.index or 0), lw=1.6)
-                inset.set_ylim(-0.08, 1.12)
-                inset.set_xlim(diagram.x[0], diagram.x[-1])
-                if diagram.knots is not None:
-                    inset.set_xticks(sorted(set(diagram.knots)))
-                inset.set_yticks([0, 1])
-                inset.tick_params(labelsize=7, length=2, pad=1)
-                inset.grid(True, lw=0.4)
-                for sp in inset.spines.values():
-                    sp.set_color("#909090")
+            cx, cy = centre(node)
+            knot = node.degree is None
+            ax.text(cx, cy + LABEL_DY, node.text, ha="center", va="center",
+                    fontsize=fs + (6 if knot else 5),
+                    color=style.KNOT if knot else style.basis_color(node.index or 0), zorder=5)
+            if node.curve is None or diagram.x is None:
+                continue
+            gx, gy = cx - GRAPH_W / 2, cy + GRAPH_TOP - GRAPH_H
+            inset = fig.add_axes((gx / width, gy / height, GRAPH_W / width, GRAPH_H / height))
+            inset.plot(diagram.x, node.curve, color=style.basis_color(node.index or 0), lw=1.6)
+            inset.set_ylim(-0.1, 1.15)
+            inset.set_xlim(diagram.x[0], diagram.x[-1])
+            if diagram.knots is not None:
+                inset.set_xticks(sorted(set(diagram.knots)))
+            inset.set_yticks([0, 1])
+            inset.tick_params(labelsize=8, length=2, pad=1)
+            inset.grid(True, lw=0.4)
+            for spine in inset.spines.values():
+                spine.set_color("#909090")
 
-        # the links
         for link in diagram.links:
             child, parent = diagram.nodes[link.child], diagram.nodes[link.parent]
-            (cx, cy), (px, py) = _cell_center(diagram, child), _cell_center(diagram, parent)
-            if link.style == "dots":
-                # a dotted line from the parent's cell down to the child's label
-                start = (px, py - (0.42 if parent.degree is not None else 0.2))
-                end = (cx, cy + 0.45)
-                ax.plot(
-                    [start[0], end[0]],
-                    [start[1], end[1]],
-                    linestyle=(0, (1, 3)),
-                    color="#606060",
-                    lw=1.8,
-                )
+            (cx, cy), (px, py) = centre(child), centre(parent)
+            label_top = cy + LABEL_DY + 0.22
+            if parent.degree is None:
+                parent_bottom = py + LABEL_DY - 0.25
+            else:
+                parent_bottom = py + GRAPH_TOP - GRAPH_H - TICKS_BELOW - 0.05
+            if link.style == "dots":  # Fig. 1.5: ⋮ and ⋰ from the parent down to the child
+                ax.plot([px, cx], [parent_bottom, label_top], linestyle=(0, (1, 3)),
+                        color="#606060", lw=2.0)
                 continue
-            # an arrow from the child towards the parent it depends on (Hovey draws ↑ and →)
-            if abs(px - cx) < 1e-9:  # ↑
-                start, end = (cx, cy + 0.5), (px, py - (0.45 if parent.degree is not None else 0.2))
-                label_at, rot = ((cx + 0.03, (start[1] + end[1]) / 2), 0)
-            else:  # →
-                start, end = (cx + 0.36, cy + 0.3), (px - 0.36, py + (0.3 if parent.degree is not None else 0))
-                label_at, rot = (((start[0] + end[0]) / 2, cy + 0.3), 0)
-            ax.add_patch(
-                FancyArrowPatch(
-                    start, end, arrowstyle="-|>", mutation_scale=16, lw=1.4, color="#404040"
-                )
-            )
+            if abs(px - cx) < 1e-9:  # ↑ to the cell above
+                start, end = (cx, label_top), (px, parent_bottom)
+                at, ha = (cx + 0.12, (start[1] + end[1]) / 2), "left"
+            else:  # → to the cell on the right, at label height
+                y = cy + LABEL_DY
+                start, end = (cx + 0.4, y), (px - 0.4, y)
+                at, ha = ((start[0] + end[0]) / 2, y), "center"
+            ax.add_patch(FancyArrowPatch(start, end, arrowstyle="-|>", mutation_scale=18,
+                                         lw=1.5, color="#404040", shrinkA=0, shrinkB=0))
             if link.label:
-                ax.text(
-                    *label_at,
-                    link.label,
-                    ha="center",
-                    va="center",
-                    rotation=rot,
-                    fontsize=style.FONT_SIZE - 1,
-                    bbox={"boxstyle": "square,pad=0.2", "fc": "white", "ec": "#707070"},
-                    zorder=6,
-                )
+                ax.text(*at, link.label, ha=ha, va="center", fontsize=fs, bbox=_coef_box(),
+                        zorder=6)
         _save(fig, path)
