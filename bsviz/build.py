@@ -141,7 +141,9 @@ def build_cli(patterns, out, jobs, figures=None, quiet: bool = False) -> int:
     for r in failed:
         print(f"bsviz: figure {r.id} failed: {r.error}", file=sys.stderr)
     if failed:
-        print(f"bsviz: {len(failed)} figure(s) failed: {', '.join(r.id for r in failed)}",
-              file=sys.stderr)
+        print(
+            f"bsviz: {len(failed)} figure(s) failed: {', '.join(r.id for r in failed)}",
+            file=sys.stderr,
+        )
         return 1
     return 0

@@ -33,7 +33,9 @@ def check_degree(degree) -> int:
     """Return ``degree`` as an int, or raise :class:`BsvizError` if it is not a whole number ≥ 0."""
     if isinstance(degree, bool) or not isinstance(degree, numbers.Integral | float | np.floating):
         raise BsvizError(f"degree must be a whole number >= 0, got {degree!r}")
-    if isinstance(degree, float | np.floating) and (not np.isfinite(degree) or degree != int(degree)):
+    if isinstance(degree, float | np.floating) and (
+        not np.isfinite(degree) or degree != int(degree)
+    ):
         raise BsvizError(f"degree must be a whole number >= 0, got {degree!r}")
     p = int(degree)
     if p < 0:

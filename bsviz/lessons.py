@@ -111,7 +111,9 @@ def select(patterns: list[str] | None, figures=None) -> list[FigureSpec]:
         if not hits:
             close = difflib.get_close_matches(pattern, ids, n=3, cutoff=0.6)
             hint = f"did you mean {', '.join(close)}? " if close else ""
-            raise BsvizError(f"unknown figure id '{pattern}': {hint}run 'bsviz list' to see all ids")
+            raise BsvizError(
+                f"unknown figure id '{pattern}': {hint}run 'bsviz list' to see all ids"
+            )
         chosen.extend(h for h in hits if h not in chosen)
     by_id = {f.id: f for f in figures}
     return [by_id[i] for i in chosen]

@@ -21,7 +21,9 @@ PER_SPAN = 32  # evaluation points per knot span, as in Hovey's plots
 def parameters(knots, per_span: int = PER_SPAN) -> np.ndarray:
     """Parameter values over all of [T_0, T_I]: ``per_span`` intervals on each non-empty span."""
     T = np.unique(np.asarray(knots, dtype=float))
-    pieces = [np.linspace(a, b, per_span, endpoint=False) for a, b in zip(T[:-1], T[1:])]
+    pieces = [
+        np.linspace(a, b, per_span, endpoint=False) for a, b in zip(T[:-1], T[1:], strict=True)
+    ]
     return np.concatenate([*pieces, T[-1:]])
 
 
@@ -66,8 +68,15 @@ def all_functions(knots, p: int, with_sum: bool = False, legend_columns: int = 1
     series = [Series(t, N[:, i], label=n_label(i, p), index=i) for i in range(N.shape[1])]
     if with_sum:
         series.append(
-            Series(t, N.sum(axis=1), label=r"$\sum_i N_i$", color="black", linestyle=":",
-                   linewidth=1.5, role="sum")
+            Series(
+                t,
+                N.sum(axis=1),
+                label=r"$\sum_i N_i$",
+                color="black",
+                linestyle=":",
+                linewidth=1.5,
+                role="sum",
+            )
         )
     panel = Panel(
         series,
@@ -90,12 +99,26 @@ def recovery(name: str) -> Graph:
     B = bernstein(p, t)
     series = [Series(t, N[:, i], label=n_label(i, p), index=i) for i in range(p + 1)]
     series += [
-        Series(t, B[:, i], label=(rf"$B_i^{{{p}}}$ (Bernstein)" if i == 0 else None),
-               color="black", linestyle=(0, (1, 2)), linewidth=1.2, role="bernstein")
+        Series(
+            t,
+            B[:, i],
+            label=(rf"$B_i^{{{p}}}$ (Bernstein)" if i == 0 else None),
+            color="black",
+            linestyle=(0, (1, 2)),
+            linewidth=1.2,
+            role="bernstein",
+        )
         for i in range(p + 1)
     ]
-    panel = Panel(series, ylabel=rf"$N_i^{{{p}}}(t)$", ylim=(-0.05, 1.08), xticks=[0, 0.5, 1],
-                  yticks=[0, 0.5, 1], legend=True, knots=[0.0, 1.0])
+    panel = Panel(
+        series,
+        ylabel=rf"$N_i^{{{p}}}(t)$",
+        ylim=(-0.05, 1.08),
+        xticks=[0, 0.5, 1],
+        yticks=[0, 0.5, 1],
+        legend=True,
+        knots=[0.0, 1.0],
+    )
     return Graph([panel], size=(7.5, 4.6))
 
 
@@ -202,11 +225,9 @@ def fig_1_5():
             nodes.append(Node(c, q + 1, _n_text(c, q), degree=q, index=c, curve=table[q][:, c]))
     links = []
     for (q, c), k in cell.items():
-        above = (lambda cc: cc) if q == 0 else (lambda cc: cell[q - 1, cc])
-        links.append(Link(k, above(c), "dots", weight=None if q == 0 else up_coefficient(t, c, q)))
-        links.append(
-            Link(k, above(c + 1), "dots", weight=None if q == 0 else right_coefficient(t, c, q))
-        )
+        for parent_col, weight in ((c, up_coefficient), (c + 1, right_coefficient)):
+            parent = parent_col if q == 0 else cell[q - 1, parent_col]  # knot cells are 0..4
+            links.append(Link(k, parent, "dots", weight=None if q == 0 else weight(t, c, q)))
     return Diagram(nodes, links, x=t, knots=DIAGRAM_KNOTS, col_pitch=2.1, row_pitch=1.9)
 
 
@@ -260,8 +281,16 @@ def _grid(with_coefficients: bool) -> Diagram:
         else None
     )
     col_pitch, row_pitch = (2.75, 2.3) if with_coefficients else (2.1, 1.9)
-    return Diagram(nodes, links, x=t, knots=DIAGRAM_KNOTS, columns=columns, banner=banner,
-                   col_pitch=col_pitch, row_pitch=row_pitch)
+    return Diagram(
+        nodes,
+        links,
+        x=t,
+        knots=DIAGRAM_KNOTS,
+        columns=columns,
+        banner=banner,
+        col_pitch=col_pitch,
+        row_pitch=row_pitch,
+    )
 
 
 @figure(
@@ -300,16 +329,20 @@ def fig_1_7():
 @figure(
     "hovey-1.8",
     "Quadratic basis functions N_2^2, N_3^2",
-    "On a uniform knot vector every complete quadratic is a shifted copy of N_0^2 "
-    "(periodicity).",
+    "On a uniform knot vector every complete quadratic is a shifted copy of N_0^2 (periodicity).",
     Source(SRC, "1.8", 20),
 )
 def fig_1_8():
     return stacked_panels(UNIFORM, 2, [2, 3], dots=True)
 
 
-DEGREE_STYLES = [("#1f77b4", "-"), ("#ff7f0e", "--"), ("#2ca02c", "-."), ("#d62728", "-"),
-                 ("#9467bd", "--")]
+DEGREE_STYLES = [
+    ("#1f77b4", "-"),
+    ("#ff7f0e", "--"),
+    ("#2ca02c", "-."),
+    ("#d62728", "-"),
+    ("#9467bd", "--"),
+]
 
 
 @figure(
@@ -327,10 +360,17 @@ def fig_1_10():
         y = basis_functions(knots, p, t)[:, 0]
         if p == 0:  # the constant is 1 on [0, 1): stop the line at its jump
             y = np.where(t < 1.0, y, np.nan)
-        series.append(Series(t, y, label=n_label(0, p), color=color, linestyle=ls,
-                             meta={"degree": p}))
-    panel = Panel(series, ylabel=r"$N_0^{p}(t)$", ylim=(-0.05, 1.1), xticks=[0, 1, 2, 3, 4, 5],
-                  yticks=[0, 0.5, 1], legend=True)
+        series.append(
+            Series(t, y, label=n_label(0, p), color=color, linestyle=ls, meta={"degree": p})
+        )
+    panel = Panel(
+        series,
+        ylabel=r"$N_0^{p}(t)$",
+        ylim=(-0.05, 1.1),
+        xticks=[0, 1, 2, 3, 4, 5],
+        yticks=[0, 0.5, 1],
+        legend=True,
+    )
     return Graph([panel], size=(10.0, 3.8))
 
 
@@ -365,10 +405,19 @@ def _element_basis(matrix: np.ndarray, hat: str, source_fig: str) -> Graph:
     t = np.linspace(0.0, 1.0, 129)
     N = (matrix @ np.vstack([t**2, t, np.ones_like(t)])).T
     series = [Series(t, N[:, i], label=n_label(i, 2, hat), index=i) for i in range(3)]
-    series.append(Series(t, N.sum(axis=1), label="sum", color="black", linestyle=":",
-                         linewidth=1.5, role="sum"))
-    panel = Panel(series, ylabel=r"$N_i^{2}(t)$", ylim=(-0.05, 1.1), xticks=[0, 0.5, 1],
-                  yticks=[0, 0.5, 1], legend=True)
+    series.append(
+        Series(
+            t, N.sum(axis=1), label="sum", color="black", linestyle=":", linewidth=1.5, role="sum"
+        )
+    )
+    panel = Panel(
+        series,
+        ylabel=r"$N_i^{2}(t)$",
+        ylim=(-0.05, 1.1),
+        xticks=[0, 0.5, 1],
+        yticks=[0, 0.5, 1],
+        legend=True,
+    )
     return Graph([panel], size=(7.5, 4.6))
 
 
@@ -473,7 +522,7 @@ def fig_1_20():
     "hovey-1.21",
     "Eight quadratic functions with a repeated interior knot",
     "T = {0,0,0,1,2,3,4,4,5,5,5} (Cottrell Fig. 2.5, Piegl Fig. 2.6): at the double knot t = 4 "
-    "the basis is only C^0 and N_4 peaks at 1 there, e.g. N_6 = 2(t−4)(5−t) on [4, 5).",
+    "the basis is only C^0 and N_5 peaks at 1 there, e.g. N_6 = 2(t−4)(5−t) on [4, 5).",
     Source(SRC, "1.21", 40),
     data=("Cottrell_Fig2p5.json",),
 )

@@ -1,4 +1,4 @@
-"""Basis functions: Cox–de Boor (Hovey eq. 1.6–1.9) against closed forms, scipy and its properties."""
+"""Basis functions (Cox–de Boor, Hovey eq. 1.6–1.9) against closed forms, scipy, properties."""
 
 import numpy as np
 import pytest

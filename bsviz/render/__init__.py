@@ -1,4 +1,4 @@
-"""Turning figure descriptions into pixels. The only part of bsviz that imports drawing libraries."""
+"""Turning figure descriptions into pixels: the only part of bsviz that imports drawing code."""
 
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""matplotlib renderings: graphs of functions (:class:`Graph`) and recursion diagrams (:class:`Diagram`).
+"""matplotlib renderings: graphs of functions (Graph) and recursion diagrams (Diagram).
 
 Only the object-oriented Agg API is used (no pyplot state), so renders are reproducible and safe
 in worker processes.
@@ -124,9 +124,15 @@ def render_diagram(diagram: Diagram, path) -> None:
         fs = style.FONT_SIZE
 
         if diagram.banner:
-            ax.text(width / 2, height - 0.6, diagram.banner, ha="center", va="center",
-                    fontsize=fs + 3,
-                    bbox={"boxstyle": "round,pad=0.4", "fc": "#eeeeee", "ec": "#999999"})
+            ax.text(
+                width / 2,
+                height - 0.6,
+                diagram.banner,
+                ha="center",
+                va="center",
+                fontsize=fs + 3,
+                bbox={"boxstyle": "round,pad=0.4", "fc": "#eeeeee", "ec": "#999999"},
+            )
         for h, (header, values) in enumerate(diagram.columns):
             hx = 0.3 + HEADER_W * (h + 0.5)
             y_head = height - top + LABEL_DY
@@ -139,9 +145,16 @@ def render_diagram(diagram: Diagram, path) -> None:
         for node in diagram.nodes:
             cx, cy = centre(node)
             knot = node.degree is None
-            ax.text(cx, cy + LABEL_DY, node.text, ha="center", va="center",
-                    fontsize=fs + (6 if knot else 5),
-                    color=style.KNOT if knot else style.basis_color(node.index or 0), zorder=5)
+            ax.text(
+                cx,
+                cy + LABEL_DY,
+                node.text,
+                ha="center",
+                va="center",
+                fontsize=fs + (6 if knot else 5),
+                color=style.KNOT if knot else style.basis_color(node.index or 0),
+                zorder=5,
+            )
             if node.curve is None or diagram.x is None:
                 continue
             gx, gy = cx - GRAPH_W / 2, cy + GRAPH_TOP - GRAPH_H
@@ -166,8 +179,13 @@ def render_diagram(diagram: Diagram, path) -> None:
             else:
                 parent_bottom = py + GRAPH_TOP - GRAPH_H - TICKS_BELOW - 0.05
             if link.style == "dots":  # Fig. 1.5: ⋮ and ⋰ from the parent down to the child
-                ax.plot([px, cx], [parent_bottom, label_top], linestyle=(0, (1, 3)),
-                        color="#606060", lw=2.0)
+                ax.plot(
+                    [px, cx],
+                    [parent_bottom, label_top],
+                    linestyle=(0, (1, 3)),
+                    color="#606060",
+                    lw=2.0,
+                )
                 continue
             if abs(px - cx) < 1e-9:  # ↑ to the cell above
                 start, end = (cx, label_top), (px, parent_bottom)
@@ -176,9 +194,20 @@ def render_diagram(diagram: Diagram, path) -> None:
                 y = cy + LABEL_DY
                 start, end = (cx + 0.4, y), (px - 0.4, y)
                 at, ha = ((start[0] + end[0]) / 2, y), "center"
-            ax.add_patch(FancyArrowPatch(start, end, arrowstyle="-|>", mutation_scale=18,
-                                         lw=1.5, color="#404040", shrinkA=0, shrinkB=0))
+            ax.add_patch(
+                FancyArrowPatch(
+                    start,
+                    end,
+                    arrowstyle="-|>",
+                    mutation_scale=18,
+                    lw=1.5,
+                    color="#404040",
+                    shrinkA=0,
+                    shrinkB=0,
+                )
+            )
             if link.label:
-                ax.text(*at, link.label, ha=ha, va="center", fontsize=fs, bbox=_coef_box(),
-                        zorder=6)
+                ax.text(
+                    *at, link.label, ha=ha, va="center", fontsize=fs, bbox=_coef_box(), zorder=6
+                )
         _save(fig, path)

@@ -71,5 +71,5 @@ def basis_color(i: int) -> str:
 
 
 def basis_linestyle(i: int) -> str:
-    """The line style of N_i (cycles with a period prime to the palette's, so i and i + 10 differ)."""
+    """The line style of N_i (period 3, prime to the palette's 10, so N_i and N_{i+10} differ)."""
     return BASIS_LINESTYLES[i % len(BASIS_LINESTYLES)]

@@ -1,0 +1,39 @@
+# The two commands: `make figures` builds every figure into out/, `make test` runs the tests.
+# Both make .venv on first use and install bsviz into it with the pinned constraints.
+
+PYTHON ?= $(shell command -v python3.11 || command -v python3)
+VENV := .venv
+BIN := $(VENV)/bin
+OUT ?= out
+JOBS ?= 2
+export VTK_DEFAULT_OPENGL_WINDOW ?= vtkEGLRenderWindow
+
+.PHONY: figures test baselines bench lint clean
+
+$(BIN)/python:
+	$(PYTHON) -m venv $(VENV)
+	$(BIN)/python -m pip install --quiet --upgrade pip
+
+$(VENV)/.installed: $(BIN)/python pyproject.toml constraints.txt
+	$(BIN)/python -m pip install --quiet -c constraints.txt -e '.[test]'
+	touch $@
+
+figures: $(VENV)/.installed
+	$(BIN)/bsviz build --out $(OUT) --jobs $(JOBS)
+
+test: $(VENV)/.installed
+	$(BIN)/python -m pytest -q
+
+# Regenerate the image baselines on purpose, after looking at every changed image.
+baselines: $(VENV)/.installed
+	$(BIN)/bsviz build --out tests/baseline --jobs $(JOBS)
+
+bench: $(VENV)/.installed
+	$(BIN)/python benchmarks/bench_basis.py
+
+lint: $(VENV)/.installed
+	$(BIN)/ruff check bsviz lessons tests benchmarks
+	$(BIN)/ruff format --check bsviz lessons tests benchmarks
+
+clean:
+	rm -rf $(OUT) tests/failed

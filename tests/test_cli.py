@@ -1,0 +1,135 @@
+"""The command line: user errors are one line and exit 2, builds write exactly what was asked."""
+
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parent.parent
+
+
+def bsviz(*args, cwd=None):
+    return subprocess.run(
+        [sys.executable, "-m", "bsviz.cli", *args],
+        capture_output=True,
+        text=True,
+        cwd=cwd,
+        timeout=300,
+    )
+
+
+def one_error_line(proc):
+    assert proc.returncode == 2, proc.stderr
+    lines = proc.stderr.strip().splitlines()
+    assert len(lines) == 1, proc.stderr
+    assert "Traceback" not in proc.stderr
+    return lines[0]
+
+
+def test_version_and_help():
+    assert bsviz("--version").stdout.startswith("bsviz ")
+    for command in ([], ["list"], ["build"]):
+        proc = bsviz(*command, "--help")
+        assert proc.returncode == 0 and "Usage" in proc.stdout
+
+
+def test_list_json_names_every_figure():
+    rows = json.loads(bsviz("list", "--json").stdout)
+    ids = {r["id"] for r in rows}
+    assert {f"hovey-1.{k}" for k in range(1, 24)} <= ids
+    assert all(r["title"] and r["source"]["document"] for r in rows)
+
+
+def test_unknown_id_suggests_close_matches(tmp_path):
+    line = one_error_line(bsviz("build", "hovey-1.99", "--out", str(tmp_path / "o")))
+    assert "unknown figure id 'hovey-1.99'" in line and "bsviz list" in line
+    assert "hovey-1.9" in line
+    assert not (tmp_path / "o").exists() or not any((tmp_path / "o").iterdir())
+
+
+def test_list_unknown_pattern():
+    assert "unknown figure id" in one_error_line(bsviz("list", "nothing-*"))
+
+
+@pytest.mark.skipif(os.geteuid() == 0, reason="root can write anywhere; see the file case")
+def test_unwritable_out_dir(tmp_path):
+    d = tmp_path / "ro"
+    d.mkdir()
+    d.chmod(0o500)
+    assert "cannot write" in one_error_line(bsviz("build", "hovey-1.1", "--out", str(d)))
+
+
+def test_out_dir_that_is_a_file(tmp_path):
+    f = tmp_path / "file"
+    f.write_text("x")
+    line = one_error_line(bsviz("build", "hovey-1.1", "--out", str(f / "sub")))
+    assert "cannot create output folder" in line
+
+
+@pytest.mark.parametrize("jobs", ["0", "abc", "-3"])
+def test_bad_jobs(tmp_path, jobs):
+    one_error_line(bsviz("build", "hovey-1.1", "--jobs", jobs, "--out", str(tmp_path)))
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_building_one_id_writes_exactly_that_file(tmp_path):
+    proc = bsviz("build", "hovey-1.17", "--out", str(tmp_path))
+    assert proc.returncode == 0, proc.stderr
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["hovey-1.17.png"]
+
+
+def test_pattern_and_parallel_build(tmp_path):
+    proc = bsviz("build", "hovey-1.1?", "--out", str(tmp_path), "--jobs", "2")
+    assert proc.returncode == 0, proc.stderr
+    assert sorted(p.name for p in tmp_path.iterdir()) == sorted(
+        f"hovey-1.{k}.png" for k in range(10, 20)
+    )
+
+
+def test_lesson_file_runs_on_its_own(tmp_path):
+    proc = subprocess.run(
+        [
+            sys.executable,
+            str(ROOT / "lessons" / "hovey_1_basis.py"),
+            "--out",
+            str(tmp_path),
+            "hovey-1.1",
+        ],
+        capture_output=True,
+        text=True,
+        cwd=tmp_path,
+        timeout=300,
+    )
+    assert proc.returncode == 0, proc.stderr
+    assert [p.name for p in tmp_path.iterdir()] == ["hovey-1.1.png"]
+
+
+def test_a_failing_figure_does_not_stop_the_others(tmp_path, monkeypatch):
+    from bsviz import build as build_mod
+    from bsviz.lessons import select
+
+    good, bad = select(["hovey-1.1", "hovey-1.2"])
+
+    def broken():
+        raise RuntimeError("boom")
+
+    bad = type(bad)(**{**bad.__dict__, "make": broken})
+    results = build_mod.build([bad, good], tmp_path, jobs=1)
+    assert [r.ok for r in results] == [False, True]
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["hovey-1.1.png"]  # no partial file
+    assert build_mod.build_cli([], str(tmp_path), 1, figures=[bad, good], quiet=True) == 1
+
+
+def test_interrupt_leaves_no_partial_file(tmp_path):
+    from bsviz.build import write_atomically
+
+    def write(tmp):
+        Path(tmp).write_bytes(b"half")
+        raise KeyboardInterrupt
+
+    with pytest.raises(KeyboardInterrupt):
+        write_atomically(tmp_path / "x.png", write)
+    assert list(tmp_path.iterdir()) == []
