@@ -116,10 +116,18 @@ def _dense_values(T: np.ndarray, p: int, x: np.ndarray) -> np.ndarray:
     """All n = len(T) − p − 1 functions N_i^p at every x, shape (len(x), n)."""
     n = T.size - p - 1
     first, values = _nonzero(T, p, x)
+    out = np.zeros((x.size, n))
+    if x.size > 1 and np.all(x[1:] >= x[:-1]):
+        # sorted t (the usual case): each span's points are one block of rows; copy block-wise
+        cuts = np.flatnonzero(np.diff(first)) + 1
+        for a, b in zip(np.r_[0, cuts], np.r_[cuts, x.size], strict=True):
+            f = int(first[a])
+            lo, hi = max(f, 0), min(f + p + 1, n)
+            out[a:b, lo:hi] = values[a:b, lo - f : hi - f]
+        return out
     cols = first[:, None] + np.arange(p + 1)
     ok = (cols >= 0) & (cols < n)
     flat = np.arange(x.size)[:, None] * n + cols
-    out = np.zeros((x.size, n))
     out.ravel()[flat[ok]] = values[ok]
     return out
 
