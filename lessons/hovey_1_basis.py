@@ -382,7 +382,7 @@ def fig_1_10():
     "Nine linear basis functions, open knot vector",
     "T = {0,0,1,…,8,8}: repeating the end knots makes N_0 and N_8 interpolate the ends; the "
     "nine functions sum to one on all of [0, 8].",
-    Source(SRC, "1.11", 24),
+    Source(SRC, "1.11", 25),
     data=("linear_expanded.json",),
 )
 def fig_1_11():
@@ -443,7 +443,7 @@ def fig_1_13():
     "Left-open, right-periodic modified quadratic Bézier basis",
     "Give the half of B_0 back (eq. 1.27): N̆_0 interpolates P_0 at t = 0, and the three "
     "functions equal Fig. 1.12's N_0, N_1, N_2 on its first element [0, 1).",
-    Source(SRC, "1.14", 29),
+    Source(SRC, "1.14", 30),
 )
 def fig_1_14():
     return _element_basis(LEFT_OPEN_MATRIX, "breve", "1.14")
@@ -453,7 +453,7 @@ def fig_1_14():
     "hovey-1.15",
     "Nine cubic basis functions, open knot vector",
     "T = {0×4, 1,…,5, 6×4}: six elements; each cubic spans four of them.",
-    Source(SRC, "1.15", 30),
+    Source(SRC, "1.15", 31),
     data=("cubic_expanded.json",),
 )
 def fig_1_15():
@@ -465,7 +465,7 @@ def fig_1_15():
     "Nine quartic basis functions, open knot vector",
     "T = {0×5, 1,…,4, 5×5}: five elements; with nine control points the quartic functions "
     "overlap five spans each.",
-    Source(SRC, "1.16", 31),
+    Source(SRC, "1.16", 32),
     data=("quartic_expanded.json",),
 )
 def fig_1_16():
@@ -523,7 +523,7 @@ def fig_1_20():
     "Eight quadratic functions with a repeated interior knot",
     "T = {0,0,0,1,2,3,4,4,5,5,5} (Cottrell Fig. 2.5, Piegl Fig. 2.6): at the double knot t = 4 "
     "the basis is only C^0 and N_5 peaks at 1 there, e.g. N_6 = 2(t−4)(5−t) on [4, 5).",
-    Source(SRC, "1.21", 40),
+    Source(SRC, "1.21", 39),
     data=("Cottrell_Fig2p5.json",),
 )
 def fig_1_21():
