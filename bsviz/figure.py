@@ -20,6 +20,14 @@ __all__ = [
     "Node",
     "Link",
     "Diagram",
+    "Polyline",
+    "Markers",
+    "Label",
+    "Surface",
+    "View2D",
+    "View3D",
+    "Scene",
+    "Panels",
     "FigureSpec",
 ]
 
@@ -139,7 +147,119 @@ class Diagram:
     row_pitch: float = 1.9
 
 
-Content = Graph | Diagram
+# -- scenes (rendered by PyVista) ---------------------------------------------------------------
+
+
+@dataclass
+class Polyline:
+    """A curve or polygon through ``points`` (k, 2) or (k, 3); ``dashed`` for control polygons."""
+
+    points: np.ndarray
+    color: str = "navy"
+    width: float = 3.0
+    dashed: bool = False
+    closed: bool = False
+    role: str = "curve"
+    label: str | None = None  # a legend entry
+    opacity: float = 1.0
+
+
+@dataclass
+class Markers:
+    """Points drawn as circles of ``size`` pixels; ``hollow`` circles show what lies beneath."""
+
+    points: np.ndarray
+    color: str = "red"
+    size: float = 14.0
+    hollow: bool = True
+    role: str = "control_points"
+    label: str | None = None
+    opacity: float = 1.0
+
+
+@dataclass
+class Label:
+    """Text at a data point, moved ``offset`` pixels (dx, dy); ``circled`` rings it."""
+
+    position: np.ndarray
+    text: str
+    color: str = "#202020"
+    size: int = 16
+    offset: tuple[float, float] = (0.0, 0.0)
+    circled: bool = False
+    boxed: bool = False
+    role: str = "label"
+
+
+@dataclass
+class Surface:
+    """A tensor-product patch sampled on a grid: points (n_t, n_u, 3), drawn as a structured grid.
+
+    ``isolines`` draws the grid's parameter lines lightly; ``points_shown`` marks each evaluation
+    point as a small dot (Hovey's evaluation points).
+    """
+
+    points: np.ndarray
+    color: str = "#6fa8dc"
+    opacity: float = 0.6
+    isolines: bool = True
+    points_shown: bool = False
+    role: str = "surface"
+
+
+@dataclass
+class View2D:
+    """A plane view: the data window, ticks and axis labels; equal scales in x and y."""
+
+    xlim: tuple[float, float]
+    ylim: tuple[float, float]
+    xticks: list[float] | None = None
+    yticks: list[float] | None = None
+    xlabel: str = "x"
+    ylabel: str = "y"
+    axes: bool = True
+
+
+@dataclass
+class View3D:
+    """A 3-D view in matplotlib's convention: elevation/azimuth in degrees, box limits, ticks."""
+
+    xlim: tuple[float, float]
+    ylim: tuple[float, float]
+    zlim: tuple[float, float]
+    elevation: float = 30.0
+    azimuth: float = -60.0
+    parallel: bool = False
+    xticks: list[float] | None = None
+    yticks: list[float] | None = None
+    zticks: list[float] | None = None
+    zoom: float = 1.0
+
+
+@dataclass
+class Scene:
+    """A geometric scene: layers drawn in order, a fixed view, a fixed window size (pixels)."""
+
+    layers: list
+    view: View2D | View3D
+    size: tuple[int, int] = (1000, 800)
+    title: str | None = None
+    legend: bool = False
+
+    def of_role(self, role: str) -> list:
+        """The layers of one role (tests use it to find the curve, the knots, ...)."""
+        return [layer for layer in self.layers if getattr(layer, "role", None) == role]
+
+
+@dataclass
+class Panels:
+    """Several scenes side by side (e.g. a before/after pair), ``cols`` across."""
+
+    scenes: list[Scene]
+    cols: int = 2
+
+
+Content = Graph | Diagram | Scene | Panels
 
 
 @dataclass

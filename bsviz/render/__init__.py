@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from bsviz.figure import Diagram, Graph
+from bsviz.figure import Diagram, Graph, Panels, Scene
 
 
 def render_png(content, path: str | Path) -> None:
@@ -17,5 +17,13 @@ def render_png(content, path: str | Path) -> None:
         from bsviz.render.graphs import render_diagram
 
         render_diagram(content, path)
+    elif isinstance(content, Scene):
+        from bsviz.render.scene import render_scene
+
+        render_scene(content, path)
+    elif isinstance(content, Panels):
+        from bsviz.render.scene import render_panels
+
+        render_panels(content, path)
     else:
         raise TypeError(f"no renderer for {type(content).__name__}")

@@ -1,0 +1,293 @@
+"""PyVista offscreen rendering of :class:`~bsviz.figure.Scene` descriptions.
+
+Plane scenes use a parallel camera looking down −z whose window is computed from the view's data
+limits, so a data point's pixel is known exactly: markers are circles of a fixed pixel radius,
+dashes have a fixed pixel length, labels sit a fixed number of pixels from their anchor, and the
+axes (frame, ticks, tick labels) are drawn as geometry and text at computed pixels. No camera is
+ever reset from data bounds. 3-D scenes are drawn by :mod:`bsviz.render.scene3d`.
+"""
+
+from __future__ import annotations
+
+import os
+from dataclasses import dataclass
+from pathlib import Path
+
+os.environ.setdefault("VTK_DEFAULT_OPENGL_WINDOW", "vtkEGLRenderWindow")
+
+import matplotlib  # noqa: E402
+import numpy as np  # noqa: E402
+import pyvista as pv  # noqa: E402
+
+from bsviz.figure import Label, Markers, Polyline, Scene, View2D  # noqa: E402
+from bsviz.render import style  # noqa: E402
+
+pv.OFF_SCREEN = True
+FONT_FILE = str(Path(matplotlib.get_data_path()) / "fonts" / "ttf" / "DejaVuSans.ttf")
+
+MARGIN = {"left": 90, "right": 30, "top": 60, "bottom": 80}
+
+
+def make_plotter(size) -> pv.Plotter:
+    """An offscreen plotter with the one fixed anti-aliasing setting and a white background."""
+    theme = pv.themes.DocumentTheme()
+    theme.multi_samples = style.MULTI_SAMPLES
+    theme.anti_aliasing = None
+    theme.lighting = True
+    plotter = pv.Plotter(off_screen=True, window_size=list(size), theme=theme)
+    plotter.set_background("white")
+    return plotter
+
+
+@dataclass
+class Frame2D:
+    """The exact map between data and pixels of a plane scene."""
+
+    width: int
+    height: int
+    scale: float  # data units per pixel
+    cx: float  # data point at the window's centre
+    cy: float
+    x0: int  # the plot rectangle, in pixels
+    y0: int
+    x1: int
+    y1: int
+
+    @classmethod
+    def fit(cls, view: View2D, size, title: bool) -> Frame2D:
+        W, H = size
+        top = MARGIN["top"] + (30 if title else 0)
+        left = MARGIN["left"] if view.axes else 30
+        bottom = MARGIN["bottom"] if view.axes else 30
+        pw, ph = W - left - MARGIN["right"], H - top - bottom
+        xr = view.xlim[1] - view.xlim[0]
+        yr = view.ylim[1] - view.ylim[0]
+        s = max(xr / pw, yr / ph)  # equal scales: the tighter direction decides
+        # centre the data window inside the plot rectangle
+        pcx, pcy = left + pw / 2, bottom + ph / 2
+        dcx, dcy = sum(view.xlim) / 2, sum(view.ylim) / 2
+        cx = dcx + (W / 2 - pcx) * s
+        cy = dcy + (H / 2 - pcy) * s
+        f = cls(W, H, s, cx, cy, 0, 0, 0, 0)
+        f.x0, f.y0 = (int(round(v)) for v in f.to_px(view.xlim[0], view.ylim[0]))
+        f.x1, f.y1 = (int(round(v)) for v in f.to_px(view.xlim[1], view.ylim[1]))
+        return f
+
+    def to_px(self, x, y):
+        return self.width / 2 + (x - self.cx) / self.scale, self.height / 2 + (
+            y - self.cy
+        ) / self.scale
+
+    def to_data(self, px, py):
+        return self.cx + (px - self.width / 2) * self.scale, self.cy + (
+            py - self.height / 2
+        ) * self.scale
+
+
+def _lift(points: np.ndarray, z: float) -> np.ndarray:
+    p = np.asarray(points, dtype=float)
+    if p.shape[1] == 3:
+        return p
+    return np.column_stack([p, np.full(len(p), z)])
+
+
+def _dashes(points: np.ndarray, dash: float, gap: float) -> list[np.ndarray]:
+    """Split a polyline into dashes of length ``dash`` separated by ``gap`` (data units)."""
+    seg = np.diff(points, axis=0)
+    lengths = np.linalg.norm(seg, axis=1)
+    s = np.concatenate([[0.0], np.cumsum(lengths)])
+    if s[-1] == 0:
+        return []
+    out = []
+    start = 0.0
+    while start < s[-1]:
+        stop = min(start + dash, s[-1])
+        ts = np.concatenate([[start], s[(s > start) & (s < stop)], [stop]])
+        pts = np.column_stack([np.interp(ts, s, points[:, k]) for k in range(points.shape[1])])
+        out.append(pts)
+        start = stop + gap
+    return out
+
+
+def _lines_mesh(polylines: list[np.ndarray]) -> pv.PolyData:
+    pts = np.concatenate(polylines)
+    cells = []
+    k = 0
+    for pl in polylines:
+        cells.append(np.concatenate([[len(pl)], np.arange(k, k + len(pl))]))
+        k += len(pl)
+    return pv.PolyData(pts, lines=np.concatenate(cells))
+
+
+def _text(plotter, text, px, py, size, color, halign="center", valign="center", angle=0.0):
+    actor = plotter.add_text(
+        text, position=(px, py), font_size=size, color=color, font_file=FONT_FILE
+    )
+    prop = actor.GetTextProperty()
+    {
+        "center": prop.SetJustificationToCentered,
+        "left": prop.SetJustificationToLeft,
+        "right": prop.SetJustificationToRight,
+    }[halign]()
+    {
+        "center": prop.SetVerticalJustificationToCentered,
+        "bottom": prop.SetVerticalJustificationToBottom,
+        "top": prop.SetVerticalJustificationToTop,
+    }[valign]()
+    prop.SetOrientation(angle)
+    actor.SetPosition(px, py)
+    return actor
+
+
+def _ticks(lim, ticks):
+    if ticks is not None:
+        return [t for t in ticks if lim[0] - 1e-9 <= t <= lim[1] + 1e-9]
+    return list(matplotlib.ticker.MaxNLocator(7).tick_values(*lim))
+
+
+def _tick_text(v: float) -> str:
+    return f"{v:g}" if abs(v) >= 1e-12 else "0"
+
+
+def _draw_axes_2d(plotter, frame: Frame2D, view: View2D) -> None:
+    xs = [t for t in _ticks(view.xlim, view.xticks) if view.xlim[0] <= t <= view.xlim[1]]
+    ys = [t for t in _ticks(view.ylim, view.yticks) if view.ylim[0] <= t <= view.ylim[1]]
+    x0, x1 = view.xlim
+    y0, y1 = view.ylim
+    grid = [np.array([[x, y0, -1], [x, y1, -1]]) for x in xs]
+    grid += [np.array([[x0, y, -1], [x1, y, -1]]) for y in ys]
+    if grid:
+        plotter.add_mesh(_lines_mesh(grid), color=style.GRID, line_width=1)
+    box = np.array([[x0, y0, 0.5], [x1, y0, 0.5], [x1, y1, 0.5], [x0, y1, 0.5], [x0, y0, 0.5]])
+    tick = 7 * frame.scale
+    marks = [np.array([[x, y0, 0.5], [x, y0 - tick, 0.5]]) for x in xs]
+    marks += [np.array([[x0, y, 0.5], [x0 - tick, y, 0.5]]) for y in ys]
+    plotter.add_mesh(_lines_mesh([box, *marks]), color="#303030", line_width=1.5)
+    fs = 13
+    for x in xs:
+        px, py = frame.to_px(x, y0)
+        _text(plotter, _tick_text(x), px, py - 12, fs, "#202020", valign="top")
+    for y in ys:
+        px, py = frame.to_px(x0, y)
+        _text(plotter, _tick_text(y), px - 12, py, fs, "#202020", halign="right")
+    cx, _ = frame.to_px(sum(view.xlim) / 2, y0)
+    _text(plotter, view.xlabel, cx, frame.y0 - 45, 15, "#202020", valign="top")
+    _, cy = frame.to_px(x0, sum(view.ylim) / 2)
+    _text(plotter, view.ylabel, frame.x0 - 62, cy, 15, "#202020", angle=90)
+
+
+def _ring(center, radius, inner, n=40) -> pv.PolyData:
+    return pv.Disc(center=center, inner=inner, outer=radius, normal=(0, 0, 1), r_res=1, c_res=n)
+
+
+def _draw_layer_2d(plotter, frame: Frame2D, layer, z: float) -> None:
+    s = frame.scale
+    if isinstance(layer, Polyline):
+        pts = _lift(layer.points, z)
+        if layer.closed:
+            pts = np.vstack([pts, pts[:1]])
+        lines = _dashes(pts, 10 * s, 6 * s) if layer.dashed else [pts]
+        if lines:
+            plotter.add_mesh(
+                _lines_mesh(lines),
+                color=layer.color,
+                line_width=layer.width,
+                opacity=layer.opacity,
+                lighting=False,
+            )
+    elif isinstance(layer, Markers):
+        r = layer.size / 2 * s
+        inner = r - 2.2 * s if layer.hollow else 0.0
+        discs = [_ring(tuple(p), r, inner) for p in _lift(layer.points, z)]
+        plotter.add_mesh(pv.merge(discs), color=layer.color, lighting=False, opacity=layer.opacity)
+    elif isinstance(layer, Label):
+        px, py = frame.to_px(float(layer.position[0]), float(layer.position[1]))
+        px, py = px + layer.offset[0], py + layer.offset[1]
+        if layer.circled or layer.boxed:
+            center = (*frame.to_data(px, py), z)
+            r = (layer.size * 0.95) * s
+            plotter.add_mesh(_ring(center, r, 0.0), color="white", lighting=False)
+            plotter.add_mesh(_ring(center, r, r - 2 * s), color=layer.color, lighting=False)
+        _text(plotter, layer.text, px, py, layer.size, layer.color)
+
+
+def _set_camera_2d(plotter, frame: Frame2D) -> None:
+    cam = plotter.camera
+    plotter.camera_position = [(frame.cx, frame.cy, 50.0), (frame.cx, frame.cy, 0.0), (0, 1, 0)]
+    cam.parallel_projection = True
+    cam.parallel_scale = frame.height * frame.scale / 2
+    cam.clipping_range = (1.0, 200.0)
+
+
+def _draw_legend(plotter, scene: Scene) -> None:
+    entries = [
+        (layer.label, layer.color) for layer in scene.layers if getattr(layer, "label", None)
+    ]
+    if not entries:
+        return
+    plotter.add_legend(
+        entries,
+        bcolor="white",
+        border=True,
+        size=(0.24, 0.05 * len(entries)),
+        loc="upper right",
+        face="line",
+        font_family="arial",
+    )
+
+
+def render_scene_2d(scene: Scene, plotter: pv.Plotter) -> Frame2D:
+    view = scene.view
+    frame = Frame2D.fit(view, scene.size, bool(scene.title))
+    if view.axes:
+        _draw_axes_2d(plotter, frame, view)
+    for k, layer in enumerate(scene.layers):
+        _draw_layer_2d(plotter, frame, layer, z=1.0 + 0.05 * k)
+    if scene.title:
+        _text(plotter, scene.title, scene.size[0] / 2, scene.size[1] - 30, 18, "#202020")
+    if scene.legend:
+        _draw_legend(plotter, scene)
+    _set_camera_2d(plotter, frame)
+    return frame
+
+
+def draw_scene(scene: Scene, plotter: pv.Plotter):
+    """Draw ``scene`` into ``plotter`` (used by the PNG writer and by live windows)."""
+    if isinstance(scene.view, View2D):
+        return render_scene_2d(scene, plotter)
+    from bsviz.render.scene3d import render_scene_3d
+
+    return render_scene_3d(scene, plotter)
+
+
+def scene_image(scene: Scene) -> np.ndarray:
+    """Render ``scene`` offscreen and return the RGB image (height, width, 3)."""
+    plotter = make_plotter(scene.size)
+    try:
+        draw_scene(scene, plotter)
+        return plotter.screenshot(return_img=True)
+    finally:
+        plotter.close()
+
+
+def render_scene(scene: Scene, path) -> None:
+    """Render ``scene`` into the PNG file ``path``."""
+    from PIL import Image
+
+    Image.fromarray(scene_image(scene)).save(path, format="PNG")
+
+
+def render_panels(panels, path) -> None:
+    """Several scenes side by side in one PNG (rows of ``panels.cols``)."""
+    from PIL import Image
+
+    images = [scene_image(s) for s in panels.scenes]
+    h = max(i.shape[0] for i in images)
+    w = max(i.shape[1] for i in images)
+    cols = panels.cols
+    rows = -(-len(images) // cols)
+    sheet = np.full((rows * h, cols * w, 3), 255, dtype=np.uint8)
+    for k, img in enumerate(images):
+        r, c = divmod(k, cols)
+        sheet[r * h : r * h + img.shape[0], c * w : c * w + img.shape[1]] = img
+    Image.fromarray(sheet).save(path, format="PNG")
