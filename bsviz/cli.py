@@ -83,11 +83,83 @@ def build(
     patterns: list[str] = typer.Argument(None, help="Figure ids or glob patterns; default all."),
     out: str = typer.Option("out", "--out", "-o", help="Output folder."),
     jobs: int = typer.Option(None, "--jobs", "-j", help="Worker processes (default: cores)."),
+    movie: bool = typer.Option(
+        False, "--movie", help="Also write animations as OUT/<id>.mp4 (needs bsviz[movie])."
+    ),
 ) -> None:
-    """Build figures into OUT/<id>.png."""
+    """Build figures into OUT/<id>.png (animations also as OUT/<id>.gif)."""
     from bsviz.build import build_cli
 
-    raise typer.Exit(build_cli(patterns or [], out, jobs))
+    raise typer.Exit(build_cli(patterns or [], out, jobs, movie=movie))
+
+
+@app.command()
+def walk(
+    figure_id: str = typer.Argument(..., help="Figure id with a construction (sederberg-5.6)."),
+    out: str = typer.Option("out", "--out", "-o", help="Output folder for the step images."),
+    gif: bool = typer.Option(False, "--gif", help="Also write the steps as an animated GIF."),
+) -> None:
+    """Walk through a figure's construction step by step, each step narrated.
+
+    With a display: a window (→/n next, ←/p previous). Without: OUT/<id>/step-NN.png.
+    """
+    from rich.console import Console
+
+    from bsviz.lessons import select
+    from bsviz.walk import show_live, walk_of, write_frames
+
+    specs = select([figure_id])
+    if len(specs) != 1:
+        raise BsvizError(f"walk takes one figure id, not a pattern: {figure_id}")
+    spec = specs[0]
+    walk_of(spec)  # a figure without steps: one line, exit 2
+    console = Console()
+    if os.environ.get("DISPLAY") and not gif:
+        show_live(spec, console)
+        return
+    paths = write_frames(spec, out, gif=gif, console=console)
+    console.print(f"wrote {len(paths)} file(s) into {os.path.dirname(paths[0])}")
+
+
+@app.command()
+def view(
+    file: str = typer.Argument(..., help="A JSON file in the schema of Hovey's view_bspline."),
+    out: str = typer.Option(None, "--out", "-o", help="Output PNG (default: <name>.png)."),
+) -> None:
+    """Render a figure from a JSON file of Hovey's view_bspline tool."""
+    from pathlib import Path
+
+    from bsviz.build import write_atomically
+    from bsviz.config import read_config
+    from bsviz.curve_figures import config_content
+    from bsviz.render import render_png
+
+    cfg = read_config(file)
+    for warning in cfg.warnings:
+        print(f"bsviz: warning: {warning}", file=sys.stderr)
+    content = config_content(cfg)
+    path = Path(out) if out else Path(f"{cfg.name}.png")
+    if path.suffix.lower() != ".png":
+        raise BsvizError(f"--out {path}: the output must be a .png file")
+    if not path.parent.is_dir():
+        raise BsvizError(f"--out {path}: folder {path.parent} does not exist; create it first")
+    try:
+        write_atomically(path, lambda tmp: render_png(content, tmp))
+    except PermissionError:
+        raise BsvizError(f"--out {path}: cannot write there; choose another path") from None
+    print(f"wrote {path}")
+
+
+@app.command()
+def show(
+    figure_id: str = typer.Argument(..., help="A figure id, e.g. hovey-2.2."),
+) -> None:
+    """Open a figure in a window whose control points can be dragged (needs a display)."""
+    from bsviz.lessons import select
+    from bsviz.render.live import show as show_scene
+
+    (spec,) = select([figure_id])[:1]
+    show_scene(spec.make())
 
 
 def main(argv: list[str] | None = None) -> None:

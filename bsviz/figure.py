@@ -28,6 +28,9 @@ __all__ = [
     "View3D",
     "Scene",
     "Panels",
+    "Table",
+    "Walk",
+    "Animation",
     "FigureSpec",
 ]
 
@@ -205,6 +208,7 @@ class Surface:
     isolines: bool = True
     points_shown: bool = False
     role: str = "surface"
+    normals: np.ndarray | None = None  # (n_t, n_u, 3) unit normals for shading; None: computed
 
 
 @dataclass
@@ -234,6 +238,10 @@ class View3D:
     yticks: list[float] | None = None
     zticks: list[float] | None = None
     zoom: float = 1.0
+    box_aspect: tuple[float, float, float] = (4.0, 4.0, 3.0)  # matplotlib's default box
+    xlabel: str = "x"
+    ylabel: str = "y"
+    zlabel: str = "z"
 
 
 @dataclass
@@ -245,6 +253,7 @@ class Scene:
     size: tuple[int, int] = (1000, 800)
     title: str | None = None
     legend: bool = False
+    model: dict | None = None  # what the scene was computed from (e.g. a curve), for live views
 
     def of_role(self, role: str) -> list:
         """The layers of one role (tests use it to find the curve, the knots, ...)."""
@@ -259,7 +268,57 @@ class Panels:
     cols: int = 2
 
 
-Content = Graph | Diagram | Scene | Panels
+@dataclass
+class Table:
+    """A table drawn as an image (e.g. Sederberg Figure 5.11's before/after of a knot insertion).
+
+    ``header`` names the columns, ``rows`` hold the cell texts (``""`` for an empty cell);
+    ``highlight`` maps (row, col) to a colour for cells that the text draws attention to.
+    """
+
+    header: list[str]
+    rows: list[list[str]]
+    title: str | None = None
+    highlight: dict[tuple[int, int], str] = field(default_factory=dict)
+    size: tuple[float, float] | None = None  # inches
+
+
+@dataclass
+class Walk:
+    """A construction shown step by step (``bsviz walk``).
+
+    ``scene`` is the complete figure; ``step_of[k]`` says at which step layer k appears (0: from
+    the start, as background); ``narration[s - 1]`` is the sentence of step s.
+    """
+
+    scene: Scene
+    step_of: list[int]
+    narration: list[str]
+
+    @property
+    def count(self) -> int:
+        return len(self.narration)
+
+
+@dataclass
+class Animation:
+    """A sequence of scenes played as a movie, and the flip-book sheet a document prints of it.
+
+    ``frames`` are the distinct frames in order; ``sequence`` the order they are played in
+    (indices into ``frames``, e.g. forward then back), each shown ``duration_ms``, looping
+    ``loop`` times (0: forever). ``sheet`` picks the frames of the printed flip-book, laid out
+    ``sheet_cols`` across: the figure's PNG is that sheet, its GIF (and MP4) the movie.
+    """
+
+    frames: list[Scene]
+    sequence: list[int]
+    sheet: list[int]
+    sheet_cols: int = 5
+    duration_ms: int = 100
+    loop: int = 0
+
+
+Content = Graph | Diagram | Scene | Panels | Table | Animation
 
 
 @dataclass
@@ -274,3 +333,4 @@ class FigureSpec:
     lesson: str = ""
     lesson_path: str = ""
     data_files: tuple[str, ...] = ()
+    steps: Callable[[], Walk] | None = None  # a step-by-step walk (``bsviz walk``), if any

@@ -48,13 +48,22 @@ def normal_offsets(points, tangents, center=None, distance: float = 24.0):
     return out
 
 
-def spread_labels(anchor_px, offsets, min_gap: float = 26.0, iterations: int = 50):
+def spread_labels(
+    anchor_px,
+    offsets,
+    min_gap: float = 26.0,
+    iterations: int = 60,
+    obstacles=None,
+    clearance: float = 20.0,
+):
     """Nudge label positions (pixels) apart until no two are closer than ``min_gap``.
 
-    ``anchor_px`` are the labelled points in pixels; returns new offsets. Deterministic.
+    ``anchor_px`` are the labelled points in pixels; ``obstacles`` are fixed points (markers)
+    that a label keeps ``clearance`` pixels away from. Returns new offsets. Deterministic.
     """
     A = np.asarray(anchor_px, dtype=float)
     pos = A + np.asarray(offsets, dtype=float)
+    O = np.zeros((0, 2)) if obstacles is None else np.asarray(obstacles, dtype=float).reshape(-1, 2)
     for _ in range(iterations):
         moved = False
         for i in range(len(pos)):
@@ -62,11 +71,17 @@ def spread_labels(anchor_px, offsets, min_gap: float = 26.0, iterations: int = 5
                 d = pos[j] - pos[i]
                 dist = np.hypot(*d)
                 if dist < min_gap:
-                    push = (
-                        (d / dist if dist > 1e-9 else np.array([1.0, 0.0])) * (min_gap - dist) / 2
-                    )
+                    unit = d / dist if dist > 1e-9 else np.array([1.0, 0.0])
+                    push = unit * (min_gap - dist) / 2
                     pos[i] -= push
                     pos[j] += push
+                    moved = True
+            for o in O:
+                d = pos[i] - o
+                dist = np.hypot(*d)
+                if dist < clearance:
+                    unit = d / dist if dist > 1e-9 else np.array([0.0, 1.0])
+                    pos[i] += unit * (clearance - dist)
                     moved = True
         if not moved:
             break

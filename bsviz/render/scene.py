@@ -28,13 +28,13 @@ FONT_FILE = str(Path(matplotlib.get_data_path()) / "fonts" / "ttf" / "DejaVuSans
 MARGIN = {"left": 90, "right": 30, "top": 60, "bottom": 80}
 
 
-def make_plotter(size) -> pv.Plotter:
-    """An offscreen plotter with the one fixed anti-aliasing setting and a white background."""
+def make_plotter(size, off_screen: bool = True) -> pv.Plotter:
+    """A plotter with the one fixed anti-aliasing setting and a white background."""
     theme = pv.themes.DocumentTheme()
     theme.multi_samples = style.MULTI_SAMPLES
     theme.anti_aliasing = None
     theme.lighting = True
-    plotter = pv.Plotter(off_screen=True, window_size=list(size), theme=theme)
+    plotter = pv.Plotter(off_screen=off_screen, window_size=list(size), theme=theme)
     plotter.set_background("white")
     return plotter
 
@@ -236,12 +236,43 @@ def _draw_legend(plotter, scene: Scene) -> None:
     )
 
 
+def _placed_labels(scene: Scene, frame: Frame2D) -> list:
+    """The scene's layers with every label moved apart from the others and into the plot box.
+
+    Labels never overlap each other (:func:`bsviz.layout.spread_labels`) and never leave the
+    plot rectangle, whatever offsets the figure asked for.
+    """
+    import dataclasses
+
+    from bsviz.layout import spread_labels
+
+    layers = list(scene.layers)
+    index = [k for k, layer in enumerate(layers) if isinstance(layer, Label)]
+    if not index:
+        return layers
+    anchors = np.array([frame.to_px(*map(float, layers[k].position[:2])) for k in index])
+    offsets = np.array([layers[k].offset for k in index], dtype=float)
+    gap = 1.7 * max(layers[k].size for k in index)
+    markers = [m for m in layers if isinstance(m, Markers) and len(m.points)]
+    obstacles = [frame.to_px(*map(float, p[:2])) for m in markers for p in m.points]
+    offsets = np.array(
+        spread_labels(anchors, offsets, min_gap=gap, obstacles=obstacles, clearance=0.9 * gap)
+    )
+    pos = anchors + offsets
+    pad = 0.9 * gap / 1.7
+    pos[:, 0] = np.clip(pos[:, 0], frame.x0 + pad, frame.x1 - pad)
+    pos[:, 1] = np.clip(pos[:, 1], frame.y0 + pad, frame.y1 - pad)
+    for k, (dx, dy) in zip(index, pos - anchors, strict=True):
+        layers[k] = dataclasses.replace(layers[k], offset=(float(dx), float(dy)))
+    return layers
+
+
 def render_scene_2d(scene: Scene, plotter: pv.Plotter) -> Frame2D:
     view = scene.view
     frame = Frame2D.fit(view, scene.size, bool(scene.title))
     if view.axes:
         _draw_axes_2d(plotter, frame, view)
-    for k, layer in enumerate(scene.layers):
+    for k, layer in enumerate(_placed_labels(scene, frame)):
         _draw_layer_2d(plotter, frame, layer, z=1.0 + 0.05 * k)
     if scene.title:
         _text(plotter, scene.title, scene.size[0] / 2, scene.size[1] - 30, 18, "#202020")

@@ -1,0 +1,173 @@
+"""Figure descriptions of curves in the plane, shared by the lessons and ``bsviz view``.
+
+Hovey's conventions (ch. 2): the curve navy, the control polygon red and dashed with hollow
+points, each distinct knot a hollow dark-cyan circle on the curve labelled T_i with the index of
+its first occurrence. No drawing imports: this builds :class:`~bsviz.figure.Scene` data.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from bsviz.basis import basis_functions
+from bsviz.config import ViewConfig
+from bsviz.curve import BSplineCurve
+from bsviz.errors import BsvizError
+from bsviz.figure import Graph, Label, Markers, Panel, Polyline, Scene, Series, View2D
+from bsviz.fit import interpolate
+from bsviz.knots import distinct_knots, nonempty_spans
+from bsviz.layout import normal_offsets, outward_offsets, subscript
+
+CURVE = "navy"
+CONTROL = "red"
+KNOT = "darkcyan"
+SAMPLE = "orange"
+
+
+def evaluation_parameters(knots, nbi: int = 5) -> np.ndarray:
+    """2^nbi evaluation intervals on each non-empty span (Hovey's ``nbi``), knots included."""
+    T = np.asarray(knots, dtype=float)
+    per = 2**nbi
+    spans = nonempty_spans(T)
+    pieces = [np.linspace(T[j], T[j + 1], per, endpoint=False) for j in spans]
+    return np.concatenate([*pieces, T[spans[-1] + 1 : spans[-1] + 2]])
+
+
+def nice_limits(points, margin: float = 0.08) -> tuple[tuple, tuple]:
+    """Square-ish data limits around ``points`` with a margin (for files that give no xlim/ylim)."""
+    P = np.asarray(points, dtype=float)
+    lo, hi = P.min(axis=0), P.max(axis=0)
+    pad = margin * max(float((hi - lo).max()), 1e-9)
+    return (lo[0] - pad, hi[0] + pad), (lo[1] - pad, hi[1] + pad)
+
+
+def knot_layers(curve: BSplineCurve, label_distance: float = 30.0) -> list:
+    """Hollow dark-cyan circles at each distinct knot of the domain, labelled T_i."""
+    a, b = curve.domain
+    values, _, first = distinct_knots(curve.knots)
+    keep = (values >= a) & (values <= b)
+    values, first = values[keep], first[keep]
+    points = curve(values)
+    tangents = curve.derivative_values(values, 1) if curve.degree > 0 else np.zeros_like(points)
+    center = curve.control_points.mean(axis=0)
+    offsets = normal_offsets(points, tangents, center=center, distance=label_distance)
+    ends = outward_offsets(points, center=center, distance=label_distance)
+    offsets[0], offsets[-1] = ends[0], ends[-1]  # the end normals may run along the frame
+    layers: list = [Markers(points, color=KNOT, size=20, role="knots")]
+    for p, i, off in zip(points, first, offsets, strict=True):
+        layers.append(
+            Label(p, f"T{subscript(int(i))}", color=KNOT, size=17, offset=off, role="knot_label")
+        )
+    return layers
+
+
+def curve_scene(
+    curve: BSplineCurve,
+    *,
+    nbi: int = 5,
+    knots_shown: bool = True,
+    control_points_shown: bool = True,
+    xlim=None,
+    ylim=None,
+    xticks=None,
+    yticks=None,
+    title: str | None = None,
+    size=(900, 800),
+) -> Scene:
+    """A plane B-spline curve as Hovey draws it (Figs. 2.1–2.5)."""
+    if curve.dim != 2:
+        raise BsvizError("plane scenes need 2-D control points [x, y]")
+    t = evaluation_parameters(curve.knots[curve.degree : curve.n_control + 1], nbi)
+    points = curve(t)
+    P = curve.control_points
+    layers: list = []
+    if control_points_shown:
+        layers.append(Polyline(P, color=CONTROL, width=1.5, dashed=True, role="polygon"))
+    layers.append(Polyline(points, color=CURVE, width=4.0, role="curve"))
+    if control_points_shown:
+        layers.append(Markers(P, color=CONTROL, size=14, role="control_points"))
+    if knots_shown:
+        layers.extend(knot_layers(curve))
+    if xlim is None or ylim is None:
+        auto_x, auto_y = nice_limits(np.vstack([P, points]))
+        xlim, ylim = xlim or auto_x, ylim or auto_y
+    model = {
+        "curve": curve,
+        "nbi": nbi,
+        "knots_shown": knots_shown,
+        "control_points_shown": control_points_shown,
+        "xlim": xlim,
+        "ylim": ylim,
+        "xticks": xticks,
+        "yticks": yticks,
+        "title": title,
+        "size": size,
+    }
+    return Scene(layers, View2D(xlim, ylim, xticks, yticks), size=size, title=title, model=model)
+
+
+def moved_control_point(scene: Scene, index: int, point) -> Scene:
+    """The scene of the same curve with control point ``index`` moved to ``point``.
+
+    This is the update behind ``bsviz show``'s dragging: curve, polygon and knot markers follow.
+    """
+    if not scene.model or "curve" not in scene.model:
+        raise BsvizError("this figure has no movable control points")
+    model = dict(scene.model)
+    curve = model.pop("curve")
+    P = np.array(curve.control_points, dtype=float)
+    if not 0 <= index < len(P):
+        raise BsvizError(f"control point {index} does not exist (0..{len(P) - 1})")
+    P[index] = np.asarray(point, dtype=float)[: P.shape[1]]
+    moved = BSplineCurve(curve.knots, curve.degree, P, curve.weights)
+    return curve_scene(moved, **model)
+
+
+def basis_graph(knots, degree: int, nbi: int = 5) -> Graph:
+    """Every N_i^p of a knot vector on one axes (Hovey's ``class: basis`` files)."""
+    t = evaluation_parameters(knots, nbi)
+    N = basis_functions(knots, degree, t)
+    series = [
+        Series(t, N[:, i], label=rf"$N_{{{i}}}^{{{degree}}}$", index=i) for i in range(N.shape[1])
+    ]
+    panel = Panel(
+        series,
+        ylabel=rf"$N_i^{{{degree}}}(t)$",
+        ylim=(-0.06, 1.1),
+        yticks=[0, 0.5, 1],
+        xticks=[float(k) for k in np.unique(knots)],
+        legend=True,
+        legend_columns=2 if N.shape[1] > 12 else 1,
+        knots=[float(k) for k in knots],
+    )
+    return Graph([panel], size=(10.0, 3.8))
+
+
+def curvefit_scene(samples, degree: int, method: str = "chord", **view) -> Scene:
+    """Interpolation of sample points (Hovey ch. 3): samples, interpolant, polygon and knots."""
+    curve = interpolate(samples, degree, parameters=method, knots="average")
+    scene = curve_scene(curve, **view)
+    S = np.asarray(samples, dtype=float)
+    scene.layers.insert(2, Markers(S, color=SAMPLE, size=24, hollow=True, role="samples"))
+    scene.layers.insert(3, Markers(S, color=SAMPLE, size=8, hollow=False, role="sample_centres"))
+    return scene
+
+
+def config_content(cfg: ViewConfig):
+    """The figure of one ``view_bspline`` file (classes basis, curve, curvefit)."""
+    view = {
+        "nbi": cfg.nbi,
+        "xlim": cfg.xlim,
+        "ylim": cfg.ylim,
+        "xticks": cfg.xticks,
+        "yticks": cfg.yticks,
+        "knots_shown": cfg.knots_shown,
+        "control_points_shown": cfg.control_points_shown,
+    }
+    if cfg.kind == "basis":
+        return basis_graph(cfg.knots, cfg.degree, cfg.nbi)
+    if cfg.kind == "curve":
+        return curve_scene(BSplineCurve(cfg.knots, cfg.degree, cfg.coefficients), **view)
+    if cfg.kind == "curvefit":
+        return curvefit_scene(cfg.samples, cfg.degree, cfg.time_method, **view)
+    raise BsvizError(f"{cfg.source}: class {cfg.kind!r} is not supported by 'bsviz view' yet")
