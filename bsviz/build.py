@@ -26,6 +26,7 @@ class Result:
     seconds: float
     path: str | None = None
     error: str | None = None
+    cached: bool = False
 
 
 def prepare_out_dir(out) -> Path:
@@ -53,55 +54,104 @@ def write_atomically(path: Path, write) -> None:
             tmp.unlink()
 
 
-def build_one(spec: FigureSpec, out: Path) -> Result:
-    """Compute, render and write one figure."""
-    from bsviz.render import render_png
+def build_one(spec: FigureSpec, out: Path, movie: bool = False) -> Result:
+    """Compute, render and write one figure (an animation also as GIF, and MP4 if ``movie``)."""
+    from bsviz.render import render_png, write_extras
 
     start = time.perf_counter()
     path = Path(out) / f"{spec.id}.png"
     try:
         content = spec.make()
         write_atomically(path, lambda tmp: render_png(content, tmp))
+        write_extras(content, path, movie=movie)
     except Exception as exc:  # a failing figure is reported, the others go on
         detail = "".join(traceback.format_exception_only(type(exc), exc)).strip()
         return Result(spec.id, False, time.perf_counter() - start, error=detail)
     return Result(spec.id, True, time.perf_counter() - start, path=str(path))
 
 
-def _build_in_worker(lesson_path: str, figure_id: str, out: str) -> Result:
+def _build_in_worker(lesson_path: str, figure_id: str, out: str, movie: bool = False) -> Result:
     from bsviz.lessons import load_lesson
 
     spec = next(s for s in load_lesson(Path(lesson_path)) if s.id == figure_id)
-    return build_one(spec, Path(out))
+    return build_one(spec, Path(out), movie)
 
 
-def build(specs: list[FigureSpec], out, jobs: int = 1, on_done=None) -> list[Result]:
-    """Build ``specs`` into ``out`` with ``jobs`` processes; ``on_done(result)`` after each."""
+def _outputs(out: Path, figure_id: str) -> list[str]:
+    names = [f"{figure_id}.png", f"{figure_id}.gif", f"{figure_id}.mp4", f"{figure_id}.html"]
+    return [n for n in names if (out / n).exists()]
+
+
+def build(
+    specs: list[FigureSpec],
+    out,
+    jobs: int = 1,
+    on_done=None,
+    movie: bool = False,
+    force: bool = False,
+) -> list[Result]:
+    """Build ``specs`` into ``out`` with ``jobs`` processes; ``on_done(result)`` after each.
+
+    Figures whose inputs are unchanged since the last build into ``out`` are skipped (see
+    :mod:`bsviz.cache`) unless ``force``.
+    """
+    from bsviz import cache
+
     out = prepare_out_dir(out)
+    entries = {} if force else cache.load(out)
+    keys = {s.id: cache.figure_key(s) for s in specs}
     results: list[Result] = []
-    if jobs <= 1 or len(specs) <= 1:
-        for spec in specs:
-            results.append(build_one(spec, out))
-            if on_done:
-                on_done(results[-1])
-        return results
-    with ProcessPoolExecutor(max_workers=jobs) as pool:
-        futures = {
-            pool.submit(_build_in_worker, s.lesson_path, s.id, str(out)): s.id for s in specs
-        }
-        for future in as_completed(futures):
-            try:
-                result = future.result()
-            except Exception as exc:  # the worker itself died
-                result = Result(futures[future], False, 0.0, error=f"worker failed: {exc}")
+    todo = []
+    for spec in specs:
+        if not movie and cache.is_fresh(entries.get(spec.id), keys[spec.id], out):
+            result = Result(spec.id, True, 0.0, path=str(out / f"{spec.id}.png"), cached=True)
             results.append(result)
             if on_done:
                 on_done(result)
+        else:
+            todo.append(spec)
+
+    def finished(result: Result) -> None:
+        results.append(result)
+        if result.ok:
+            entries[result.id] = {"key": keys[result.id], "files": _outputs(out, result.id)}
+        else:
+            entries.pop(result.id, None)
+        if on_done:
+            on_done(result)
+
+    try:
+        if jobs <= 1 or len(todo) <= 1:
+            for spec in todo:
+                finished(build_one(spec, out, movie))
+        else:
+            with ProcessPoolExecutor(max_workers=min(jobs, len(todo))) as pool:
+                futures = {
+                    pool.submit(_build_in_worker, s.lesson_path, s.id, str(out), movie): s.id
+                    for s in todo
+                }
+                for future in as_completed(futures):
+                    try:
+                        result = future.result()
+                    except Exception as exc:  # the worker itself died
+                        result = Result(futures[future], False, 0.0, error=f"worker failed: {exc}")
+                    finished(result)
+    finally:
+        cache.save(out, entries)
     order = {s.id: k for k, s in enumerate(specs)}
     return sorted(results, key=lambda r: order[r.id])
 
 
-def build_cli(patterns, out, jobs, figures=None, quiet: bool = False) -> int:
+def build_cli(
+    patterns,
+    out,
+    jobs,
+    figures=None,
+    quiet: bool = False,
+    movie: bool = False,
+    force: bool = False,
+    gallery: bool = True,
+) -> int:
     """The ``build`` command: progress bar, closing summary, exit status (0, 1 or 2)."""
     from rich.console import Console
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn
@@ -113,6 +163,10 @@ def build_cli(patterns, out, jobs, figures=None, quiet: bool = False) -> int:
         if jobs is not None and jobs < 1:
             raise BsvizError(f"--jobs must be at least 1, got {jobs}")
         specs = select(list(patterns or []), figures)
+        if movie:
+            from bsviz.render import check_movie_support
+
+            check_movie_support()
         jobs = jobs or os.cpu_count() or 1
         with Progress(
             TextColumn("[bold]building"),
@@ -127,16 +181,22 @@ def build_cli(patterns, out, jobs, figures=None, quiet: bool = False) -> int:
             def done(r: Result) -> None:
                 progress.update(task, advance=1, description=r.id)
 
-            results = build(specs, out, jobs, on_done=done)
+            results = build(specs, out, jobs, on_done=done, movie=movie, force=force)
+        if gallery and figures is None:
+            from bsviz.gallery import write_gallery
+            from bsviz.lessons import all_figures
+
+            write_gallery(list(all_figures()), out)
     except BsvizError as exc:
         print(f"bsviz: error: {exc}", file=sys.stderr)
         return 2
     failed = [r for r in results if not r.ok]
+    cached = sum(r.cached for r in results)
     total = sum(r.seconds for r in results)
     if not quiet:
         print(
-            f"built {len(results) - len(failed)} of {len(results)} figures into {out} "
-            f"({total:.1f} s of figure time, jobs={jobs})"
+            f"built {len(results) - len(failed) - cached} of {len(results)} figures into {out}, "
+            f"{cached} unchanged ({total:.1f} s of figure time, jobs={jobs})"
         )
     for r in failed:
         print(f"bsviz: figure {r.id} failed: {r.error}", file=sys.stderr)

@@ -86,11 +86,12 @@ def build(
     movie: bool = typer.Option(
         False, "--movie", help="Also write animations as OUT/<id>.mp4 (needs bsviz[movie])."
     ),
+    force: bool = typer.Option(False, "--force", help="Rebuild even unchanged figures."),
 ) -> None:
     """Build figures into OUT/<id>.png (animations also as OUT/<id>.gif)."""
     from bsviz.build import build_cli
 
-    raise typer.Exit(build_cli(patterns or [], out, jobs, movie=movie))
+    raise typer.Exit(build_cli(patterns or [], out, jobs, movie=movie, force=force))
 
 
 @app.command()
@@ -160,6 +161,24 @@ def show(
 
     (spec,) = select([figure_id])[:1]
     show_scene(spec.make())
+
+
+@app.command()
+def doctor() -> None:
+    """Report the OpenGL window VTK uses, library versions, the display and a test render."""
+    from rich.console import Console
+    from rich.table import Table
+
+    from bsviz.doctor import FIX, checks
+
+    rows = checks()
+    table = Table("check", "finding", "")
+    for what, finding, ok in rows:
+        table.add_row(what, finding, "ok" if ok else "FAILED")
+    Console().print(table)
+    if not all(ok for _, _, ok in rows):
+        print(f"bsviz: error: {FIX}", file=sys.stderr)
+        raise typer.Exit(1)
 
 
 def main(argv: list[str] | None = None) -> None:

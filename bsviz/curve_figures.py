@@ -170,4 +170,11 @@ def config_content(cfg: ViewConfig):
         return curve_scene(BSplineCurve(cfg.knots, cfg.degree, cfg.coefficients), **view)
     if cfg.kind == "curvefit":
         return curvefit_scene(cfg.samples, cfg.degree, cfg.time_method, **view)
-    raise BsvizError(f"{cfg.source}: class {cfg.kind!r} is not supported by 'bsviz view' yet")
+    if cfg.kind == "surface":
+        from bsviz.surface_figures import surface_scene_from_config
+
+        try:
+            return surface_scene_from_config(cfg.raw)
+        except BsvizError as exc:
+            raise BsvizError(f"{cfg.source}: {exc}") from None
+    raise BsvizError(f"{cfg.source}: class {cfg.kind!r} is not supported by 'bsviz view'")

@@ -46,12 +46,24 @@ def load_json(name: str):
         raise BsvizError(f"data file {path} is missing; reinstall bsviz") from None
 
 
-def figure(id: str, title: str, caption: str, source: Source, data: tuple[str, ...] = ()):
-    """Declare a figure: catalogue id, title, caption (what it teaches) and source."""
+def figure(
+    id: str, title: str, caption: str, source: Source, data: tuple[str, ...] = (), steps=None
+):
+    """Declare a figure: catalogue id, title, caption (what it teaches) and source.
+
+    ``steps`` (optional) is a function returning a :class:`~bsviz.figure.Walk`: the figure's
+    construction step by step, for ``bsviz walk``.
+    """
 
     def mark(make):
         make.__bsviz_figure__ = FigureSpec(
-            id=id, title=title, caption=caption, source=source, make=make, data_files=data
+            id=id,
+            title=title,
+            caption=caption,
+            source=source,
+            make=make,
+            data_files=data,
+            steps=steps,
         )
         return make
 

@@ -21,6 +21,13 @@ def bsviz(*args, cwd=None):
     )
 
 
+def figure_files(folder):
+    """The figure files in a build folder (not the gallery page or the build cache)."""
+    return sorted(
+        p.name for p in folder.iterdir() if p.name not in ("index.html", ".bsviz-cache.json")
+    )
+
+
 def one_error_line(proc):
     assert proc.returncode == 2, proc.stderr
     lines = proc.stderr.strip().splitlines()
@@ -78,15 +85,14 @@ def test_bad_jobs(tmp_path, jobs):
 def test_building_one_id_writes_exactly_that_file(tmp_path):
     proc = bsviz("build", "hovey-1.17", "--out", str(tmp_path))
     assert proc.returncode == 0, proc.stderr
-    assert sorted(p.name for p in tmp_path.iterdir()) == ["hovey-1.17.png"]
+    assert figure_files(tmp_path) == ["hovey-1.17.png"]
+    assert (tmp_path / "index.html").exists()
 
 
 def test_pattern_and_parallel_build(tmp_path):
     proc = bsviz("build", "hovey-1.1?", "--out", str(tmp_path), "--jobs", "2")
     assert proc.returncode == 0, proc.stderr
-    assert sorted(p.name for p in tmp_path.iterdir()) == sorted(
-        f"hovey-1.{k}.png" for k in range(10, 20)
-    )
+    assert figure_files(tmp_path) == sorted(f"hovey-1.{k}.png" for k in range(10, 20))
 
 
 def test_lesson_file_runs_on_its_own(tmp_path):
@@ -104,7 +110,7 @@ def test_lesson_file_runs_on_its_own(tmp_path):
         timeout=300,
     )
     assert proc.returncode == 0, proc.stderr
-    assert [p.name for p in tmp_path.iterdir()] == ["hovey-1.1.png"]
+    assert figure_files(tmp_path) == ["hovey-1.1.png"]
 
 
 def test_a_failing_figure_does_not_stop_the_others(tmp_path, monkeypatch):
@@ -119,7 +125,8 @@ def test_a_failing_figure_does_not_stop_the_others(tmp_path, monkeypatch):
     bad = type(bad)(**{**bad.__dict__, "make": broken})
     results = build_mod.build([bad, good], tmp_path, jobs=1)
     assert [r.ok for r in results] == [False, True]
-    assert sorted(p.name for p in tmp_path.iterdir()) == ["hovey-1.1.png"]  # no partial file
+    assert figure_files(tmp_path) == ["hovey-1.1.png"]  # no partial file
+    assert not [p for p in tmp_path.iterdir() if ".tmp" in p.name]
     assert build_mod.build_cli([], str(tmp_path), 1, figures=[bad, good], quiet=True) == 1
 
 
@@ -133,3 +140,32 @@ def test_interrupt_leaves_no_partial_file(tmp_path):
     with pytest.raises(KeyboardInterrupt):
         write_atomically(tmp_path / "x.png", write)
     assert list(tmp_path.iterdir()) == []
+
+
+def test_cache_rebuilds_only_what_changed(tmp_path):
+    from bsviz import build as build_mod
+    from bsviz.lessons import select
+
+    specs = select(["hovey-1.1", "hovey-1.2"])
+    first = build_mod.build(specs, tmp_path, jobs=1)
+    assert [r.cached for r in first] == [False, False]
+    again = build_mod.build(specs, tmp_path, jobs=1)
+    assert [r.cached for r in again] == [True, True]
+    (tmp_path / "hovey-1.2.png").unlink()  # a missing output is rebuilt
+    third = build_mod.build(specs, tmp_path, jobs=1)
+    assert [r.cached for r in third] == [True, False]
+    forced = build_mod.build(specs, tmp_path, jobs=1, force=True)
+    assert [r.cached for r in forced] == [False, False]
+
+
+def test_cache_key_follows_the_lesson_source(tmp_path):
+    from bsviz.cache import figure_key
+    from bsviz.lessons import select
+
+    (spec,) = select(["hovey-1.1"])
+    copy = tmp_path / "lesson.py"
+    copy.write_bytes(Path(spec.lesson_path).read_bytes())
+    moved = type(spec)(**{**spec.__dict__, "lesson_path": str(copy)})
+    assert figure_key(moved) == figure_key(spec)
+    copy.write_text(copy.read_text() + "\n# changed\n")
+    assert figure_key(moved) != figure_key(spec)

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from bsviz.figure import Diagram, Graph, Panels, Scene
+from bsviz.figure import Animation, Diagram, Graph, Panels, Scene, Table
 
 
 def render_png(content, path: str | Path) -> None:
@@ -25,5 +25,31 @@ def render_png(content, path: str | Path) -> None:
         from bsviz.render.scene import render_panels
 
         render_panels(content, path)
+    elif isinstance(content, Table):
+        from bsviz.render.graphs import render_table
+
+        render_table(content, path)
+    elif isinstance(content, Animation):
+        from bsviz.render.animate import render_sheet
+
+        render_sheet(content, path)
     else:
         raise TypeError(f"no renderer for {type(content).__name__}")
+
+
+def write_extras(content, png_path: str | Path, movie: bool = False) -> None:
+    """Files beside a figure's PNG: an animation's GIF (and its MP4 when ``movie``)."""
+    if isinstance(content, Animation):
+        from bsviz.render.animate import write_animation_files
+
+        write_animation_files(content, png_path, movie=movie)
+
+
+def check_movie_support() -> None:
+    """Raise a one-line :class:`BsvizError` when MP4 writing (imageio-ffmpeg) is missing."""
+    import importlib.util
+
+    from bsviz.errors import BsvizError
+
+    if importlib.util.find_spec("imageio_ffmpeg") is None:
+        raise BsvizError("--movie needs imageio-ffmpeg: pip install 'bsviz[movie]'")

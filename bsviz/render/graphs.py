@@ -27,12 +27,16 @@ def _save(fig: Figure, path) -> None:
 def _draw_series(ax, s: Series) -> None:
     color = s.color or (style.basis_color(s.index) if s.index is not None else style.CURVE)
     if s.marker:
+        hollow = s.marker == "o"  # hollow circles, like the control points of the scenes
         ax.plot(
             s.x,
             s.y,
-            linestyle="none",
+            linestyle=s.linestyle or "none",
+            lw=s.linewidth or style.LINEWIDTH,
             marker=s.marker,
-            markersize=4,
+            markersize=7 if hollow else 4,
+            markerfacecolor="none" if hollow else color,
+            markeredgewidth=1.5 if hollow else 1.0,
             color=color,
             label=s.label,
         )
@@ -209,5 +213,62 @@ def render_diagram(diagram: Diagram, path) -> None:
             if link.label:
                 ax.text(
                     *at, link.label, ha=ha, va="center", fontsize=fs, bbox=_coef_box(), zorder=6
+                )
+        _save(fig, path)
+
+
+# -- tables -------------------------------------------------------------------------------------
+
+
+def render_table(table, path) -> None:
+    """Draw a :class:`~bsviz.figure.Table` as a ruled grid of text (header row shaded)."""
+    ncols = len(table.header)
+    nrows = len(table.rows)
+    widths = [
+        max(len(str(c)) for c in [table.header[j]] + [r[j] for r in table.rows])
+        for j in range(ncols)
+    ]
+    col_w = [0.35 + 0.125 * w for w in widths]  # inches per column
+    row_h = 0.42
+    title_h = 0.6 if table.title else 0.15
+    width = sum(col_w) + 0.4
+    height = title_h + row_h * (nrows + 1) + 0.25
+    if table.size:
+        width, height = table.size
+    with rc_context(style.MPL_RC):
+        fig = Figure(figsize=(width, height))
+        ax = fig.add_axes((0, 0, 1, 1))
+        ax.set_axis_off()
+        ax.set_xlim(0, width)
+        ax.set_ylim(0, height)
+        x0 = (width - sum(col_w)) / 2
+        top = height - title_h
+        fs = style.FONT_SIZE + 1
+        if table.title:
+            ax.text(width / 2, height - 0.32, table.title, ha="center", va="center", fontsize=fs)
+        xs = [x0]
+        for w in col_w:
+            xs.append(xs[-1] + w)
+        ax.fill_between([xs[0], xs[-1]], top - row_h, top, color="#e8e8e8", lw=0)
+        for r in range(nrows + 2):
+            y = top - r * row_h
+            lw = 1.4 if r in (0, 1, nrows + 1) else 0.5
+            ax.plot([xs[0], xs[-1]], [y, y], color="#404040", lw=lw)
+        for x in xs:
+            ax.plot([x, x], [top, top - (nrows + 1) * row_h], color="#404040", lw=0.8)
+        for r, row in enumerate([table.header, *table.rows]):
+            y = top - (r + 0.5) * row_h
+            for j, text in enumerate(row):
+                color = table.highlight.get((r - 1, j), style.TEXT) if r else style.TEXT
+                weight = "bold" if r == 0 else "normal"
+                ax.text(
+                    xs[j] + 0.15,
+                    y,
+                    str(text),
+                    ha="left",
+                    va="center",
+                    fontsize=fs,
+                    color=color,
+                    fontweight=weight,
                 )
         _save(fig, path)

@@ -1,0 +1,76 @@
+"""The build cache: a figure is rebuilt only when something it depends on changed.
+
+A figure's key is a content hash (as sphinx-gallery does) of its lesson file, its data files,
+bsviz's own code and the versions of the libraries that draw it. ``out/.bsviz-cache.json`` maps
+each figure id to its key and the files it wrote; a figure whose key matches and whose files all
+exist is not rebuilt. ``bsviz build --force`` ignores the cache.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+from functools import cache
+from importlib import metadata
+from pathlib import Path
+
+from bsviz.figure import FigureSpec
+
+CACHE_NAME = ".bsviz-cache.json"
+LIBRARIES = ("numpy", "vtk", "pyvista", "matplotlib", "pillow")
+
+
+@cache
+def code_hash() -> str:
+    """Hash of every source file of the bsviz package and of the drawing libraries' versions."""
+    h = hashlib.sha256()
+    root = Path(__file__).resolve().parent
+    for path in sorted(root.rglob("*.py")):
+        if "_lessons" in path.parts:
+            continue
+        h.update(str(path.relative_to(root)).encode())
+        h.update(path.read_bytes())
+    for name in LIBRARIES:
+        try:
+            h.update(f"{name}={metadata.version(name)}".encode())
+        except metadata.PackageNotFoundError:
+            h.update(f"{name}=-".encode())
+    return h.hexdigest()
+
+
+def figure_key(spec: FigureSpec) -> str:
+    """The content hash that decides whether ``spec`` must be rebuilt."""
+    from bsviz.lessons import data_dir
+
+    h = hashlib.sha256(code_hash().encode())
+    h.update(spec.id.encode())
+    if spec.lesson_path:
+        h.update(Path(spec.lesson_path).read_bytes())
+    for name in spec.data_files:
+        path = data_dir() / name
+        h.update(name.encode())
+        h.update(path.read_bytes() if path.exists() else b"missing")
+    return h.hexdigest()
+
+
+def load(out: Path) -> dict:
+    try:
+        data = json.loads((Path(out) / CACHE_NAME).read_text())
+        return data if isinstance(data, dict) else {}
+    except (OSError, ValueError):
+        return {}
+
+
+def save(out: Path, entries: dict) -> None:
+    from bsviz.build import write_atomically
+
+    text = json.dumps(entries, indent=1, sort_keys=True)
+    write_atomically(Path(out) / CACHE_NAME, lambda tmp: Path(tmp).write_text(text))
+
+
+def is_fresh(entry, key: str, out: Path) -> bool:
+    """True when ``entry`` was made with ``key`` and every file it lists still exists."""
+    if not isinstance(entry, dict) or entry.get("key") != key:
+        return False
+    files = entry.get("files") or []
+    return bool(files) and all((Path(out) / f).exists() for f in files)

@@ -1,0 +1,123 @@
+"""Animations: the flip-book sheet (PNG), the movie as GIF, and optionally MP4.
+
+Each distinct frame of an :class:`~bsviz.figure.Animation` is rendered once (offscreen, the
+scene's fixed window) and kept on the object, so the sheet, the GIF and the MP4 of one build
+share the renders. Files are written through :func:`bsviz.build.write_atomically`.
+
+GIF: frames in ``sequence`` order, ``duration_ms`` each, ``loop`` (0 = forever). GIF encoders
+(Pillow's too) store two identical consecutive frames as one frame of twice the duration, so a
+forward-then-back sequence 0..20, 20..0 is stored as 41 frames with frame 20 shown 200 ms:
+on screen exactly the 42 × 100 ms of Hovey's GIFs.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+
+from bsviz.errors import BsvizError
+from bsviz.figure import Animation
+
+SHEET_GAP = 6  # pixels between flip-book panels (the page shows thin gaps)
+
+
+def frame_images(animation: Animation) -> list[np.ndarray]:
+    """RGB images (h, w, 3) of every distinct frame, rendered once per animation object."""
+    cached = getattr(animation, "_images", None)
+    if cached is not None and len(cached) == len(animation.frames):
+        return cached
+    from bsviz.render.scene import draw_scene, make_plotter
+
+    images = []
+    for scene in animation.frames:
+        plotter = make_plotter(scene.size)
+        try:
+            draw_scene(scene, plotter)
+            images.append(plotter.screenshot(return_img=True))
+        finally:
+            plotter.close()
+    animation._images = images
+    return images
+
+
+def sheet_image(animation: Animation) -> np.ndarray:
+    """The printed flip-book: the ``sheet`` frames in rows of ``sheet_cols``, thin grey gaps."""
+    images = frame_images(animation)
+    chosen = [images[k] for k in animation.sheet]
+    h = max(i.shape[0] for i in chosen)
+    w = max(i.shape[1] for i in chosen)
+    cols = animation.sheet_cols
+    rows = -(-len(chosen) // cols)
+    g = SHEET_GAP
+    sheet = np.full((rows * h + (rows + 1) * g, cols * w + (cols + 1) * g, 3), 200, np.uint8)
+    for k, img in enumerate(chosen):
+        r, c = divmod(k, cols)
+        y, x = g + r * (h + g), g + c * (w + g)
+        sheet[y : y + img.shape[0], x : x + img.shape[1]] = img
+    return sheet
+
+
+def render_sheet(animation: Animation, path) -> None:
+    """Write the flip-book sheet as the PNG ``path``."""
+    from PIL import Image
+
+    Image.fromarray(sheet_image(animation)).save(path, format="PNG")
+
+
+def render_gif(animation: Animation, path) -> None:
+    """Write the movie as an animated GIF: ``sequence`` order, ``duration_ms`` a frame."""
+    from PIL import Image
+
+    images = frame_images(animation)
+    frames = [Image.fromarray(images[k]) for k in animation.sequence]
+    # one shared adaptive palette keeps colours steady from frame to frame
+    palette = frames[0].quantize(colors=255, method=Image.Quantize.MEDIANCUT)
+    frames = [f.quantize(palette=palette, dither=Image.Dither.NONE) for f in frames]
+    frames[0].save(
+        path,
+        format="GIF",
+        save_all=True,
+        append_images=frames[1:],
+        duration=animation.duration_ms,
+        loop=animation.loop,
+        optimize=False,
+        disposal=1,
+    )
+
+
+def render_mp4(animation: Animation, path, fps: float | None = None) -> None:
+    """Write the movie as MP4 (H.264) through imageio-ffmpeg (``pip install bsviz[movie]``)."""
+    try:
+        import imageio.v2 as imageio
+        import imageio_ffmpeg  # noqa: F401
+    except ImportError:
+        raise BsvizError(
+            "--movie needs imageio-ffmpeg: pip install 'bsviz[movie]' (or imageio-ffmpeg)"
+        ) from None
+    images = frame_images(animation)
+    fps = fps or 1000.0 / animation.duration_ms
+    writer = imageio.get_writer(
+        str(path), format="FFMPEG", mode="I", fps=fps, codec="libx264", macro_block_size=2
+    )
+    try:
+        for k in animation.sequence:
+            writer.append_data(images[k])
+    finally:
+        writer.close()
+
+
+def write_animation_files(animation: Animation, png_path, movie: bool = False) -> list[Path]:
+    """Beside the sheet ``png_path``: the GIF (its .gif sibling) and, if asked, the .mp4."""
+    from bsviz.build import write_atomically
+
+    png_path = Path(png_path)
+    written = []
+    gif = png_path.with_suffix(".gif")
+    write_atomically(gif, lambda tmp: render_gif(animation, tmp))
+    written.append(gif)
+    if movie:
+        mp4 = png_path.with_suffix(".mp4")
+        write_atomically(mp4, lambda tmp: render_mp4(animation, tmp))
+        written.append(mp4)
+    return written

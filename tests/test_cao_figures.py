@@ -1,0 +1,304 @@
+"""The numbers of the cao document's figures (FIG. 1–15), checked on the figure descriptions."""
+
+import numpy as np
+import pytest
+from scipy.interpolate import BSpline
+
+from bsviz.figure import Graph, Scene
+from bsviz.fit import spline_approximation
+from bsviz.lessons import select
+
+
+def content(figure_id):
+    (spec,) = select([figure_id])
+    return spec.make()
+
+
+def spec(figure_id):
+    (s,) = select([figure_id])
+    return s
+
+
+def layer(scene: Scene, role: str):
+    (found,) = scene.of_role(role)
+    return found
+
+
+def series(graph: Graph, role: str, panel: int | None = None):
+    panels = graph.panels if panel is None else [graph.panels[panel]]
+    return [s for p in panels for s in p.series if s.role == role]
+
+
+def test_all_15_figures_are_declared_with_captions():
+    ids = [f.id for f in select(["cao-*"])]
+    assert ids == [f"cao-{k}" for k in range(1, 16)]
+    for s in select(["cao-*"]):
+        assert s.title and s.caption and s.source.document == "cao"
+        assert s.source.figure == s.id.split("-")[1]
+
+
+def test_cao_1_bezier_end_point_and_tangent():
+    """S(0) = P_0, S'(0) = 3(P_1 − P_0) (the text's minus sign is a typo), S(1) = P_3."""
+    scene = content("cao-1")
+    P = layer(scene, "control_points").points
+    C = layer(scene, "curve").points
+    assert P.shape == (4, 2)
+    assert np.allclose(C[0], P[0], atol=1e-14) and np.allclose(C[-1], P[3], atol=1e-14)
+    dt = 1.0 / (len(C) - 1)
+    d0 = (-3 * C[0] + 4 * C[1] - C[2]) / (2 * dt)  # second-order one-sided difference
+    assert np.allclose(d0, 3 * (P[1] - P[0]), rtol=1e-4, atol=1e-4)
+    d1 = (3 * C[-1] - 4 * C[-2] + C[-3]) / (2 * dt)
+    assert np.allclose(d1, 3 * (P[3] - P[2]), rtol=1e-4, atol=1e-4)
+    assert not np.allclose(d0, -3 * (P[1] - P[0]))  # the printed sign is wrong
+
+
+def _inside_convex_polygon(points, hull, tol=1e-12):
+    """Every point on the left of (or on) every edge of the counter-clockwise hull."""
+    a, b = hull, np.roll(hull, -1, axis=0)
+    e, r = b - a, points[:, None, :] - a[None, :, :]
+    cross = e[None, :, 0] * r[..., 1] - e[None, :, 1] * r[..., 0]
+    return np.all(cross >= -tol, axis=1)
+
+
+def test_cao_2_bezier_in_convex_hull_and_through_ends():
+    scene = content("cao-2")
+    P = layer(scene, "control_points").points
+    C = layer(scene, "curve").points
+    hull = layer(scene, "hull").points
+    assert len(P) == 10
+    assert np.allclose(C[0], P[0]) and np.allclose(C[-1], P[9])
+    assert _inside_convex_polygon(C, hull).all()
+    assert _inside_convex_polygon(P, hull, tol=1e-9).all()  # the hull holds the polygon
+
+
+CLOSED_FORMS = {
+    1: [lambda u: u, lambda u: 2 - u],
+    2: [lambda u: u**2 / 2, lambda u: (-2 * u**2 + 6 * u - 3) / 2, lambda u: (3 - u) ** 2 / 2],
+    3: [
+        lambda u: u**3 / 6,
+        lambda u: (-3 * u**3 + 12 * u**2 - 12 * u + 4) / 6,
+        lambda u: (3 * u**3 - 24 * u**2 + 60 * u - 44) / 6,
+        lambda u: (4 - u) ** 3 / 6,
+    ],
+}
+
+
+def closed_form(k, u):
+    """B_{0,k}(u) as printed in the text, piece by piece on [j, j+1)."""
+    out = np.zeros_like(u)
+    for j, piece in enumerate(CLOSED_FORMS[k]):
+        m = (u >= j) & (u < j + 1)
+        out[m] = piece(u[m])
+    return out
+
+
+def test_cao_3_closed_forms_translation_and_sum():
+    graph = content("cao-3")
+    assert len(graph.panels) == 3
+    for k, panel in zip((1, 2, 3), graph.panels, strict=True):
+        basis = [s for s in panel.series if s.role == "basis"]
+        assert [s.meta["i"] for s in basis] == [0, 1, 2, 3, 4]
+        for s in basis:
+            i = s.meta["i"]  # B_{i,k}(t) = B_{0,k}(t − i), the text's closed forms
+            assert np.allclose(s.y, closed_form(k, s.x - i), atol=1e-13), (k, i)
+        (total,) = [s for s in panel.series if s.role == "sum"]
+        t = total.x
+        complete = (t >= k) & (t < 5)  # t_k ≤ t < t_{m−k}, m = k + 5
+        assert np.allclose(total.y[complete], 1.0, atol=1e-13)
+        outside = (t < k) | (t > 5)  # at t = 5 the degree-1 hat B_{4,1} still reaches 1
+        assert np.all(total.y[outside] < 1 - 1e-9)
+        assert np.allclose(total.y, sum(s.y for s in basis))
+
+
+def test_cao_4_sum_is_one_on_0_3_and_below_after():
+    graph = content("cao-4")
+    basis = series(graph, "basis")
+    assert len(basis) == 6  # B_{0,3}..B_{5,3}
+    assert graph.panels[0].knots == [0, 0, 0, 0, 1, 2, 3, 4, 5, 6]
+    (total,) = series(graph, "sum")
+    t = total.x
+    assert np.allclose(total.y[t < 3], 1.0, atol=1e-13)  # t_3 ≤ t < t_6 = 3
+    assert np.all(total.y[t > 3] < 1 - 1e-9)  # B_{6,3} would be needed after t_6
+    assert np.isclose(total.y[t == 3][0], 1.0)  # the missing B_{6,3} starts from 0 at t_6
+    assert basis[0].y[0] == 1.0  # fourfold knot: B_{0,3}(t_0) = 1
+
+
+def test_cao_5_start_point_and_knot_count_in_caption():
+    scene = content("cao-5")
+    P = layer(scene, "control_points").points
+    C = layer(scene, "curve").points
+    assert len(P) == 4
+    assert np.allclose(C[0], (P[0] + 4 * P[1] + P[2]) / 6)  # S_0(0)
+    assert np.allclose(C[-1], (P[1] + 4 * P[2] + P[3]) / 6)  # S_0(1)
+    caption = spec("cao-5").caption
+    assert "8 knots t_0…t_7" in caption and "says 7" in caption
+    labels = [lab.text for lab in scene.of_role("knot_label")]
+    assert labels == ["t₃", "t₄"]
+
+
+def alpha_form(P, i, u):
+    """cao's S_i(u) = (α_1 P_i + α_2 P_{i+1} + α_3 P_{i+2} + α_4 P_{i+3}) / 6, S_i', S_i''."""
+    u = np.asarray(u, dtype=float)[:, None]
+    a = [(1 - u) ** 3, 3 * u**3 - 6 * u**2 + 4, -3 * u**3 + 3 * u**2 + 3 * u + 1, u**3]
+    da = [-3 * (1 - u) ** 2, 9 * u**2 - 12 * u, -9 * u**2 + 6 * u + 3, 3 * u**2]
+    dda = [6 * (1 - u), 18 * u - 12, -18 * u + 6, 6 * u]
+    return [sum(w[j] * P[i + j] for j in range(4)) / 6 for w in (a, da, dda)]
+
+
+def test_cao_6_curve_is_the_alpha_form_with_c2_joins():
+    scene = content("cao-6")
+    P = layer(scene, "control_points").points
+    C = layer(scene, "curve").points
+    assert len(P) == 9
+    pieces = len(P) - 3
+    per = (len(C) - 1) // pieces
+    assert per * pieces + 1 == len(C)
+    u = np.arange(per + 1) / per
+    for i in range(pieces):
+        value, _, _ = alpha_form(P, i, u)
+        assert np.allclose(C[i * per : (i + 1) * per + 1], value, atol=1e-12), i
+    for i in range(1, pieces):
+        left = alpha_form(P, i - 1, [1.0])
+        right = alpha_form(P, i, [0.0])
+        for order, (a, b) in enumerate(zip(left, right, strict=True)):
+            assert np.allclose(a, b, atol=1e-12), (i, order)
+        assert np.allclose(right[0], (P[i] + 4 * P[i + 1] + P[i + 2]) / 6)
+        assert np.allclose(right[1], (P[i + 2] - P[i]) / 2)
+        assert np.allclose(right[2], P[i + 2] - 2 * P[i + 1] + P[i])
+    assert len(scene.of_role("knot_label")) == pieces + 1
+
+
+def test_cao_7_uniform_spline_misses_the_end_points():
+    scene = content("cao-7")
+    P = layer(scene, "control_points").points
+    C = layer(scene, "curve").points
+    assert np.array_equal(P, layer(content("cao-2"), "control_points").points)
+    assert np.allclose(C[0], (P[0] + 4 * P[1] + P[2]) / 6)
+    assert np.linalg.norm(C[0] - P[0]) > 0.5 and np.linalg.norm(C[-1] - P[9]) > 0.5
+
+
+def test_cao_8_clamped_spline_interpolates_p0_and_p9():
+    scene = content("cao-8")
+    P = layer(scene, "control_points").points
+    C = layer(scene, "curve").points
+    assert np.array_equal(P, layer(content("cao-2"), "control_points").points)
+    assert np.allclose(C[0], P[0], atol=1e-14) and np.allclose(C[-1], P[9], atol=1e-14)
+    # tangent to the first and last legs
+    d0 = -3 * C[0] + 4 * C[1] - C[2]  # one-sided second-order differences
+    d1 = 3 * C[-1] - 4 * C[-2] + C[-3]
+    for d, leg in ((d0, P[1] - P[0]), (d1, P[9] - P[8])):
+        cos = np.dot(d, leg) / (np.linalg.norm(d) * np.linalg.norm(leg))
+        assert cos > 1 - 1e-5
+    assert {lab.text for lab in scene.of_role("knot_label")} >= {"t₀", "t₁₀"}
+
+
+@pytest.mark.parametrize("fid, k", [("cao-9", 2), ("cao-10", 3)])
+def test_cao_9_10_periodic_splines_are_closed(fid, k):
+    scene = content(fid)
+    P = layer(scene, "control_points").points
+    C = layer(scene, "curve").points
+    assert len(P) == 5
+    assert np.allclose(C[0], C[-1], atol=1e-13)
+    # the curve is the uniform spline of the wrapped polygon P_{i+n} = P_i
+    wrapped = P[np.arange(5 + k) % 5]
+    ref = BSpline(np.arange(5 + 2 * k + 1, dtype=float), wrapped, k)
+    t = np.linspace(k, 5 + k, len(C))
+    assert np.allclose(ref(t), C, atol=1e-12)
+    # continuity C^{k−1} across the seam t_k ≡ t_{n+k}
+    for order in range(1, k):
+        d = ref.derivative(order)
+        assert np.allclose(d(k), d(5 + k), atol=1e-12), order
+    if k == 3:  # C²: also the second derivative
+        assert np.allclose(ref.derivative(2)(3.0), ref.derivative(2)(8.0), atol=1e-12)
+    else:  # the quadratic touches each side at its midpoint, at the knots
+        knots = layer(scene, "knots").points
+        mids = (P + np.roll(P, -1, axis=0)) / 2
+        for q in knots:
+            assert np.min(np.linalg.norm(mids - q, axis=1)) < 1e-12
+
+
+def f(x):
+    return np.cos(2 * np.pi * x)
+
+
+F2_SUP = 4 * np.pi**2
+
+
+@pytest.mark.parametrize("fid, n", [("cao-11", 10), ("cao-12", 20)])
+def test_cao_11_12_error_within_the_valid_bound_not_the_printed_one(fid, n):
+    graph = content(fid)
+    (fs,) = series(graph, "f")
+    (sf,) = series(graph, "S_f")
+    (control,) = series(graph, "control")
+    assert len(control.x) == n
+    T = np.concatenate([[0.0] * 3, np.linspace(0, 1, n - 2), [1.0] * 3])
+    star = np.array([T[i + 1 : i + 4].mean() for i in range(n)])  # t_i*: mean of k knots
+    assert np.allclose(control.x, star) and np.allclose(control.y, f(star))
+    assert np.allclose(fs.y, f(fs.x))
+    assert np.allclose(BSpline(T, f(star), 3)(sf.x), sf.y, atol=1e-13)  # S_f independently
+    err = np.abs(fs.y - sf.y).max()
+    valid = series(graph, "bound")[0].meta["bound"]
+    printed = series(graph, "printed_bound")[0].meta["bound"]
+    h = 1 / (n - 3)
+    assert np.isclose(printed, h**2 / (2 * 9) * F2_SUP)
+    assert np.isclose(valid, (3 + 1) * h**2 / 24 * F2_SUP, rtol=1e-6)
+    assert err <= valid
+    assert err > printed  # the text's bound fails for k = 3
+    assert f"{err:.3g}" in spec(fid).caption
+
+
+def test_printed_bound_fails_by_3_for_x_squared_and_caption_says_so():
+    for n in (7, 10, 20, 40):
+        s = spline_approximation(lambda x: x**2, degree=3, n=n)
+        x = np.linspace(0, 1, 40001)
+        err = np.abs(BSpline(s.knots, s.coefficients, 3)(x) - x**2).max()
+        assert np.isclose(err, s.mesh**2 / 3, rtol=1e-6)
+        assert np.isclose(err / s.printed_error_bound(2.0), 3.0, rtol=1e-6)
+        assert err <= s.error_bound(2.0) * (1 + 1e-9)
+    caption = spec("cao-11").caption
+    assert "false" in caption and "3 times" in caption and "h²/3" in caption
+    assert "cos(2πx)" in caption
+    assert "false" in spec("cao-14").caption
+
+
+def test_cao_13_derivative_formula_of_the_text():
+    graph = content("cao-13")
+    (d,) = series(graph, "f'")
+    (ds,) = series(graph, "S_f'")
+    n, k = 20, 3
+    T = np.concatenate([[0.0] * 3, np.linspace(0, 1, n - 2), [1.0] * 3])
+    star = np.array([T[i + 1 : i + 4].mean() for i in range(n)])
+    # S_f' as the derivative of the spline Σ f(t_i*) B_{i,3} (scipy, independently)
+    ref = BSpline(T, f(star), k).derivative()
+    assert np.allclose(ds.y, ref(ds.x), atol=1e-10)
+    assert np.allclose(d.y, -2 * np.pi * np.sin(2 * np.pi * d.x))
+
+
+def _slope(s):
+    return np.polyfit(np.log(s.x), np.log(s.y), 1)[0]
+
+
+def test_cao_14_observed_slopes_and_bound():
+    graph = content("cao-14")
+    (ef,) = series(graph, "error_f")
+    (ed,) = series(graph, "error_derivative")
+    (bound,) = series(graph, "bound")
+    (printed,) = series(graph, "printed_bound")
+    assert abs(_slope(ef) - 2) < 0.05  # observed slope ≈ 2 for f
+    assert abs(_slope(ed) - 1) < 0.05  # and ≈ 1 for f' (boundary layer)
+    assert f"slope {_slope(ef):.2f}" in ef.label and f"slope {_slope(ed):.2f}" in ed.label
+    assert np.all(ef.y <= bound.y) and np.all(ef.y > printed.y)
+    assert np.allclose(ef.x, [1 / (n - 3) for n in ef.meta["n"]])
+    assert graph.panels[0].xscale == graph.panels[0].yscale == "log"
+
+
+def test_cao_15_l2_slopes():
+    graph = content("cao-15")
+    (ef,) = series(graph, "error_f")
+    (ed,) = series(graph, "error_derivative")
+    assert abs(_slope(ef) - 2) < 0.1
+    assert 1.4 < _slope(ed) < 1.7  # h^1.5: O(h) only in a layer of width h
+    assert f"slope {_slope(ef):.2f}" in ef.label
+    # L2 on [0, 1] never exceeds L∞
+    linf = series(content("cao-14"), "error_f")[0]
+    assert np.all(ef.y <= linf.y)
