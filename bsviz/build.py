@@ -54,8 +54,12 @@ def write_atomically(path: Path, write) -> None:
             tmp.unlink()
 
 
-def build_one(spec: FigureSpec, out: Path, movie: bool = False) -> Result:
-    """Compute, render and write one figure (an animation also as GIF, and MP4 if ``movie``)."""
+def build_one(spec: FigureSpec, out: Path, extras=()) -> Result:
+    """Compute, render and write one figure.
+
+    An animation is also written as GIF (and MP4 with ``"movie"`` in ``extras``); a 3-D scene
+    gets an interactive page with ``"html"``.
+    """
     from bsviz.render import render_png, write_extras
 
     start = time.perf_counter()
@@ -63,18 +67,18 @@ def build_one(spec: FigureSpec, out: Path, movie: bool = False) -> Result:
     try:
         content = spec.make()
         write_atomically(path, lambda tmp: render_png(content, tmp))
-        write_extras(content, path, movie=movie)
+        write_extras(content, path, extras)
     except Exception as exc:  # a failing figure is reported, the others go on
         detail = "".join(traceback.format_exception_only(type(exc), exc)).strip()
         return Result(spec.id, False, time.perf_counter() - start, error=detail)
     return Result(spec.id, True, time.perf_counter() - start, path=str(path))
 
 
-def _build_in_worker(lesson_path: str, figure_id: str, out: str, movie: bool = False) -> Result:
+def _build_in_worker(lesson_path: str, figure_id: str, out: str, extras=()) -> Result:
     from bsviz.lessons import load_lesson
 
     spec = next(s for s in load_lesson(Path(lesson_path)) if s.id == figure_id)
-    return build_one(spec, Path(out), movie)
+    return build_one(spec, Path(out), extras)
 
 
 def _outputs(out: Path, figure_id: str) -> list[str]:
@@ -87,7 +91,7 @@ def build(
     out,
     jobs: int = 1,
     on_done=None,
-    movie: bool = False,
+    extras=(),
     force: bool = False,
 ) -> list[Result]:
     """Build ``specs`` into ``out`` with ``jobs`` processes; ``on_done(result)`` after each.
@@ -103,7 +107,7 @@ def build(
     results: list[Result] = []
     todo = []
     for spec in specs:
-        if not movie and cache.is_fresh(entries.get(spec.id), keys[spec.id], out):
+        if cache.is_fresh(entries.get(spec.id), keys[spec.id], out, extras):
             result = Result(spec.id, True, 0.0, path=str(out / f"{spec.id}.png"), cached=True)
             results.append(result)
             if on_done:
@@ -114,7 +118,11 @@ def build(
     def finished(result: Result) -> None:
         results.append(result)
         if result.ok:
-            entries[result.id] = {"key": keys[result.id], "files": _outputs(out, result.id)}
+            entries[result.id] = {
+                "key": keys[result.id],
+                "files": _outputs(out, result.id),
+                "extras": sorted(extras),
+            }
         else:
             entries.pop(result.id, None)
         if on_done:
@@ -123,11 +131,11 @@ def build(
     try:
         if jobs <= 1 or len(todo) <= 1:
             for spec in todo:
-                finished(build_one(spec, out, movie))
+                finished(build_one(spec, out, extras))
         else:
             with ProcessPoolExecutor(max_workers=min(jobs, len(todo))) as pool:
                 futures = {
-                    pool.submit(_build_in_worker, s.lesson_path, s.id, str(out), movie): s.id
+                    pool.submit(_build_in_worker, s.lesson_path, s.id, str(out), extras): s.id
                     for s in todo
                 }
                 for future in as_completed(futures):
@@ -151,6 +159,7 @@ def build_cli(
     movie: bool = False,
     force: bool = False,
     gallery: bool = True,
+    html: bool = False,
 ) -> int:
     """The ``build`` command: progress bar, closing summary, exit status (0, 1 or 2)."""
     from rich.console import Console
@@ -167,6 +176,11 @@ def build_cli(
             from bsviz.render import check_movie_support
 
             check_movie_support()
+        if html:
+            from bsviz.render.html3d import check_html_support
+
+            check_html_support()
+        extras = tuple(name for name, on in (("movie", movie), ("html", html)) if on)
         jobs = jobs or os.cpu_count() or 1
         with Progress(
             TextColumn("[bold]building"),
@@ -181,7 +195,7 @@ def build_cli(
             def done(r: Result) -> None:
                 progress.update(task, advance=1, description=r.id)
 
-            results = build(specs, out, jobs, on_done=done, movie=movie, force=force)
+            results = build(specs, out, jobs, on_done=done, extras=extras, force=force)
         if gallery and figures is None:
             from bsviz.gallery import write_gallery
             from bsviz.lessons import all_figures

@@ -68,9 +68,12 @@ def save(out: Path, entries: dict) -> None:
     write_atomically(Path(out) / CACHE_NAME, lambda tmp: Path(tmp).write_text(text))
 
 
-def is_fresh(entry, key: str, out: Path) -> bool:
-    """True when ``entry`` was made with ``key`` and every file it lists still exists."""
+def is_fresh(entry, key: str, out: Path, extras=()) -> bool:
+    """True when ``entry`` was made with ``key`` (and at least the asked ``extras``, such as
+    ``"html"``) and every file it lists still exists."""
     if not isinstance(entry, dict) or entry.get("key") != key:
+        return False
+    if not set(extras) <= set(entry.get("extras", ())):
         return False
     files = entry.get("files") or []
     return bool(files) and all((Path(out) / f).exists() for f in files)

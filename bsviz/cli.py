@@ -87,11 +87,14 @@ def build(
         False, "--movie", help="Also write animations as OUT/<id>.mp4 (needs bsviz[movie])."
     ),
     force: bool = typer.Option(False, "--force", help="Rebuild even unchanged figures."),
+    html: bool = typer.Option(
+        False, "--html", help="Also write OUT/<id>.html, a 3-D page that rotates (bsviz[html])."
+    ),
 ) -> None:
     """Build figures into OUT/<id>.png (animations also as OUT/<id>.gif)."""
     from bsviz.build import build_cli
 
-    raise typer.Exit(build_cli(patterns or [], out, jobs, movie=movie, force=force))
+    raise typer.Exit(build_cli(patterns or [], out, jobs, movie=movie, force=force, html=html))
 
 
 @app.command()

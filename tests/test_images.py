@@ -36,13 +36,12 @@ def _write_diff(a: Path, b: Path, out: Path) -> None:
 
 
 @pytest.mark.parametrize("figure_id", [f.id for f in all_figures()])
-def test_figure_matches_baseline(figure_id, tmp_path):
+def test_figure_matches_baseline(figure_id, built):
     import pyvista
 
-    (spec,) = select([figure_id])
-    result = build_one(spec, tmp_path)
-    assert result.ok, result.error
-    new = Path(result.path)
+    paths, _ = built
+    new = paths[figure_id]
+    assert new.exists(), f"{figure_id} was not built"
     base = BASELINE / f"{figure_id}.png"
     assert base.exists(), f"no baseline for {figure_id}: look at {new}, then run 'make baselines'"
     error = pyvista.compare_images(str(base), str(new))

@@ -37,12 +37,18 @@ def render_png(content, path: str | Path) -> None:
         raise TypeError(f"no renderer for {type(content).__name__}")
 
 
-def write_extras(content, png_path: str | Path, movie: bool = False) -> None:
-    """Files beside a figure's PNG: an animation's GIF (and its MP4 when ``movie``)."""
+def write_extras(content, png_path: str | Path, extras=()) -> None:
+    """Files beside a figure's PNG: an animation's GIF (and its MP4 with ``"movie"`` in
+    ``extras``); a 3-D scene's interactive page with ``"html"``."""
     if isinstance(content, Animation):
         from bsviz.render.animate import write_animation_files
 
-        write_animation_files(content, png_path, movie=movie)
+        write_animation_files(content, png_path, movie="movie" in extras)
+    if "html" in extras:
+        from bsviz.render.html3d import has_page, write_page
+
+        if has_page(content):
+            write_page(content, Path(png_path).with_suffix(".html"))
 
 
 def check_movie_support() -> None:
