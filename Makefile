@@ -26,7 +26,8 @@ test: $(VENV)/.installed
 
 # Regenerate the image baselines on purpose, after looking at every changed image.
 baselines: $(VENV)/.installed
-	$(BIN)/bsviz build --out tests/baseline --jobs $(JOBS)
+	$(BIN)/bsviz build --out tests/baseline --jobs $(JOBS) --force
+	rm -f tests/baseline/index.html tests/baseline/.bsviz-cache.json tests/baseline/*.gif
 
 bench: $(VENV)/.installed
 	$(BIN)/python benchmarks/bench_basis.py
