@@ -100,12 +100,15 @@ def build(
 @app.command()
 def walk(
     figure_id: str = typer.Argument(..., help="Figure id with a construction (sederberg-5.6)."),
-    out: str = typer.Option("out", "--out", "-o", help="Output folder for the step images."),
+    out: str = typer.Option(
+        None, "--out", "-o", help="Write OUT/<id>/step-NN.png (default without a display: out)."
+    ),
     gif: bool = typer.Option(False, "--gif", help="Also write the steps as an animated GIF."),
 ) -> None:
     """Walk through a figure's construction step by step, each step narrated.
 
-    With a display: a window (→/n next, ←/p previous). Without: OUT/<id>/step-NN.png.
+    With a display and no --out/--gif: a window (→ or n next, ← or p previous). Otherwise the
+    steps are written as OUT/<id>/step-NN.png, earlier steps faint and the new one highlighted.
     """
     from rich.console import Console
 
@@ -118,10 +121,11 @@ def walk(
     spec = specs[0]
     walk_of(spec)  # a figure without steps: one line, exit 2
     console = Console()
-    if os.environ.get("DISPLAY") and not gif:
+    display = os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")
+    if display and out is None and not gif:
         show_live(spec, console)
         return
-    paths = write_frames(spec, out, gif=gif, console=console)
+    paths = write_frames(spec, out or "out", gif=gif, console=console)
     console.print(f"wrote {len(paths)} file(s) into {os.path.dirname(paths[0])}")
 
 

@@ -64,10 +64,19 @@ BAD = [
     ("no degree", {k: v for k, v in GOOD.items() if k != "degree_t"}, "required key 'degree_t'"),
     ("no name", {k: v for k, v in GOOD.items() if k != "name"}, "required key 'name'"),
     ("unknown class", {**GOOD, "class": "blob"}, "known classes: basis, curve, curvefit"),
-    ("surface knots u", {"class": "surface", "name": "s", "degree_t": 1, "degree_u": 1,
-                         "knot_vector_t": [0, 0, 1, 1], "knot_vector_u": [0, 0, 1, 0.5],
-                         "coefficients": [[[0, 0, 0], [0, 1, 0]], [[1, 0, 0], [1, 1, 1]]]},
-     "knot_vector_u"),
+    (
+        "surface knots u",
+        {
+            "class": "surface",
+            "name": "s",
+            "degree_t": 1,
+            "degree_u": 1,
+            "knot_vector_t": [0, 0, 1, 1],
+            "knot_vector_u": [0, 0, 1, 0.5],
+            "coefficients": [[[0, 0, 0], [0, 1, 0]], [[1, 0, 0], [1, 1, 1]]],
+        },
+        "knot_vector_u",
+    ),
     ("knot count", {**GOOD, "knot_vector_t": [0, 0, 0, 1, 1]}, "needs 6 knots"),
     ("decreasing", {**GOOD, "knot_vector_t": [0, 0, 1, 0.5, 1, 1]}, "decreases at index 3"),
     (

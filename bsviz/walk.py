@@ -1,0 +1,150 @@
+"""Step-by-step walkthroughs of constructions (``bsviz walk ID``).
+
+A lesson attaches a :class:`~bsviz.figure.Walk` to a figure with ``@figure(..., steps=fn)``: the
+complete scene, the step at which each layer appears, and one sentence per step (the Step's
+``narrate()``, e.g. "P(3,3,4) lies 1/3 of the way from P(2,3,4) to P(3,4,5)"). Frame s shows the
+background, earlier steps faint and step s highlighted. Frames are written as
+``<out>/<id>/step-NN.png`` (and optionally an animated GIF), or shown in a live window.
+"""
+
+from __future__ import annotations
+
+import copy
+from pathlib import Path
+
+from bsviz.errors import BsvizError
+from bsviz.figure import FigureSpec, Label, Markers, Polyline, Scene, Walk
+
+FAINT = 0.25
+
+
+def _faint_color(color: str) -> str:
+    """``color`` mixed with white (labels have no opacity)."""
+    from matplotlib.colors import to_rgb  # colour names → rgb; matplotlib is a dependency
+
+    r, g, b = to_rgb(color)
+    mix = [c + (1 - c) * (1 - FAINT - 0.2) for c in (r, g, b)]
+    return "#" + "".join(f"{int(round(255 * c)):02x}" for c in mix)
+
+
+def walk_of(spec: FigureSpec) -> Walk:
+    """The figure's walk, or a one-line user error if it has none."""
+    if spec.steps is None:
+        raise BsvizError(f"figure {spec.id} has no construction steps to walk through")
+    walk = spec.steps()
+    if len(walk.step_of) != len(walk.scene.layers):
+        raise RuntimeError(f"walk of {spec.id}: step_of must name the step of every layer")
+    return walk
+
+
+def frame(walk: Walk, s: int) -> Scene:
+    """Scene of step ``s`` (1-based): background, earlier steps faint, step s highlighted."""
+    if not 1 <= s <= walk.count:
+        raise BsvizError(f"step {s} does not exist; this walk has steps 1..{walk.count}")
+    layers = []
+    for layer, k in zip(walk.scene.layers, walk.step_of, strict=True):
+        if k > s:
+            continue
+        layer = copy.copy(layer)
+        if 0 < k < s:
+            if isinstance(layer, Polyline | Markers):
+                layer.opacity = FAINT
+            elif isinstance(layer, Label):
+                layer.color = _faint_color(layer.color)
+        elif k == s:
+            if isinstance(layer, Polyline):
+                layer.width *= 1.7
+            elif isinstance(layer, Markers):
+                layer.size *= 1.3
+        layers.append(layer)
+    scene = copy.copy(walk.scene)
+    scene.layers = layers
+    scene.title = f"Step {s}/{walk.count}: {walk.narration[s - 1]}"
+    scene.legend = False
+    return scene
+
+
+def narration_panel(walk: Walk, s: int, figure_id: str):
+    """A rich Panel with the sentence of step ``s``."""
+    from rich.panel import Panel
+
+    return Panel(walk.narration[s - 1], title=f"{figure_id} — step {s}/{walk.count}", expand=False)
+
+
+def write_frames(spec: FigureSpec, out, gif: bool = False, console=None) -> list[Path]:
+    """Render every step of ``spec``'s walk into ``out/<id>/step-NN.png`` (and ``walk.gif``)."""
+    from bsviz.build import prepare_out_dir, write_atomically
+    from bsviz.render.scene import render_scene
+
+    walk = walk_of(spec)
+    folder = prepare_out_dir(Path(out) / spec.id)
+    paths = []
+    for s in range(1, walk.count + 1):
+        if console is not None:
+            console.print(narration_panel(walk, s, spec.id))
+        path = folder / f"step-{s:02d}.png"
+        scene = frame(walk, s)
+        write_atomically(path, lambda tmp, scene=scene: render_scene(scene, tmp))
+        paths.append(path)
+    if gif:
+        from PIL import Image
+
+        images = [Image.open(p).convert("RGB") for p in paths]
+        gif_path = folder / f"{spec.id}.gif"
+
+        def save(tmp):
+            images[0].save(
+                tmp,
+                format="GIF",
+                save_all=True,
+                append_images=images[1:],
+                duration=1500,
+                loop=0,
+            )
+
+        write_atomically(gif_path, save)
+        paths.append(gif_path)
+    return paths
+
+
+class WalkView:
+    """Steps of a walk drawn into a plotter; ``move(+1)``/``move(-1)`` step and redraw.
+
+    The keys of the live window call :meth:`move`; it needs no window, so tests drive it
+    offscreen.
+    """
+
+    def __init__(self, walk: Walk, plotter, figure_id: str = "", console=None):
+        self.walk, self.plotter, self.figure_id, self.console = walk, plotter, figure_id, console
+        self.step = 1
+        self.show()
+
+    def show(self) -> None:
+        from bsviz.render.scene import draw_scene
+
+        self.plotter.clear_actors()
+        draw_scene(frame(self.walk, self.step), self.plotter)
+        if self.console is not None:
+            self.console.print(narration_panel(self.walk, self.step, self.figure_id))
+        self.plotter.render()
+
+    def move(self, delta: int) -> None:
+        new = min(max(self.step + delta, 1), self.walk.count)
+        if new != self.step:
+            self.step = new
+            self.show()
+
+
+def show_live(spec: FigureSpec, console=None) -> None:
+    """A PyVista window: → or n for the next step, ← or p for the previous one, q to quit."""
+    import pyvista as pv
+
+    walk = walk_of(spec)
+    plotter = pv.Plotter(off_screen=False, window_size=list(walk.scene.size))
+    plotter.set_background("white")
+    view = WalkView(walk, plotter, spec.id, console)
+    for key in ("Right", "n"):
+        plotter.add_key_event(key, lambda: view.move(+1))
+    for key in ("Left", "p"):
+        plotter.add_key_event(key, lambda: view.move(-1))
+    plotter.show(title=f"bsviz walk {spec.id}")

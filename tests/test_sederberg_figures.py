@@ -1,0 +1,424 @@
+"""Sederberg chapter 5's figures: the labels, tables and checks of the text, read from the figure
+descriptions themselves (no rendering)."""
+
+import re
+from fractions import Fraction
+from functools import cache
+
+import numpy as np
+import pytest
+
+from bsviz.blossom import (
+    boehm_steps,
+    control_point_labels,
+    cubic_bezier_pieces,
+    cubic_insert_knot,
+    de_boor_steps,
+    de_casteljau_steps,
+    insert_knot_steps,
+    with_dummy_knots,
+)
+from bsviz.casteljau import bezier_curve
+from bsviz.curve import BSplineCurve
+from bsviz.figure import Label, Panels, Scene, Table
+from bsviz.intervals import (
+    KnotIntervals,
+    curve_points,
+    elevate_degree_intervals,
+    expand_split_interval,
+    halve_intervals,
+    knot_intervals,
+    split_interval,
+)
+from bsviz.lessons import load_json, select
+from bsviz.natural import natural_cubic
+from bsviz.sketch import pixel_map, text_box
+
+IDS = [f"sederberg-5.{n}" for n in range(1, 27)]
+
+
+@cache
+def content(figure_id):
+    (spec,) = select([figure_id])
+    return spec.make()
+
+
+def scenes(figure_id) -> list[Scene]:
+    c = content(figure_id)
+    return list(c.scenes) if isinstance(c, Panels) else [c]
+
+
+def texts(scene: Scene, role="label") -> list[str]:
+    return [lay.text for lay in scene.layers if isinstance(lay, Label) and lay.role == role]
+
+
+def lesson():
+    (spec,) = select(["sederberg-5.1"])
+    import sys
+
+    return sys.modules[f"bsviz_lesson_{spec.lesson}"]
+
+
+def curve(knots, degree, P) -> BSplineCurve:
+    return BSplineCurve(with_dummy_knots(knots), degree, P)
+
+
+def test_all_26_figures_are_declared_with_source_and_caption():
+    specs = select(["sederberg-*"])
+    assert [s.id for s in specs] == IDS
+    for n, s in enumerate(specs, start=1):
+        assert s.source.document == "sederberg" and s.source.figure == f"5.{n}"
+        sentences = len(re.findall(r"[.:;]\s+[A-Z]", s.caption)) + 1
+        assert 20 < len(s.caption) < 320 and sentences <= 2, s.id
+
+
+@pytest.mark.parametrize("figure_id", [i for i in IDS if i != "sederberg-5.11"])
+def test_labels_do_not_overlap_and_stay_in_the_window(figure_id):
+    """Estimated label boxes (the placement's own metric) overlap no other label."""
+    for sc in scenes(figure_id):
+        to_px, _, _ = pixel_map(sc.view, sc.size, bool(sc.title))
+        boxes = []
+        for lay in sc.layers:
+            if isinstance(lay, Label):
+                c = to_px(lay.position) + np.array(lay.offset)
+                w, h = text_box(lay.text, lay.size)
+                boxes.append((c, np.array([w * 0.9, h * 0.8]) / 2, lay.text))
+                assert 0 <= c[0] - w / 2 and c[0] + w / 2 <= sc.size[0] + 1, lay.text
+                assert 0 <= c[1] - h / 2 and c[1] + h / 2 <= sc.size[1] + 1, lay.text
+        for i in range(len(boxes)):
+            for j in range(i + 1, len(boxes)):
+                (c1, h1, t1), (c2, h2, t2) = boxes[i], boxes[j]
+                overlap = np.all(np.abs(c1 - c2) < h1 + h2)
+                assert not overlap, f"{figure_id}: labels {t1} and {t2} overlap"
+
+
+def test_5_1_natural_spline_is_curvature_continuous_at_each_duck():
+    d = load_json("sederberg_intervals.json")["fig_5_1"]
+    x, y = np.array(d["ducks_x"]), np.array(d["ducks_y"])
+    s = natural_cubic(x, y)
+    assert np.allclose(s(x), y, atol=1e-12)
+    eps = 1e-7
+    for xi in x[1:-1]:
+        for k in (0, 1, 2):
+            assert abs(s(xi - eps, k) - s(xi + eps, k)) < 1e-5
+        assert abs(s.curvature(xi - eps) - s.curvature(xi + eps)) < 1e-5
+    assert abs(s(x[0], 2)) < 1e-12 and abs(s(x[-1], 2)) < 1e-12  # natural ends
+    (sc,) = scenes("sederberg-5.1")
+    assert texts(sc).count("duck") == len(x)
+    assert sc.of_role("comb") and len(sc.of_role("comb_tooth")) > 50
+
+
+def test_5_1_matches_scipy_natural_spline():
+    scipy = pytest.importorskip("scipy.interpolate")
+    x, y = [0, 1, 2.5, 4, 5.2], [0, 1, 0.3, 1.2, 0.4]
+    t = np.linspace(0, 5.2, 77)
+    ref = scipy.CubicSpline(x, y, bc_type="natural")
+    for k in (0, 1, 2):
+        assert np.allclose(natural_cubic(x, y)(t, k), ref(t, k), atol=1e-12)
+
+
+def test_5_2_labels_and_curve_points():
+    (sc,) = scenes("sederberg-5.2")
+    labels = texts(sc)
+    for lab in ["P(0,0,0)", "P(0,0,2)", "P(0,2,2)", "P(2,2,2)", "P(2,2,3)", "P(2,3,3)"]:
+        assert lab in labels
+    assert "P(3,3,3)" in labels and labels.count("P(2,2,2)") == 1
+    d = load_json("sederberg_bezier.json")["fig_5_2"]
+    P = np.array(d["first"]["control_points"], float)
+    (point,) = [lay.position for lay in sc.layers if getattr(lay, "text", "") == "P(1,1,1)"]
+    assert np.allclose(point, bezier_curve(P, [0.5])[0], atol=1e-12)  # t=1 of [0,2]
+
+
+def test_5_3_labels_as_the_text_gives_them():
+    (sc,) = scenes("sederberg-5.3")
+    assert texts(sc) == [f"P({i},{i + 1},{i + 2})" for i in range(1, 7)]
+    assert texts(sc, "span") == ["[3,4]", "[4,5]", "[5,6]"]
+
+
+def test_5_4_equal_spacing():
+    (sc,) = scenes("sederberg-5.4")
+    labels = {lay.text: lay.position for lay in sc.layers if isinstance(lay, Label)}
+    pts = [labels[f"P(0,{t},1)"] for t in ("1/4", "1/2", "3/4")]
+    P = np.array(load_json("sederberg_bezier.json")["fig_5_4"]["control_points"], float)
+    chain = [P[1], *pts, P[2]]
+    steps = np.diff(np.array(chain), axis=0)
+    assert np.allclose(steps, steps[0], atol=1e-12)
+
+
+def test_5_5_halves_reproduce_the_curve():
+    d = load_json("sederberg_bezier.json")["fig_5_5"]
+    P, t = np.array(d["control_points"], float), d["t"]
+    con = de_casteljau_steps(P, t, symbol="t")
+    assert [str(s.label) for s in con.steps] == [
+        "P(0,0,t)",
+        "P(0,t,1)",
+        "P(t,1,1)",
+        "P(0,t,t)",
+        "P(t,t,1)",
+        "P(t,t,t)",
+    ]
+    s = np.linspace(0, 1, 41)
+    assert np.allclose(bezier_curve(con.extra["left"], s), bezier_curve(P, s * t), atol=1e-12)
+    right = bezier_curve(con.extra["right"], s)
+    assert np.allclose(right, bezier_curve(P, t + s * (1 - t)), atol=1e-12)
+    (sc,) = scenes("sederberg-5.5")
+    assert {"P(0,0,t)", "P(0,t,t)", "P(t,t,t)", "P(t,t,1)", "P(t,1,1)"} <= set(texts(sc))
+    assert texts(sc, "ratio").count("t") == 6
+
+
+def main_cubic():
+    d = load_json("sederberg_cubic.json")
+    return d["knots"], d["degree"], np.array(d["control_points"], float)
+
+
+def test_5_6_first_step_ratios():
+    (sc,) = scenes("sederberg-5.6")
+    assert {"P(3,3,4)", "P(3,4,4)"} <= set(texts(sc))
+    assert "P(3,3,3)" not in texts(sc)
+    assert sorted(texts(sc, "ratio")) == ["1/3", "2/3"]
+    knots, n, P = main_cubic()
+    con = boehm_steps(knots, n, P, (3, 4))
+    first = con.steps[0]
+    assert first.narrate() == "P(3,3,4) lies 1/3 of the way from P(2,3,4) to P(3,4,5)"
+    assert con.steps[1].narrate() == "P(3,4,4) lies 2/3 of the way from P(2,3,4) to P(3,4,5)"
+
+
+def test_5_7_second_step_and_bezier_equals_bspline():
+    knots, n, P = main_cubic()
+    con = boehm_steps(knots, n, P, (3, 4))
+    by = {str(s.label): s for s in con.steps}
+    assert by["P(2,3,3)"].ratio == Fraction(2, 3)
+    assert [str(p) for p in by["P(2,3,3)"].parents] == ["P(1,2,3)", "P(2,3,4)"]
+    # The text says 2/3 for P(4,4,5); rule 4 gives (4 - 3)/(6 - 3) = 1/3.
+    assert by["P(4,4,5)"].ratio == Fraction(1, 3)
+    assert by["P(3,3,3)"].narrate() == "P(3,3,3) lies halfway between P(2,3,3) and P(3,3,4)"
+    assert by["P(4,4,4)"].narrate() == "P(4,4,4) lies halfway between P(3,4,4) and P(4,4,5)"
+    s = np.linspace(0, 1, 33)
+    assert np.allclose(bezier_curve(con.result, s), curve(knots, n, P)(3 + s), atol=1e-12)
+    (sc,) = scenes("sederberg-5.7")
+    assert {"P(2,3,3)", "P(4,4,5)", "P(3,3,3)", "P(4,4,4)"} <= set(texts(sc))
+    assert sorted(texts(sc, "ratio")) == ["1/2", "1/2", "1/3", "1/3", "2/3", "2/3"]
+
+
+def test_5_8_double_knot_is_C1_and_degenerate_piece_is_a_point():
+    knots, n, P = main_cubic()
+    a, b = scenes("sederberg-5.8")
+    double = lesson().DOUBLE_KNOTS
+    assert texts(b) == [str(x) for x in control_point_labels(double, n)] + ["P(5,5,5)"]
+    pieces = cubic_bezier_pieces(double, P)
+    degenerate = [q for q in pieces if np.allclose(q, q[0], atol=1e-12)]
+    assert len(degenerate) == 1
+    c = curve(double, n, P)
+    assert np.allclose(c(np.array([5.0]))[0], degenerate[0][0], atol=1e-12)
+    e = 1e-7
+    d1 = c.derivative_values(np.array([5 - e, 5 + e]), 1)
+    d2 = c.derivative_values(np.array([5 - e, 5 + e]), 2)
+    assert np.allclose(d1[0], d1[1], atol=1e-5)  # C^1
+    assert np.linalg.norm(d2[0] - d2[1]) > 1e-2  # not C^2: C^{n-k} = C^1
+
+
+def test_5_9_periodic_is_closed_and_C2():
+    L = lesson()
+    P, iv = L.periodic_data()
+    from bsviz.intervals import unwrap
+
+    s, Q = unwrap(P, iv)
+    # First n control points repeated at the end; the knot intervals repeat with period N, so
+    # the first 2n - 2 = 4 intervals equal the last four (the text says "the first n").
+    N = len(P)
+    assert np.allclose(Q[:3], Q[-3:]) and np.allclose(np.diff(s)[:4], np.diff(s)[-4:])
+    assert np.allclose(s[N:] - s[:-N], sum(iv.d))
+    c = curve(s, 3, Q)
+    a, b = c.domain
+    for k in (1, 2):
+        ends = c.derivative_values(np.array([a, b]), k)
+        assert np.allclose(ends[0], ends[1], atol=1e-9)
+    assert np.allclose(c(np.array([a]))[0], c(np.array([b]))[0], atol=1e-12)
+
+
+def test_5_10_labels_and_end_interpolation():
+    (sc,) = scenes("sederberg-5.10")
+    assert texts(sc) == ["P(0,0,0)", "P(0,0,1)", "P(0,1,3)", "P(1,3,4)", "P(3,4,4)", "P(4,4,4)"]
+    d = load_json("sederberg_end.json")
+    P = np.array(d["control_points"], float)
+    c = curve(d["knots"], 3, P)
+    assert np.allclose(c(np.array([0.0, 4.0])), P[[0, -1]], atol=1e-12)
+    tangent = c.derivative_values(np.array([0.0]), 1)[0]
+    v = P[1] - P[0]
+    assert abs(tangent[0] * v[1] - tangent[1] * v[0]) < 1e-9
+
+
+def test_5_11_table():
+    t = content("sederberg-5.11")
+    assert isinstance(t, Table)
+    assert t.rows[0] == ["knot vector", "[0,0,0,1,3,4,4,4]", "[0,0,0,1,2,3,4,4,4]"]
+    before = [r[1] for r in t.rows[1:] if r[1]]
+    after = [r[2] for r in t.rows[1:] if r[2]]
+    assert before == ["P(0,0,0)", "P(0,0,1)", "P(0,1,3)", "P(1,3,4)", "P(3,4,4)", "P(4,4,4)"]
+    assert after == [
+        "P(0,0,0)",
+        "P(0,0,1)",
+        "P(0,1,2)",
+        "P(1,2,3)",
+        "P(2,3,4)",
+        "P(3,4,4)",
+        "P(4,4,4)",
+    ]
+    layout = [(r[1], r[2]) for r in t.rows[3:8]]  # the text's interleaving
+    assert layout == [
+        ("", "P(0,1,2)"),
+        ("P(0,1,3)", ""),
+        ("", "P(1,2,3)"),
+        ("P(1,3,4)", ""),
+        ("", "P(2,3,4)"),
+    ]
+
+
+def test_5_12_curve_unchanged():
+    d = load_json("sederberg_end.json")
+    P = np.array(d["control_points"], float)
+    con = insert_knot_steps(d["knots"], 3, P, d["insert"])
+    t = np.linspace(0, 4, 81)
+    assert np.allclose(curve(con.knots, 3, con.result)(t), curve(d["knots"], 3, P)(t), atol=1e-12)
+    (sc,) = scenes("sederberg-5.12")
+    assert {"P(0,1,2)", "P(1,2,3)", "P(2,3,4)"} <= set(texts(sc))
+
+
+def test_5_13_de_boor_ends_at_the_curve_point():
+    knots, n, P = main_cubic()
+    t = lesson().DE_BOOR_T
+    con = de_boor_steps(knots, n, P, t, symbol="t")
+    assert str(con.steps[-1].label) == "P(t,t,t)" and len(con.steps) == 6
+    assert np.allclose(con.result, curve(knots, n, P)(np.array([t]))[0], atol=1e-12)
+    (sc,) = scenes("sederberg-5.13")
+    assert {str(s.label) for s in con.steps} <= set(texts(sc))
+
+
+def test_5_14_intervals_are_knot_differences():
+    d = load_json("sederberg_intervals.json")["open_cubic"]
+    iv = knot_intervals(d["knots"], 3)
+    diffs = np.diff(d["knots"])
+    assert np.allclose(iv.start + iv.d + iv.end, diffs)
+    a, b = scenes("sederberg-5.14")
+    assert texts(b, "interval") == [f"d{'₀₁₂₃'[i]}={x:g}" for i, x in enumerate(iv.d)] + [
+        f"d₋₁={iv.start[0]:g}",
+        f"d₄={iv.end[0]:g}",
+    ]
+
+
+def test_5_15_segment_for_d1_lengthens():
+    P = np.array(load_json("sederberg_intervals.json")["fig_5_15"]["control_points"], float)
+
+    def length(d1):
+        iv = KnotIntervals(3, [1, d1, 1, 1], periodic=True)
+        t = np.linspace(1, 1 + d1, 400)  # the segment of d_1 starts at d_0 = 1
+        pts = curve_points(P, iv, t)
+        return np.linalg.norm(np.diff(pts, axis=0), axis=1).sum()
+
+    assert length(3) > length(1) * 1.2
+
+
+def test_5_16_zero_intervals_are_multiple_knots():
+    a, b = scenes("sederberg-5.16")
+    assert "d₀=0" in texts(a, "interval") and "d₁=0" in texts(b, "interval")
+    P = np.array(load_json("sederberg_intervals.json")["fig_5_15"]["control_points"], float)
+    iv = KnotIntervals(3, [0, 0, 1, 1], periodic=True)
+    assert np.allclose(curve_points(P, iv, [0.0])[0], P[1], atol=1e-12)  # triple knot: C^0
+
+
+def test_5_17_labels_as_sums_of_intervals():
+    a, b = scenes("sederberg-5.17")
+    assert texts(b)[:2] == ["P(−d₃,0,d₀)", "P(0,d₀,d₀+d₁)"]
+
+
+def test_5_18_interval_split_equals_knot_insertion():
+    L = lesson()
+    P, iv, j, t = L.fig_5_18_data()
+    assert t == Fraction(1, 3)
+    newP, newiv = split_interval(P, iv, j, float(t))
+    s = iv.knot_vector()
+    u = s[iv.offset + j] + float(t) * iv.d[j]
+    con = insert_knot_steps(list(s), 3, P, u)
+    assert np.allclose(newP, con.result, atol=1e-12)
+    x = np.linspace(s[2], s[-3], 60)
+    assert np.allclose(curve(newiv.knot_vector(), 3, newP)(x), curve(s, 3, P)(x), atol=1e-12)
+    a, b = scenes("sederberg-5.18")
+    assert {"A", "B", "C"} <= set(texts(b))
+
+
+def _same_periodic_curve(P, iv, Q, qiv, origin=0.0):
+    tau = np.linspace(0, sum(iv.d), 97)
+    assert np.allclose(curve_points(P, iv, tau), curve_points(Q, qiv, tau, origin), atol=1e-12)
+
+
+def test_5_19_halving_quadratic_same_curve():
+    d = load_json("sederberg_intervals.json")["fig_5_19"]
+    P = np.array(d["control_points"], float)
+    iv = KnotIntervals(2, d["intervals"])
+    Q, qiv = halve_intervals(P, iv)
+    s = iv.knot_vector()
+    x = np.linspace(s[1], s[-2], 60)
+    origin = iv.d[0] / 2
+    assert np.allclose(curve_points(P, iv, x), curve_points(Q, qiv, x, origin), atol=1e-12)
+
+
+def test_5_20_halving_cubic_same_curve():
+    P, iv = lesson().periodic_data()
+    Q, qiv = halve_intervals(P, iv)
+    _same_periodic_curve(P, iv, Q, qiv)
+
+
+def test_5_21_5_22_elevation_same_curve():
+    L = lesson()
+    d = load_json("sederberg_intervals.json")["fig_5_21"]
+    P1 = np.array(d["linear"]["control_points"], float)
+    iv1 = KnotIntervals(1, d["linear"]["intervals"])
+    E1, e1 = elevate_degree_intervals(P1, iv1)
+    x = np.linspace(0, sum(iv1.d), 41)
+    assert np.allclose(curve_points(P1, iv1, x), curve_points(E1, e1, x), atol=1e-12)
+    P2 = np.array(d["quadratic"]["control_points"], float)
+    iv2 = KnotIntervals(2, d["quadratic"]["intervals"], periodic=True)
+    E2, e2 = elevate_degree_intervals(P2, iv2)
+    assert e2.d[1::2] == (0.0,) * len(iv2.d)  # d_1, 0, d_2, 0, ...
+    _same_periodic_curve(P2, iv2, E2, e2)
+    P3, iv3 = L.periodic_data()
+    E3, e3 = elevate_degree_intervals(P3, iv3)
+    _same_periodic_curve(P3, iv3, E3, e3)
+
+
+def test_5_23_5_24_expanded_form_same_curve():
+    L = lesson()
+    P, iv = L.square_data()
+    for parts in ([1, 2], [1, 0, 0, 2]):
+        E, e = expand_split_interval(P, iv, 0, parts)
+        _same_periodic_curve(P, iv, E, e)
+    E, e = expand_split_interval(P, iv, 0, [1, 0, 0, 2])
+    c = scenes("sederberg-5.24")[2]
+    (pt,) = c.of_role("de_boor_point")
+    assert np.min(np.linalg.norm(E - pt.points[0], axis=1)) < 1e-12  # the triple knot's point
+
+
+def test_5_25_closed_forms_equal_the_bspline():
+    L = lesson()
+    knots, P, i = L.cubic_525()
+    Q = cubic_bezier_pieces(knots, P)[i - 1]
+    a, b = knots[i + 1], knots[i + 2]
+    s = np.linspace(0, 1, 33)
+    assert np.allclose(bezier_curve(Q, s), curve(knots, 3, P)(a + s * (b - a)), atol=1e-12)
+    assert np.allclose(boehm_steps(knots, 3, P, (a, b)).result, Q, atol=1e-12)
+    (sc,) = scenes("sederberg-5.25")
+    assert {"Q₀", "Q₁", "Q₂", "Q₃", "Pᵢ₋₁", "Pᵢ₊₄"} <= set(texts(sc))
+
+
+def test_5_26_closed_form_insertion_same_curve():
+    L = lesson()
+    knots, P, i = L.cubic_525()
+    u = load_json("sederberg_intervals.json")["fig_5_25"]["insert"]
+    newk, newP = cubic_insert_knot(knots, P, u)
+    x = np.linspace(knots[2], knots[-3], 80)
+    assert np.allclose(curve(newk, 3, newP)(x), curve(knots, 3, P)(x), atol=1e-12)
+    (sc,) = scenes("sederberg-5.26")
+    assert {"P_A", "P_B", "P_C"} <= set(texts(sc))
+    pts = {lay.text: lay.position for lay in sc.layers if isinstance(lay, Label)}
+    assert np.allclose(pts["P_A"], newP[i], atol=1e-12)
+    assert np.allclose(pts["P_C"], newP[i + 2], atol=1e-12)

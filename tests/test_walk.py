@@ -1,0 +1,144 @@
+"""``bsviz walk``: construction figures step by step, narrated, as PNG frames and a GIF."""
+
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from bsviz.figure import Walk
+from bsviz.lessons import select
+from bsviz.walk import frame, walk_of, write_frames
+
+HERE = Path(__file__).parent
+BASELINE = HERE / "baseline" / "walk"
+FAILED = HERE / "failed" / "walk"
+THRESHOLD = 20.0
+WALKED = [
+    "sederberg-5.5",
+    "sederberg-5.6",
+    "sederberg-5.7",
+    "sederberg-5.12",
+    "sederberg-5.13",
+    "sederberg-5.18",
+    "sederberg-5.19",
+    "sederberg-5.20",
+    "sederberg-5.25",
+    "sederberg-5.26",
+]
+REGRESSION = "sederberg-5.6"  # its frames are image baselines
+
+
+def bsviz(*args):
+    env = {k: v for k, v in os.environ.items() if k != "DISPLAY"}
+    return subprocess.run(
+        [sys.executable, "-m", "bsviz.cli", *args],
+        capture_output=True,
+        text=True,
+        timeout=300,
+        env=env,
+    )
+
+
+@pytest.mark.parametrize("figure_id", WALKED)
+def test_construction_figures_declare_walks(figure_id):
+    (spec,) = select([figure_id])
+    walk = walk_of(spec)
+    assert isinstance(walk, Walk) and walk.count >= 3
+    assert len(walk.step_of) == len(walk.scene.layers)
+    assert set(range(1, walk.count + 1)) <= set(walk.step_of)  # every step draws something
+    last = frame(walk, walk.count)
+    assert last.title.startswith(f"Step {walk.count}/{walk.count}: ")
+
+
+def test_boehm_walk_narrates_the_text():
+    (spec,) = select(["sederberg-5.6"])
+    walk = walk_of(spec)
+    assert walk.narration[:2] == [
+        "P(3,3,4) lies 1/3 of the way from P(2,3,4) to P(3,4,5)",
+        "P(3,4,4) lies 2/3 of the way from P(2,3,4) to P(3,4,5)",
+    ]
+    assert walk.narration[-2:] == [
+        "P(3,3,3) lies halfway between P(2,3,3) and P(3,3,4)",
+        "P(4,4,4) lies halfway between P(3,4,4) and P(4,4,5)",
+    ]
+    # 5.6 and 5.7 are one construction
+    (spec7,) = select(["sederberg-5.7"])
+    assert walk_of(spec7).narration == walk.narration
+
+
+def test_frames_show_earlier_steps_faint_and_later_ones_not_at_all():
+    (spec,) = select(["sederberg-5.6"])
+    walk = walk_of(spec)
+    f2 = frame(walk, 2)
+    assert len(f2.layers) == sum(1 for k in walk.step_of if k <= 2)
+    faint = [lay for lay, k in zip(walk.scene.layers, walk.step_of, strict=True) if k == 1]
+    shown = [lay for lay in f2.layers if getattr(lay, "opacity", 1.0) < 1.0]
+    assert len(shown) == sum(1 for lay in faint if hasattr(lay, "opacity"))
+
+
+def test_walk_writes_step_files_and_gif(tmp_path):
+    from PIL import Image
+
+    proc = bsviz("walk", "sederberg-5.6", "--out", str(tmp_path), "--gif")
+    assert proc.returncode == 0, proc.stderr
+    assert "P(3,3,4) lies 1/3 of the way from P(2,3,4) to P(3,4,5)" in proc.stdout
+    folder = tmp_path / "sederberg-5.6"
+    steps = sorted(folder.glob("step-*.png"))
+    assert [p.name for p in steps] == [f"step-{k:02d}.png" for k in range(1, 7)]
+    gif = Image.open(folder / "sederberg-5.6.gif")
+    assert gif.n_frames == 6
+    assert not list(folder.glob(".*tmp*"))  # atomic writes leave nothing behind
+
+
+def test_figure_without_steps_is_one_line_exit_2():
+    proc = bsviz("walk", "sederberg-5.3")
+    assert proc.returncode == 2
+    lines = proc.stderr.strip().splitlines()
+    assert len(lines) == 1 and "no construction steps" in lines[0]
+    assert "Traceback" not in proc.stderr
+
+
+def test_unknown_id_is_the_build_error():
+    walk, build = bsviz("walk", "sederberg-9.9"), bsviz("build", "sederberg-9.9")
+    assert walk.returncode == build.returncode == 2
+    assert walk.stderr == build.stderr
+    assert len(walk.stderr.strip().splitlines()) == 1
+
+
+def test_walk_frames_match_baselines(tmp_path):
+    import pyvista
+
+    (spec,) = select([REGRESSION])
+    paths = write_frames(spec, tmp_path)
+    for new in paths:
+        base = BASELINE / REGRESSION / new.name
+        assert base.exists(), f"no baseline {base}: look at {new}, then make the baseline"
+        error = pyvista.compare_images(str(base), str(new))
+        if error > THRESHOLD:
+            FAILED.mkdir(parents=True, exist_ok=True)
+            kept = FAILED / f"{REGRESSION}-{new.name}"
+            kept.write_bytes(new.read_bytes())
+            pytest.fail(f"{REGRESSION} {new.name}: image error {error:.1f}; see {kept}")
+
+
+def test_window_keys_step_forward_and_back_offscreen():
+    from bsviz.render.scene import make_plotter
+    from bsviz.walk import WalkView
+
+    (spec,) = select(["sederberg-5.6"])
+    walk = walk_of(spec)
+    plotter = make_plotter(walk.scene.size)
+    try:
+        view = WalkView(walk, plotter, spec.id)
+        first = len(plotter.renderer.actors)
+        view.move(+1)
+        view.move(+1)
+        assert view.step == 3 and len(plotter.renderer.actors) > first
+        view.move(-5)
+        assert view.step == 1 and len(plotter.renderer.actors) == first
+        view.move(+99)
+        assert view.step == walk.count
+    finally:
+        plotter.close()
