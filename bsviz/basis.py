@@ -66,17 +66,21 @@ def _local_values(T: np.ndarray, p: int, x: np.ndarray, j: np.ndarray) -> np.nda
     ``T`` is padded (see :func:`_pad`) and ``j`` indexes it, so j − p ≥ 0 and j + p < len(T).
     Returns shape (len(x), p + 1); column r holds N_{j−p+r}^p.
     """
-    N = [np.ones_like(x)]
     left = [None] + [x - T[j + 1 - r] for r in range(1, p + 1)]
     right = [None] + [T[j + r] - x for r in range(1, p + 1)]
-    for r in range(1, p + 1):
-        saved = np.zeros_like(x)
+    N = np.empty((p + 1, x.size))
+    N[0] = 1.0
+    temp, saved, denom = np.empty_like(x), np.empty_like(x), np.empty_like(x)
+    for r in range(1, p + 1):  # in place: the temporaries stay in cache
+        saved.fill(0.0)
         for s in range(r):
-            temp = N[s] / (right[s + 1] + left[r - s])
-            N[s] = saved + right[s + 1] * temp
-            saved = left[r - s] * temp
-        N.append(saved)
-    return np.stack(N, axis=1)
+            np.add(right[s + 1], left[r - s], out=denom)
+            np.divide(N[s], denom, out=temp)
+            np.multiply(right[s + 1], temp, out=N[s])
+            N[s] += saved
+            np.multiply(left[r - s], temp, out=saved)
+        N[r] = saved
+    return N.T
 
 
 _CHUNK = 4096  # points per block: keeps the recursion's temporaries in cache
@@ -107,8 +111,11 @@ def _nonzero(T: np.ndarray, p: int, x: np.ndarray) -> tuple[np.ndarray, np.ndarr
         sl = slice(s, s + _CHUNK)
         values[sl] = _local_values(padded, p, x[sl], jj[sl])
     first = jj - 2 * p
-    cols = first[:, None] + np.arange(p + 1)
-    values[(cols < 0) | (cols >= n) | ~inside[:, None]] = 0.0
+    if first.min() < 0 or first.max() + p >= n:  # spans whose functions run off the vector
+        cols = first[:, None] + np.arange(p + 1)
+        values[(cols < 0) | (cols >= n)] = 0.0
+    if not inside.all():
+        values[~inside] = 0.0
     return first, values
 
 
