@@ -15,11 +15,11 @@ $(BIN)/python:
 	$(BIN)/python -m pip install --quiet --upgrade pip
 
 $(VENV)/.installed: $(BIN)/python pyproject.toml constraints.txt
-	$(BIN)/python -m pip install --quiet -c constraints.txt -e '.[test,html]'
+	$(BIN)/python -m pip install --quiet -c constraints.txt -e '.[test,html,movie]'
 	touch $@
 
 figures: $(VENV)/.installed
-	$(BIN)/bsviz build --out $(OUT) --jobs $(JOBS)
+	$(BIN)/bsviz build --out $(OUT) --jobs $(JOBS) --html
 
 test: $(VENV)/.installed
 	$(BIN)/python -m pytest -q

@@ -146,3 +146,19 @@ def test_surface_scene_from_config_defaults_and_errors():
         surface_scene_from_config({**config, "coefficients": [[0, 0, 0]]})
     with pytest.raises(BsvizError, match="knot_vector_u"):
         surface_scene_from_config({k: v for k, v in config.items() if k != "knot_vector_u"})
+
+
+def test_movie_is_written_when_asked(tmp_path):
+    """``bsviz build --movie``: the animation also as MP4 (imageio-ffmpeg, extra ``movie``)."""
+    pytest.importorskip("imageio_ffmpeg")
+    import imageio.v3 as iio
+
+    from bsviz.build import build_one
+    from bsviz.lessons import select
+
+    (spec,) = select(["hovey-5.9"])
+    result = build_one(spec, tmp_path, extras=("movie",))
+    assert result.ok, result.error
+    frames = iio.imread(tmp_path / "hovey-5.9.mp4", index=None)
+    assert frames.shape[0] >= 41 and frames.ndim == 4
+    assert not [p for p in tmp_path.iterdir() if ".tmp" in p.name]
