@@ -21,7 +21,8 @@ def _version(name: str) -> str:
 
 def checks() -> list[tuple[str, str, bool]]:
     """(what, finding, ok) rows; the last is a test render."""
-    os.environ.setdefault("VTK_DEFAULT_OPENGL_WINDOW", "vtkEGLRenderWindow")
+    if not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
+        os.environ.setdefault("VTK_DEFAULT_OPENGL_WINDOW", "vtkEGLRenderWindow")
     rows = [("python", platform.python_version(), True)]
     for name in ("numpy", "vtk", "pyvista", "matplotlib", "typer", "rich"):
         v = _version(name)

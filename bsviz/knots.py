@@ -70,6 +70,14 @@ def validate_knots(knots, degree=None, n_control: int | None = None) -> np.ndarr
             f"knot vector decreases at index {i}: T_{i} = {_fmt(T[i])} < T_{i - 1} = "
             f"{_fmt(T[i - 1])}; knots must be non-decreasing"
         )
+    gaps = np.diff(T)
+    tiny = np.flatnonzero((gaps > 0) & (gaps < 1e-12 * (T[-1] - T[0])))
+    if tiny.size:
+        i = int(tiny[0])
+        raise BsvizError(
+            f"knots {i} and {i + 1} differ by only {gaps[i]:.3g}: too close to compute with; "
+            "make them equal (a repeated knot) or move them apart"
+        )
     if T[0] == T[-1]:
         raise BsvizError(
             f"knot vector has no non-empty span: every knot equals {_fmt(T[0])}; "

@@ -48,3 +48,9 @@ def test_greville_abscissae_give_linear_precision():
 def test_interior_multiplicity_above_degree_plus_one():
     with pytest.raises(BsvizError, match="repeated 3 times"):
         validate_knots([0, 0, 1, 1, 1, 2, 2], degree=1)
+
+
+def test_knots_too_close_to_tell_apart():
+    # a subnormal span would overflow Cox-de Boor's quotients: refuse it with a clear message
+    with pytest.raises(BsvizError, match="knots 1 and 2 differ by only"):
+        validate_knots([0, 0, 5e-324, 1, 1], degree=1)
