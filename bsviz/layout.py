@@ -6,7 +6,58 @@ direction in pixels: labels are placed by a direction and a distance in pixels.
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
+
+#: Pixels around the plot rectangle of a plane scene (room for ticks, axis labels, a title).
+MARGIN = {"left": 90, "right": 30, "top": 60, "bottom": 80}
+
+
+@dataclass
+class Frame2D:
+    """The exact map between data and pixels of a plane scene."""
+
+    width: int
+    height: int
+    scale: float  # data units per pixel
+    cx: float  # data point at the window's centre
+    cy: float
+    x0: int  # the plot rectangle, in pixels
+    y0: int
+    x1: int
+    y1: int
+
+    @classmethod
+    def fit(cls, view, size, title: bool) -> Frame2D:
+        W, H = size
+        top = MARGIN["top"] + (30 if title else 0)
+        left = MARGIN["left"] if view.axes else 30
+        bottom = MARGIN["bottom"] if view.axes else 30
+        pw, ph = W - left - MARGIN["right"], H - top - bottom
+        xr = view.xlim[1] - view.xlim[0]
+        yr = view.ylim[1] - view.ylim[0]
+        s = max(xr / pw, yr / ph)  # equal scales: the tighter direction decides
+        # centre the data window inside the plot rectangle
+        pcx, pcy = left + pw / 2, bottom + ph / 2
+        dcx, dcy = sum(view.xlim) / 2, sum(view.ylim) / 2
+        cx = dcx + (W / 2 - pcx) * s
+        cy = dcy + (H / 2 - pcy) * s
+        f = cls(W, H, s, cx, cy, 0, 0, 0, 0)
+        f.x0, f.y0 = (int(round(v)) for v in f.to_px(view.xlim[0], view.ylim[0]))
+        f.x1, f.y1 = (int(round(v)) for v in f.to_px(view.xlim[1], view.ylim[1]))
+        return f
+
+    def to_px(self, x, y):
+        return self.width / 2 + (x - self.cx) / self.scale, self.height / 2 + (
+            y - self.cy
+        ) / self.scale
+
+    def to_data(self, px, py):
+        return self.cx + (px - self.width / 2) * self.scale, self.cy + (
+            py - self.height / 2
+        ) * self.scale
+
 
 SUBSCRIPTS = str.maketrans("0123456789+-=()", "₀₁₂₃₄₅₆₇₈₉₊₋₌₍₎")
 

@@ -14,35 +14,24 @@ from dataclasses import dataclass
 import numpy as np
 
 from bsviz.figure import Label, Markers, Polyline, Scene, View2D, Walk
+from bsviz.layout import MARGIN, Frame2D
 from bsviz.render.style import CONTROL, CURVE, TEXT  # constants only; no drawing code
-
-# The margins of bsviz.render.scene.MARGIN (kept equal; the image tests would show a drift).
-MARGIN = {"left": 90, "right": 30, "top": 60, "bottom": 80}
 
 
 def pixel_map(view: View2D, size, title: bool):
-    """(to_px, scale, plot rectangle) of a plane view, as the renderer's Frame2D computes them."""
+    """(to_px, scale, plot rectangle) of a plane view: the renderer's own :class:`Frame2D`."""
+    frame = Frame2D.fit(view, size, title)
     W, H = size
-    top = MARGIN["top"] + (30 if title else 0)
-    left = MARGIN["left"] if view.axes else 30
-    bottom = MARGIN["bottom"] if view.axes else 30
-    pw, ph = W - left - MARGIN["right"], H - top - bottom
-    xr = view.xlim[1] - view.xlim[0]
-    yr = view.ylim[1] - view.ylim[0]
-    s = max(xr / pw, yr / ph)
-    pcx, pcy = left + pw / 2, bottom + ph / 2
-    cx = sum(view.xlim) / 2 + (W / 2 - pcx) * s
-    cy = sum(view.ylim) / 2 + (H / 2 - pcy) * s
 
     def to_px(p):
         p = np.asarray(p, dtype=float)[..., :2]
-        return np.stack([W / 2 + (p[..., 0] - cx) / s, H / 2 + (p[..., 1] - cy) / s], axis=-1)
+        return np.stack(frame.to_px(p[..., 0], p[..., 1]), axis=-1)
 
     x0, y0 = to_px([view.xlim[0], view.ylim[0]])
     x1, y1 = to_px([view.xlim[1], view.ylim[1]])
     if not view.axes:
         x0, y0, x1, y1 = 4, 4, W - 4, H - 4 - (30 if title else 0)
-    return to_px, s, (float(x0), float(y0), float(x1), float(y1))
+    return to_px, frame.scale, (float(x0), float(y0), float(x1), float(y1))
 
 
 def text_box(text: str, size: float) -> tuple[float, float]:
