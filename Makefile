@@ -19,7 +19,7 @@ $(VENV)/.installed: $(BIN)/python pyproject.toml constraints.txt
 	touch $@
 
 figures: $(VENV)/.installed
-	$(BIN)/bsviz build --out $(OUT) --jobs $(JOBS) --html
+	$(BIN)/bsviz build --out $(OUT) --jobs $(JOBS) --html --walks
 
 test: $(VENV)/.installed
 	$(BIN)/python -m pytest -q

@@ -68,6 +68,10 @@ def build_one(spec: FigureSpec, out: Path, extras=()) -> Result:
         content = spec.make()
         write_atomically(path, lambda tmp: render_png(content, tmp))
         write_extras(content, path, extras)
+        if "walks" in extras and spec.steps is not None:
+            from bsviz.walk import write_frames
+
+            write_frames(spec, out)
     except Exception as exc:  # a failing figure is reported, the others go on
         detail = "".join(traceback.format_exception_only(type(exc), exc)).strip()
         return Result(spec.id, False, time.perf_counter() - start, error=detail)
@@ -83,7 +87,8 @@ def _build_in_worker(lesson_path: str, figure_id: str, out: str, extras=()) -> R
 
 def _outputs(out: Path, figure_id: str) -> list[str]:
     names = [f"{figure_id}.png", f"{figure_id}.gif", f"{figure_id}.mp4", f"{figure_id}.html"]
-    return [n for n in names if (out / n).exists()]
+    steps = sorted(p.relative_to(out).as_posix() for p in (out / figure_id).glob("step-*.png"))
+    return [n for n in names if (out / n).exists()] + steps
 
 
 def build(
@@ -160,6 +165,7 @@ def build_cli(
     force: bool = False,
     gallery: bool = True,
     html: bool = False,
+    walks: bool = False,
 ) -> int:
     """The ``build`` command: progress bar, closing summary, exit status (0, 1 or 2)."""
     from rich.console import Console
@@ -180,7 +186,9 @@ def build_cli(
             from bsviz.render.html3d import check_html_support
 
             check_html_support()
-        extras = tuple(name for name, on in (("movie", movie), ("html", html)) if on)
+        extras = tuple(
+            name for name, on in (("movie", movie), ("html", html), ("walks", walks)) if on
+        )
         jobs = jobs or os.cpu_count() or 1
         with Progress(
             TextColumn("[bold]building"),

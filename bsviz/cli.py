@@ -92,11 +92,16 @@ def build(
     html: bool = typer.Option(
         False, "--html", help="Also write OUT/<id>.html, a 3-D page that rotates (bsviz[html])."
     ),
+    walks: bool = typer.Option(
+        False, "--walks", help="Also write each construction's steps as OUT/<id>/step-NN.png."
+    ),
 ) -> None:
     """Build figures into OUT/<id>.png (animations also as OUT/<id>.gif)."""
     from bsviz.build import build_cli
 
-    raise typer.Exit(build_cli(patterns or [], out, jobs, movie=movie, force=force, html=html))
+    raise typer.Exit(
+        build_cli(patterns or [], out, jobs, movie=movie, force=force, html=html, walks=walks)
+    )
 
 
 @app.command()

@@ -20,6 +20,8 @@ def built(tmp_path_factory):
 
     out = tmp_path_factory.mktemp("figures")
     html = importlib.util.find_spec("trame_pyvista") is not None
-    code = build_cli([], str(out), os.cpu_count() or 1, quiet=True, force=True, html=html)
+    code = build_cli(
+        [], str(out), os.cpu_count() or 1, quiet=True, force=True, html=html, walks=True
+    )
     assert code in (0, 1)
     return {f.id: out / f"{f.id}.png" for f in all_figures()}, out

@@ -96,6 +96,8 @@ def test_gallery_in_chromium(built, tmp_path):
     assert result["broken"] == []
     assert sorted(result["ids"]) == sorted(f.id for f in all_figures())
     assert result["images"] >= len(all_figures())
+    with_steps = [f.id for f in all_figures() if f.steps is not None]
+    assert with_steps and all(f'href="{fid}/step-01.png"' in text for fid in with_steps)
     assert console_errors(proc.stderr) == []
     shot = tmp_path / "gallery.png"
     proc = chromium(tmp_path, f"--screenshot={shot}", "--window-size=1280,1600", url=index.as_uri())
