@@ -51,7 +51,7 @@ class Source:
             "extra": "bsviz extra",
         }
         text = f"{names.get(self.document, self.document)}, Fig. {self.figure}"
-        return text + (f", p. {self.page}" if self.page else "")
+        return text + (f", PDF p. {self.page}" if self.page else "")
 
 
 @dataclass

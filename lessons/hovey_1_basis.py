@@ -133,7 +133,7 @@ SRC = "hovey"
     "Constant basis functions N_0^0, N_1^0, N_2^0",
     "Each piecewise constant N_i^0 (eq. 1.6) is a switch: 1 on its own half-open span "
     "[T_i, T_{i+1}) and 0 elsewhere, here on T = {0,…,6}.",
-    Source(SRC, "1.1", 9),
+    Source(SRC, "1.1", 10),
 )
 def fig_1_1():
     return stacked_panels(UNIFORM, 0, [0, 1, 2], dots=True)
@@ -144,7 +144,7 @@ def fig_1_1():
     "Constant basis functions N_3^0, N_4^0, N_5^0",
     "The remaining constants. bsviz closes the right end of the last span (as scipy does), so "
     "N_5^0(6) = 1 where Hovey's strict eq. 1.6 gives 0: the basis still sums to one at T_I.",
-    Source(SRC, "1.2", 10),
+    Source(SRC, "1.2", 11),
 )
 def fig_1_2():
     return stacked_panels(UNIFORM, 0, [3, 4, 5], dots=True)
@@ -155,7 +155,7 @@ def fig_1_2():
     "Linear basis functions N_0^1, N_1^1, N_2^1",
     "Cox–de Boor (eq. 1.8) blends two neighbouring constants into a hat over two spans "
     "(eq. 1.13, 1.14): local support grows with the degree.",
-    Source(SRC, "1.3", 14),
+    Source(SRC, "1.3", 15),
 )
 def fig_1_3():
     return stacked_panels(UNIFORM, 1, [0, 1, 2], dots=True)
@@ -166,7 +166,7 @@ def fig_1_3():
     "Linear basis functions N_3^1, N_4^1",
     "Seven knots give only five complete hats: each degree has one fewer complete function "
     "than the degree below.",
-    Source(SRC, "1.4", 15),
+    Source(SRC, "1.4", 16),
 )
 def fig_1_4():
     return stacked_panels(UNIFORM, 1, [3, 4], dots=True)
@@ -213,7 +213,7 @@ def right_coefficient(t, j: int, q: int):
     "Cox–de Boor recursion triangle up to the cubic",
     "Knots T_i…T_{i+4} on top; each N_i^p hangs from the two cells above it, N_i^{p−1} and "
     "N_{i+1}^{p−1} (eq. 1.8). Each cell graphs its function for i = 0 on T = {0,1,2,3,4}.",
-    Source(SRC, "1.5", 16),
+    Source(SRC, "1.5", 17),
 )
 def fig_1_5():
     t, table = _recursion_values()
@@ -298,7 +298,7 @@ def _grid(with_coefficients: bool) -> Diagram:
     "Cox–de Boor recursion as a grid",
     "Row p: N_i^p needs N_i^{p−1} (↑) and N_{i+1}^{p−1} (→); a degree-p function spans p + 1 "
     "knot spans and needs p + 2 knots.",
-    Source(SRC, "1.6", 17),
+    Source(SRC, "1.6", 18),
 )
 def fig_1_6():
     return _grid(with_coefficients=False)
@@ -309,7 +309,7 @@ def fig_1_6():
     "Cox–de Boor recursion grid with its coefficients",
     "The grid of Fig. 1.6 with the weights of eq. 1.8 on the arrows: (t−T_i)/(T_{i+p}−T_i) "
     "on ↑, (T_{i+p+1}−t)/(T_{i+p+1}−T_{i+1}) on →; N^0 is 1 on its own span, 0 beyond it.",
-    Source(SRC, "1.9", 21),
+    Source(SRC, "1.9", 22),
 )
 def fig_1_9():
     return _grid(with_coefficients=True)
@@ -320,7 +320,7 @@ def fig_1_9():
     "Quadratic basis functions N_0^2, N_1^2",
     "Each quadratic N_i^2 is made of three parabolic pieces over three spans (eq. 1.17), "
     "joined with continuous slope.",
-    Source(SRC, "1.7", 19),
+    Source(SRC, "1.7", 20),
 )
 def fig_1_7():
     return stacked_panels(UNIFORM, 2, [0, 1], dots=True)
@@ -330,7 +330,7 @@ def fig_1_7():
     "hovey-1.8",
     "Quadratic basis functions N_2^2, N_3^2",
     "On a uniform knot vector every complete quadratic is a shifted copy of N_0^2 (periodicity).",
-    Source(SRC, "1.8", 20),
+    Source(SRC, "1.8", 21),
 )
 def fig_1_8():
     return stacked_panels(UNIFORM, 2, [2, 3], dots=True)
@@ -350,7 +350,7 @@ DEGREE_STYLES = [
     "The first basis function N_0^p for p = 0 … 4",
     "On uniform knots N_0^p lives on p + 1 spans, [0, p+1], is symmetric about its middle, "
     "and grows wider and lower as the degree rises. (Here colour marks the degree, since i = 0.)",
-    Source(SRC, "1.10", 22),
+    Source(SRC, "1.10", 23),
 )
 def fig_1_10():
     series = []
@@ -382,7 +382,7 @@ def fig_1_10():
     "Nine linear basis functions, open knot vector",
     "T = {0,0,1,…,8,8}: repeating the end knots makes N_0 and N_8 interpolate the ends; the "
     "nine functions sum to one on all of [0, 8].",
-    Source(SRC, "1.11", 25),
+    Source(SRC, "1.11", 26),
     data=("linear_expanded.json",),
 )
 def fig_1_11():
@@ -394,7 +394,7 @@ def fig_1_11():
     "Nine quadratic basis functions, open knot vector",
     "T = {0,0,0,1,…,6,7,7,7}: seven elements; interior elements 1–5 carry shifted copies of "
     "one periodic shape, the end elements are open.",
-    Source(SRC, "1.12", 26),
+    Source(SRC, "1.12", 27),
     data=("quadratic_expanded.json",),
 )
 def fig_1_12():
@@ -432,7 +432,7 @@ LEFT_OPEN_MATRIX = np.array([[1.0, -2.0, 1.0], [-1.5, 2.0, 0.0], [0.5, 0.0, 0.0]
     "Periodic modified quadratic Bézier basis",
     "Split the end Bernstein functions in half and give each half to the middle point (eq. "
     "1.22, 1.23): the result is one element of the uniform quadratic B-spline basis.",
-    Source(SRC, "1.13", 28),
+    Source(SRC, "1.13", 29),
 )
 def fig_1_13():
     return _element_basis(PERIODIC_MATRIX, "hat", "1.13")
@@ -443,7 +443,7 @@ def fig_1_13():
     "Left-open, right-periodic modified quadratic Bézier basis",
     "Give the half of B_0 back (eq. 1.27): N̆_0 interpolates P_0 at t = 0, and the three "
     "functions equal Fig. 1.12's N_0, N_1, N_2 on its first element [0, 1).",
-    Source(SRC, "1.14", 30),
+    Source(SRC, "1.14", 31),
 )
 def fig_1_14():
     return _element_basis(LEFT_OPEN_MATRIX, "breve", "1.14")
@@ -453,7 +453,7 @@ def fig_1_14():
     "hovey-1.15",
     "Nine cubic basis functions, open knot vector",
     "T = {0×4, 1,…,5, 6×4}: six elements; each cubic spans four of them.",
-    Source(SRC, "1.15", 31),
+    Source(SRC, "1.15", 32),
     data=("cubic_expanded.json",),
 )
 def fig_1_15():
@@ -465,7 +465,7 @@ def fig_1_15():
     "Nine quartic basis functions, open knot vector",
     "T = {0×5, 1,…,4, 5×5}: five elements; with nine control points the quartic functions "
     "overlap five spans each.",
-    Source(SRC, "1.16", 32),
+    Source(SRC, "1.16", 33),
     data=("quartic_expanded.json",),
 )
 def fig_1_16():
@@ -477,7 +477,7 @@ def fig_1_16():
     "Bézier linear basis recovered from the B-spline basis",
     "With T = {0,0,1,1} (Table 1.1) the B-spline functions N_i^1 are exactly the Bernstein "
     "polynomials B_i^1 (dotted).",
-    Source(SRC, "1.17", 34),
+    Source(SRC, "1.17", 35),
     data=("recover_bezier_linear.json",),
 )
 def fig_1_17():
@@ -488,7 +488,7 @@ def fig_1_17():
     "hovey-1.18",
     "Bézier quadratic basis recovered from the B-spline basis",
     "T = {0×3, 1×3}: N_i^2 = B_i^2 = C(2,i) t^i (1−t)^(2−i) (dotted).",
-    Source(SRC, "1.18", 35),
+    Source(SRC, "1.18", 36),
     data=("recover_bezier_quadratic.json",),
 )
 def fig_1_18():
@@ -499,7 +499,7 @@ def fig_1_18():
     "hovey-1.19",
     "Bézier cubic basis recovered from the B-spline basis",
     "T = {0×4, 1×4}: one element, four cubic functions equal to the Bernstein B_i^3 (dotted).",
-    Source(SRC, "1.19", 36),
+    Source(SRC, "1.19", 37),
     data=("recover_bezier_cubic.json",),
 )
 def fig_1_19():
@@ -511,7 +511,7 @@ def fig_1_19():
     "Bézier quartic basis recovered from the B-spline basis",
     "T = {0×5, 1×5}: the B-spline basis of one element with p + 1 repeated end knots is the "
     "Bernstein basis (dotted); unlike B-splines it has global support.",
-    Source(SRC, "1.20", 37),
+    Source(SRC, "1.20", 38),
     data=("recover_bezier_quartic.json",),
 )
 def fig_1_20():
@@ -523,7 +523,7 @@ def fig_1_20():
     "Eight quadratic functions with a repeated interior knot",
     "T = {0,0,0,1,2,3,4,4,5,5,5} (Cottrell Fig. 2.5, Piegl Fig. 2.6): at the double knot t = 4 "
     "the basis is only C^0 and N_5 peaks at 1 there, e.g. N_6 = 2(t−4)(5−t) on [4, 5).",
-    Source(SRC, "1.21", 39),
+    Source(SRC, "1.21", 40),
     data=("Cottrell_Fig2p5.json",),
 )
 def fig_1_21():
@@ -535,7 +535,7 @@ def fig_1_21():
     "Fifteen quartic functions with repeated interior knots",
     "T = {0×5,1,2,2,3,3,3,4,4,4,4,5×5} (Cottrell Fig. 2.6): at a knot of multiplicity r the "
     "basis is C^{p−r}, from C^3 at t = 1 down to C^0 at t = 4.",
-    Source(SRC, "1.22", 40),
+    Source(SRC, "1.22", 41),
     data=("Cottrell_Fig2p6.json",),
 )
 def fig_1_22():
@@ -547,7 +547,7 @@ def fig_1_22():
     "Seven cubic functions on non-uniform spans",
     "T = {0×4, 1, 5, 6, 8×4} (Piegl Fig. 2.12): unequal spans stretch and skew the functions, "
     "but they still sum to one on [0, 8].",
-    Source(SRC, "1.23", 41),
+    Source(SRC, "1.23", 42),
     data=("Piegl_Fig2p12.json",),
 )
 def fig_1_23():

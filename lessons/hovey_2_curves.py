@@ -29,7 +29,7 @@ def from_json(name: str):
     "A cubic Bézier curve as a B-spline",
     "With T = {0×4, 1×4} (one element) the cubic B-spline is the Bézier curve of its four "
     "control points: it starts at P_0, ends at P_3 and is tangent to the polygon there.",
-    Source(SRC, "2.1", 45),
+    Source(SRC, "2.1", 46),
     data=("Piegl_Fig3p1.json",),
 )
 def fig_2_1():
@@ -41,7 +41,7 @@ def fig_2_1():
     "A cubic B-spline of four elements",
     "Seven control points, T = {0×4, .25, .5, .75, 1×4}: each interior knot T_4…T_6 joins two "
     "cubic pieces with C² continuity; the open ends interpolate P_0 and P_6.",
-    Source(SRC, "2.2", 46),
+    Source(SRC, "2.2", 47),
     data=("Piegl_Fig3p2.json",),
 )
 def fig_2_2():
@@ -53,7 +53,7 @@ def fig_2_2():
     "A quadratic B-spline with a repeated knot",
     "T = {0,0,0,1,2,3,4,4,5,5,5} (Cottrell Fig. 2.20): the double knot T_6 = T_7 = 4 lowers "
     "the continuity to C⁰ and the curve passes through the control point P_5 = (5, 4).",
-    Source(SRC, "2.3", 47),
+    Source(SRC, "2.3", 48),
     data=("Cottrell_Fig2p20.json",),
 )
 def fig_2_3():
@@ -65,7 +65,7 @@ def fig_2_3():
     "A quartic B-spline curve",
     "Nine control points, five elements (Bingol & Krishnamurthy): a quartic is C³ at its "
     "simple knots, so the joins at T_5…T_8 cannot be seen.",
-    Source(SRC, "2.4", 48),
+    Source(SRC, "2.4", 49),
     data=("Bingol_2D_curve.json",),
 )
 def fig_2_4():
@@ -77,7 +77,7 @@ def fig_2_4():
     "A quadratic 'circle' through nine control points",
     "An open knot vector on a closed polygon: the curve starts and ends at P_0 = P_8 = (1, 0), "
     "and its ends are pulled to the corner points, so it is not symmetric about x = 0.",
-    Source(SRC, "2.5", 49),
+    Source(SRC, "2.5", 50),
     data=("circle_curve_9_points.json",),
 )
 def fig_2_5():
@@ -126,7 +126,7 @@ def _elements_scene(degree: int) -> Scene:
     "Periodic modified quadratic Bézier closed curve",
     "Eight elements, one per control point (eq. 1.22): element k runs from (P_k+P_{k+1})/2 to "
     "(P_{k+1}+P_{k+2})/2, and neighbours join with continuous tangents (C¹).",
-    Source(SRC, "2.6", 50),
+    Source(SRC, "2.6", 51),
     data=("circle-points.csv",),
 )
 def fig_2_6():
@@ -138,7 +138,7 @@ def fig_2_6():
     "Periodic modified linear Bézier closed curve",
     "With degree 1 each element is a side of the control polygon: the closed polygon itself is "
     "the periodic linear B-spline.",
-    Source(SRC, "2.7", 51),
+    Source(SRC, "2.7", 52),
     data=("circle-points.csv",),
 )
 def fig_2_7():
@@ -150,7 +150,7 @@ def fig_2_7():
     "Cubic interpolation of five points",
     "Piegl Ex. 9.1: chord-length parameters τ = {0, 5/17, 9/17, 14/17, 1} (eq. 3.7) and averaged "
     "knots T = {0×4, 28/51, 1×4} (eq. 3.13); the curve passes through each sample at its τ_k.",
-    Source(SRC, "3.1", 62),
+    Source(SRC, "3.1", 63),
     data=("Piegl_Ex9p1.json",),
 )
 def fig_3_1():

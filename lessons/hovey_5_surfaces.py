@@ -43,7 +43,7 @@ def table_5_2_scene(n: int) -> Scene:
     "hovey-5.1",
     "Twelve control points of Table 5.2",
     "The 4 × 3 control net of Example 30 (cubic in t, quadratic in u): the points alone.",
-    Source("hovey", "5.1", 71),
+    Source("hovey", "5.1", 72),
     data=("hovey_5_1_table_5_2.json",),
 )
 def control_points_5_1():
@@ -54,7 +54,7 @@ def control_points_5_1():
     "hovey-5.2",
     "The control net of Table 5.2",
     "Rows (constant i, along u) and columns (constant j, along t) of P_ij connect the points.",
-    Source("hovey", "5.2", 72),
+    Source("hovey", "5.2", 73),
     data=("hovey_5_2_table_5_2.json",),
 )
 def control_net_5_2():
@@ -66,7 +66,7 @@ def control_net_5_2():
     "Surface at 2¹ evaluation intervals",
     "S(t, u) of eq. 5.8 at t, u ∈ {0, ½, 1}: nine points, four flat facets. "
     "The corners interpolate P_00, P_02, P_30, P_32.",
-    Source("hovey", "5.3", 73),
+    Source("hovey", "5.3", 74),
     data=("hovey_5_3_table_5_2.json",),
 )
 def surface_coarse_5_3():
@@ -77,7 +77,7 @@ def surface_coarse_5_3():
     "hovey-5.4",
     "Surface at 2⁴ evaluation intervals",
     "The same patch at 17 × 17 points: the Bézier patch of Table 5.2 inside its net.",
-    Source("hovey", "5.4", 74),
+    Source("hovey", "5.4", 75),
     data=("hovey_5_4_table_5_2.json",),
 )
 def surface_fine_5_4():
@@ -93,7 +93,7 @@ def shape_scene(patches, view: View3D, nbi: int, size=(900, 820), **kw) -> Scene
     "The first bilinear Bézier shape function",
     "P_00 = (0, 0, 1) and the other three control points at z = 0: the surface is "
     "z = (1 − t)(1 − u), the product of the linear shape functions N_0^1(t) N_0^1(u).",
-    Source("hovey", "5.5", 76),
+    Source("hovey", "5.5", 77),
 )
 def bilinear_5_5():
     ticks = [0.0, 0.25, 0.5, 0.75, 1.0]
@@ -115,7 +115,7 @@ def cube_view() -> View3D:
     "hovey-5.6",
     "Tri-linear cube of six bilinear patches",
     "The unit cube as six bilinear Bézier patches (faces x−, x+, y−, y+, z−, z+), one colour each.",
-    Source("hovey", "5.6", 77),
+    Source("hovey", "5.6", 78),
 )
 def cube_linear_5_6():
     return shape_scene(trilinear_cube(), cube_view(), nbi=2)
@@ -125,7 +125,7 @@ def cube_linear_5_6():
     "hovey-5.7",
     "Tri-quadratic cube of six biquadratic patches",
     "The same cube from biquadratic patches: 3 × 3 control points per face at 0, ½, 1.",
-    Source("hovey", "5.7", 78),
+    Source("hovey", "5.7", 79),
 )
 def cube_quadratic_5_7():
     return shape_scene(triquadratic_cube(), cube_view(), nbi=2)
@@ -145,7 +145,7 @@ def long_view(xmax: float, azimuth: float = -60.0) -> View3D:
     "Four biquadratic patches along x: at x = 0 a square; the (0, y, 0) control points "
     "coalesce to the origin and the perimeter points are rebalanced until, at x = 3, the "
     "patch is a triangle bounded by a quadratic quarter arc.",
-    Source("hovey", "5.8", 79),
+    Source("hovey", "5.8", 80),
 )
 def quad_to_tri_5_8():
     patches = quad_to_tri()
@@ -179,7 +179,7 @@ def square_to_triangle_frame(s: float) -> Scene:
     "The patch of Figure 5.8 seen along x while its control points move linearly in s = i/20: "
     "the square (s = 0) becomes the quarter-cylinder end cap (s = 1). Frames 0, 2, …, 18; "
     "the GIF plays all 21 forward and back.",
-    Source("hovey", "5.9", 80),
+    Source("hovey", "5.9", 81),
 )
 def square_to_triangle_5_9():
     return morph_animation([square_to_triangle_frame(i / FRAMES) for i in range(FRAMES + 1)])
@@ -191,7 +191,7 @@ def square_to_triangle_5_9():
     "Two triangular end caps (x = 0, x = 3) and the cylindrical patch between them, each a "
     "biquadratic Bézier patch. Non-rational: the arc is close to, not on, a circle "
     "(see extra-nurbs-circle).",
-    Source("hovey", "5.10", 81),
+    Source("hovey", "5.10", 82),
 )
 def quarter_cylinder_5_10():
     return shape_scene(quarter_cylinder(), long_view(3), nbi=3, size=LONG)
@@ -201,7 +201,7 @@ def quarter_cylinder_5_10():
     "hovey-5.11",
     "Quarter cylinder, alternative view",
     "Figure 5.10 seen from the other side (x and y axes reversed on screen).",
-    Source("hovey", "5.11", 82),
+    Source("hovey", "5.11", 83),
 )
 def quarter_cylinder_5_11():
     return shape_scene(quarter_cylinder(), long_view(3, azimuth=120), nbi=3, size=LONG)
@@ -212,7 +212,7 @@ def quarter_cylinder_5_11():
     "Quarter cylinder morphed toward a sphere",
     "Pole coalescence: small caps of radius ½ at x = 0 and x = 2, the middle patch bulging to "
     "radius ≈ 1 at x = 1.",
-    Source("hovey", "5.12", 83),
+    Source("hovey", "5.12", 84),
 )
 def cylinder_to_sphere_5_12():
     return shape_scene(quarter_cylinder_to_sphere(), long_view(2), nbi=3, size=LONG)
@@ -221,8 +221,9 @@ def cylinder_to_sphere_5_12():
 @figure(
     "hovey-5.13",
     "Quarter cylinder toward a sphere, alternative view",
-    "Figure 5.12 seen from the other side.",
-    Source("hovey", "5.13", 84),
+    "Figure 5.12 from the other side (x and y reversed on screen): the tri-quadratic cylinder "
+    "bulging toward a sphere, with both end caps in view.",
+    Source("hovey", "5.13", 85),
 )
 def cylinder_to_sphere_5_13():
     return shape_scene(quarter_cylinder_to_sphere(), long_view(2, azimuth=120), nbi=3, size=LONG)
@@ -243,7 +244,7 @@ def half_cylinder_frame(s: float) -> Scene:
     "Two mirrored biquadratic patches; row 2 of each net moves in and shrinks linearly in s "
     "until, at s = 1, it coalesces at the pole (0.75, 0, 0). Frames 0, 2, …, 18; the GIF "
     "plays all 21 forward and back.",
-    Source("hovey", "5.14", 85),
+    Source("hovey", "5.14", 86),
 )
 def half_cylinder_to_sphere_5_14():
     return morph_animation([half_cylinder_frame(i / FRAMES) for i in range(FRAMES + 1)])
