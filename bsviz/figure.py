@@ -93,6 +93,7 @@ class Panel:
     xscale: str = "linear"
     yscale: str = "linear"
     knots: list[float] | None = None  # drawn as light vertical lines
+    equal_aspect: bool = False  # one unit is as long in x as in y (geometry, not a graph)
 
 
 @dataclass

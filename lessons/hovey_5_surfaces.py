@@ -273,7 +273,7 @@ def nurbs_circle():
             Series(c.rational[:, 0], c.rational[:, 1], label="NURBS, w = (1, √2/2, 1)",
                    color="navy", linestyle="--", role="rational"),
         ],
-        xlabel="$y$", ylabel="$z$", xlim=(-0.05, 1.15), ylim=(-0.05, 1.15),
+        xlabel="$y$", ylabel="$z$", xlim=(-0.05, 1.15), ylim=(-0.05, 1.15), equal_aspect=True,
         xticks=[0, 0.5, 1], yticks=[0, 0.5, 1], legend=True,
         title="the arcs in the (y, z) plane",
     )  # fmt: skip

@@ -65,6 +65,8 @@ def _draw_panel(ax, panel: Panel) -> None:
     ax.set_ylabel(panel.ylabel)
     if panel.title:
         ax.set_title(panel.title)
+    if panel.equal_aspect:
+        ax.set_aspect("equal", adjustable="box")
     ax.minorticks_on() if panel.xscale == "linear" else None
     ax.grid(True, which="major", linestyle="-", color=style.GRID, lw=0.8)
     ax.grid(True, which="minor", linestyle=":", color=style.GRID, lw=0.6)
