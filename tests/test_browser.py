@@ -28,7 +28,8 @@ window.addEventListener('load', () => {
   const broken = imgs.filter(i => !(i.complete && i.naturalWidth > 0)).map(i => i.src);
   const ids = [...document.querySelectorAll('figure')].map(f => f.id);
   const pre = document.createElement('pre'); pre.id = 'probe';
-  pre.textContent = JSON.stringify({images: imgs.length, broken, ids});
+  const wide = document.documentElement.scrollWidth > window.innerWidth + 1;
+  pre.textContent = JSON.stringify({images: imgs.length, broken, ids, wide});
   document.body.appendChild(pre);
 });
 </script>"""
@@ -99,6 +100,11 @@ def test_gallery_in_chromium(built, tmp_path):
     with_steps = [f.id for f in all_figures() if f.steps is not None]
     assert with_steps and all(f'href="{fid}/step-01.png"' in text for fid in with_steps)
     assert console_errors(proc.stderr) == []
+    assert not result["wide"]
+    # a phone: headless Chromium clamps the window to 500 px wide, still one column
+    phone = chromium(tmp_path, "--dump-dom", "--window-size=390,844", url=probe.as_uri())
+    start = phone.stdout.index('<pre id="probe">') + len('<pre id="probe">')
+    assert not json.loads(phone.stdout[start : phone.stdout.index("</pre>", start)])["wide"]
     shot = tmp_path / "gallery.png"
     proc = chromium(tmp_path, f"--screenshot={shot}", "--window-size=1280,1600", url=index.as_uri())
     assert shot.exists(), proc.stderr[-2000:]
