@@ -28,16 +28,27 @@ CHAPTERS = {
 STYLE = """
 body{font:20px/1.45 "DejaVu Sans",Verdana,sans-serif;margin:0;background:#fff;color:#111}
 header{background:#0b1f4d;color:#fff;padding:1rem 1.5rem}
-header h1{margin:0;font-size:2rem} header p{margin:.3rem 0 0}
-main{padding:0 1.5rem 2rem} h2{font-size:1.7rem;border-bottom:3px solid #0b1f4d}
+header h1{margin:0;font-size:2rem}
+header p{margin:.3rem 0 0}
+main{padding:0 1.5rem 2rem}
+h2{font-size:1.7rem;border-bottom:3px solid #0b1f4d}
 h3{font-size:1.35rem;margin-top:1.6rem}
-.grid{display:grid;grid-template-columns:repeat(auto-fill,minmax(min(360px,100%),1fr));gap:1.2rem}
-figure{margin:0;min-width:0;border:2px solid #333;border-radius:6px;padding:.6rem;background:#fafafa}
+.grid{display:grid;gap:1.2rem;
+  grid-template-columns:repeat(auto-fill,minmax(min(360px,100%),1fr))}
+figure{margin:0;min-width:0;border:2px solid #333;border-radius:6px;padding:.6rem;
+  background:#fafafa}
 figure img{width:100%;height:auto;background:#fff;border:1px solid #bbb}
-figcaption{margin-top:.4rem;overflow-wrap:anywhere} .id{font-family:"DejaVu Sans Mono",monospace;font-weight:bold}
-.src{color:#333;font-size:.9rem} .steps{display:flex;gap:.3rem;overflow-x:auto;margin-top:.4rem}
-.steps img{height:90px;width:auto} a{color:#0b3d91}
-@media (max-width:600px){body{font-size:18px}main{padding:0 .6rem 1rem}.grid{grid-template-columns:minmax(0,1fr)}}
+figcaption{margin-top:.4rem;overflow-wrap:anywhere}
+.id{font-family:"DejaVu Sans Mono",monospace;font-weight:bold}
+.src{color:#333;font-size:.9rem}
+.steps{display:flex;gap:.3rem;overflow-x:auto;margin-top:.4rem}
+.steps img{height:90px;width:auto}
+a{color:#0b3d91}
+@media (max-width:600px){
+  body{font-size:18px}
+  main{padding:0 .6rem 1rem}
+  .grid{grid-template-columns:minmax(0,1fr)}
+}
 """
 
 
