@@ -63,15 +63,17 @@ def validate_knots(knots, degree=None, n_control: int | None = None) -> np.ndarr
     if bad.size:
         i = int(bad[0])
         raise BsvizError(f"knot {i} is {float(T[i])}: every knot must be a finite number")
-    drops = np.flatnonzero(np.diff(T) < 0)
+    with np.errstate(over="ignore"):  # knots near ±1e308: their difference may overflow
+        gaps = np.diff(T)
+        width = T[-1] - T[0]
+    drops = np.flatnonzero(gaps < 0)
     if drops.size:
         i = int(drops[0]) + 1
         raise BsvizError(
             f"knot vector decreases at index {i}: T_{i} = {_fmt(T[i])} < T_{i - 1} = "
             f"{_fmt(T[i - 1])}; knots must be non-decreasing"
         )
-    gaps = np.diff(T)
-    tiny = np.flatnonzero((gaps > 0) & (gaps < 1e-12 * (T[-1] - T[0])))
+    tiny = np.flatnonzero((gaps > 0) & (gaps < 1e-12 * width))
     if tiny.size:
         i = int(tiny[0])
         raise BsvizError(
