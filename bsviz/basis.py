@@ -124,7 +124,7 @@ def _dense_values(T: np.ndarray, p: int, x: np.ndarray) -> np.ndarray:
     n = T.size - p - 1
     first, values = _nonzero(T, p, x)
     out = np.zeros((x.size, n))
-    if x.size > 1 and np.all(x[1:] >= x[:-1]):
+    if x.size > 64 * T.size and np.all(x[1:] >= x[:-1]):
         # sorted t (the usual case): each span's points are one block of rows; copy block-wise
         cuts = np.flatnonzero(np.diff(first)) + 1
         for a, b in zip(np.r_[0, cuts], np.r_[cuts, x.size], strict=True):
