@@ -135,21 +135,26 @@ def _ring(center, radius, inner, n=40) -> pv.PolyData:
     return pv.Disc(center=center, inner=inner, outer=radius, normal=(0, 0, 1), r_res=1, c_res=n)
 
 
+def add_polyline(plotter, layer: Polyline, points: np.ndarray, dashes) -> None:
+    """Draw ``layer`` through ``points`` (world coordinates): closed if asked, and split by
+    ``dashes(points)`` into dashes of fixed pixel length when the layer is dashed."""
+    if layer.closed:
+        points = np.vstack([points, points[:1]])
+    lines = dashes(points) if layer.dashed else [points]
+    if lines:
+        plotter.add_mesh(
+            _lines_mesh(lines),
+            color=layer.color,
+            line_width=layer.width,
+            opacity=layer.opacity,
+            lighting=False,
+        )
+
+
 def _draw_layer_2d(plotter, frame: Frame2D, layer, z: float) -> None:
     s = frame.scale
     if isinstance(layer, Polyline):
-        pts = _lift(layer.points, z)
-        if layer.closed:
-            pts = np.vstack([pts, pts[:1]])
-        lines = _dashes(pts, 10 * s, 6 * s) if layer.dashed else [pts]
-        if lines:
-            plotter.add_mesh(
-                _lines_mesh(lines),
-                color=layer.color,
-                line_width=layer.width,
-                opacity=layer.opacity,
-                lighting=False,
-            )
+        add_polyline(plotter, layer, _lift(layer.points, z), lambda p: _dashes(p, 10 * s, 6 * s))
     elif isinstance(layer, Markers):
         r = layer.size / 2 * s
         inner = r - 2.2 * s if layer.hollow else 0.0

@@ -24,7 +24,7 @@ import pyvista as pv
 from bsviz.figure import Label, Markers, Polyline, Scene, Surface, View3D
 from bsviz.layout import spread_labels
 from bsviz.render import style
-from bsviz.render.scene import _lift, _lines_mesh, _text, _tick_text, _ticks
+from bsviz.render.scene import _lift, _lines_mesh, _text, _tick_text, _ticks, add_polyline
 
 PANE = "#f2f2f2"
 PANE_EDGE = "#c8c8c8"
@@ -171,18 +171,8 @@ def _draw_layer_3d(plotter, layer, frame: Frame3D) -> None:
     if isinstance(layer, Surface):
         _draw_surface(plotter, layer, frame)
     elif isinstance(layer, Polyline):
-        pts = frame.world(_lift(layer.points, 0.0))
-        if layer.closed:
-            pts = np.vstack([pts, pts[:1]])
-        lines = _dashes_px(pts, frame) if layer.dashed else [pts]
-        if lines:
-            plotter.add_mesh(
-                _lines_mesh(lines),
-                color=layer.color,
-                line_width=layer.width,
-                opacity=layer.opacity,
-                lighting=False,
-            )
+        points = frame.world(_lift(layer.points, 0.0))
+        add_polyline(plotter, layer, points, lambda p: _dashes_px(p, frame))
     elif isinstance(layer, Markers):
         pts = frame.world(_lift(layer.points, 0.0))
         lifted = frame.toward_camera(pts, 0.12)
