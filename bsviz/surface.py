@@ -47,23 +47,39 @@ def _fmt(x: float) -> str:
     return f"{x:g}"
 
 
+class DirectionError(BsvizError):
+    """A problem with one parametric direction: ``direction`` is "t", "u" or "v" and ``part``
+    is "degree" or "knots", so a caller can name its own key (e.g. ``knot_vector_u``)."""
+
+    def __init__(self, message: str, direction: str, part: str):
+        super().__init__(message)
+        self.direction, self.part = direction, part
+
+
 def _direction(name: str, knots, degree, n_control: int) -> tuple[np.ndarray, int]:
     """Validate one parametric direction; every message is prefixed with the direction."""
     try:
         p = check_degree(degree)
+    except BsvizError as err:
+        raise DirectionError(f"{name} direction: {err}", name, "degree") from None
+    try:
         T = validate_knots(knots, degree=p, n_control=n_control).copy()
     except BsvizError as err:
-        raise BsvizError(f"{name} direction: {err}") from None
+        raise DirectionError(f"{name} direction: {err}", name, "knots") from None
     if n_control < p + 1:
-        raise BsvizError(
+        raise DirectionError(
             f"{name} direction: degree {p} needs at least {p + 1} control points, got "
-            f"{n_control}; add control points or lower the degree"
+            f"{n_control}; add control points or lower the degree",
+            name,
+            "degree",
         )
     if not T[p] < T[n_control]:
-        raise BsvizError(
+        raise DirectionError(
             f"{name} direction: the knot vector has an empty parameter domain "
             f"[T_{p}, T_{n_control}] = [{_fmt(T[p])}, {_fmt(T[n_control])}]; "
-            "use an open knot vector such as {0 x (p+1), 1 x (p+1)}"
+            "use an open knot vector such as {0 x (p+1), 1 x (p+1)}",
+            name,
+            "knots",
         )
     return T, p
 

@@ -17,7 +17,7 @@ import numpy as np
 
 from bsviz.errors import BsvizError
 from bsviz.figure import Markers, Polyline, Scene, Surface, View3D
-from bsviz.surface import BSplineSurface
+from bsviz.surface import BSplineSurface, DirectionError
 
 __all__ = [
     "PATCH_COLORS",
@@ -150,12 +150,11 @@ def surfaces_from_config(config: dict) -> list[BSplineSurface]:
             )
         except BsvizError as exc:
             where = f"patch {k}: " if len(nets) > 1 else ""
-            text = str(exc)
             key = "coefficients"
-            for direction in ("t", "u"):
-                if text.startswith(f"{direction} direction") and "knot" in text:
-                    key = f"knot_vector_{direction}"
-            raise BsvizError(f"key '{key}': {where}{text}") from None
+            if isinstance(exc, DirectionError):
+                prefix = "knot_vector" if exc.part == "knots" else "degree"
+                key = f"{prefix}_{exc.direction}"
+            raise BsvizError(f"key '{key}': {where}{exc}") from None
     return patches
 
 
