@@ -19,8 +19,8 @@ import numpy as np
 from scipy.interpolate import BSpline
 
 from bsviz import basis_functions
-from bsviz.basis import basis_nonzero
-from bsviz.knots import open_uniform_knots
+from bsviz.geometry.basis import basis_nonzero
+from bsviz.geometry.knots import open_uniform_knots
 
 RUNS = 7
 
@@ -66,7 +66,7 @@ def main() -> None:
                     [
                         sys.executable,
                         "-m",
-                        "bsviz.cli",
+                        "bsviz.app.cli",
                         "build",
                         "hovey-1.*",
                         "--out",

@@ -4,7 +4,8 @@
    ``BSplineCurve.__call__`` against ``scipy.interpolate.BSpline.__call__``, parameters in
    increasing order (how curves are drawn) and in random order.
 2. Interpolation of 10,000 2-D points (cubic, chord-length parameters, averaged knots):
-   ``bsviz.fit.interpolate`` against ``scipy.interpolate.make_interp_spline`` given the same
+   ``bsviz.geometry.fit.interpolate`` against ``scipy.interpolate.make_interp_spline`` given the
+   same
    parameters and knots.
 
 Each time is the median of 9 runs. Run: ``.venv/bin/python benchmarks/bench_curve.py``.
@@ -17,9 +18,9 @@ import time
 import numpy as np
 from scipy.interpolate import BSpline, make_interp_spline
 
-from bsviz.curve import BSplineCurve
-from bsviz.fit import fit_knots, interpolate, sample_parameters
-from bsviz.knots import open_uniform_knots
+from bsviz.geometry.curve import BSplineCurve
+from bsviz.geometry.fit import fit_knots, interpolate, sample_parameters
+from bsviz.geometry.knots import open_uniform_knots
 
 RUNS = 9
 

@@ -24,8 +24,8 @@ import time  # noqa: E402
 import numpy as np  # noqa: E402
 from scipy.interpolate import BSpline, NdBSpline  # noqa: E402
 
-from bsviz.knots import open_uniform_knots  # noqa: E402
-from bsviz.surface import BSplineSurface  # noqa: E402
+from bsviz.geometry.knots import open_uniform_knots  # noqa: E402
+from bsviz.geometry.surface import BSplineSurface  # noqa: E402
 
 N_CONTROL = 20
 N_GRID = 200

@@ -3,14 +3,14 @@
 The mathematics (this package above ``bsviz.render``) imports numpy only.
 """
 
-from bsviz.basis import basis_functions, basis_nonzero, basis_table
-from bsviz.bezier import bernstein
-from bsviz.casteljau import bezier_curve, de_casteljau, subdivide
-from bsviz.curve import BSplineCurve
 from bsviz.errors import BsvizError
-from bsviz.fit import approximate, interpolate, sample_parameters, spline_approximation
-from bsviz.periodic import periodic_curve, periodic_modified_bezier_elements
-from bsviz.surface import BSplineSurface, BSplineVolume
+from bsviz.geometry.basis import basis_functions, basis_nonzero, basis_table
+from bsviz.geometry.bezier import bernstein
+from bsviz.geometry.casteljau import bezier_curve, de_casteljau, subdivide
+from bsviz.geometry.curve import BSplineCurve
+from bsviz.geometry.fit import approximate, interpolate, sample_parameters, spline_approximation
+from bsviz.geometry.periodic import periodic_curve, periodic_modified_bezier_elements
+from bsviz.geometry.surface import BSplineSurface, BSplineVolume
 
 __version__ = "0.1.0"
 

@@ -11,16 +11,27 @@ from __future__ import annotations
 
 import numpy as np
 
-from bsviz.basis import basis_functions
-from bsviz.casteljau import bezier_curve
-from bsviz.curve import BSplineCurve
-from bsviz.figure import Graph, Label, Markers, Panel, Polyline, Scene, Series, Source, View2D
-from bsviz.fit import spline_approximation
-from bsviz.knots import uniform_knots
-from bsviz.layout import normal_offsets, outward_offsets, subscript
-from bsviz.lessons import figure, load_json
-from bsviz.periodic import periodic_curve
-from bsviz.render import style
+from bsviz.figures import (
+    Graph,
+    Label,
+    Markers,
+    Panel,
+    Polyline,
+    Scene,
+    Series,
+    Source,
+    View2D,
+    figure,
+    load_json,
+    style,
+)
+from bsviz.figures.layout import normal_offsets, outward_offsets, subscript
+from bsviz.geometry.basis import basis_functions
+from bsviz.geometry.casteljau import bezier_curve
+from bsviz.geometry.curve import BSplineCurve
+from bsviz.geometry.fit import spline_approximation
+from bsviz.geometry.knots import uniform_knots
+from bsviz.geometry.periodic import periodic_curve
 
 SRC = "cao"
 PER_SPAN = 48  # curve samples per knot span
@@ -686,6 +697,6 @@ def fig_15():
 
 
 if __name__ == "__main__":
-    from bsviz.lessons import run_lesson_main
+    from bsviz.app.cli import run_lesson_main
 
     run_lesson_main(__file__)

@@ -8,11 +8,10 @@ from __future__ import annotations
 
 import numpy as np
 
-from bsviz.basis import basis_functions, basis_table
-from bsviz.bezier import bernstein
-from bsviz.figure import Diagram, Graph, Link, Node, Panel, Series, Source
-from bsviz.knots import validate_knots
-from bsviz.lessons import figure, load_json
+from bsviz.figures import Diagram, Graph, Link, Node, Panel, Series, Source, figure, load_json
+from bsviz.geometry.basis import basis_functions, basis_table
+from bsviz.geometry.bezier import bernstein
+from bsviz.geometry.knots import validate_knots
 
 UNIFORM = [0, 1, 2, 3, 4, 5, 6]  # Hovey eq. 1.7
 PER_SPAN = 32  # evaluation points per knot span, as in Hovey's plots
@@ -555,6 +554,6 @@ def fig_1_23():
 
 
 if __name__ == "__main__":
-    from bsviz.lessons import run_lesson_main
+    from bsviz.app.cli import run_lesson_main
 
     run_lesson_main(__file__)

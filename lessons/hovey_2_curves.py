@@ -8,13 +8,12 @@ from __future__ import annotations
 
 import numpy as np
 
-from bsviz.config import parse_config, read_points_csv
-from bsviz.curve_figures import config_content
-from bsviz.figure import Label, Polyline, Scene, Source, View2D
-from bsviz.layout import outward_offsets
-from bsviz.lessons import data_dir, figure, load_json
-from bsviz.periodic import periodic_modified_bezier_elements
-from bsviz.render.style import basis_color, basis_linestyle
+from bsviz.figures import Label, Polyline, Scene, Source, View2D, data_dir, figure, load_json
+from bsviz.figures.config import parse_config, read_points_csv
+from bsviz.figures.curves import config_content
+from bsviz.figures.layout import outward_offsets
+from bsviz.figures.style import basis_color, basis_linestyle
+from bsviz.geometry.periodic import periodic_modified_bezier_elements
 
 SRC = "hovey"
 
@@ -158,6 +157,6 @@ def fig_3_1():
 
 
 if __name__ == "__main__":
-    from bsviz.lessons import run_lesson_main
+    from bsviz.app.cli import run_lesson_main
 
     run_lesson_main(__file__)

@@ -3,7 +3,8 @@
 Every surface is S(t, u) = Σ_i Σ_j N_i^p(t) N_j^q(u) P_ij (Hovey eq. 5.8), sampled at 2^nbi
 evaluation intervals per knot span and drawn as a structured grid. Figures 5.1–5.4 read Hovey's
 ``view_bspline`` files ``data/hovey_5_N_table_5_2.json`` (Table 5.2); the shapes of §5.3 come
-from :mod:`bsviz.shapes`. 5.9 and 5.14 are animations: the PNG is the printed 2 × 5 flip-book,
+from :mod:`bsviz.geometry.shapes`. 5.9 and 5.14 are animations: the PNG is the printed 2 × 5
+flip-book,
 the GIF the movie (21 frames forward, then back, 100 ms each).
 Run on its own: ``python lessons/hovey_5_surfaces.py --out DIR``.
 """
@@ -12,9 +13,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from bsviz.figure import Animation, Graph, Panel, Scene, Series, Source, View3D
-from bsviz.lessons import figure, load_json, run_lesson_main
-from bsviz.shapes import (
+from bsviz.figures import Animation, Graph, Panel, Scene, Series, Source, View3D, figure, load_json
+from bsviz.figures.surfaces import patch_layers, surface_scene_from_config
+from bsviz.geometry.shapes import (
     bilinear_shape_function,
     half_cylinder_to_sphere,
     quad_to_tri,
@@ -25,7 +26,6 @@ from bsviz.shapes import (
     trilinear_cube,
     triquadratic_cube,
 )
-from bsviz.surface_figures import patch_layers, surface_scene_from_config
 
 FRAMES = 20  # morph intervals: 21 frames s = i/20 (hovey-5.9, 5.14)
 SHEET = list(range(0, 20, 2))  # the printed flip-book: frames 0, 2, ..., 18
@@ -291,4 +291,6 @@ def nurbs_circle():
 
 
 if __name__ == "__main__":
+    from bsviz.app.cli import run_lesson_main
+
     run_lesson_main(__file__)

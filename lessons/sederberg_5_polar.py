@@ -1,7 +1,9 @@
 """Sederberg, chapter 5 (B-spline curves, polar form): Figures 5.1–5.26.
 
-Every polar label is computed by :mod:`bsviz.blossom` (never typed); knot-interval figures use
-:mod:`bsviz.intervals`. Construction points keep one colour per level (``style.LEVEL_COLORS``) in
+Every polar label is computed by :mod:`bsviz.geometry.blossom` (never typed); knot-interval figures
+use
+:mod:`bsviz.geometry.intervals`. Construction points keep one colour per level
+(``style.LEVEL_COLORS``) in
 every figure, and the ratios the text states are written on the segments. Figures with a
 construction also declare a walk (``bsviz walk sederberg-5.6``). Coordinates are bsviz's choice
 (``data/sederberg_*.json``): the text gives knots and labels only.
@@ -14,7 +16,11 @@ from fractions import Fraction
 
 import numpy as np
 
-from bsviz.blossom import (
+from bsviz.figures import Panels, Source, Table, View2D, figure, load_json
+from bsviz.figures.layout import subscript
+from bsviz.figures.sketch import Sketch
+from bsviz.figures.style import CONTROL, CURVE, KNOT, LEVEL_COLORS
+from bsviz.geometry.blossom import (
     PolarLabel,
     bezier_labels,
     bezier_pieces,
@@ -29,10 +35,9 @@ from bsviz.blossom import (
     polar_value,
     with_dummy_knots,
 )
-from bsviz.casteljau import bezier_curve
-from bsviz.curve import BSplineCurve
-from bsviz.figure import Panels, Source, Table, View2D
-from bsviz.intervals import (
+from bsviz.geometry.casteljau import bezier_curve
+from bsviz.geometry.curve import BSplineCurve
+from bsviz.geometry.intervals import (
     KnotIntervals,
     curve_points,
     edge_division_points,
@@ -44,11 +49,7 @@ from bsviz.intervals import (
     split_interval,
     unwrap,
 )
-from bsviz.layout import subscript
-from bsviz.lessons import figure, load_json
-from bsviz.natural import curvature_comb, natural_cubic
-from bsviz.render.style import CONTROL, CURVE, KNOT, LEVEL_COLORS
-from bsviz.sketch import Sketch
+from bsviz.geometry.natural import curvature_comb, natural_cubic
 
 SIZE = (1000, None)  # height follows each view's aspect
 PANEL = (800, None)
@@ -1203,6 +1204,6 @@ def fig_5_26():
 
 
 if __name__ == "__main__":
-    from bsviz.lessons import run_lesson_main
+    from bsviz.app.cli import run_lesson_main
 
     run_lesson_main(__file__)

@@ -15,8 +15,8 @@ def built(tmp_path_factory):
     """
     import importlib.util
 
-    from bsviz.build import build_cli
-    from bsviz.lessons import all_figures
+    from bsviz.app.build import build_cli
+    from bsviz.app.lessons import all_figures
 
     out = tmp_path_factory.mktemp("figures")
     html = importlib.util.find_spec("trame_pyvista") is not None

@@ -7,8 +7,8 @@ from hypothesis import strategies as st
 from scipy.interpolate import BSpline
 
 from bsviz import basis_functions, basis_table, bernstein
-from bsviz.basis import basis_nonzero
 from bsviz.errors import BsvizError
+from bsviz.geometry.basis import basis_nonzero
 
 
 @st.composite

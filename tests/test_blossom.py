@@ -1,5 +1,5 @@
 """Polar form (Sederberg ch. 5): labels as the text prints them, and every construction
-reproduces the curve evaluated independently by Cox–de Boor (bsviz.basis)."""
+reproduces the curve evaluated independently by Cox–de Boor (bsviz.geometry.basis)."""
 
 from __future__ import annotations
 
@@ -11,9 +11,10 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from bsviz.basis import basis_functions
-from bsviz.bezier import bernstein
-from bsviz.blossom import (
+from bsviz.errors import BsvizError
+from bsviz.geometry.basis import basis_functions
+from bsviz.geometry.bezier import bernstein
+from bsviz.geometry.blossom import (
     PolarLabel,
     Symbol,
     bernstein_from_polynomial,
@@ -38,7 +39,6 @@ from bsviz.blossom import (
     with_dummy_knots,
     without_dummy_knots,
 )
-from bsviz.errors import BsvizError
 
 TOL = 1e-12
 SETTINGS = settings(max_examples=40, deadline=None)

@@ -15,7 +15,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from bsviz.lessons import all_figures
+from bsviz.app.lessons import all_figures
 
 CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
 if CHROMIUM is None and os.environ.get("BSVIZ_REQUIRE_BROWSER"):

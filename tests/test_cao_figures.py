@@ -4,9 +4,9 @@ import numpy as np
 import pytest
 from scipy.interpolate import BSpline
 
-from bsviz.figure import Graph, Scene
-from bsviz.fit import spline_approximation
-from bsviz.lessons import select
+from bsviz.app.lessons import select
+from bsviz.figures.description import Graph, Scene
+from bsviz.geometry.fit import spline_approximation
 
 
 def content(figure_id):

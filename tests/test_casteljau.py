@@ -3,9 +3,9 @@
 import numpy as np
 import pytest
 
-from bsviz.casteljau import bezier_curve, de_casteljau, subdivide
-from bsviz.curve import BSplineCurve
 from bsviz.errors import BsvizError
+from bsviz.geometry.casteljau import bezier_curve, de_casteljau, subdivide
+from bsviz.geometry.curve import BSplineCurve
 
 CUBIC = np.array([(0, 0), (0.6, 1.6), (2.1, 1.9), (3, 0)])  # hovey-2.1
 

@@ -13,7 +13,7 @@ ROOT = Path(__file__).resolve().parent.parent
 
 def bsviz(*args, cwd=None):
     return subprocess.run(
-        [sys.executable, "-m", "bsviz.cli", *args],
+        [sys.executable, "-m", "bsviz.app.cli", *args],
         capture_output=True,
         text=True,
         cwd=cwd,
@@ -114,8 +114,8 @@ def test_lesson_file_runs_on_its_own(tmp_path):
 
 
 def test_a_failing_figure_does_not_stop_the_others(tmp_path, monkeypatch):
-    from bsviz import build as build_mod
-    from bsviz.lessons import select
+    from bsviz.app import build as build_mod
+    from bsviz.app.lessons import select
 
     good, bad = select(["hovey-1.1", "hovey-1.2"])
 
@@ -131,7 +131,7 @@ def test_a_failing_figure_does_not_stop_the_others(tmp_path, monkeypatch):
 
 
 def test_interrupt_leaves_no_partial_file(tmp_path):
-    from bsviz.build import write_atomically
+    from bsviz.app.build import write_atomically
 
     def write(tmp):
         Path(tmp).write_bytes(b"half")
@@ -143,8 +143,8 @@ def test_interrupt_leaves_no_partial_file(tmp_path):
 
 
 def test_cache_rebuilds_only_what_changed(tmp_path):
-    from bsviz import build as build_mod
-    from bsviz.lessons import select
+    from bsviz.app import build as build_mod
+    from bsviz.app.lessons import select
 
     specs = select(["hovey-1.1", "hovey-1.2"])
     first = build_mod.build(specs, tmp_path, jobs=1)
@@ -159,8 +159,8 @@ def test_cache_rebuilds_only_what_changed(tmp_path):
 
 
 def test_cache_key_follows_the_lesson_source(tmp_path):
-    from bsviz.cache import figure_key
-    from bsviz.lessons import select
+    from bsviz.app.cache import figure_key
+    from bsviz.app.lessons import select
 
     (spec,) = select(["hovey-1.1"])
     copy = tmp_path / "lesson.py"

@@ -7,10 +7,10 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from scipy.interpolate import BSpline
 
-from bsviz.casteljau import de_casteljau
-from bsviz.curve import BSplineCurve
 from bsviz.errors import BsvizError
-from bsviz.knots import uniform_knots
+from bsviz.geometry.casteljau import de_casteljau
+from bsviz.geometry.curve import BSplineCurve
+from bsviz.geometry.knots import uniform_knots
 
 FAST = settings(max_examples=40, deadline=None)
 

@@ -8,10 +8,10 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from scipy.interpolate import make_interp_spline
 
-from bsviz._banded import solve_banded
-from bsviz.basis import basis_functions
 from bsviz.errors import BsvizError
-from bsviz.fit import (
+from bsviz.geometry.banded import solve_banded
+from bsviz.geometry.basis import basis_functions
+from bsviz.geometry.fit import (
     approximate,
     fit_knots,
     interpolate,

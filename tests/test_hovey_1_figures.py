@@ -4,8 +4,8 @@ import numpy as np
 import pytest
 
 from bsviz import basis_functions, bernstein
-from bsviz.figure import Diagram, Graph
-from bsviz.lessons import select
+from bsviz.app.lessons import select
+from bsviz.figures.description import Diagram, Graph
 
 
 def content(figure_id):

@@ -6,10 +6,10 @@ import numpy as np
 import pytest
 
 from bsviz import bernstein
-from bsviz.casteljau import de_casteljau
-from bsviz.curve_figures import moved_control_point
-from bsviz.fit import fit_knots, sample_parameters
-from bsviz.lessons import select
+from bsviz.app.lessons import select
+from bsviz.figures.curves import moved_control_point
+from bsviz.geometry.casteljau import de_casteljau
+from bsviz.geometry.fit import fit_knots, sample_parameters
 
 
 def content(fid):
@@ -85,7 +85,7 @@ def test_periodic_elements(fid, degree):
         else:  # degree 1: the sides of the closed polygon
             assert np.allclose(e.points[0], P[k]) and np.allclose(e.points[-1], P[(k + 1) % 8])
     if degree == 2:  # C1 joins: the derivative leaving element k equals the one entering k + 1
-        from bsviz.periodic import periodic_modified_bezier_elements
+        from bsviz.geometry.periodic import periodic_modified_bezier_elements
 
         parts = [element for _, element in periodic_modified_bezier_elements(P, 2)]
         h = 1e-6

@@ -5,10 +5,15 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from bsviz.figure import Animation, Markers, Polyline, Scene, Surface
-from bsviz.lessons import load_json, select
-from bsviz.shapes import TABLE_5_2_NET, half_cylinder_to_sphere_nets, square_to_triangle_net
-from bsviz.surface_figures import surface_scene_from_config
+from bsviz.app.lessons import select
+from bsviz.figures import load_json
+from bsviz.figures.description import Animation, Markers, Polyline, Scene, Surface
+from bsviz.figures.surfaces import surface_scene_from_config
+from bsviz.geometry.shapes import (
+    TABLE_5_2_NET,
+    half_cylinder_to_sphere_nets,
+    square_to_triangle_net,
+)
 
 
 def make(figure_id):
@@ -99,7 +104,7 @@ def test_morph_frames_start_and_end_nets():
 def test_gif_is_21_frames_forward_then_back_at_100_ms(tmp_path):
     from PIL import Image
 
-    from bsviz.build import build_one
+    from bsviz.app.build import build_one
 
     (spec,) = select(["hovey-5.9"])
     result = build_one(spec, tmp_path)
@@ -153,8 +158,8 @@ def test_movie_is_written_when_asked(tmp_path):
     pytest.importorskip("imageio_ffmpeg")
     import imageio.v3 as iio
 
-    from bsviz.build import build_one
-    from bsviz.lessons import select
+    from bsviz.app.build import build_one
+    from bsviz.app.lessons import select
 
     (spec,) = select(["hovey-5.9"])
     result = build_one(spec, tmp_path, extras=("movie",))

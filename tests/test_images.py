@@ -13,8 +13,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from bsviz.build import build_one
-from bsviz.lessons import all_figures, select
+from bsviz.app.build import build_one
+from bsviz.app.lessons import all_figures, select
 
 THRESHOLD = 20.0
 HERE = Path(__file__).parent

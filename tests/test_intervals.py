@@ -1,5 +1,5 @@
 """Knot intervals (Sederberg §5.12–5.13): each polygon rule agrees with the knot-vector
-algorithm of bsviz.blossom on the same curve."""
+algorithm of bsviz.geometry.blossom on the same curve."""
 
 from __future__ import annotations
 
@@ -8,8 +8,9 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from bsviz.basis import basis_functions
-from bsviz.blossom import (
+from bsviz.errors import BsvizError
+from bsviz.geometry.basis import basis_functions
+from bsviz.geometry.blossom import (
     bezier_pieces,
     control_point_labels,
     elevate_degree,
@@ -18,8 +19,7 @@ from bsviz.blossom import (
     polar_value,
     with_dummy_knots,
 )
-from bsviz.errors import BsvizError
-from bsviz.intervals import (
+from bsviz.geometry.intervals import (
     KnotIntervals,
     curve_points,
     edge_division_points,

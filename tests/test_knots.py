@@ -2,7 +2,7 @@ import numpy as np
 import pytest
 
 from bsviz.errors import BsvizError
-from bsviz.knots import (
+from bsviz.geometry.knots import (
     distinct_knots,
     greville_abscissae,
     multiplicity,

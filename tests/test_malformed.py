@@ -16,10 +16,10 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from bsviz import BSplineCurve, BSplineSurface, basis_functions
-from bsviz.cli import main
-from bsviz.config import parse_config, read_points_csv
+from bsviz.app.cli import main
 from bsviz.errors import BsvizError
-from bsviz.knots import validate_knots
+from bsviz.figures.config import parse_config, read_points_csv
+from bsviz.geometry.knots import validate_knots
 
 numbers = st.one_of(
     st.floats(allow_nan=True, allow_infinity=True, width=64),

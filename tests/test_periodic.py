@@ -3,9 +3,9 @@
 import numpy as np
 import pytest
 
-from bsviz.basis import basis_functions
 from bsviz.errors import BsvizError
-from bsviz.periodic import (
+from bsviz.geometry.basis import basis_functions
+from bsviz.geometry.periodic import (
     left_open_modified_quadratic_basis,
     periodic_curve,
     periodic_modified_bezier_elements,

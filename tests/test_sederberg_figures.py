@@ -8,7 +8,11 @@ from functools import cache
 import numpy as np
 import pytest
 
-from bsviz.blossom import (
+from bsviz.app.lessons import select
+from bsviz.figures import load_json
+from bsviz.figures.description import Label, Panels, Scene, Table
+from bsviz.figures.sketch import pixel_map, text_box
+from bsviz.geometry.blossom import (
     boehm_steps,
     control_point_labels,
     cubic_bezier_pieces,
@@ -18,10 +22,9 @@ from bsviz.blossom import (
     insert_knot_steps,
     with_dummy_knots,
 )
-from bsviz.casteljau import bezier_curve
-from bsviz.curve import BSplineCurve
-from bsviz.figure import Label, Panels, Scene, Table
-from bsviz.intervals import (
+from bsviz.geometry.casteljau import bezier_curve
+from bsviz.geometry.curve import BSplineCurve
+from bsviz.geometry.intervals import (
     KnotIntervals,
     curve_points,
     elevate_degree_intervals,
@@ -30,9 +33,7 @@ from bsviz.intervals import (
     knot_intervals,
     split_interval,
 )
-from bsviz.lessons import load_json, select
-from bsviz.natural import natural_cubic
-from bsviz.sketch import pixel_map, text_box
+from bsviz.geometry.natural import natural_cubic
 
 IDS = [f"sederberg-5.{n}" for n in range(1, 27)]
 
@@ -220,7 +221,7 @@ def test_5_8_double_knot_is_C1_and_degenerate_piece_is_a_point():
 def test_5_9_periodic_is_closed_and_C2():
     L = lesson()
     P, iv = L.periodic_data()
-    from bsviz.intervals import unwrap
+    from bsviz.geometry.intervals import unwrap
 
     s, Q = unwrap(P, iv)
     # First n control points repeated at the end; the knot intervals repeat with period N, so

@@ -4,7 +4,7 @@ The pages below were read from the PDF itself (the page whose text holds "Figure
 with pypdf, 2026-12-13); each is one more than the page number printed in the page's header.
 """
 
-from bsviz.lessons import all_figures
+from bsviz.app.lessons import all_figures
 
 HOVEY_PDF_PAGE = {
     "1.1": 10, "1.2": 11, "1.3": 15, "1.4": 16, "1.5": 17, "1.6": 18, "1.7": 20, "1.8": 21,

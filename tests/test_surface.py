@@ -8,9 +8,9 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 from scipy.interpolate import BSpline, NdBSpline
 
-from bsviz.basis import basis_functions
 from bsviz.errors import BsvizError
-from bsviz.shapes import (
+from bsviz.geometry.basis import basis_functions
+from bsviz.geometry.shapes import (
     TABLE_5_2_NET,
     bilinear_shape_function,
     half_cylinder_to_sphere,
@@ -27,7 +27,7 @@ from bsviz.shapes import (
     trilinear_cube,
     triquadratic_cube,
 )
-from bsviz.surface import (
+from bsviz.geometry.surface import (
     BSplineSurface,
     BSplineVolume,
     morph,

@@ -12,7 +12,7 @@ ROOT = Path(__file__).resolve().parent.parent
 
 def run(*args, cwd):
     return subprocess.run(
-        [sys.executable, "-m", "bsviz.cli", *args],
+        [sys.executable, "-m", "bsviz.app.cli", *args],
         capture_output=True,
         text=True,
         cwd=cwd,
@@ -107,7 +107,7 @@ def test_show_without_display(tmp_path):
 
     env = {k: v for k, v in os.environ.items() if k not in ("DISPLAY", "WAYLAND_DISPLAY")}
     proc = subprocess.run(
-        [sys.executable, "-m", "bsviz.cli", "show", "hovey-2.2"],
+        [sys.executable, "-m", "bsviz.app.cli", "show", "hovey-2.2"],
         capture_output=True,
         text=True,
         env=env,
@@ -118,8 +118,8 @@ def test_show_without_display(tmp_path):
 
 
 def test_csv_points(tmp_path):
-    from bsviz.config import read_points_csv
     from bsviz.errors import BsvizError
+    from bsviz.figures.config import read_points_csv
 
     assert read_points_csv(ROOT / "data" / "circle-points.csv").shape == (8, 2)
     bad = tmp_path / "b.csv"

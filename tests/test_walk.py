@@ -7,9 +7,9 @@ from pathlib import Path
 
 import pytest
 
-from bsviz.figure import Walk
-from bsviz.lessons import select
-from bsviz.walk import frame, walk_of, write_frames
+from bsviz.app.lessons import select
+from bsviz.app.walk import frame, walk_of, write_frames
+from bsviz.figures.description import Walk
 
 HERE = Path(__file__).parent
 BASELINE = HERE / "baseline" / "walk"
@@ -33,7 +33,7 @@ REGRESSION = "sederberg-5.6"  # its frames are image baselines
 def bsviz(*args):
     env = {k: v for k, v in os.environ.items() if k != "DISPLAY"}
     return subprocess.run(
-        [sys.executable, "-m", "bsviz.cli", *args],
+        [sys.executable, "-m", "bsviz.app.cli", *args],
         capture_output=True,
         text=True,
         timeout=300,
@@ -124,8 +124,8 @@ def test_walk_frames_match_baselines(tmp_path):
 
 
 def test_window_keys_step_forward_and_back_offscreen():
+    from bsviz.app.walk import WalkView
     from bsviz.render.scene import make_plotter
-    from bsviz.walk import WalkView
 
     (spec,) = select(["sederberg-5.6"])
     walk = walk_of(spec)

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from bsviz.figure import Animation, Diagram, Graph, Panels, Scene, Table
+from bsviz.figures.description import Animation, Diagram, Graph, Panels, Scene, Table
 
 
 def render_png(content, path: str | Path) -> None:

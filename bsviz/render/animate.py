@@ -1,8 +1,9 @@
 """Animations: the flip-book sheet (PNG), the movie as GIF, and optionally MP4.
 
-Each distinct frame of an :class:`~bsviz.figure.Animation` is rendered once (offscreen, the
+Each distinct frame of an :class:`~bsviz.figures.description.Animation` is rendered once
+(offscreen, the
 scene's fixed window) and kept on the object, so the sheet, the GIF and the MP4 of one build
-share the renders. Files are written through :func:`bsviz.build.write_atomically`.
+share the renders. Files are written through :func:`bsviz.files.write_atomically`.
 
 GIF: frames in ``sequence`` order, ``duration_ms`` each, ``loop`` (0 = forever). GIF encoders
 (Pillow's too) store two identical consecutive frames as one frame of twice the duration, so a
@@ -17,7 +18,7 @@ from pathlib import Path
 import numpy as np
 
 from bsviz.errors import BsvizError
-from bsviz.figure import Animation
+from bsviz.figures.description import Animation
 
 SHEET_GAP = 6  # pixels between flip-book panels (the page shows thin gaps)
 
@@ -109,7 +110,7 @@ def render_mp4(animation: Animation, path, fps: float | None = None) -> None:
 
 def write_animation_files(animation: Animation, png_path, movie: bool = False) -> list[Path]:
     """Beside the sheet ``png_path``: the GIF (its .gif sibling) and, if asked, the .mp4."""
-    from bsviz.build import write_atomically
+    from bsviz.files import write_atomically
 
     png_path = Path(png_path)
     written = []

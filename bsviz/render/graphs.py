@@ -15,8 +15,8 @@ from matplotlib.backends.backend_agg import FigureCanvasAgg  # noqa: E402
 from matplotlib.figure import Figure  # noqa: E402
 from matplotlib.patches import FancyArrowPatch  # noqa: E402
 
-from bsviz.figure import Diagram, Graph, Panel, Series  # noqa: E402
-from bsviz.render import style  # noqa: E402
+from bsviz.figures import style  # noqa: E402
+from bsviz.figures.description import Diagram, Graph, Panel, Series  # noqa: E402
 
 
 def _save(fig: Figure, path) -> None:
@@ -223,7 +223,8 @@ def render_diagram(diagram: Diagram, path) -> None:
 
 
 def render_table(table, path) -> None:
-    """Draw a :class:`~bsviz.figure.Table` as a ruled grid of text (header row shaded)."""
+    """Draw a :class:`~bsviz.figures.description.Table` as a ruled grid of text (header row
+    shaded)."""
     ncols = len(table.header)
     nrows = len(table.rows)
     widths = [

@@ -10,7 +10,7 @@ import importlib.util
 from pathlib import Path
 
 from bsviz.errors import BsvizError
-from bsviz.figure import Scene, View3D
+from bsviz.figures.description import Scene, View3D
 
 
 def check_html_support() -> None:
@@ -26,7 +26,7 @@ def has_page(content) -> bool:
 
 def write_page(content: Scene, path: Path) -> None:
     """Write the interactive page of a 3-D scene to ``path``, atomically."""
-    from bsviz.build import write_atomically
+    from bsviz.files import write_atomically
     from bsviz.render.scene import draw_scene, make_plotter
 
     check_html_support()

@@ -10,9 +10,9 @@ import os
 
 import numpy as np
 
-from bsviz.curve_figures import moved_control_point
 from bsviz.errors import BsvizError
-from bsviz.figure import Scene, View2D
+from bsviz.figures.curves import moved_control_point
+from bsviz.figures.description import Scene, View2D
 
 
 def has_display() -> bool:

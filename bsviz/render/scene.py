@@ -1,4 +1,4 @@
-"""PyVista offscreen rendering of :class:`~bsviz.figure.Scene` descriptions.
+"""PyVista offscreen rendering of :class:`~bsviz.figures.description.Scene` descriptions.
 
 Plane scenes use a parallel camera looking down −z whose window is computed from the view's data
 limits, so a data point's pixel is known exactly: markers are circles of a fixed pixel radius,
@@ -10,155 +10,65 @@ ever reset from data bounds. 3-D scenes are drawn by :mod:`bsviz.render.scene3d`
 from __future__ import annotations
 
 import os
-from pathlib import Path
 
 if not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
     # no display: go straight to EGL instead of failing on X first (live windows need X)
     os.environ.setdefault("VTK_DEFAULT_OPENGL_WINDOW", "vtkEGLRenderWindow")
 
-import matplotlib  # noqa: E402
 import numpy as np  # noqa: E402
 import pyvista as pv  # noqa: E402
 
-from bsviz.figure import Label, Markers, Polyline, Scene, View2D  # noqa: E402
-from bsviz.layout import MARGIN, Frame2D  # noqa: E402, F401
-from bsviz.render import style  # noqa: E402
-
-pv.OFF_SCREEN = True
-FONT_FILE = str(Path(matplotlib.get_data_path()) / "fonts" / "ttf" / "DejaVuSans.ttf")
-
-
-def make_plotter(size, off_screen: bool = True) -> pv.Plotter:
-    """A plotter with the one fixed anti-aliasing setting and a white background."""
-    theme = pv.themes.DocumentTheme()
-    theme.multi_samples = style.MULTI_SAMPLES
-    theme.anti_aliasing = None
-    theme.lighting = True
-    plotter = pv.Plotter(off_screen=off_screen, window_size=list(size), theme=theme)
-    plotter.set_background("white")
-    return plotter
-
-
-def _lift(points: np.ndarray, z: float) -> np.ndarray:
-    p = np.asarray(points, dtype=float)
-    if p.shape[1] == 3:
-        return p
-    return np.column_stack([p, np.full(len(p), z)])
-
-
-def _dashes(points: np.ndarray, dash: float, gap: float) -> list[np.ndarray]:
-    """Split a polyline into dashes of length ``dash`` separated by ``gap`` (data units)."""
-    seg = np.diff(points, axis=0)
-    lengths = np.linalg.norm(seg, axis=1)
-    s = np.concatenate([[0.0], np.cumsum(lengths)])
-    if s[-1] == 0:
-        return []
-    out = []
-    start = 0.0
-    while start < s[-1]:
-        stop = min(start + dash, s[-1])
-        ts = np.concatenate([[start], s[(s > start) & (s < stop)], [stop]])
-        pts = np.column_stack([np.interp(ts, s, points[:, k]) for k in range(points.shape[1])])
-        out.append(pts)
-        start = stop + gap
-    return out
-
-
-def _lines_mesh(polylines: list[np.ndarray]) -> pv.PolyData:
-    pts = np.concatenate(polylines)
-    cells = []
-    k = 0
-    for pl in polylines:
-        cells.append(np.concatenate([[len(pl)], np.arange(k, k + len(pl))]))
-        k += len(pl)
-    return pv.PolyData(pts, lines=np.concatenate(cells))
-
-
-def _text(plotter, text, px, py, size, color, halign="center", valign="center", angle=0.0):
-    actor = plotter.add_text(
-        text, position=(px, py), font_size=size, color=color, font_file=FONT_FILE
-    )
-    prop = actor.GetTextProperty()
-    {
-        "center": prop.SetJustificationToCentered,
-        "left": prop.SetJustificationToLeft,
-        "right": prop.SetJustificationToRight,
-    }[halign]()
-    {
-        "center": prop.SetVerticalJustificationToCentered,
-        "bottom": prop.SetVerticalJustificationToBottom,
-        "top": prop.SetVerticalJustificationToTop,
-    }[valign]()
-    prop.SetOrientation(angle)
-    actor.SetPosition(px, py)
-    return actor
-
-
-def _ticks(lim, ticks):
-    if ticks is not None:
-        return [t for t in ticks if lim[0] - 1e-9 <= t <= lim[1] + 1e-9]
-    return list(matplotlib.ticker.MaxNLocator(7).tick_values(*lim))
-
-
-def _tick_text(v: float) -> str:
-    return f"{v:g}" if abs(v) >= 1e-12 else "0"
+from bsviz.figures import style  # noqa: E402
+from bsviz.figures.description import Label, Markers, Polyline, Scene, View2D  # noqa: E402
+from bsviz.figures.layout import MARGIN, Frame2D  # noqa: E402, F401
+from bsviz.render.primitives import (  # noqa: E402
+    add_polyline,
+    dashes,
+    lift,
+    lines_mesh,
+    make_plotter,
+    ring,
+    screen_text,
+    tick_text,
+    ticks,
+)
 
 
 def _draw_axes_2d(plotter, frame: Frame2D, view: View2D) -> None:
-    xs = [t for t in _ticks(view.xlim, view.xticks) if view.xlim[0] <= t <= view.xlim[1]]
-    ys = [t for t in _ticks(view.ylim, view.yticks) if view.ylim[0] <= t <= view.ylim[1]]
+    xs = [t for t in ticks(view.xlim, view.xticks) if view.xlim[0] <= t <= view.xlim[1]]
+    ys = [t for t in ticks(view.ylim, view.yticks) if view.ylim[0] <= t <= view.ylim[1]]
     x0, x1 = view.xlim
     y0, y1 = view.ylim
     grid = [np.array([[x, y0, -1], [x, y1, -1]]) for x in xs]
     grid += [np.array([[x0, y, -1], [x1, y, -1]]) for y in ys]
     if grid:
-        plotter.add_mesh(_lines_mesh(grid), color=style.GRID, line_width=1)
+        plotter.add_mesh(lines_mesh(grid), color=style.GRID, line_width=1)
     box = np.array([[x0, y0, 0.5], [x1, y0, 0.5], [x1, y1, 0.5], [x0, y1, 0.5], [x0, y0, 0.5]])
     tick = 7 * frame.scale
     marks = [np.array([[x, y0, 0.5], [x, y0 - tick, 0.5]]) for x in xs]
     marks += [np.array([[x0, y, 0.5], [x0 - tick, y, 0.5]]) for y in ys]
-    plotter.add_mesh(_lines_mesh([box, *marks]), color="#303030", line_width=1.5)
+    plotter.add_mesh(lines_mesh([box, *marks]), color="#303030", line_width=1.5)
     fs = 13
     for x in xs:
         px, py = frame.to_px(x, y0)
-        _text(plotter, _tick_text(x), px, py - 12, fs, "#202020", valign="top")
+        screen_text(plotter, tick_text(x), px, py - 12, fs, "#202020", valign="top")
     for y in ys:
         px, py = frame.to_px(x0, y)
-        _text(plotter, _tick_text(y), px - 12, py, fs, "#202020", halign="right")
+        screen_text(plotter, tick_text(y), px - 12, py, fs, "#202020", halign="right")
     cx, _ = frame.to_px(sum(view.xlim) / 2, y0)
-    _text(plotter, view.xlabel, cx, frame.y0 - 45, 15, "#202020", valign="top")
+    screen_text(plotter, view.xlabel, cx, frame.y0 - 45, 15, "#202020", valign="top")
     _, cy = frame.to_px(x0, sum(view.ylim) / 2)
-    _text(plotter, view.ylabel, frame.x0 - 62, cy, 15, "#202020", angle=90)
-
-
-def _ring(center, radius, inner, n=40) -> pv.PolyData:
-    return pv.Disc(center=center, inner=inner, outer=radius, normal=(0, 0, 1), r_res=1, c_res=n)
-
-
-def add_polyline(plotter, layer: Polyline, points: np.ndarray, dashes) -> None:
-    """Draw ``layer`` through ``points`` (world coordinates): closed if asked, and split by
-    ``dashes(points)`` into dashes of fixed pixel length when the layer is dashed."""
-    if layer.closed:
-        points = np.vstack([points, points[:1]])
-    lines = dashes(points) if layer.dashed else [points]
-    if lines:
-        plotter.add_mesh(
-            _lines_mesh(lines),
-            color=layer.color,
-            line_width=layer.width,
-            opacity=layer.opacity,
-            lighting=False,
-        )
+    screen_text(plotter, view.ylabel, frame.x0 - 62, cy, 15, "#202020", angle=90)
 
 
 def _draw_layer_2d(plotter, frame: Frame2D, layer, z: float) -> None:
     s = frame.scale
     if isinstance(layer, Polyline):
-        add_polyline(plotter, layer, _lift(layer.points, z), lambda p: _dashes(p, 10 * s, 6 * s))
+        add_polyline(plotter, layer, lift(layer.points, z), lambda p: dashes(p, 10 * s, 6 * s))
     elif isinstance(layer, Markers):
         r = layer.size / 2 * s
         inner = r - 2.2 * s if layer.hollow else 0.0
-        discs = [_ring(tuple(p), r, inner) for p in _lift(layer.points, z)]
+        discs = [ring(tuple(p), r, inner) for p in lift(layer.points, z)]
         plotter.add_mesh(pv.merge(discs), color=layer.color, lighting=False, opacity=layer.opacity)
     elif isinstance(layer, Label):
         px, py = frame.to_px(float(layer.position[0]), float(layer.position[1]))
@@ -166,9 +76,9 @@ def _draw_layer_2d(plotter, frame: Frame2D, layer, z: float) -> None:
         if layer.circled or layer.boxed:
             center = (*frame.to_data(px, py), z)
             r = (layer.size * 0.95) * s
-            plotter.add_mesh(_ring(center, r, 0.0), color="white", lighting=False)
-            plotter.add_mesh(_ring(center, r, r - 2 * s), color=layer.color, lighting=False)
-        _text(plotter, layer.text, px, py, layer.size, layer.color)
+            plotter.add_mesh(ring(center, r, 0.0), color="white", lighting=False)
+            plotter.add_mesh(ring(center, r, r - 2 * s), color=layer.color, lighting=False)
+        screen_text(plotter, layer.text, px, py, layer.size, layer.color)
 
 
 def _set_camera_2d(plotter, frame: Frame2D) -> None:
@@ -199,12 +109,12 @@ def _draw_legend(plotter, scene: Scene) -> None:
 def _placed_labels(scene: Scene, frame: Frame2D) -> list:
     """The scene's layers with every label moved apart from the others and into the plot box.
 
-    Labels never overlap each other (:func:`bsviz.layout.spread_labels`) and never leave the
+    Labels never overlap each other (:func:`bsviz.figures.layout.spread_labels`) and never leave the
     plot rectangle, whatever offsets the figure asked for.
     """
     import dataclasses
 
-    from bsviz.layout import spread_labels
+    from bsviz.figures.layout import spread_labels
 
     layers = list(scene.layers)
     index = [k for k, layer in enumerate(layers) if isinstance(layer, Label)]
@@ -235,7 +145,7 @@ def render_scene_2d(scene: Scene, plotter: pv.Plotter) -> Frame2D:
     for k, layer in enumerate(_placed_labels(scene, frame)):
         _draw_layer_2d(plotter, frame, layer, z=1.0 + 0.05 * k)
     if scene.title:
-        _text(plotter, scene.title, scene.size[0] / 2, scene.size[1] - 30, 18, "#202020")
+        screen_text(plotter, scene.title, scene.size[0] / 2, scene.size[1] - 30, 18, "#202020")
     if scene.legend:
         _draw_legend(plotter, scene)
     _set_camera_2d(plotter, frame)

@@ -21,10 +21,10 @@ from __future__ import annotations
 import numpy as np
 import pyvista as pv
 
-from bsviz.figure import Label, Markers, Polyline, Scene, Surface, View3D
-from bsviz.layout import spread_labels
-from bsviz.render import style
-from bsviz.render.scene import _lift, _lines_mesh, _text, _tick_text, _ticks, add_polyline
+from bsviz.figures import style
+from bsviz.figures.description import Label, Markers, Polyline, Scene, Surface, View3D
+from bsviz.figures.layout import spread_labels
+from bsviz.render.primitives import add_polyline, lift, lines_mesh, screen_text, tick_text, ticks
 
 PANE = "#f2f2f2"
 PANE_EDGE = "#c8c8c8"
@@ -154,7 +154,7 @@ def _draw_surface(plotter, layer: Surface, frame: Frame3D) -> None:
     if layer.isolines:
         lines = [P[i, :, :] for i in range(P.shape[0])] + [P[:, j, :] for j in range(P.shape[1])]
         plotter.add_mesh(
-            _lines_mesh(lines), color="white", line_width=1, opacity=0.45, lighting=False
+            lines_mesh(lines), color="white", line_width=1, opacity=0.45, lighting=False
         )
     if layer.points_shown:
         pts = P.reshape(-1, 3)
@@ -171,10 +171,10 @@ def _draw_layer_3d(plotter, layer, frame: Frame3D) -> None:
     if isinstance(layer, Surface):
         _draw_surface(plotter, layer, frame)
     elif isinstance(layer, Polyline):
-        points = frame.world(_lift(layer.points, 0.0))
+        points = frame.world(lift(layer.points, 0.0))
         add_polyline(plotter, layer, points, lambda p: _dashes_px(p, frame))
     elif isinstance(layer, Markers):
-        pts = frame.world(_lift(layer.points, 0.0))
+        pts = frame.world(lift(layer.points, 0.0))
         lifted = frame.toward_camera(pts, 0.12)
         px = frame.pixel(lifted)
         r = layer.size / 2 * px
@@ -186,18 +186,18 @@ def _draw_layer_3d(plotter, layer, frame: Frame3D) -> None:
             lighting=False,
         )
     elif isinstance(layer, Label):
-        world = frame.world(_lift(np.atleast_2d(layer.position), 0.0))[0]
+        world = frame.world(lift(np.atleast_2d(layer.position), 0.0))[0]
         x, y = _to_display(plotter, world)
-        _text(
+        screen_text(
             plotter, layer.text, x + layer.offset[0], y + layer.offset[1], layer.size, layer.color
         )
 
 
 def _axis_ticks(view: View3D):
     return (
-        _ticks(view.xlim, view.xticks),
-        _ticks(view.ylim, view.yticks),
-        _ticks(view.zlim, view.zticks),
+        ticks(view.xlim, view.xticks),
+        ticks(view.ylim, view.yticks),
+        ticks(view.zlim, view.zticks),
     )
 
 
@@ -232,9 +232,9 @@ def _draw_axes_3d(plotter, frame: Frame3D) -> None:
     faces = np.concatenate([[4, 4 * k, 4 * k + 1, 4 * k + 2, 4 * k + 3] for k in range(3)])
     plotter.add_mesh(pv.PolyData(np.concatenate(panes), faces=faces), color=PANE, lighting=False)
     edges = [np.vstack([c, c[:1]]) for c in panes]
-    plotter.add_mesh(_lines_mesh(edges), color=PANE_EDGE, line_width=1, lighting=False)
+    plotter.add_mesh(lines_mesh(edges), color=PANE_EDGE, line_width=1, lighting=False)
     if grid:
-        plotter.add_mesh(_lines_mesh(grid), color=GRID_3D, line_width=1, lighting=False)
+        plotter.add_mesh(lines_mesh(grid), color=GRID_3D, line_width=1, lighting=False)
 
     frame.apply(plotter)
     center_px = np.array(_to_display(plotter, frame.center))
@@ -281,12 +281,12 @@ def _draw_axes_3d(plotter, frame: Frame3D) -> None:
             p[k] = w
             tick_marks.append(np.array([p - 3 * px * outward, p + 6 * px * outward]))
             x, y = _to_display(plotter, p)
-            labels.append((_tick_text(v), x + 20 * out[0], y + 20 * out[1], TICK_FONT))
+            labels.append((tick_text(v), x + 20 * out[0], y + 20 * out[1], TICK_FONT))
         labels.append((names[k], mid_px[0] + 44 * out[0], mid_px[1] + 44 * out[1], TITLE_FONT))
     if axis_lines:
-        plotter.add_mesh(_lines_mesh(axis_lines), color=AXIS, line_width=1.2, lighting=False)
+        plotter.add_mesh(lines_mesh(axis_lines), color=AXIS, line_width=1.2, lighting=False)
     if tick_marks:
-        plotter.add_mesh(_lines_mesh(tick_marks), color=AXIS, line_width=1.2, lighting=False)
+        plotter.add_mesh(lines_mesh(tick_marks), color=AXIS, line_width=1.2, lighting=False)
     ticks_at = [(x, y) for text, x, y, fs in labels if fs == TICK_FONT]
     moved = spread_labels(ticks_at, [(0.0, 0.0)] * len(ticks_at), min_gap=20.0)
     k = 0
@@ -294,7 +294,7 @@ def _draw_axes_3d(plotter, frame: Frame3D) -> None:
         if fs == TICK_FONT:
             x, y = x + moved[k][0], y + moved[k][1]
             k += 1
-        _text(plotter, text, x, y, fs, style.TEXT)
+        screen_text(plotter, text, x, y, fs, style.TEXT)
 
 
 def render_scene_3d(scene: Scene, plotter: pv.Plotter) -> Frame3D:
@@ -306,6 +306,6 @@ def render_scene_3d(scene: Scene, plotter: pv.Plotter) -> Frame3D:
     for layer in scene.layers:
         _draw_layer_3d(plotter, layer, frame)
     if scene.title:
-        _text(plotter, scene.title, scene.size[0] / 2, scene.size[1] - 30, 18, style.TEXT)
+        screen_text(plotter, scene.title, scene.size[0] / 2, scene.size[1] - 30, 18, style.TEXT)
     frame.apply(plotter)
     return frame

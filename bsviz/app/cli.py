@@ -51,7 +51,7 @@ def list_figures(
     as_json: bool = typer.Option(False, "--json", help="Print JSON instead of a table."),
 ) -> None:
     """List figures: id, title, lesson and source."""
-    from bsviz.lessons import select
+    from bsviz.app.lessons import select
 
     figures = select(patterns or [])
     if as_json:
@@ -97,7 +97,7 @@ def build(
     ),
 ) -> None:
     """Build figures into OUT/<id>.png (animations also as OUT/<id>.gif)."""
-    from bsviz.build import build_cli
+    from bsviz.app.build import build_cli
 
     raise typer.Exit(
         build_cli(patterns or [], out, jobs, movie=movie, force=force, html=html, walks=walks)
@@ -119,8 +119,8 @@ def walk(
     """
     from rich.console import Console
 
-    from bsviz.lessons import select
-    from bsviz.walk import show_live, walk_of, write_frames
+    from bsviz.app.lessons import select
+    from bsviz.app.walk import show_live, walk_of, write_frames
 
     specs = select([figure_id])
     if len(specs) != 1:
@@ -144,9 +144,9 @@ def view(
     """Render a figure from a JSON file of Hovey's view_bspline tool."""
     from pathlib import Path
 
-    from bsviz.build import write_atomically
-    from bsviz.config import read_config
-    from bsviz.curve_figures import config_content
+    from bsviz.figures.config import read_config
+    from bsviz.figures.curves import config_content
+    from bsviz.files import write_atomically
     from bsviz.render import render_png
 
     cfg = read_config(file)
@@ -170,7 +170,7 @@ def show(
     figure_id: str = typer.Argument(..., help="A figure id, e.g. hovey-2.2."),
 ) -> None:
     """Open a figure in a window whose control points can be dragged (needs a display)."""
-    from bsviz.lessons import select
+    from bsviz.app.lessons import select
     from bsviz.render.live import show as show_scene
 
     (spec,) = select([figure_id])[:1]
@@ -183,7 +183,7 @@ def doctor() -> None:
     from rich.console import Console
     from rich.table import Table
 
-    from bsviz.doctor import FIX, checks
+    from bsviz.app.doctor import FIX, checks
 
     rows = checks()
     table = Table("check", "finding", "")
@@ -218,3 +218,20 @@ def main(argv: list[str] | None = None) -> None:
 
 if __name__ == "__main__":
     main()
+
+
+def run_lesson_main(path: str) -> None:
+    """``python lessons/<lesson>.py [--out DIR] [ID ...]``: build that lesson's figures."""
+    import argparse
+    from pathlib import Path
+
+    from bsviz.app.build import build_cli
+    from bsviz.app.lessons import load_lesson
+
+    parser = argparse.ArgumentParser(description=f"Build the figures of lesson {Path(path).stem}")
+    parser.add_argument("ids", nargs="*", help="figure ids or patterns (default: all)")
+    parser.add_argument("--out", default="out", help="output folder (default: out)")
+    parser.add_argument("--jobs", type=int, default=1)
+    args = parser.parse_args()
+    figures = load_lesson(Path(path).resolve())
+    raise SystemExit(build_cli(args.ids, args.out, args.jobs, figures=figures))

@@ -16,7 +16,8 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from bsviz.errors import BsvizError
-from bsviz.figure import FigureSpec
+from bsviz.figures.description import FigureSpec
+from bsviz.files import prepare_out_dir, write_atomically
 
 
 @dataclass
@@ -27,31 +28,6 @@ class Result:
     path: str | None = None
     error: str | None = None
     cached: bool = False
-
-
-def prepare_out_dir(out) -> Path:
-    """Create the output folder, or raise a one-line error if it cannot be written."""
-    out = Path(out)
-    try:
-        out.mkdir(parents=True, exist_ok=True)
-    except OSError as exc:
-        raise BsvizError(
-            f"cannot create output folder {out}: {exc.strerror}; choose another with --out"
-        ) from None
-    if not os.access(out, os.W_OK | os.X_OK):
-        raise BsvizError(f"cannot write to output folder {out}; choose another with --out")
-    return out
-
-
-def write_atomically(path: Path, write) -> None:
-    """Call ``write(tmp)`` on a temporary file beside ``path``, then rename it into place."""
-    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp{path.suffix}")
-    try:
-        write(tmp)
-        os.replace(tmp, path)
-    finally:
-        if tmp.exists():
-            tmp.unlink()
 
 
 def build_one(spec: FigureSpec, out: Path, extras=()) -> Result:
@@ -69,7 +45,7 @@ def build_one(spec: FigureSpec, out: Path, extras=()) -> Result:
         write_atomically(path, lambda tmp: render_png(content, tmp))
         write_extras(content, path, extras)
         if "walks" in extras and spec.steps is not None:
-            from bsviz.walk import write_frames
+            from bsviz.app.walk import write_frames
 
             write_frames(spec, out)
     except Exception as exc:  # a failing figure is reported, the others go on
@@ -79,7 +55,7 @@ def build_one(spec: FigureSpec, out: Path, extras=()) -> Result:
 
 
 def _build_in_worker(lesson_path: str, figure_id: str, out: str, extras=()) -> Result:
-    from bsviz.lessons import load_lesson
+    from bsviz.app.lessons import load_lesson
 
     spec = next(s for s in load_lesson(Path(lesson_path)) if s.id == figure_id)
     return build_one(spec, Path(out), extras)
@@ -102,9 +78,9 @@ def build(
     """Build ``specs`` into ``out`` with ``jobs`` processes; ``on_done(result)`` after each.
 
     Figures whose inputs are unchanged since the last build into ``out`` are skipped (see
-    :mod:`bsviz.cache`) unless ``force``.
+    :mod:`bsviz.app.cache`) unless ``force``.
     """
-    from bsviz import cache
+    from bsviz.app import cache
 
     out = prepare_out_dir(out)
     entries = {} if force else cache.load(out)
@@ -171,7 +147,7 @@ def build_cli(
     from rich.console import Console
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn
 
-    from bsviz.lessons import select
+    from bsviz.app.lessons import select
 
     console = Console(stderr=True)
     try:
@@ -205,8 +181,8 @@ def build_cli(
 
             results = build(specs, out, jobs, on_done=done, extras=extras, force=force)
         if gallery and figures is None:
-            from bsviz.gallery import write_gallery
-            from bsviz.lessons import all_figures
+            from bsviz.app.gallery import write_gallery
+            from bsviz.app.lessons import all_figures
 
             write_gallery(list(all_figures()), out)
     except BsvizError as exc:

@@ -7,7 +7,7 @@ P(t_i, ..., t_{i+n−1}) (§5.1, rule 2). Python lists are 0-based, so ``control
 P(knots[i], ..., knots[i+n−1]). The curve is defined over [knots[n−1], knots[m−n]] and each
 non-empty span [knots[k], knots[k+1]] with n−1 ≤ k ≤ m−n−1 carries one Bézier segment.
 :func:`with_dummy_knots` and :func:`without_dummy_knots` convert to and from the full knot vector
-(one extra knot at each end) used by Hovey, scipy and :func:`bsviz.basis.basis_functions`.
+(one extra knot at each end) used by Hovey, scipy and :func:`bsviz.geometry.basis.basis_functions`.
 
 Everything is computed from the four rules of §5.1: Bézier labelling (rule 1), B-spline
 labelling (rule 2), symmetry (rule 3) and the affine map (rule 4). A *segment* (span) is chosen
@@ -24,7 +24,7 @@ from math import comb
 import numpy as np
 
 from bsviz.errors import BsvizError
-from bsviz.knots import check_degree, greville_abscissae, validate_knots
+from bsviz.geometry.knots import check_degree, greville_abscissae, validate_knots
 
 __all__ = [
     "Symbol",

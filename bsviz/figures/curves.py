@@ -2,21 +2,22 @@
 
 Hovey's conventions (ch. 2): the curve navy, the control polygon red and dashed with hollow
 points, each distinct knot a hollow dark-cyan circle on the curve labelled T_i with the index of
-its first occurrence. No drawing imports: this builds :class:`~bsviz.figure.Scene` data.
+its first occurrence. No drawing imports: this builds :class:`~bsviz.figures.description.Scene`
+data.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
-from bsviz.basis import basis_functions
-from bsviz.config import ViewConfig
-from bsviz.curve import BSplineCurve
 from bsviz.errors import BsvizError
-from bsviz.figure import Graph, Label, Markers, Panel, Polyline, Scene, Series, View2D
-from bsviz.fit import interpolate
-from bsviz.knots import distinct_knots, nonempty_spans
-from bsviz.layout import normal_offsets, outward_offsets, subscript
+from bsviz.figures.config import ViewConfig
+from bsviz.figures.description import Graph, Label, Markers, Panel, Polyline, Scene, Series, View2D
+from bsviz.figures.layout import normal_offsets, outward_offsets, subscript
+from bsviz.geometry.basis import basis_functions
+from bsviz.geometry.curve import BSplineCurve
+from bsviz.geometry.fit import interpolate
+from bsviz.geometry.knots import distinct_knots, nonempty_spans
 
 CURVE = "navy"
 CONTROL = "red"
@@ -171,7 +172,7 @@ def config_content(cfg: ViewConfig):
     if cfg.kind == "curvefit":
         return curvefit_scene(cfg.samples, cfg.degree, cfg.time_method, **view)
     if cfg.kind == "surface":
-        from bsviz.surface_figures import surface_scene_from_config
+        from bsviz.figures.surfaces import surface_scene_from_config
 
         try:
             return surface_scene_from_config(cfg.raw)

@@ -3,7 +3,7 @@
 A knot interval is the difference of two consecutive knots, the parameter length of one curve
 segment (§5.12). For odd degree n = 2m + 1 the interval d_i sits on the polygon edge P_i–P_{i+1};
 for even degree n = 2m on the control point P_i. In Sederberg's knot vector (no dummy end knots,
-see :mod:`bsviz.blossom`) with knots t_0, t_1, ... (0-based) this means
+see :mod:`bsviz.geometry.blossom`) with knots t_0, t_1, ... (0-based) this means
 
 * odd n: edge i carries d_i = t_{i+m+1} − t_{i+m} — the middle span of P_i's and P_{i+1}'s labels;
 * even n: vertex i carries d_i = t_{i+m} − t_{i+m−1} — the middle span of P_i's label.
@@ -15,7 +15,8 @@ phantom edges or vertices. A periodic curve has none: its N control points carry
 and all indices are taken modulo N.
 
 Every operation here is the polygon-level rule of the text; the tests check each against the
-knot-vector algorithm of :mod:`bsviz.blossom` on the same curve. Parameters: for both kinds of
+knot-vector algorithm of :mod:`bsviz.geometry.blossom` on the same curve. Parameters: for both
+kinds of
 curve the knot at the start of d_0 is the ``origin`` (0 by default), as in Figure 5.17.
 """
 
@@ -25,10 +26,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from bsviz.basis import basis_functions
-from bsviz.blossom import with_dummy_knots
 from bsviz.errors import BsvizError
-from bsviz.knots import check_degree, validate_knots
+from bsviz.geometry.basis import basis_functions
+from bsviz.geometry.blossom import with_dummy_knots
+from bsviz.geometry.knots import check_degree, validate_knots
 
 __all__ = [
     "KnotIntervals",
@@ -321,7 +322,7 @@ def halve_intervals(points, intervals: KnotIntervals):
         return _halve_cubic(P, intervals)
     raise BsvizError(
         "interval halving is given in the text for quadratic curves and periodic cubic curves; "
-        "use bsviz.blossom.insert_knot for others"
+        "use bsviz.geometry.blossom.insert_knot for others"
     )
 
 
@@ -354,7 +355,7 @@ def elevate_degree_intervals(points, intervals: KnotIntervals):
     if not iv.periodic or n > 3:
         raise BsvizError(
             "the text gives knot-interval degree elevation for periodic curves of degree 1–3; "
-            "use bsviz.blossom.elevate_degree otherwise"
+            "use bsviz.geometry.blossom.elevate_degree otherwise"
         )
     pts, e = [], []
     if n == 2:

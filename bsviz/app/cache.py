@@ -14,7 +14,7 @@ from functools import cache
 from importlib import metadata
 from pathlib import Path
 
-from bsviz.figure import FigureSpec
+from bsviz.figures.description import FigureSpec
 
 CACHE_NAME = ".bsviz-cache.json"
 LIBRARIES = ("numpy", "vtk", "pyvista", "matplotlib", "pillow")
@@ -24,7 +24,7 @@ LIBRARIES = ("numpy", "vtk", "pyvista", "matplotlib", "pillow")
 def code_hash() -> str:
     """Hash of every source file of the bsviz package and of the drawing libraries' versions."""
     h = hashlib.sha256()
-    root = Path(__file__).resolve().parent
+    root = Path(__file__).resolve().parent.parent  # the whole bsviz package
     for path in sorted(root.rglob("*.py")):
         if "_lessons" in path.parts:
             continue
@@ -40,7 +40,7 @@ def code_hash() -> str:
 
 def figure_key(spec: FigureSpec) -> str:
     """The content hash that decides whether ``spec`` must be rebuilt."""
-    from bsviz.lessons import data_dir
+    from bsviz.figures.recipe import data_dir
 
     h = hashlib.sha256(code_hash().encode())
     h.update(spec.id.encode())
@@ -62,7 +62,7 @@ def load(out: Path) -> dict:
 
 
 def save(out: Path, entries: dict) -> None:
-    from bsviz.build import write_atomically
+    from bsviz.files import write_atomically
 
     text = json.dumps(entries, indent=1, sort_keys=True)
     write_atomically(Path(out) / CACHE_NAME, lambda tmp: Path(tmp).write_text(text))

@@ -9,7 +9,7 @@ from math import comb
 
 import numpy as np
 
-from bsviz.knots import check_degree
+from bsviz.geometry.knots import check_degree
 
 __all__ = ["bernstein"]
 

@@ -28,9 +28,9 @@ import numbers
 
 import numpy as np
 
-from bsviz.basis import basis_functions
 from bsviz.errors import BsvizError
-from bsviz.knots import check_degree, nonempty_spans, validate_knots
+from bsviz.geometry.basis import basis_functions
+from bsviz.geometry.knots import check_degree, nonempty_spans, validate_knots
 
 __all__ = ["BSplineSurface", "BSplineVolume", "refined_parameters", "morph", "morph_frames"]
 

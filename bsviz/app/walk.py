@@ -1,6 +1,7 @@
 """Step-by-step walkthroughs of constructions (``bsviz walk ID``).
 
-A lesson attaches a :class:`~bsviz.figure.Walk` to a figure with ``@figure(..., steps=fn)``: the
+A lesson attaches a :class:`~bsviz.figures.description.Walk` to a figure with ``@figure(...,
+steps=fn)``: the
 complete scene, the step at which each layer appears, and one sentence per step (the Step's
 ``narrate()``, e.g. "P(3,3,4) lies 1/3 of the way from P(2,3,4) to P(3,4,5)"). Frame s shows the
 background, earlier steps faint and step s highlighted. Frames are written as
@@ -13,7 +14,7 @@ import copy
 from pathlib import Path
 
 from bsviz.errors import BsvizError
-from bsviz.figure import FigureSpec, Label, Markers, Polyline, Scene, Walk
+from bsviz.figures.description import FigureSpec, Label, Markers, Polyline, Scene, Walk
 
 FAINT = 0.25
 
@@ -73,7 +74,7 @@ def narration_panel(walk: Walk, s: int, figure_id: str):
 
 def write_frames(spec: FigureSpec, out, gif: bool = False, console=None) -> list[Path]:
     """Render every step of ``spec``'s walk into ``out/<id>/step-NN.png`` (and ``walk.gif``)."""
-    from bsviz.build import prepare_out_dir, write_atomically
+    from bsviz.files import prepare_out_dir, write_atomically
     from bsviz.render.scene import render_scene
 
     walk = walk_of(spec)

@@ -9,7 +9,7 @@ from __future__ import annotations
 import html
 from pathlib import Path
 
-from bsviz.figure import FigureSpec
+from bsviz.figures.description import FigureSpec
 
 DOCUMENTS = {
     "hovey": "Hovey — B-Spline Geometry",
@@ -120,7 +120,7 @@ def gallery_html(figures: list[FigureSpec], out: Path) -> str:
 
 def write_gallery(figures: list[FigureSpec], out) -> Path:
     """Write ``out/index.html`` atomically and return its path."""
-    from bsviz.build import write_atomically
+    from bsviz.files import write_atomically
 
     path = Path(out) / "index.html"
     text = gallery_html(figures, Path(out))

@@ -35,7 +35,7 @@ def checks() -> list[tuple[str, str, bool]]:
     try:
         import numpy as np
 
-        from bsviz.figure import Polyline, Scene, View2D
+        from bsviz.figures.description import Polyline, Scene, View2D
         from bsviz.render.scene import draw_scene, make_plotter
 
         scene = Scene(

@@ -1,6 +1,6 @@
 """The multi-patch shapes and morphs of Hovey §5.3 (shape primitives), and the NURBS circle.
 
-Each shape is a list of patches (:class:`~bsviz.surface.BSplineSurface`), in the order the
+Each shape is a list of patches (:class:`~bsviz.geometry.surface.BSplineSurface`), in the order the
 original colours them (blue, orange, green, red, purple, cyan). The control nets are those of
 ``hovey-surface-nets.md``: rows follow t (index i), columns follow u (index j), entries (x, y, z).
 Linear patches use the knot vector {0, 0, 1, 1} in t and u, quadratic patches {0, 0, 0, 1, 1, 1}:
@@ -13,9 +13,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from bsviz.basis import basis_functions
 from bsviz.errors import BsvizError
-from bsviz.surface import BSplineSurface, morph, refined_parameters
+from bsviz.geometry.basis import basis_functions
+from bsviz.geometry.surface import BSplineSurface, morph, refined_parameters
 
 __all__ = [
     "TABLE_5_2_NET",

@@ -1,8 +1,8 @@
 """Finding lessons and the figures they declare.
 
 A lesson is a file ``lessons/<name>.py``; each figure in it is a small function decorated with
-:func:`figure`. The files travel with the package: in a wheel they live in ``bsviz/_lessons``
-(and the inputs in ``bsviz/_data``), in a source checkout in ``lessons/`` and ``data/``.
+:func:`bsviz.figures.figure` (see :mod:`bsviz.figures.recipe`, which also says where the lesson
+files live).
 """
 
 from __future__ import annotations
@@ -10,64 +10,14 @@ from __future__ import annotations
 import difflib
 import fnmatch
 import importlib.util
-import json
 import re
 import sys
 from functools import cache
 from pathlib import Path
 
 from bsviz.errors import BsvizError
-from bsviz.figure import FigureSpec, Source
-
-_PKG = Path(__file__).resolve().parent
-
-
-def _resource_dir(installed: str, checkout: str) -> Path:
-    inside = _PKG / installed
-    return inside if inside.is_dir() else _PKG.parent / checkout
-
-
-def lessons_dir() -> Path:
-    """The folder holding the lesson files."""
-    return _resource_dir("_lessons", "lessons")
-
-
-def data_dir() -> Path:
-    """The folder holding the documents' inputs (JSON in Hovey's schema, CSV)."""
-    return _resource_dir("_data", "data")
-
-
-def load_json(name: str):
-    """Read ``data/<name>`` (a lesson's input file)."""
-    path = data_dir() / name
-    try:
-        return json.loads(path.read_text())
-    except FileNotFoundError:
-        raise BsvizError(f"data file {path} is missing; reinstall bsviz") from None
-
-
-def figure(
-    id: str, title: str, caption: str, source: Source, data: tuple[str, ...] = (), steps=None
-):
-    """Declare a figure: catalogue id, title, caption (what it teaches) and source.
-
-    ``steps`` (optional) is a function returning a :class:`~bsviz.figure.Walk`: the figure's
-    construction step by step, for ``bsviz walk``.
-    """
-
-    def mark(make):
-        make.__bsviz_figure__ = FigureSpec(
-            id=id,
-            title=title,
-            caption=caption,
-            source=source,
-            make=make,
-            data_files=data,
-            steps=steps,
-        )
-        return make
-
-    return mark
+from bsviz.figures.description import FigureSpec
+from bsviz.figures.recipe import lessons_dir
 
 
 def natural_key(figure_id: str):
@@ -129,18 +79,3 @@ def select(patterns: list[str] | None, figures=None) -> list[FigureSpec]:
         chosen.extend(h for h in hits if h not in chosen)
     by_id = {f.id: f for f in figures}
     return [by_id[i] for i in chosen]
-
-
-def run_lesson_main(path: str) -> None:
-    """``python lessons/<lesson>.py [--out DIR] [ID ...]``: build that lesson's figures."""
-    import argparse
-
-    from bsviz.build import build_cli
-
-    parser = argparse.ArgumentParser(description=f"Build the figures of lesson {Path(path).stem}")
-    parser.add_argument("ids", nargs="*", help="figure ids or patterns (default: all)")
-    parser.add_argument("--out", default="out", help="output folder (default: out)")
-    parser.add_argument("--jobs", type=int, default=1)
-    args = parser.parse_args()
-    figures = load_lesson(Path(path).resolve())
-    raise SystemExit(build_cli(args.ids, args.out, args.jobs, figures=figures))

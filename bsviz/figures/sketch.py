@@ -2,9 +2,11 @@
 
 A :class:`Sketch` collects polylines, markers and labels in data coordinates, optionally grouped
 into numbered construction steps, and places every label at the end with
-:func:`bsviz.layout.place_labels`, using the exact data-to-pixel map of the 2-D renderer (fixed
-margins, equal scales). ``scene()`` returns the :class:`~bsviz.figure.Scene`, ``walk()`` the same
-scene as a :class:`~bsviz.figure.Walk` for ``bsviz walk``.
+:func:`bsviz.figures.layout.place_labels`, using the exact data-to-pixel map of the 2-D renderer
+(fixed
+margins, equal scales). ``scene()`` returns the :class:`~bsviz.figures.description.Scene`,
+``walk()`` the same
+scene as a :class:`~bsviz.figures.description.Walk` for ``bsviz walk``.
 """
 
 from __future__ import annotations
@@ -13,9 +15,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from bsviz.figure import Label, Markers, Polyline, Scene, View2D, Walk
-from bsviz.layout import MARGIN, Frame2D
-from bsviz.render.style import CONTROL, CURVE, TEXT  # constants only; no drawing code
+from bsviz.figures.description import Label, Markers, Polyline, Scene, View2D, Walk
+from bsviz.figures.layout import MARGIN, Frame2D
+from bsviz.figures.style import CONTROL, CURVE, TEXT  # constants only; no drawing code
 
 
 def pixel_map(view: View2D, size, title: bool):
@@ -72,7 +74,8 @@ def place_labels(
     ``anchors_px`` (k, 2): the labelled points in pixels; ``boxes``: (width, height) of each
     label (:func:`text_box`); ``obstacles_px`` (m, 3): points to keep clear of, with a radius
     (lines sampled densely); ``preferred`` (k, 2): a preferred direction per label (outward from
-    the polygon, as :func:`bsviz.layout.outward_offsets` pushes). Greedy and deterministic: each
+    the polygon, as :func:`bsviz.figures.layout.outward_offsets` pushes). Greedy and deterministic:
+    each
     label takes the candidate (24 directions, growing distances) nearest its preferred direction
     whose box keeps ``clearance`` pixels from obstacles and from the labels already placed; if
     none does, the candidate with the largest clearance.

@@ -2,7 +2,7 @@
 
 The support of lesson ``hovey_5_surfaces`` and of ``bsviz view FILE.json`` for class
 ``surface``. Each patch is sampled on Hovey's evaluation grid (2^nbi intervals per knot span,
-:meth:`~bsviz.surface.BSplineSurface.grid`) of S(t, u) = Σ_i Σ_j N_i^p(t) N_j^q(u) P_ij
+:meth:`~bsviz.geometry.surface.BSplineSurface.grid`) of S(t, u) = Σ_i Σ_j N_i^p(t) N_j^q(u) P_ij
 (Hovey eq. 5.8) and drawn as a structured grid: semi-transparent, light isoparametric lines,
 evaluation points as small navy dots, control points as hollow red circles, the net (rows and
 columns of P_ij) as dashed red lines. No drawing imports: the scenes are rendered by
@@ -16,8 +16,8 @@ from collections.abc import Sequence
 import numpy as np
 
 from bsviz.errors import BsvizError
-from bsviz.figure import Markers, Polyline, Scene, Surface, View3D
-from bsviz.surface import BSplineSurface, DirectionError
+from bsviz.figures.description import Markers, Polyline, Scene, Surface, View3D
+from bsviz.geometry.surface import BSplineSurface, DirectionError
 
 __all__ = [
     "PATCH_COLORS",

@@ -9,8 +9,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from bsviz.bezier import bernstein
 from bsviz.errors import BsvizError
+from bsviz.geometry.bezier import bernstein
 
 __all__ = ["bezier_curve", "de_casteljau", "subdivide"]
 

@@ -18,10 +18,10 @@ from math import comb
 
 import numpy as np
 
-from bsviz._banded import solve_banded
-from bsviz.basis import basis_nonzero
 from bsviz.errors import BsvizError
-from bsviz.knots import (
+from bsviz.geometry.banded import solve_banded
+from bsviz.geometry.basis import basis_nonzero
+from bsviz.geometry.knots import (
     check_degree,
     greville_abscissae,
     multiplicity,
@@ -36,7 +36,7 @@ def _fmt(x: float) -> str:
     return f"{x:g}"
 
 
-def _as_control_points(control_points) -> np.ndarray:
+def as_control_points(control_points) -> np.ndarray:
     try:
         P = np.array(control_points, dtype=float)
     except (TypeError, ValueError):
@@ -236,7 +236,7 @@ class BSplineCurve:
 
     def __init__(self, knots, degree, control_points, weights=None):
         p = check_degree(degree)
-        P = _as_control_points(control_points)
+        P = as_control_points(control_points)
         if P.shape[0] < p + 1:
             raise BsvizError(f"degree {p} needs at least {p + 1} control points, got {P.shape[0]}")
         T = validate_knots(knots, degree=p, n_control=P.shape[0])

@@ -14,7 +14,7 @@ from pathlib import Path
 import numpy as np
 
 from bsviz.errors import BsvizError
-from bsviz.knots import check_degree, open_uniform_knots, validate_knots
+from bsviz.geometry.knots import check_degree, open_uniform_knots, validate_knots
 
 CLASSES = ("basis", "curve", "curvefit", "surface")
 KNOWN_KEYS = {

@@ -13,10 +13,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from bsviz.bezier import bernstein
-from bsviz.curve import BSplineCurve, _as_control_points
 from bsviz.errors import BsvizError
-from bsviz.knots import check_degree, uniform_knots
+from bsviz.geometry.bezier import bernstein
+from bsviz.geometry.curve import BSplineCurve, as_control_points
+from bsviz.geometry.knots import check_degree, uniform_knots
 
 __all__ = [
     "periodic_curve",
@@ -46,7 +46,7 @@ def periodic_curve(points, degree: int) -> BSplineCurve:
     closed and C^{k−1} at the join. (cao writes n' = n + k + 1 control points, which runs one span
     past the period and retraces the first span; n + k is the number that closes the curve once.)
     """
-    P = _as_control_points(points)
+    P = as_control_points(points)
     k = check_degree(degree)
     n = P.shape[0]
     if k < 1:
@@ -119,7 +119,7 @@ def periodic_modified_bezier_elements(points, degree: int) -> list[tuple[int, Pe
     (P_k + P_{k+1})/2 to (P_{k+1} + P_{k+2})/2 with C¹ joins (Fig. 2.6). For degree 1 element k is
     the segment P_k → P_{k+1}: the closed control polygon (Fig. 2.7).
     """
-    P = _as_control_points(points)
+    P = as_control_points(points)
     p = check_degree(degree)
     if p not in (1, 2):
         raise BsvizError(

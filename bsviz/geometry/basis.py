@@ -17,7 +17,7 @@ from __future__ import annotations
 import numpy as np
 
 from bsviz.errors import BsvizError
-from bsviz.knots import check_degree, validate_knots
+from bsviz.geometry.knots import check_degree, validate_knots
 
 __all__ = ["basis_functions", "basis_nonzero", "basis_table", "find_spans"]
 

@@ -3,7 +3,7 @@
 Interpolation (s = n, Hovey §3.1.2) and least-squares approximation (s > n, Hovey §3.1.3 after
 Piegl & Tiller §9.4.1) solve with the sample basis matrix N of Hovey eq. 3.2–3.5. N has at most
 p + 1 non-zeros per row, in consecutive columns, so bsviz builds it in compact form from
-``basis_nonzero`` and solves banded systems (:mod:`bsviz._banded`), never a dense one.
+``basis_nonzero`` and solves banded systems (:mod:`bsviz.geometry.banded`), never a dense one.
 """
 
 from __future__ import annotations
@@ -12,11 +12,16 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from bsviz._banded import solve_banded
-from bsviz.basis import basis_nonzero
-from bsviz.curve import BSplineCurve
 from bsviz.errors import BsvizError
-from bsviz.knots import check_degree, greville_abscissae, open_uniform_knots, validate_knots
+from bsviz.geometry.banded import solve_banded
+from bsviz.geometry.basis import basis_nonzero
+from bsviz.geometry.curve import BSplineCurve
+from bsviz.geometry.knots import (
+    check_degree,
+    greville_abscissae,
+    open_uniform_knots,
+    validate_knots,
+)
 
 __all__ = [
     "sample_parameters",
