@@ -11,19 +11,10 @@ import numpy as np
 from bsviz.figures import Diagram, Graph, Link, Node, Panel, Series, Source, figure, load_json
 from bsviz.geometry.basis import basis_functions, basis_table
 from bsviz.geometry.bezier import bernstein
-from bsviz.geometry.knots import validate_knots
+from bsviz.geometry.knots import span_samples, validate_knots
 
 UNIFORM = [0, 1, 2, 3, 4, 5, 6]  # Hovey eq. 1.7
 PER_SPAN = 32  # evaluation points per knot span, as in Hovey's plots
-
-
-def parameters(knots, per_span: int = PER_SPAN) -> np.ndarray:
-    """Parameter values over all of [T_0, T_I]: ``per_span`` intervals on each non-empty span."""
-    T = np.unique(np.asarray(knots, dtype=float))
-    pieces = [
-        np.linspace(a, b, per_span, endpoint=False) for a, b in zip(T[:-1], T[1:], strict=True)
-    ]
-    return np.concatenate([*pieces, T[-1:]])
 
 
 def json_basis(name: str) -> tuple[np.ndarray, int]:
@@ -44,7 +35,7 @@ def knot_ticks(knots) -> list[float]:
 
 def stacked_panels(knots, p: int, indices, dots: bool) -> Graph:
     """One panel per N_i^p, stacked, over all of [T_0, T_I] (Hovey Figs. 1.1–1.4, 1.7, 1.8)."""
-    t = parameters(knots)
+    t = span_samples(knots, PER_SPAN)
     N = basis_functions(knots, p, t)
     panels = [
         Panel(
@@ -62,7 +53,7 @@ def stacked_panels(knots, p: int, indices, dots: bool) -> Graph:
 
 def all_functions(knots, p: int, with_sum: bool = False, legend_columns: int = 1) -> Graph:
     """Every N_i^p of a knot vector on one axes with a legend (Hovey Figs. 1.11–1.23)."""
-    t = parameters(knots)
+    t = span_samples(knots, PER_SPAN)
     N = basis_functions(knots, p, t)
     series = [Series(t, N[:, i], label=n_label(i, p), index=i) for i in range(N.shape[1])]
     if with_sum:
@@ -128,7 +119,6 @@ SRC = "hovey"
 
 
 @figure(
-    "hovey-1.1",
     "Constant basis functions N_0^0, N_1^0, N_2^0",
     "Each piecewise constant N_i^0 (eq. 1.6) is a switch: 1 on its own half-open span "
     "[T_i, T_{i+1}) and 0 elsewhere, here on T = {0,…,6}.",
@@ -139,7 +129,6 @@ def fig_1_1():
 
 
 @figure(
-    "hovey-1.2",
     "Constant basis functions N_3^0, N_4^0, N_5^0",
     "The remaining constants. bsviz closes the right end of the last span (as scipy does), so "
     "N_5^0(6) = 1 where Hovey's strict eq. 1.6 gives 0: the basis still sums to one at T_I.",
@@ -150,7 +139,6 @@ def fig_1_2():
 
 
 @figure(
-    "hovey-1.3",
     "Linear basis functions N_0^1, N_1^1, N_2^1",
     "Cox–de Boor (eq. 1.8) blends two neighbouring constants into a hat over two spans "
     "(eq. 1.13, 1.14): local support grows with the degree.",
@@ -161,7 +149,6 @@ def fig_1_3():
 
 
 @figure(
-    "hovey-1.4",
     "Linear basis functions N_3^1, N_4^1",
     "Seven knots give only five complete hats: each degree has one fewer complete function "
     "than the degree below.",
@@ -208,7 +195,6 @@ def right_coefficient(t, j: int, q: int):
 
 
 @figure(
-    "hovey-1.5",
     "Cox–de Boor recursion triangle up to the cubic",
     "Knots T_i…T_{i+4} on top; each N_i^p hangs from the two cells above it, N_i^{p−1} and "
     "N_{i+1}^{p−1} (eq. 1.8). Each cell graphs its function for i = 0 on T = {0,1,2,3,4}.",
@@ -293,7 +279,6 @@ def _grid(with_coefficients: bool) -> Diagram:
 
 
 @figure(
-    "hovey-1.6",
     "Cox–de Boor recursion as a grid",
     "Row p: N_i^p needs N_i^{p−1} (↑) and N_{i+1}^{p−1} (→); a degree-p function spans p + 1 "
     "knot spans and needs p + 2 knots.",
@@ -304,7 +289,6 @@ def fig_1_6():
 
 
 @figure(
-    "hovey-1.9",
     "Cox–de Boor recursion grid with its coefficients",
     "The grid of Fig. 1.6 with the weights of eq. 1.8 on the arrows: (t−T_i)/(T_{i+p}−T_i) "
     "on ↑, (T_{i+p+1}−t)/(T_{i+p+1}−T_{i+1}) on →; N^0 is 1 on its own span, 0 beyond it.",
@@ -315,7 +299,6 @@ def fig_1_9():
 
 
 @figure(
-    "hovey-1.7",
     "Quadratic basis functions N_0^2, N_1^2",
     "Each quadratic N_i^2 is made of three parabolic pieces over three spans (eq. 1.17), "
     "joined with continuous slope.",
@@ -326,7 +309,6 @@ def fig_1_7():
 
 
 @figure(
-    "hovey-1.8",
     "Quadratic basis functions N_2^2, N_3^2",
     "On a uniform knot vector every complete quadratic is a shifted copy of N_0^2 (periodicity).",
     Source(SRC, "1.8", 21),
@@ -345,7 +327,6 @@ DEGREE_STYLES = [
 
 
 @figure(
-    "hovey-1.10",
     "The first basis function N_0^p for p = 0 … 4",
     "On uniform knots N_0^p lives on p + 1 spans, [0, p+1], is symmetric about its middle, "
     "and grows wider and lower as the degree rises. (Here colour marks the degree, since i = 0.)",
@@ -377,24 +358,20 @@ def fig_1_10():
 
 
 @figure(
-    "hovey-1.11",
     "Nine linear basis functions, open knot vector",
     "T = {0,0,1,…,8,8}: repeating the end knots makes N_0 and N_8 interpolate the ends; the "
     "nine functions sum to one on all of [0, 8].",
     Source(SRC, "1.11", 26),
-    data=("linear_expanded.json",),
 )
 def fig_1_11():
     return all_functions(*json_basis("linear_expanded"))
 
 
 @figure(
-    "hovey-1.12",
     "Nine quadratic basis functions, open knot vector",
     "T = {0,0,0,1,…,6,7,7,7}: seven elements; interior elements 1–5 carry shifted copies of "
     "one periodic shape, the end elements are open.",
     Source(SRC, "1.12", 27),
-    data=("quadratic_expanded.json",),
 )
 def fig_1_12():
     return all_functions(*json_basis("quadratic_expanded"))
@@ -427,7 +404,6 @@ LEFT_OPEN_MATRIX = np.array([[1.0, -2.0, 1.0], [-1.5, 2.0, 0.0], [0.5, 0.0, 0.0]
 
 
 @figure(
-    "hovey-1.13",
     "Periodic modified quadratic Bézier basis",
     "Split the end Bernstein functions in half and give each half to the middle point (eq. "
     "1.22, 1.23): the result is one element of the uniform quadratic B-spline basis.",
@@ -438,7 +414,6 @@ def fig_1_13():
 
 
 @figure(
-    "hovey-1.14",
     "Left-open, right-periodic modified quadratic Bézier basis",
     "Give the half of B_0 back (eq. 1.27): N̆_0 interpolates P_0 at t = 0, and the three "
     "functions equal Fig. 1.12's N_0, N_1, N_2 on its first element [0, 1).",
@@ -449,105 +424,87 @@ def fig_1_14():
 
 
 @figure(
-    "hovey-1.15",
     "Nine cubic basis functions, open knot vector",
     "T = {0×4, 1,…,5, 6×4}: six elements; each cubic spans four of them.",
     Source(SRC, "1.15", 32),
-    data=("cubic_expanded.json",),
 )
 def fig_1_15():
     return all_functions(*json_basis("cubic_expanded"))
 
 
 @figure(
-    "hovey-1.16",
     "Nine quartic basis functions, open knot vector",
     "T = {0×5, 1,…,4, 5×5}: five elements; with nine control points the quartic functions "
     "overlap five spans each.",
     Source(SRC, "1.16", 33),
-    data=("quartic_expanded.json",),
 )
 def fig_1_16():
     return all_functions(*json_basis("quartic_expanded"))
 
 
 @figure(
-    "hovey-1.17",
     "Bézier linear basis recovered from the B-spline basis",
     "With T = {0,0,1,1} (Table 1.1) the B-spline functions N_i^1 are exactly the Bernstein "
     "polynomials B_i^1 (dotted).",
     Source(SRC, "1.17", 35),
-    data=("recover_bezier_linear.json",),
 )
 def fig_1_17():
     return recovery("recover_bezier_linear")
 
 
 @figure(
-    "hovey-1.18",
     "Bézier quadratic basis recovered from the B-spline basis",
     "T = {0×3, 1×3}: N_i^2 = B_i^2 = C(2,i) t^i (1−t)^(2−i) (dotted).",
     Source(SRC, "1.18", 36),
-    data=("recover_bezier_quadratic.json",),
 )
 def fig_1_18():
     return recovery("recover_bezier_quadratic")
 
 
 @figure(
-    "hovey-1.19",
     "Bézier cubic basis recovered from the B-spline basis",
     "T = {0×4, 1×4}: one element, four cubic functions equal to the Bernstein B_i^3 (dotted).",
     Source(SRC, "1.19", 37),
-    data=("recover_bezier_cubic.json",),
 )
 def fig_1_19():
     return recovery("recover_bezier_cubic")
 
 
 @figure(
-    "hovey-1.20",
     "Bézier quartic basis recovered from the B-spline basis",
     "T = {0×5, 1×5}: the B-spline basis of one element with p + 1 repeated end knots is the "
     "Bernstein basis (dotted); unlike B-splines it has global support.",
     Source(SRC, "1.20", 38),
-    data=("recover_bezier_quartic.json",),
 )
 def fig_1_20():
     return recovery("recover_bezier_quartic")
 
 
 @figure(
-    "hovey-1.21",
     "Eight quadratic functions with a repeated interior knot",
     "T = {0,0,0,1,2,3,4,4,5,5,5} (Cottrell Fig. 2.5, Piegl Fig. 2.6): at the double knot t = 4 "
     "the basis is only C^0 and N_5 peaks at 1 there, e.g. N_6 = 2(t−4)(5−t) on [4, 5).",
     Source(SRC, "1.21", 40),
-    data=("Cottrell_Fig2p5.json",),
 )
 def fig_1_21():
     return all_functions(*json_basis("Cottrell_Fig2p5"))
 
 
 @figure(
-    "hovey-1.22",
     "Fifteen quartic functions with repeated interior knots",
     "T = {0×5,1,2,2,3,3,3,4,4,4,4,5×5} (Cottrell Fig. 2.6): at a knot of multiplicity r the "
     "basis is C^{p−r}, from C^3 at t = 1 down to C^0 at t = 4.",
     Source(SRC, "1.22", 41),
-    data=("Cottrell_Fig2p6.json",),
 )
 def fig_1_22():
     return all_functions(*json_basis("Cottrell_Fig2p6"), legend_columns=2)
 
 
 @figure(
-    "hovey-1.23",
     "Seven cubic functions on non-uniform spans",
     "T = {0×4, 1, 5, 6, 8×4} (Piegl Fig. 2.12): unequal spans stretch and skew the functions, "
     "but they still sum to one on [0, 8].",
     Source(SRC, "1.23", 42),
-    data=("Piegl_Fig2p12.json",),
 )
 def fig_1_23():
     return all_functions(*json_basis("Piegl_Fig2p12"))

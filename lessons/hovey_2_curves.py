@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from bsviz.figures import Label, Polyline, Scene, Source, View2D, data_dir, figure, load_json
+from bsviz.figures import Label, Polyline, Scene, Source, View2D, data_path, figure, load_json
 from bsviz.figures.config import parse_config, read_points_csv
 from bsviz.figures.curves import config_content
 from bsviz.figures.layout import outward_offsets
@@ -24,60 +24,50 @@ def from_json(name: str):
 
 
 @figure(
-    "hovey-2.1",
     "A cubic Bézier curve as a B-spline",
     "With T = {0×4, 1×4} (one element) the cubic B-spline is the Bézier curve of its four "
     "control points: it starts at P_0, ends at P_3 and is tangent to the polygon there.",
     Source(SRC, "2.1", 46),
-    data=("Piegl_Fig3p1.json",),
 )
 def fig_2_1():
     return from_json("Piegl_Fig3p1")
 
 
 @figure(
-    "hovey-2.2",
     "A cubic B-spline of four elements",
     "Seven control points, T = {0×4, .25, .5, .75, 1×4}: each interior knot T_4…T_6 joins two "
     "cubic pieces with C² continuity; the open ends interpolate P_0 and P_6.",
     Source(SRC, "2.2", 47),
-    data=("Piegl_Fig3p2.json",),
 )
 def fig_2_2():
     return from_json("Piegl_Fig3p2")
 
 
 @figure(
-    "hovey-2.3",
     "A quadratic B-spline with a repeated knot",
     "T = {0,0,0,1,2,3,4,4,5,5,5} (Cottrell Fig. 2.20): the double knot T_6 = T_7 = 4 lowers "
     "the continuity to C⁰ and the curve passes through the control point P_5 = (5, 4).",
     Source(SRC, "2.3", 48),
-    data=("Cottrell_Fig2p20.json",),
 )
 def fig_2_3():
     return from_json("Cottrell_Fig2p20")
 
 
 @figure(
-    "hovey-2.4",
     "A quartic B-spline curve",
     "Nine control points, five elements (Bingol & Krishnamurthy): a quartic is C³ at its "
     "simple knots, so the joins at T_5…T_8 cannot be seen.",
     Source(SRC, "2.4", 49),
-    data=("Bingol_2D_curve.json",),
 )
 def fig_2_4():
     return from_json("Bingol_2D_curve")
 
 
 @figure(
-    "hovey-2.5",
     "A quadratic 'circle' through nine control points",
     "An open knot vector on a closed polygon: the curve starts and ends at P_0 = P_8 = (1, 0), "
     "and its ends are pulled to the corner points, so it is not symmetric about x = 0.",
     Source(SRC, "2.5", 50),
-    data=("circle_curve_9_points.json",),
 )
 def fig_2_5():
     return from_json("circle_curve_9_points")
@@ -85,7 +75,7 @@ def fig_2_5():
 
 def _elements_scene(degree: int) -> Scene:
     """Hovey Figs. 2.6/2.7: one periodic modified Bézier element per control point, labelled."""
-    P = read_points_csv(data_dir() / "circle-points.csv")
+    P = read_points_csv(data_path("circle-points.csv"))
     t = np.linspace(0.0, 1.0, 65)
     layers: list = []
     mids = []
@@ -121,36 +111,30 @@ def _elements_scene(degree: int) -> Scene:
 
 
 @figure(
-    "hovey-2.6",
     "Periodic modified quadratic Bézier closed curve",
     "Eight elements, one per control point (eq. 1.22): element k runs from (P_k+P_{k+1})/2 to "
     "(P_{k+1}+P_{k+2})/2, and neighbours join with continuous tangents (C¹).",
     Source(SRC, "2.6", 51),
-    data=("circle-points.csv",),
 )
 def fig_2_6():
     return _elements_scene(2)
 
 
 @figure(
-    "hovey-2.7",
     "Periodic modified linear Bézier closed curve",
     "With degree 1 each element is a side of the control polygon: the closed polygon itself is "
     "the periodic linear B-spline.",
     Source(SRC, "2.7", 52),
-    data=("circle-points.csv",),
 )
 def fig_2_7():
     return _elements_scene(1)
 
 
 @figure(
-    "hovey-3.1",
     "Cubic interpolation of five points",
     "Piegl Ex. 9.1: chord-length parameters τ = {0, 5/17, 9/17, 14/17, 1} (eq. 3.7) and averaged "
     "knots T = {0×4, 28/51, 1×4} (eq. 3.13); the curve passes through each sample at its τ_k.",
     Source(SRC, "3.1", 63),
-    data=("Piegl_Ex9p1.json",),
 )
 def fig_3_1():
     return from_json("Piegl_Ex9p1")

@@ -40,45 +40,37 @@ def table_5_2_scene(n: int) -> Scene:
 
 
 @figure(
-    "hovey-5.1",
     "Twelve control points of Table 5.2",
     "The 4 × 3 control net of Example 30 (cubic in t, quadratic in u): the points alone.",
     Source("hovey", "5.1", 72),
-    data=("hovey_5_1_table_5_2.json",),
 )
 def control_points_5_1():
     return table_5_2_scene(1)
 
 
 @figure(
-    "hovey-5.2",
     "The control net of Table 5.2",
     "Rows (constant i, along u) and columns (constant j, along t) of P_ij connect the points.",
     Source("hovey", "5.2", 73),
-    data=("hovey_5_2_table_5_2.json",),
 )
 def control_net_5_2():
     return table_5_2_scene(2)
 
 
 @figure(
-    "hovey-5.3",
     "Surface at 2¹ evaluation intervals",
     "S(t, u) of eq. 5.8 at t, u ∈ {0, ½, 1}: nine points, four flat facets. "
     "The corners interpolate P_00, P_02, P_30, P_32.",
     Source("hovey", "5.3", 74),
-    data=("hovey_5_3_table_5_2.json",),
 )
 def surface_coarse_5_3():
     return table_5_2_scene(3)
 
 
 @figure(
-    "hovey-5.4",
     "Surface at 2⁴ evaluation intervals",
     "The same patch at 17 × 17 points: the Bézier patch of Table 5.2 inside its net.",
     Source("hovey", "5.4", 75),
-    data=("hovey_5_4_table_5_2.json",),
 )
 def surface_fine_5_4():
     return table_5_2_scene(4)
@@ -89,7 +81,6 @@ def shape_scene(patches, view: View3D, nbi: int, size=(900, 820), **kw) -> Scene
 
 
 @figure(
-    "hovey-5.5",
     "The first bilinear Bézier shape function",
     "P_00 = (0, 0, 1) and the other three control points at z = 0: the surface is "
     "z = (1 − t)(1 − u), the product of the linear shape functions N_0^1(t) N_0^1(u).",
@@ -112,7 +103,6 @@ def cube_view() -> View3D:
 
 
 @figure(
-    "hovey-5.6",
     "Tri-linear cube of six bilinear patches",
     "The unit cube as six bilinear Bézier patches (faces x−, x+, y−, y+, z−, z+), one colour each.",
     Source("hovey", "5.6", 78),
@@ -122,7 +112,6 @@ def cube_linear_5_6():
 
 
 @figure(
-    "hovey-5.7",
     "Tri-quadratic cube of six biquadratic patches",
     "The same cube from biquadratic patches: 3 × 3 control points per face at 0, ½, 1.",
     Source("hovey", "5.7", 79),
@@ -140,7 +129,6 @@ def long_view(xmax: float, azimuth: float = -60.0) -> View3D:
 
 
 @figure(
-    "hovey-5.8",
     "A square turning into a quarter-cylinder end cap",
     "Four biquadratic patches along x: at x = 0 a square; the (0, y, 0) control points "
     "coalesce to the origin and the perimeter points are rebalanced until, at x = 3, the "
@@ -174,7 +162,6 @@ def square_to_triangle_frame(s: float) -> Scene:
 
 
 @figure(
-    "hovey-5.9",
     "Square → triangle, planar flip-book",
     "The patch of Figure 5.8 seen along x while its control points move linearly in s = i/20: "
     "the square (s = 0) becomes the quarter-cylinder end cap (s = 1). Frames 0, 2, …, 18; "
@@ -186,7 +173,6 @@ def square_to_triangle_5_9():
 
 
 @figure(
-    "hovey-5.10",
     "Tri-quadratic quarter cylinder",
     "Two triangular end caps (x = 0, x = 3) and the cylindrical patch between them, each a "
     "biquadratic Bézier patch. Non-rational: the arc is close to, not on, a circle "
@@ -198,7 +184,6 @@ def quarter_cylinder_5_10():
 
 
 @figure(
-    "hovey-5.11",
     "Quarter cylinder, alternative view",
     "Figure 5.10 seen from the other side (x and y axes reversed on screen).",
     Source("hovey", "5.11", 83),
@@ -208,7 +193,6 @@ def quarter_cylinder_5_11():
 
 
 @figure(
-    "hovey-5.12",
     "Quarter cylinder morphed toward a sphere",
     "Pole coalescence: small caps of radius ½ at x = 0 and x = 2, the middle patch bulging to "
     "radius ≈ 1 at x = 1.",
@@ -219,7 +203,6 @@ def cylinder_to_sphere_5_12():
 
 
 @figure(
-    "hovey-5.13",
     "Quarter cylinder toward a sphere, alternative view",
     "Figure 5.12 from the other side (x and y reversed on screen): the tri-quadratic cylinder "
     "bulging toward a sphere, with both end caps in view.",
@@ -239,7 +222,6 @@ def half_cylinder_frame(s: float) -> Scene:
 
 
 @figure(
-    "hovey-5.14",
     "Half cylinder → half sphere, isometric flip-book",
     "Two mirrored biquadratic patches; row 2 of each net moves in and shrinks linearly in s "
     "until, at s = 1, it coalesces at the pole (0.75, 0, 0). Frames 0, 2, …, 18; the GIF "
@@ -251,7 +233,6 @@ def half_cylinder_to_sphere_5_14():
 
 
 @figure(
-    "extra-nurbs-circle",
     "Quarter circle: polynomial arc against NURBS",
     "The quadratic arc of Figure 5.10's cross-section, control points (1, 0), (1, 1), (0, 1). "
     "With weights 1, 1, 1 (a B-spline) it bulges to radius 3√2/4 ≈ 1.061 at t = ½; with "

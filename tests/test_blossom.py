@@ -19,11 +19,18 @@ from bsviz.geometry.blossom import (
     Symbol,
     bernstein_from_polynomial,
     bezier_labels,
-    bezier_pieces,
     bezier_polar_value,
+    control_point_labels,
+    polar_value,
+    polynomial_blossom,
+    segment_spans,
+    with_dummy_knots,
+    without_dummy_knots,
+)
+from bsviz.geometry.constructions import (
+    bezier_pieces,
     boehm_steps,
     combine_beziers,
-    control_point_labels,
     cubic_bezier_pieces,
     cubic_insert_knot,
     de_boor_steps,
@@ -33,11 +40,6 @@ from bsviz.geometry.blossom import (
     hodograph,
     insert_knot,
     insert_knot_steps,
-    polar_value,
-    polynomial_blossom,
-    segment_spans,
-    with_dummy_knots,
-    without_dummy_knots,
 )
 
 TOL = 1e-12

@@ -122,7 +122,7 @@ def test_a_failing_figure_does_not_stop_the_others(tmp_path, monkeypatch):
     def broken():
         raise RuntimeError("boom")
 
-    bad = type(bad)(**{**bad.__dict__, "make": broken})
+    bad = type(bad)(**{**bad.__dict__, "draw": broken, "reads": None})
     results = build_mod.build([bad, good], tmp_path, jobs=1)
     assert [r.ok for r in results] == [False, True]
     assert figure_files(tmp_path) == ["hovey-1.1.png"]  # no partial file

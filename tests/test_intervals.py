@@ -10,15 +10,8 @@ from hypothesis import strategies as st
 
 from bsviz.errors import BsvizError
 from bsviz.geometry.basis import basis_functions
-from bsviz.geometry.blossom import (
-    bezier_pieces,
-    control_point_labels,
-    elevate_degree,
-    hodograph,
-    insert_knot,
-    polar_value,
-    with_dummy_knots,
-)
+from bsviz.geometry.blossom import control_point_labels, polar_value, with_dummy_knots
+from bsviz.geometry.constructions import bezier_pieces, elevate_degree, hodograph, insert_knot
 from bsviz.geometry.intervals import (
     KnotIntervals,
     curve_points,

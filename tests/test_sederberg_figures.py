@@ -12,17 +12,16 @@ from bsviz.app.lessons import select
 from bsviz.figures import load_json
 from bsviz.figures.description import Label, Panels, Scene, Table
 from bsviz.figures.sketch import pixel_map, text_box
-from bsviz.geometry.blossom import (
+from bsviz.geometry.blossom import control_point_labels, with_dummy_knots
+from bsviz.geometry.casteljau import bezier_curve
+from bsviz.geometry.constructions import (
     boehm_steps,
-    control_point_labels,
     cubic_bezier_pieces,
     cubic_insert_knot,
     de_boor_steps,
     de_casteljau_steps,
     insert_knot_steps,
-    with_dummy_knots,
 )
-from bsviz.geometry.casteljau import bezier_curve
 from bsviz.geometry.curve import BSplineCurve
 from bsviz.geometry.intervals import (
     KnotIntervals,
@@ -53,8 +52,9 @@ def texts(scene: Scene, role="label") -> list[str]:
     return [lay.text for lay in scene.layers if isinstance(lay, Label) and lay.role == role]
 
 
-def lesson():
-    (spec,) = select(["sederberg-5.1"])
+def lesson(figure_id="sederberg-5.1"):
+    """The lesson module that declares ``figure_id``."""
+    (spec,) = select([figure_id])
     import sys
 
     return sys.modules[f"bsviz_lesson_{spec.lesson}"]
@@ -333,7 +333,7 @@ def test_5_17_labels_as_sums_of_intervals():
 
 
 def test_5_18_interval_split_equals_knot_insertion():
-    L = lesson()
+    L = lesson("sederberg-5.14")
     P, iv, j, t = L.fig_5_18_data()
     assert t == Fraction(1, 3)
     newP, newiv = split_interval(P, iv, j, float(t))
@@ -364,13 +364,13 @@ def test_5_19_halving_quadratic_same_curve():
 
 
 def test_5_20_halving_cubic_same_curve():
-    P, iv = lesson().periodic_data()
+    P, iv = lesson("sederberg-5.14").periodic_data()
     Q, qiv = halve_intervals(P, iv)
     _same_periodic_curve(P, iv, Q, qiv)
 
 
 def test_5_21_5_22_elevation_same_curve():
-    L = lesson()
+    L = lesson("sederberg-5.14")
     d = load_json("sederberg_intervals.json")["fig_5_21"]
     P1 = np.array(d["linear"]["control_points"], float)
     iv1 = KnotIntervals(1, d["linear"]["intervals"])
@@ -388,7 +388,7 @@ def test_5_21_5_22_elevation_same_curve():
 
 
 def test_5_23_5_24_expanded_form_same_curve():
-    L = lesson()
+    L = lesson("sederberg-5.14")
     P, iv = L.square_data()
     for parts in ([1, 2], [1, 0, 0, 2]):
         E, e = expand_split_interval(P, iv, 0, parts)
@@ -400,7 +400,7 @@ def test_5_23_5_24_expanded_form_same_curve():
 
 
 def test_5_25_closed_forms_equal_the_bspline():
-    L = lesson()
+    L = lesson("sederberg-5.14")
     knots, P, i = L.cubic_525()
     Q = cubic_bezier_pieces(knots, P)[i - 1]
     a, b = knots[i + 1], knots[i + 2]
@@ -412,7 +412,7 @@ def test_5_25_closed_forms_equal_the_bspline():
 
 
 def test_5_26_closed_form_insertion_same_curve():
-    L = lesson()
+    L = lesson("sederberg-5.14")
     knots, P, i = L.cubic_525()
     u = load_json("sederberg_intervals.json")["fig_5_25"]["insert"]
     newk, newP = cubic_insert_knot(knots, P, u)

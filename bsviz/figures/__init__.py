@@ -28,7 +28,7 @@ from bsviz.figures.description import (
     View3D,
     Walk,
 )
-from bsviz.figures.recipe import data_dir, figure, load_json
+from bsviz.figures.recipe import data_dir, data_path, figure, load_json
 
 __all__ = [
     "Animation",
@@ -51,6 +51,7 @@ __all__ = [
     "View3D",
     "Walk",
     "data_dir",
+    "data_path",
     "figure",
     "load_json",
 ]

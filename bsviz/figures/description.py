@@ -322,16 +322,70 @@ class Animation:
 Content = Graph | Diagram | Scene | Panels | Table | Animation
 
 
-@dataclass
+@dataclass(eq=False)
 class FigureSpec:
-    """A figure declared by a lesson: catalogue id, title, caption, source, and its function."""
+    """A figure declared by a lesson: title, caption, source, and the function that draws it.
 
-    id: str
+    ``id`` is the source's (``hovey-1.5`` for Hovey's Figure 1.5). ``draw`` returns the content,
+    or a construction sketch (anything with ``scene()`` and ``walk()``): then :meth:`make` gives
+    its scene and :attr:`steps` its walk, unless ``walk`` names another one. ``data_files`` are
+    the inputs ``draw`` read (recorded by :mod:`bsviz.figures.reads`); asked before any
+    :meth:`make`, they come from one trial run.
+    """
+
     title: str
     caption: str
     source: Source
-    make: Callable[[], Content]
+    draw: Callable[[], object]
     lesson: str = ""
     lesson_path: str = ""
-    data_files: tuple[str, ...] = ()
-    steps: Callable[[], Walk] | None = None  # a step-by-step walk (``bsviz walk``), if any
+    walk: Callable[[], Walk] | None = None
+    id: str = ""
+    reads: tuple[str, ...] | None = None  # what the last run of ``draw`` read
+    drawn_walk: bool | None = None  # whether ``draw`` returns a construction with steps
+
+    def __post_init__(self) -> None:
+        if not self.id:
+            self.id = f"{self.source.document}-{self.source.figure}"
+
+    def _run(self):
+        from bsviz.figures.reads import recording
+
+        with recording() as reads:
+            try:
+                result = self.draw()
+            finally:
+                self.reads = tuple(sorted(reads))
+        is_sketch = hasattr(result, "walk") and hasattr(result, "scene")
+        self.drawn_walk = is_sketch and bool(getattr(result, "narration", ()))
+        return result
+
+    def make(self) -> Content:
+        """The figure's content (a construction sketch's scene)."""
+        result = self._run()
+        return result.scene() if hasattr(result, "walk") and hasattr(result, "scene") else result
+
+    @property
+    def data_files(self) -> tuple[str, ...]:
+        """The data files (names under ``data/``) the figure reads."""
+        if self.reads is None:
+            try:
+                self._run()
+            except Exception:  # the build reports it when it makes the figure
+                pass
+        return self.reads
+
+    @property
+    def steps(self) -> Callable[[], Walk] | None:
+        """A function returning the figure's walk, or None when it has no construction steps."""
+        if self.walk is not None:
+            return self.walk
+        if self.drawn_walk is None:
+            try:
+                self._run()
+            except Exception:  # a figure that fails has no walk to show
+                return None
+        return self._drawn_walk if self.drawn_walk else None
+
+    def _drawn_walk(self) -> Walk:
+        return self._run().walk()

@@ -8,12 +8,14 @@ A lesson is a file ``lessons/<name>.py``; each figure in it is a small function 
 from __future__ import annotations
 
 import json
+from collections.abc import Callable
 from pathlib import Path
 
 from bsviz.errors import BsvizError
-from bsviz.figures.description import FigureSpec, Source
+from bsviz.figures.description import FigureSpec, Source, Walk
+from bsviz.figures.reads import note
 
-__all__ = ["data_dir", "figure", "lessons_dir", "load_json"]
+__all__ = ["data_dir", "data_path", "figure", "lessons_dir", "load_json"]
 
 _PKG = Path(__file__).resolve().parent.parent
 
@@ -33,35 +35,34 @@ def data_dir() -> Path:
     return _resource_dir("_data", "data")
 
 
+def data_path(name: str) -> Path:
+    """The path of ``data/<name>``, recorded as one of the running figure's inputs."""
+    note(name)
+    return data_dir() / name
+
+
 def load_json(name: str):
-    """Read ``data/<name>`` (a lesson's input file)."""
-    path = data_dir() / name
+    """Read ``data/<name>`` (a lesson's input file), recorded as the running figure's input."""
+    path = data_path(name)
     try:
         return json.loads(path.read_text())
     except FileNotFoundError:
         raise BsvizError(f"data file {path} is missing; reinstall bsviz") from None
 
 
-def figure(
-    id: str, title: str, caption: str, source: Source, data: tuple[str, ...] = (), steps=None
-):
-    """Declare a figure: catalogue id, title, caption (what it teaches) and source.
+def figure(title: str, caption: str, source: Source, steps: Callable[[], Walk] | None = None):
+    """Declare a figure: title, caption (what it teaches) and source; its id is the source's.
 
-    ``steps`` (optional) is a function returning a :class:`~bsviz.figures.description.Walk`: the
-    figure's
-    construction step by step, for ``bsviz walk``.
+    The decorated function returns the figure's content, or a
+    :class:`~bsviz.figures.sketch.Sketch` whose construction steps become the figure's walk
+    (``bsviz walk``) as well. ``steps`` (optional) gives another walk instead. The data files
+    the function reads are recorded when it runs (:mod:`bsviz.figures.reads`).
     """
 
-    def mark(make):
-        make.__bsviz_figure__ = FigureSpec(
-            id=id,
-            title=title,
-            caption=caption,
-            source=source,
-            make=make,
-            data_files=data,
-            steps=steps,
+    def mark(draw):
+        draw.__bsviz_figure__ = FigureSpec(
+            title=title, caption=caption, source=source, draw=draw, walk=steps
         )
-        return make
+        return draw
 
     return mark

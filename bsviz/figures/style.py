@@ -30,6 +30,13 @@ GRID = "#d0d0d0"
 TEXT = "#202020"
 # Construction levels (de Casteljau, Böhm, de Boor): one colour per step level in every figure.
 LEVEL_COLORS = ["#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b"]
+# Construction figures: secondary lines, knot-interval labels and a construction's result.
+GUIDE = "#909090"  # Bézier polygons under a B-spline, phantom edges, convex hulls
+INTERVAL = "#1f5f8b"  # knot-interval labels
+RESULT = "#e377c2"  # a construction's result (Bézier polygon, degenerate piece): pink
+NOTE = "#404040"  # annotations that are not labels of a point (ducks, tick values)
+COMB = "#ff7f0e"  # a curvature comb's tips
+COMB_TOOTH = "#b0b0b0"  # a curvature comb's teeth
 
 DPI = 100
 GRAPH_WIDTH = 10.0  # inches: every graph is 1000 px wide

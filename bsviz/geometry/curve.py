@@ -26,6 +26,7 @@ from bsviz.geometry.knots import (
     greville_abscissae,
     multiplicity,
     nonempty_spans,
+    span_samples,
     validate_knots,
 )
 
@@ -417,15 +418,7 @@ class BSplineCurve:
         Each span [T_j, T_{j+1}] inside the domain gets ``per_span`` equal steps; the values are
         increasing and start and end at the domain ends.
         """
-        m = int(per_span)
-        if m < 1:
-            raise BsvizError(f"per_span must be at least 1, got {per_span!r}")
-        a, b = self.domain
-        T = self._knots
-        spans = [j for j in nonempty_spans(T) if a <= T[j] and T[j + 1] <= b]
-        steps = np.arange(m) / m
-        parts = [T[j] + (T[j + 1] - T[j]) * steps for j in spans]
-        return np.concatenate([*parts, [b]])
+        return span_samples(self._knots, per_span, self.domain)
 
     # -- knot insertion and Bézier segments --------------------------------------------------
     def _from_coefficients(self, T: np.ndarray, p: int, A: np.ndarray) -> BSplineCurve:

@@ -28,7 +28,8 @@ import numpy as np
 
 from bsviz.errors import BsvizError
 from bsviz.geometry.basis import basis_functions
-from bsviz.geometry.blossom import with_dummy_knots
+from bsviz.geometry.blossom import polar_curve, with_dummy_knots
+from bsviz.geometry.curve import BSplineCurve
 from bsviz.geometry.knots import check_degree, validate_knots
 
 __all__ = [
@@ -36,6 +37,7 @@ __all__ = [
     "knot_intervals",
     "unwrap",
     "curve_points",
+    "interval_curve",
     "edge_division_points",
     "split_interval",
     "expand_split_interval",
@@ -164,6 +166,12 @@ def unwrap(points, intervals: KnotIntervals, origin: float = 0.0):
     if intervals.periodic:
         P = np.concatenate([P, P[: intervals.degree]])
     return intervals.knot_vector(origin), P
+
+
+def interval_curve(points, intervals: KnotIntervals, origin: float = 0.0) -> BSplineCurve:
+    """The B-spline the polygon and knot intervals define, through its knot vector (§5.12)."""
+    s, P = unwrap(points, intervals, origin)
+    return polar_curve(s, intervals.degree, P)
 
 
 def curve_points(points, intervals: KnotIntervals, tau, origin: float = 0.0) -> np.ndarray:
@@ -322,7 +330,7 @@ def halve_intervals(points, intervals: KnotIntervals):
         return _halve_cubic(P, intervals)
     raise BsvizError(
         "interval halving is given in the text for quadratic curves and periodic cubic curves; "
-        "use bsviz.geometry.blossom.insert_knot for others"
+        "use bsviz.geometry.constructions.insert_knot for others"
     )
 
 

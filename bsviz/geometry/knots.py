@@ -22,11 +22,33 @@ __all__ = [
     "uniform_knots",
     "open_uniform_knots",
     "greville_abscissae",
+    "format_number",
+    "span_samples",
 ]
 
 
-def _fmt(x: float) -> str:
-    return f"{x:g}"
+def format_number(x) -> str:
+    """A number as messages and figure labels write it: ``3``, ``0.5``, ``1e-09`` (``%g``)."""
+    return f"{float(x):g}"
+
+
+def span_samples(knots, per_span: int, domain=None) -> np.ndarray:
+    """Parameter values over the non-empty spans of ``knots``, the last knot included.
+
+    Each span [T_j, T_{j+1}] (inside ``domain`` = (a, b), if given) gets ``per_span`` equal
+    steps, T_j + (T_{j+1} − T_j)·k/per_span for k = 0..per_span−1; then the end, so the values
+    increase from the first knot (or a) to the last (or b). Every graph and curve of a lesson
+    is sampled this way, so knots are always among the samples.
+    """
+    m = int(per_span)
+    if m < 1:
+        raise BsvizError(f"per_span must be at least 1, got {per_span!r}")
+    T = np.unique(np.asarray(knots, dtype=float))
+    a, b = (T[0], T[-1]) if domain is None else (float(domain[0]), float(domain[1]))
+    T = T[(T >= a) & (T <= b)]
+    steps = np.arange(m) / m
+    parts = [lo + (hi - lo) * steps for lo, hi in zip(T[:-1], T[1:], strict=True)]
+    return np.concatenate([*parts, [b]])
 
 
 def check_degree(degree) -> int:
@@ -70,8 +92,8 @@ def validate_knots(knots, degree=None, n_control: int | None = None) -> np.ndarr
     if drops.size:
         i = int(drops[0]) + 1
         raise BsvizError(
-            f"knot vector decreases at index {i}: T_{i} = {_fmt(T[i])} < T_{i - 1} = "
-            f"{_fmt(T[i - 1])}; knots must be non-decreasing"
+            f"knot vector decreases at index {i}: T_{i} = {format_number(T[i])} < T_{i - 1} = "
+            f"{format_number(T[i - 1])}; knots must be non-decreasing"
         )
     tiny = np.flatnonzero((gaps > 0) & (gaps < 1e-12 * width))
     if tiny.size:
@@ -82,7 +104,7 @@ def validate_knots(knots, degree=None, n_control: int | None = None) -> np.ndarr
         )
     if T[0] == T[-1]:
         raise BsvizError(
-            f"knot vector has no non-empty span: every knot equals {_fmt(T[0])}; "
+            f"knot vector has no non-empty span: every knot equals {format_number(T[0])}; "
             "the last knot must exceed the first"
         )
     if degree is not None:
@@ -105,7 +127,8 @@ def validate_knots(knots, degree=None, n_control: int | None = None) -> np.ndarr
             if over.size:
                 v = values[over[0]]
                 raise BsvizError(
-                    f"knot {_fmt(v)} is repeated {counts[over[0]]} times inside the vector; "
+                    f"knot {format_number(v)} is repeated {counts[over[0]]} times inside the "
+                    "vector; "
                     f"degree {p} allows at most {p + 1}"
                 )
     return T

@@ -1,0 +1,211 @@
+"""Drawing the polar-form and knot-interval constructions of Sederberg's chapter 5.
+
+The lessons ``sederberg_5_polar`` (Figures 5.1–5.13) and ``sederberg_5_intervals`` (5.14–5.26)
+say what each figure shows; the pieces they share live here: the inputs (``data/sederberg_*.json``),
+the construction drawing (one colour per level, ``style.LEVEL_COLORS``, the ratio the text states
+beside each new point) and the knot-interval labels on edges or vertices.
+"""
+
+from __future__ import annotations
+
+from fractions import Fraction
+
+import numpy as np
+
+from bsviz.figures.description import View2D
+from bsviz.figures.layout import subscript
+from bsviz.figures.recipe import load_json
+from bsviz.figures.sketch import Sketch
+from bsviz.figures.style import CONTROL, GUIDE, INTERVAL, KNOT, LEVEL_COLORS, TEXT
+from bsviz.geometry.casteljau import bezier_curve
+from bsviz.geometry.constructions import Construction, Step
+from bsviz.geometry.curve import BSplineCurve
+from bsviz.geometry.intervals import KnotIntervals, interval_curve
+from bsviz.geometry.knots import format_number
+
+__all__ = [
+    "PANEL",
+    "SIZE",
+    "bezier_samples",
+    "bounds_view",
+    "curve_with_ticks",
+    "d_name",
+    "draw_control",
+    "draw_steps",
+    "end_cubic",
+    "interval_label_edges",
+    "interval_label_vertices",
+    "intervals_data",
+    "interval_texts",
+    "main_cubic",
+    "p_name",
+    "periodic_data",
+    "periodic_interval_sketch",
+    "ratio_text",
+    "view",
+]
+
+SIZE = (1000, None)  # height follows each view's aspect
+PANEL = (800, None)
+
+# -- inputs -------------------------------------------------------------------------------------
+
+
+def main_cubic():
+    """Figure 5.3's cubic: knots 1..8 and six control points P(1,2,3)..P(6,7,8)."""
+    d = load_json("sederberg_cubic.json")
+    return [int(k) for k in d["knots"]], int(d["degree"]), np.array(d["control_points"], float)
+
+
+def end_cubic():
+    """Figure 5.10's cubic: knots [0,0,0,1,3,4,4,4] (Bézier end conditions)."""
+    d = load_json("sederberg_end.json")
+    return [int(k) for k in d["knots"]], int(d["degree"]), np.array(d["control_points"], float)
+
+
+def intervals_data(key: str):
+    """One entry of ``data/sederberg_intervals.json`` (the knot-interval figures' inputs)."""
+    return load_json("sederberg_intervals.json")[key]
+
+
+def periodic_data() -> tuple[np.ndarray, KnotIntervals]:
+    """The periodic cubic of Figures 5.9, 5.20 and 5.22: its polygon and knot intervals."""
+    d = intervals_data("periodic")
+    return np.array(d["control_points"], float), KnotIntervals(3, d["intervals"], periodic=True)
+
+
+# -- names and views ----------------------------------------------------------------------------
+
+
+def view(xlim, ylim) -> View2D:
+    """A plane view without axes (the constructions are drawn on blank paper)."""
+    return View2D(xlim=tuple(xlim), ylim=tuple(ylim), axes=False)
+
+
+def bounds_view(points, pad=1.2, extra_top=0.0) -> View2D:
+    """The view of whole units around all of ``points`` (a list of point arrays)."""
+    A = np.concatenate([np.asarray(p, float)[:, :2] for p in points])
+    lo, hi = A.min(axis=0) - pad, A.max(axis=0) + pad
+    hi[1] += extra_top
+    return view((np.floor(lo[0]), np.ceil(hi[0])), (np.floor(lo[1]), np.ceil(hi[1])))
+
+
+def ratio_text(step: Step) -> str:
+    """The ratio a construction step divides its segment in, as the text writes it."""
+    if step.ratio_text is not None:
+        return step.ratio_text
+    r = step.ratio
+    return str(r) if isinstance(r, Fraction) else f"{float(r):.3g}"
+
+
+def d_name(j) -> str:
+    """The knot interval d_j, subscript in the scenes' font."""
+    return "d" + subscript(j)
+
+
+def p_name(j) -> str:
+    """The control point P_j, subscript in the scenes' font."""
+    return "P" + subscript(j)
+
+
+def interval_texts(iv: KnotIntervals, names: bool = True) -> list[str]:
+    """``d₀=1``, ``d₁=2``, … (or the bare values) for the intervals of ``iv``."""
+    return [
+        f"{d_name(i)}={format_number(x)}" if names else format_number(x) for i, x in enumerate(iv.d)
+    ]
+
+
+def bezier_samples(P, n=120) -> np.ndarray:
+    """``n`` points of the Bézier curve of ``P`` over [0, 1] (de Casteljau)."""
+    return bezier_curve(np.asarray(P, float), np.linspace(0, 1, n))
+
+
+# -- drawing ------------------------------------------------------------------------------------
+
+
+def draw_control(sk: Sketch, P, labels=None, closed=False, center=None, size=16, color=CONTROL):
+    """Control polygon (dashed red, hollow circles) and its labels, pushed outward."""
+    sk.polygon(P, color=color, closed=closed)
+    if labels is not None:
+        sk.labels_outward(P, [str(x) for x in labels], color=TEXT, size=size, center=center)
+
+
+def draw_steps(
+    sk: Sketch, con: Construction, steps=None, ratios=True, label_size=15, narrate=True
+) -> None:
+    """One construction step per Step: parent segment, new point and label in the level colour.
+
+    Level-1 labels go outside the control polygon, deeper levels inside it (toward the centroid
+    of the initial points), each across the parent segment from its ratio.
+    """
+    center = np.mean([np.asarray(p, float) for _, p in con.initial], axis=0)
+    for st in con.steps if steps is None else steps:
+        if narrate:
+            sk.begin_step(st.narrate())
+        color = LEVEL_COLORS[st.level % len(LEVEL_COLORS)]
+        a, b = (np.asarray(con.point(p), float) for p in st.parents)
+        if st.level > 1:
+            sk.segment(a, b, color, width=1.6)
+        sk.points(st.point, color, size=12)
+        normal = np.array([-(b - a)[1], (b - a)[0]])
+        inward = normal @ (center - np.asarray(st.point, float)) > 0
+        if inward != (st.level > 1):
+            normal = -normal
+        sk.label(st.point, str(st.label), color, label_size, prefer=normal)
+        if ratios:  # the ratio beside its point, across the segment from the label
+            sk.label(st.point, ratio_text(st), color, 12, prefer=-normal, role="ratio")
+
+
+def curve_with_ticks(sk: Sketch, c: BSplineCurve, per_span=48) -> None:
+    """The curve over its domain and its knots on it (hollow dark-cyan circles)."""
+    sk.curve(c(c.sample(per_span)))
+    a, b = c.domain
+    ks = [k for k in np.unique(c.knots) if a <= k <= b]
+    sk.points(c(np.array(ks)), KNOT, size=11, hollow=True, role="knots")
+
+
+def bezier_polygons(sk: Sketch, pieces) -> None:
+    """The Bézier polygons of a B-spline's pieces, thin and grey under it."""
+    for _span, Q in pieces:
+        sk.polygon(Q, color=GUIDE, dashed=False, markers=False, width=1.0, role="bezier_polygon")
+
+
+def interval_label_edges(sk: Sketch, P, texts, center=None, size=15) -> None:
+    """Knot intervals on polygon edges (odd degree), each pushed outward from the polygon.
+
+    With as many texts as points the polygon is closed (the last edge joins P_{N-1} to P_0).
+    """
+    P = np.asarray(P, float)
+    c = P.mean(axis=0) if center is None else center
+    N = len(P)
+    for e, text in enumerate(texts):
+        a, b = P[e], P[(e + 1) % N]
+        mid = 0.5 * (a + b)
+        sk.label(mid, text, INTERVAL, size, prefer=mid - c, role="interval")
+
+
+def interval_label_vertices(sk: Sketch, P, texts, center=None, size=15) -> None:
+    """Knot intervals on polygon vertices (even degree), each pushed outward from the polygon."""
+    P = np.asarray(P, float)
+    c = P.mean(axis=0) if center is None else center
+    for p, text in zip(P, texts, strict=True):
+        sk.label(p, text, INTERVAL, size, prefer=p - c, role="interval")
+
+
+def interval_labels(sk: Sketch, P, iv: KnotIntervals, texts, size=14) -> None:
+    """Knot intervals where the text puts them: on edges for odd degree, vertices for even."""
+    if iv.degree % 2:
+        interval_label_edges(sk, P, texts, size=size)
+    else:
+        interval_label_vertices(sk, P, texts, size=size)
+
+
+def periodic_interval_sketch(P, iv: KnotIntervals, title, names=True, size=PANEL, v=None) -> Sketch:
+    """A periodic B-spline with its closed polygon and knot intervals (Figures 5.15, 5.16)."""
+    P = np.asarray(P, float)
+    c = interval_curve(P, iv)
+    sk = Sketch(v or bounds_view([P, c(c.sample(48))], pad=1.8), size, title)
+    curve_with_ticks(sk, c)
+    sk.polygon(P, closed=True)
+    interval_labels(sk, P, iv, interval_texts(iv, names))
+    return sk

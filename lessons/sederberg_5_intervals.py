@@ -1,0 +1,541 @@
+"""Sederberg, chapter 5 (B-spline curves, knot intervals): Figures 5.14–5.26.
+
+Knot intervals written on the control polygon (§5.12–5.13): labels inferred from them, knot
+insertion, interval halving, degree elevation, split-interval notation, and the cubic closed
+forms for Bézier extraction and knot insertion. The polygon-level rules are
+:mod:`bsviz.geometry.intervals` (checked in the tests against the knot-vector algorithms of
+:mod:`bsviz.geometry.blossom`); the shared drawing is :mod:`bsviz.figures.polar`. Coordinates
+are bsviz's choice (``data/sederberg_intervals.json``). Figures 5.1–5.13 are the lesson
+``sederberg_5_polar``.
+Run on its own: ``python lessons/sederberg_5_intervals.py --out DIR``.
+"""
+
+from __future__ import annotations
+
+from fractions import Fraction
+
+import numpy as np
+
+from bsviz.figures import Panels, Source, figure
+from bsviz.figures.layout import subscript
+from bsviz.figures.polar import (
+    PANEL,
+    SIZE,
+    bezier_samples,
+    curve_with_ticks,
+    d_name,
+    draw_control,
+    interval_label_edges,
+    interval_labels,
+    interval_texts,
+    intervals_data,
+    p_name,
+    periodic_data,
+    periodic_interval_sketch,
+    ratio_text,
+    view,
+)
+from bsviz.figures.sketch import Sketch
+from bsviz.figures.style import GUIDE, INTERVAL, LEVEL_COLORS, RESULT
+from bsviz.geometry.blossom import PolarLabel, control_point_labels, polar_curve
+from bsviz.geometry.constructions import boehm_steps, cubic_bezier_pieces, cubic_insert_knot
+from bsviz.geometry.intervals import (
+    KnotIntervals,
+    curve_points,
+    edge_division_points,
+    elevate_degree_intervals,
+    expand_split_interval,
+    halve_intervals,
+    interval_curve,
+    interval_polar_labels,
+    knot_intervals,
+    split_interval,
+    unwrap,
+)
+from bsviz.geometry.knots import format_number as fmt
+
+
+def src(n) -> Source:
+    return Source("sederberg", f"5.{n}")
+
+
+NEW = dict(dashed=False, markers=False, width=2.0, role="new_polygon")  # a construction's result
+
+
+@figure(
+    "Sample cubic B-spline",
+    "The same cubic (a) with polar labels and (b) with knot intervals on its edges, each the "
+    "difference of two consecutive knots; one end-condition interval hangs off each end.",
+    src(14),
+)
+def fig_5_14():
+    d = intervals_data("open_cubic")
+    knots, n, P = [float(k) for k in d["knots"]], 3, np.array(d["control_points"], float)
+    v = view((-3, 17.5), (-2.5, 8.5))
+    a = Sketch(v, PANEL, "(a) knots " + ",".join(fmt(k) for k in knots))
+    curve_with_ticks(a, polar_curve(knots, n, P))
+    draw_control(a, P, control_point_labels(knots, n), size=14)
+    b = Sketch(v, PANEL, "(b) knot intervals")
+    curve_with_ticks(b, polar_curve(knots, n, P))
+    b.polygon(P)
+    iv = knot_intervals(knots, n)
+    interval_label_edges(b, P, interval_texts(iv), size=14)
+    center = P.mean(axis=0)  # end-condition intervals on short 'phantom' edges at each end
+    for end, nxt, value, j in ((P[0], P[1], iv.start[0], -1), (P[-1], P[-2], iv.end[0], len(iv.d))):
+        q = end + 1.6 * (end - nxt) / np.linalg.norm(end - nxt)
+        b.segment(end, q, GUIDE, width=1.5, dashed=True, role="phantom_edge")
+        m = 0.5 * (end + q)
+        b.label(m, f"{d_name(j)}={fmt(value)}", INTERVAL, 14, prefer=m - center, role="interval")
+    return Panels([a.scene(), b.scene()], cols=2)
+
+
+@figure(
+    "Periodic B-splines labelled with knot intervals",
+    "Two periodic cubics on the same polygon, knot intervals on the edges: as d₁ grows from 1 "
+    "to 3 the curve segment belonging to that edge lengthens.",
+    src(15),
+)
+def fig_5_15():
+    d = intervals_data("fig_5_15")
+    P = np.array(d["control_points"], float)
+    v = view((-2, 11), (-2.5, 8.5))
+    return Panels(
+        [
+            periodic_interval_sketch(
+                P, KnotIntervals(3, [1, d1, 1, 1], periodic=True), f"({tag}) d₁ = {d1}", v=v
+            ).scene()
+            for d1, tag in zip(d["d1"], "ab", strict=True)
+        ],
+        cols=2,
+    )
+
+
+@figure(
+    "Periodic B-splines with double and triple knots",
+    "A zero knot interval is a multiple knot: d₀ = 0 gives a double knot (C¹), d₀ = d₁ = 0 a "
+    "triple knot where the curve passes through a control point (C⁰).",
+    src(16),
+)
+def fig_5_16():
+    P = np.array(intervals_data("fig_5_15")["control_points"], float)
+    v = view((-2, 11), (-2.5, 8.5))
+    double = KnotIntervals(3, [0, 1, 1, 1], periodic=True)
+    triple = KnotIntervals(3, [0, 0, 1, 1], periodic=True)
+    a = periodic_interval_sketch(P, double, "(a) d₀ = 0: double knot", v=v)
+    b = periodic_interval_sketch(P, triple, "(b) d₀ = d₁ = 0: triple knot", v=v)
+    return Panels([a.scene(), b.scene()], cols=2)
+
+
+def interval_text(text: str) -> str:
+    """'P(-d_3,0,d_0+d_1)' → 'P(−d₃,0,d₀+d₁)' (subscripts in the scenes' font)."""
+    out, k = [], 0
+    while k < len(text):
+        if text.startswith("d_", k):
+            j = k + 2
+            while j < len(text) and text[j].isdigit():
+                j += 1
+            out.append("d" + subscript(text[k + 2 : j]))
+            k = j
+        else:
+            out.append("−" if text[k] == "-" else text[k])
+            k += 1
+    return "".join(out)
+
+
+@figure(
+    "Inferring polar labels from knot intervals",
+    "With the knot origin at P₀, each polar label is a sum of knot intervals: (a) the intervals "
+    "on the edges, (b) the labels they imply.",
+    src(17),
+)
+def fig_5_17():
+    P = np.array(intervals_data("fig_5_17")["control_points"], float)
+    iv = KnotIntervals(3, [1, 1, 1, 1], periodic=True)
+    v = view((-12, 20), (-2.5, 8.5))
+    a = Sketch(v, (1000, None), "(a) knot intervals")
+    a.polygon(P, closed=True)
+    interval_label_edges(a, P, [d_name(i) for i in range(4)])
+    a.labels_outward(P, [p_name(i) for i in range(4)])
+    b = Sketch(v, (1000, None), "(b) polar labels, origin at P₀")
+    b.polygon(P, closed=True)
+    b.labels_outward(P, [interval_text(x) for x in interval_polar_labels(iv)], size=14)
+    return Panels([a.scene(), b.scene()], cols=2)
+
+
+def fig_5_18_data():
+    """Figure 5.18's open cubic, the interval it splits and where."""
+    d = intervals_data("fig_5_18")
+    P = np.array(d["control_points"], float)
+    iv = KnotIntervals(3, d["intervals"], d["start"], d["end"])
+    return P, iv, int(d["split"]), Fraction(d["t"]).limit_denominator(100)
+
+
+def labelled_open_cubic(title) -> Sketch:
+    P, iv, _j, _t = fig_5_18_data()
+    sk = Sketch(view((-1.5, 13.5), (-2.0, 8.5)), PANEL, title)
+    curve_with_ticks(sk, interval_curve(P, iv))
+    sk.polygon(P)
+    sk.labels_outward(P, [p_name(i) for i in range(len(P))])
+    return sk
+
+
+def sketch_5_18a() -> Sketch:
+    """Each edge split in the proportion d_{i-1} : d_i : d_{i+1}."""
+    P, iv, _j, _t = fig_5_18_data()
+    sk = labelled_open_cubic("(a) edges split d₋₁:d₀:d₁, d₀:d₁:d₂, d₁:d₂:d₃")
+    center = P.mean(axis=0)
+    for e, pts in enumerate(edge_division_points(P, iv)):
+        sk.points(pts, LEVEL_COLORS[1], size=10, role="division")
+        ends = [P[e], *pts, P[e + 1]]
+        for q in range(3):
+            m = 0.5 * (ends[q] + ends[q + 1])
+            sk.label(m, d_name(e - 1 + q), INTERVAL, 13, prefer=m - center, role="interval")
+    return sk
+
+
+def sketch_5_18b() -> Sketch:
+    """Splitting d_j at t: A, B, C on the three parts labelled d_j replace two points."""
+    P, iv, j, t = fig_5_18_data()
+    newP, _ = split_interval(P, iv, j, float(t))
+    sk = labelled_open_cubic(f"(b) d₁ split at t = {t}: P₁, P₂ → A, B, C")
+    center = P.mean(axis=0)
+    divisions = edge_division_points(P, iv)
+    for pts in divisions:  # the d_{i-1}:d_i:d_{i+1} division points of (a), lightly
+        sk.points(pts, GUIDE, size=8, role="division")
+    color, o = LEVEL_COLORS[1], iv.offset
+    for k, name in enumerate("ABC"):
+        e = j + o - 2 + k  # the edges carrying d_j
+        ends = [P[e], *divisions[e], P[e + 1]]
+        a, b = ends[j + o - e], ends[j + o - e + 1]  # the third of the edge that is d_j
+        q = newP[e + 1]
+        edge_frac = np.linalg.norm(q - P[e]) / np.linalg.norm(P[e + 1] - P[e])
+        sk.begin_step(
+            f"{name} lies {t} of the way along the {d_name(j)} part of edge "
+            f"{p_name(e)}{p_name(e + 1)} ({edge_frac:.3g} of the whole edge)"
+        )
+        sk.segment(a, b, color, width=3.0, role="split_segment")
+        sk.points(q, color, size=13)
+        normal = np.array([-(b - a)[1], (b - a)[0]])
+        if normal @ (q - center) < 0:
+            normal = -normal
+        sk.label(q, name, color, 17, prefer=-normal)
+        sk.label(q, str(t), color, 12, prefer=normal, role="ratio")
+    sk.begin_step("A, B, C replace P₁ and P₂: the new polygon P₀ A B C P₃ defines the same curve")
+    sk.polygon(newP, color=color, **NEW)
+    return sk
+
+
+@figure(
+    "Knot insertion on a cubic B-spline",
+    "Knot insertion with knot intervals: (a) each edge is split in proportion to the three "
+    "intervals around it; (b) splitting d₁ at t = 1/3 puts A, B, C 1/3 of the way along each "
+    "part labelled d₁, and they replace P₁, P₂.",
+    src(18),
+    steps=lambda: sketch_5_18b().walk(),
+)
+def fig_5_18():
+    return Panels([sketch_5_18a().scene(), sketch_5_18b().scene()], cols=2)
+
+
+def fraction(x) -> Fraction:
+    return Fraction(x).limit_denominator(64)
+
+
+@figure(
+    "Interval halving for a non-uniform quadratic B-spline curve",
+    "Cutting every knot interval in half generalises Chaikin's algorithm: each edge gets two new "
+    "points whose positions depend on the intervals of its two ends (eq. 5.3).",
+    src(19),
+)
+def fig_5_19() -> Sketch:
+    d = intervals_data("fig_5_19")
+    P = np.array(d["control_points"], float)
+    iv = KnotIntervals(2, d["intervals"])
+    Q, _ = halve_intervals(P, iv)
+    sk = Sketch(view((-1.5, 15.5), (-2.0, 8.0)), SIZE, "Interval halving, quadratic (eq. 5.3)")
+    curve_with_ticks(sk, interval_curve(P, iv))
+    sk.polygon(P)
+    sk.labels_outward(P, [f"{p_name(i)} (d{subscript(i)}={fmt(x)})" for i, x in enumerate(iv.d)])
+    color, center = LEVEL_COLORS[1], P.mean(axis=0)
+    for k, q in enumerate(Q):
+        i = k // 2
+        a, b = P[i], P[i + 1]
+        f = np.linalg.norm(q - a) / np.linalg.norm(b - a)
+        sk.begin_step(
+            f"Q{subscript(k)} lies {fraction(f)} of the way from "
+            f"{p_name(i)} to {p_name(i + 1)} (eq. 5.3)"
+        )
+        sk.points(q, color, size=12)
+        sk.label(q, "Q" + subscript(k), color, 15, prefer=center - q)
+    sk.begin_step("The new polygon Q₀…Q₇ defines the same curve, every interval halved")
+    sk.polygon(Q, color=color, **NEW)
+    return sk
+
+
+@figure(
+    "Interval halving for a non-uniform cubic B-spline curve",
+    "Halving every interval of a periodic cubic: a new point on each edge (eq. 5.4), then a new "
+    "point for each old vertex (eq. 5.5); the refined polygon defines the same curve.",
+    src(20),
+)
+def fig_5_20() -> Sketch:
+    P, iv = periodic_data()
+    Q, _ = halve_intervals(P, iv)
+    N = len(P)
+    sk = Sketch(view((-2, 13), (-2, 10.5)), SIZE, "Interval halving, periodic cubic (eq. 5.4, 5.5)")
+    curve_with_ticks(sk, interval_curve(P, iv))
+    sk.polygon(P, closed=True)
+    sk.labels_outward(P, [p_name(i) for i in range(N)])
+    interval_label_edges(sk, P, interval_texts(iv), size=13)
+    center = P.mean(axis=0)
+    edge, vertex = LEVEL_COLORS[1], LEVEL_COLORS[2]
+    for i in range(N):  # edge points, eq. 5.4
+        q = Q[2 * i + 1]
+        a, b = P[i], P[(i + 1) % N]
+        f = np.linalg.norm(q - a) / np.linalg.norm(b - a)
+        sk.begin_step(
+            f"Q{subscript(2 * i + 1)} lies {fraction(f)} of the way from "
+            f"{p_name(i)} to {p_name((i + 1) % N)} (eq. 5.4)"
+        )
+        sk.points(q, edge, size=12)
+        sk.label(q, "Q" + subscript(2 * i + 1), edge, 14, prefer=center - q)
+    for i in range(N):  # vertex points, eq. 5.5
+        q = Q[2 * i]
+        left, right = Q[(2 * i - 1) % (2 * N)], Q[2 * i + 1]
+        dm, di = iv[i - 1], iv[i]
+        m = (di * left + dm * right) / (dm + di)
+        sk.begin_step(
+            f"Q{subscript(2 * i)} lies halfway between {p_name(i)} and the point "
+            f"{fraction(dm / (dm + di))} of the way from "
+            f"Q{subscript((2 * i - 1) % (2 * N))} to Q{subscript(2 * i + 1)} (eq. 5.5)"
+        )
+        sk.segment(left, right, vertex, width=0.8, role="construction_line")
+        sk.segment(P[i], m, vertex, width=1.0, dashed=True, role="construction_line")
+        sk.points(q, vertex, size=12)
+        sk.label(q, "Q" + subscript(2 * i), vertex, 14, prefer=center - q)
+    sk.begin_step("The new polygon Q₀…Q₁₁ defines the same curve, every interval halved")
+    sk.polygon(Q, color=vertex, closed=True, **NEW)
+    return sk
+
+
+def elevation_scene(P, iv, title, v, closed):
+    """A curve with its polygon and knot intervals, before or after degree elevation."""
+    sk = Sketch(v, PANEL, title)
+    curve_with_ticks(sk, interval_curve(P, iv))
+    sk.polygon(P, closed=closed)
+    interval_labels(sk, P, iv, interval_texts(iv, names=len(iv.d) <= 8), size=13)
+    return sk.scene()
+
+
+@figure(
+    "Degree elevating a degree one and degree two B-spline",
+    "Degree elevation keeps the curve and turns the knot intervals d₁, d₂, … into d₁, 0, d₂, 0, "
+    "…: (a, b) degree 1 → 2 adds the edge midpoints; (c, d) degree 2 → 3 by eq. 5.9.",
+    src(21),
+)
+def fig_5_21():
+    d = intervals_data("fig_5_21")
+    P1 = np.array(d["linear"]["control_points"], float)
+    iv1 = KnotIntervals(1, d["linear"]["intervals"])
+    P2 = np.array(d["quadratic"]["control_points"], float)
+    iv2 = KnotIntervals(2, d["quadratic"]["intervals"], periodic=True)
+    va, vc = view((-1.5, 12.5), (-1.5, 6.5)), view((-2, 12.5), (-2.0, 10))
+    return Panels(
+        [
+            elevation_scene(P1, iv1, "(a) degree 1", va, False),
+            elevation_scene(
+                *elevate_degree_intervals(P1, iv1), "(b) elevated to degree 2", va, False
+            ),
+            elevation_scene(P2, iv2, "(c) degree 2, periodic", vc, True),
+            elevation_scene(
+                *elevate_degree_intervals(P2, iv2), "(d) elevated to degree 3 (eq. 5.9)", vc, True
+            ),
+        ],
+        cols=2,
+    )
+
+
+@figure(
+    "Degree elevating a degree three B-spline",
+    "Degree elevation of a periodic cubic to degree 4: a new point for each edge and one for "
+    "each vertex; the knot intervals become d₀, 0, d₁, 0, … and the curve is unchanged.",
+    src(22),
+)
+def fig_5_22():
+    P, iv = periodic_data()
+    v = view((-2, 13), (-2, 10.5))
+    return Panels(
+        [
+            elevation_scene(P, iv, "(a) degree 3", v, True),
+            elevation_scene(*elevate_degree_intervals(P, iv), "(b) elevated to degree 4", v, True),
+        ],
+        cols=2,
+    )
+
+
+def square_data():
+    """The square polygon of Figures 5.23 and 5.24 and its periodic knot intervals."""
+    d = intervals_data("square")
+    return np.array(d["control_points"], float), KnotIntervals(3, d["intervals"], periodic=True)
+
+
+def split_scenes(parts, j=0):
+    """(a) the curve, (b) interval j written as ``parts``, (c) the expanded form."""
+    P, iv = square_data()
+    v = view((-2.5, 10.5), (-2.5, 8.5))
+    texts = interval_texts(iv)
+    a = Sketch(v, PANEL, f"(a) top edge interval {fmt(iv.d[j])}")
+    curve_with_ticks(a, interval_curve(P, iv))
+    a.polygon(P, closed=True)
+    interval_label_edges(a, P, texts)
+    b = Sketch(v, PANEL, "(b) written " + ",".join(fmt(p) for p in parts))
+    curve_with_ticks(b, interval_curve(P, iv))
+    b.polygon(P, closed=True)
+    interval_label_edges(b, P, texts[:j] + [", ".join(fmt(p) for p in parts)] + texts[j + 1 :])
+    E, e = expand_split_interval(P, iv, j, parts)
+    c = Sketch(v, PANEL, "(c) expanded form")
+    curve_with_ticks(c, interval_curve(E, e))
+    c.polygon(E, closed=True)
+    interval_label_edges(c, E, interval_texts(e, names=False), size=14)
+    return [a, b, c], (P, iv)
+
+
+@figure(
+    "Cubic B-spline with two knot intervals on one edge",
+    "Split-interval notation: the top edge's interval 3 is written as 1, 2; the expanded form "
+    "performs the knot insertion and gives the same curve.",
+    src(23),
+)
+def fig_5_23():
+    sketches, _ = split_scenes([1, 2], 0)
+    return Panels([s.scene() for s in sketches], cols=3)
+
+
+@figure(
+    "Four knot intervals on one edge, expressing the de Boor algorithm",
+    "Writing the top interval as 1, 0, 0, 2 inserts a triple knot: the expanded form passes "
+    "through one of its control points, the curve point the de Boor algorithm computes.",
+    src(24),
+)
+def fig_5_24():
+    d = intervals_data("fig_5_24")
+    sketches, (P, iv) = split_scenes(d["parts"], d["split"])
+    s, _ = unwrap(P, iv)
+    knot = s[iv.offset + d["split"]] + d["parts"][0]
+    point = curve_points(P, iv, [knot])[0]  # periodic: the parameter is taken modulo the period
+    sketches[2].points(point, LEVEL_COLORS[3], size=14, role="de_boor_point")
+    label = str(PolarLabel.of("t", "t", "t"))
+    sketches[2].label(point, label, LEVEL_COLORS[3], 15, prefer=(0, -1))
+    return Panels([s.scene() for s in sketches], cols=3)
+
+
+def cubic_525():
+    """The cubic of Figures 5.25 and 5.26: knots, control points, and the piece i they show."""
+    d = intervals_data("fig_5_25")
+    return [float(k) for k in d["knots"]], np.array(d["control_points"], float), int(d["i"])
+
+
+def p_i(k: int) -> str:
+    """Sederberg's P_{i+k} (k relative to the extracted curve's index i)."""
+    return "Pᵢ" + (subscript(f"{k:+d}") if k else "")
+
+
+def p_of(label, knots, i) -> str:
+    """The name P_{i+k} of a control point given by its polar label."""
+    for j, lab in enumerate(control_point_labels(knots, 3)):
+        if str(lab) == str(label):
+            return p_i(j + 1 - i)  # control point j (0-based) is P_{j+1}
+    return str(label)
+
+
+def closed_form_sketch(knots, P, title) -> Sketch:
+    """The cubic of Figures 5.25, 5.26 with its polygon labelled P_{i-1} … P_{i+4}."""
+    sk = Sketch(view((-1.5, 16.5), (-1.5, 10.5)), (1400, None), title)
+    c = polar_curve(knots, 3, P)
+    sk.curve(c(c.sample(48)), width=2.0)
+    sk.polygon(P)
+    sk.labels_outward(P, [p_i(k) for k in range(-1, 5)])
+    return sk
+
+
+@figure(
+    "Extracting a Bézier curve from a B-spline",
+    "The i-th Bézier curve Q₀…Q₃ of a cubic B-spline from P_{i−1}…P_{i+4} by the closed forms "
+    "eq. 5.10–5.13: Q₁, Q₂ divide the edge P_{i+1}P_{i+2}, Q₀ and Q₃ lie between them and "
+    "auxiliary points on the neighbouring edges.",
+    src(25),
+)
+def fig_5_25() -> Sketch:
+    knots, P, i = cubic_525()
+    Qs = cubic_bezier_pieces(knots, P)[i - 1]
+    a, b = knots[i + 1], knots[i + 2]  # k_i, k_{i+1} (Sederberg numbering from k_{-1})
+    con = boehm_steps(knots, 3, P, (a, b))
+    sk = closed_form_sketch(knots, P, f"Bézier curve i over [kᵢ, kᵢ₊₁] = [{fmt(a)}, {fmt(b)}]")
+    names = {str(lab): f"Q{subscript(j)}" for j, lab in enumerate(con.result_labels)}
+    eqs = {"Q₀": "5.11", "Q₁": "5.10", "Q₂": "5.12", "Q₃": "5.13"}
+    for st in con.steps:
+        name = names.get(str(st.label))
+        pa, pb = (np.asarray(con.point(p), float) for p in st.parents)
+        who = [names.get(str(p)) or p_of(p, knots, i) for p in st.parents]
+        text = f"{name or 'an auxiliary point'} lies {ratio_text(st)} of the way from {who[0]} "
+        sk.begin_step(text + f"to {who[1]}" + (f" (eq. {eqs[name]})" if name else ""))
+        color = LEVEL_COLORS[st.level]
+        if st.level > 1:
+            sk.segment(pa, pb, color, width=1.6)
+        sk.points(st.point, color, size=12)
+        normal = np.array([-(pb - pa)[1], (pb - pa)[0]])
+        if name:
+            sk.label(st.point, name, color, 17, prefer=normal)
+        sk.label(st.point, ratio_text(st), color, 12, prefer=-normal, role="ratio")
+    sk.begin_step("Q₀…Q₃ is the Bézier curve of the B-spline over [kᵢ, kᵢ₊₁]")
+    sk.polygon(Qs, color=RESULT, dashed=False, markers=False, width=2.0, role="bezier_polygon")
+    sk.curve(bezier_samples(Qs), color=RESULT, width=4.0, role="bezier_curve")
+    return sk
+
+
+@figure(
+    "Knot insertion",
+    "Cubic knot insertion in closed form: P_A, P_B, P_C on three consecutive edges (eq. "
+    "5.15–5.17) replace P_{i+1} and P_{i+2}, and the curve does not change.",
+    src(26),
+)
+def fig_5_26() -> Sketch:
+    knots, P, i = cubic_525()
+    u = float(intervals_data("fig_5_25")["insert"])
+    _, newP = cubic_insert_knot(knots, P, u)
+    span = f"[{fmt(knots[i + 1])}, {fmt(knots[i + 2])}]"
+    title = f"Inserting the knot {fmt(u)} into [kᵢ, kᵢ₊₁] = {span} (eq. 5.15–5.17)"
+    sk = closed_form_sketch(knots, P, title)
+    center = P.mean(axis=0)
+
+    def k(j):  # Sederberg's k_j (his numbering starts at k_{-1})
+        return knots[j + 1]
+
+    rows = [
+        ("A", i, (k(i + 1) - u, u - k(i - 2)), "5.15"),
+        ("B", i + 1, (k(i + 2) - u, u - k(i - 1)), "5.16"),
+        ("C", i + 2, (k(i + 3) - u, u - k(i)), "5.17"),
+    ]
+    color = LEVEL_COLORS[1]
+    for name, j, (wa, wb), eq in rows:
+        a, b = P[j - 1], P[j]  # P_j, P_{j+1} in Sederberg's 1-based numbering
+        f = wb / (wa + wb)
+        q = a + f * (b - a)
+        sk.begin_step(
+            f"P_{name} lies {f:.3g} of the way from {p_i(j - i)} to {p_i(j + 1 - i)} (eq. {eq})"
+        )
+        sk.points(q, color, size=13)
+        normal = np.array([-(b - a)[1], (b - a)[0]])
+        if normal @ (q - center) > 0:
+            normal = -normal
+        sk.label(q, f"P_{name}", color, 16, prefer=normal)
+        sk.label(q, f"{f:.3g}", color, 12, prefer=-normal, role="ratio")
+    sk.begin_step(f"P_A, P_B, P_C replace {p_i(1)} and {p_i(2)}: the same curve")
+    sk.polygon(newP, color=color, **NEW)
+    return sk
+
+
+if __name__ == "__main__":
+    from bsviz.app.cli import run_lesson_main
+
+    run_lesson_main(__file__)
