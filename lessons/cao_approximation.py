@@ -176,7 +176,7 @@ def convergence_graph(norm: str) -> Graph:
             h,
             valid,
             label=r"valid bound $\frac{k+1}{24}h^2\|f''\|_\infty$",
-            color="#b8b8b8",
+            color=style.BOUND,
             linestyle="-",
             linewidth=6.0,
             role="bound",

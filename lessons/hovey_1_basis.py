@@ -8,7 +8,18 @@ from __future__ import annotations
 
 import numpy as np
 
-from bsviz.figures import Diagram, Graph, Link, Node, Panel, Series, Source, figure, load_json
+from bsviz.figures import (
+    Diagram,
+    Graph,
+    Link,
+    Node,
+    Panel,
+    Series,
+    Source,
+    figure,
+    load_json,
+    style,
+)
 from bsviz.geometry.basis import basis_functions, basis_table
 from bsviz.geometry.bezier import bernstein
 from bsviz.geometry.knots import span_samples, validate_knots
@@ -62,7 +73,7 @@ def all_functions(knots, p: int, with_sum: bool = False, legend_columns: int = 1
                 t,
                 N.sum(axis=1),
                 label=r"$\sum_i N_i$",
-                color="black",
+                color=style.SUM,
                 linestyle=":",
                 linewidth=1.5,
                 role="sum",
@@ -93,7 +104,7 @@ def recovery(name: str) -> Graph:
             t,
             B[:, i],
             label=(rf"$B_i^{{{p}}}$ (Bernstein)" if i == 0 else None),
-            color="black",
+            color=style.SUM,
             linestyle=(0, (1, 2)),
             linewidth=1.2,
             role="bernstein",
@@ -317,13 +328,8 @@ def fig_1_8():
     return stacked_panels(UNIFORM, 2, [2, 3], dots=True)
 
 
-DEGREE_STYLES = [
-    ("#1f77b4", "-"),
-    ("#ff7f0e", "--"),
-    ("#2ca02c", "-."),
-    ("#d62728", "-"),
-    ("#9467bd", "--"),
-]
+# One colour and line style per degree p = 0..4 (Figure 1.10 marks the degree, not the index).
+DEGREE_STYLES = [(style.basis_color(p), style.basis_linestyle(p)) for p in range(5)]
 
 
 @figure(
@@ -383,7 +389,7 @@ def _element_basis(matrix: np.ndarray, hat: str, source_fig: str) -> Graph:
     series = [Series(t, N[:, i], label=n_label(i, 2, hat), index=i) for i in range(3)]
     series.append(
         Series(
-            t, N.sum(axis=1), label="sum", color="black", linestyle=":", linewidth=1.5, role="sum"
+            t, N.sum(axis=1), label="sum", color=style.SUM, linestyle=":", linewidth=1.5, role="sum"
         )
     )
     panel = Panel(

@@ -13,7 +13,18 @@ from __future__ import annotations
 
 import numpy as np
 
-from bsviz.figures import Animation, Graph, Panel, Scene, Series, Source, View3D, figure, load_json
+from bsviz.figures import (
+    Animation,
+    Graph,
+    Panel,
+    Scene,
+    Series,
+    Source,
+    View3D,
+    figure,
+    load_json,
+    style,
+)
 from bsviz.figures.surfaces import patch_layers, surface_scene_from_config
 from bsviz.geometry.shapes import (
     bilinear_shape_function,
@@ -137,7 +148,7 @@ def long_view(xmax: float, azimuth: float = -60.0) -> View3D:
 )
 def quad_to_tri_5_8():
     patches = quad_to_tri()
-    return shape_scene(patches, long_view(3), nbi=3, size=LONG, colors=["#1f77b4"] * 4)
+    return shape_scene(patches, long_view(3), nbi=3, size=LONG, colors=[style.basis_color(0)] * 4)
 
 
 def morph_animation(frames: list[Scene]) -> Animation:
@@ -245,14 +256,14 @@ def nurbs_circle():
     polygon = c.control_points
     arcs = Panel(
         [
-            Series(np.cos(theta), np.sin(theta), label="unit circle", color="#909090",
+            Series(np.cos(theta), np.sin(theta), label="unit circle", color=style.GUIDE,
                    linestyle=":", linewidth=2.5, role="reference"),
-            Series(polygon[:, 0], polygon[:, 1], label="control polygon", color="red",
+            Series(polygon[:, 0], polygon[:, 1], label="control polygon", color=style.CONTROL,
                    linestyle="--", marker="o", linewidth=1.2, role="polygon"),
             Series(c.polynomial[:, 0], c.polynomial[:, 1], label="B-spline, w = (1, 1, 1)",
-                   color="#ff7f0e", role="polynomial"),
+                   color=style.COMPARE, role="polynomial"),
             Series(c.rational[:, 0], c.rational[:, 1], label="NURBS, w = (1, √2/2, 1)",
-                   color="navy", linestyle="--", role="rational"),
+                   color=style.CURVE, linestyle="--", role="rational"),
         ],
         xlabel="$y$", ylabel="$z$", xlim=(-0.05, 1.15), ylim=(-0.05, 1.15), equal_aspect=True,
         xticks=[0, 0.5, 1], yticks=[0, 0.5, 1], legend=True,
@@ -260,8 +271,9 @@ def nurbs_circle():
     )  # fmt: skip
     error = Panel(
         [
-            Series(c.t, c.polynomial_error, label="B-spline", color="#ff7f0e", role="polynomial"),
-            Series(c.t, c.rational_error, label="NURBS", color="navy", linestyle="--",
+            Series(c.t, c.polynomial_error, label="B-spline", color=style.COMPARE,
+                   role="polynomial"),
+            Series(c.t, c.rational_error, label="NURBS", color=style.CURVE, linestyle="--",
                    role="rational"),
         ],
         xlabel="$t$", ylabel="radial error $|C(t)| - 1$", xlim=(0, 1), ylim=(-0.005, 0.07),

@@ -10,9 +10,9 @@ import json
 import os
 import sys
 
-if not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
-    # no display: go straight to EGL instead of failing on X first (live windows need X)
-    os.environ.setdefault("VTK_DEFAULT_OPENGL_WINDOW", "vtkEGLRenderWindow")
+from bsviz.display import display_name, offscreen_without_display
+
+offscreen_without_display()  # before VTK is imported
 
 import typer  # noqa: E402
 
@@ -128,7 +128,7 @@ def walk(
     spec = specs[0]
     walk_of(spec)  # a figure without steps: one line, exit 2
     console = Console()
-    display = os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")
+    display = display_name()
     if display and out is None and not gif:
         show_live(spec, console)
         return

@@ -11,6 +11,8 @@ import os
 import platform
 from importlib import metadata
 
+from bsviz.display import display_name, offscreen_without_display
+
 
 def _version(name: str) -> str:
     try:
@@ -21,13 +23,12 @@ def _version(name: str) -> str:
 
 def checks() -> list[tuple[str, str, bool]]:
     """(what, finding, ok) rows; the last is a test render."""
-    if not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
-        os.environ.setdefault("VTK_DEFAULT_OPENGL_WINDOW", "vtkEGLRenderWindow")
+    offscreen_without_display()
     rows = [("python", platform.python_version(), True)]
     for name in ("numpy", "vtk", "pyvista", "matplotlib", "typer", "rich"):
         v = _version(name)
         rows.append((name, v, v != "not installed"))
-    display = os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")
+    display = display_name()
     rows.append(("display", display or "none (offscreen only; 'bsviz show' needs one)", True))
     rows.append(
         ("VTK_DEFAULT_OPENGL_WINDOW", os.environ.get("VTK_DEFAULT_OPENGL_WINDOW", ""), True)
@@ -35,11 +36,12 @@ def checks() -> list[tuple[str, str, bool]]:
     try:
         import numpy as np
 
+        from bsviz.figures import style
         from bsviz.figures.description import Polyline, Scene, View2D
         from bsviz.render.scene import draw_scene, make_plotter
 
         scene = Scene(
-            [Polyline(np.array([[0.0, 0.0], [1.0, 1.0]]), color="navy", width=6)],
+            [Polyline(np.array([[0.0, 0.0], [1.0, 1.0]]), color=style.CURVE, width=6)],
             View2D((0, 1), (0, 1), axes=False),
             size=(64, 64),
         )

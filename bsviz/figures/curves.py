@@ -14,24 +14,16 @@ from bsviz.errors import BsvizError
 from bsviz.figures.config import ViewConfig
 from bsviz.figures.description import Graph, Label, Markers, Panel, Polyline, Scene, Series, View2D
 from bsviz.figures.layout import normal_offsets, outward_offsets, subscript
+from bsviz.figures.style import CONTROL, CURVE, KNOT, SAMPLE
 from bsviz.geometry.basis import basis_functions
 from bsviz.geometry.curve import BSplineCurve
 from bsviz.geometry.fit import interpolate
-from bsviz.geometry.knots import distinct_knots, nonempty_spans
-
-CURVE = "navy"
-CONTROL = "red"
-KNOT = "darkcyan"
-SAMPLE = "orange"
+from bsviz.geometry.knots import distinct_knots, span_samples
 
 
 def evaluation_parameters(knots, nbi: int = 5) -> np.ndarray:
     """2^nbi evaluation intervals on each non-empty span (Hovey's ``nbi``), knots included."""
-    T = np.asarray(knots, dtype=float)
-    per = 2**nbi
-    spans = nonempty_spans(T)
-    pieces = [np.linspace(T[j], T[j + 1], per, endpoint=False) for j in spans]
-    return np.concatenate([*pieces, T[spans[-1] + 1 : spans[-1] + 2]])
+    return span_samples(knots, 2**nbi)
 
 
 def nice_limits(points, margin: float = 0.08) -> tuple[tuple, tuple]:

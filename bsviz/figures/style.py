@@ -37,6 +37,15 @@ RESULT = "#e377c2"  # a construction's result (Bézier polygon, degenerate piece
 NOTE = "#404040"  # annotations that are not labels of a point (ducks, tick values)
 COMB = "#ff7f0e"  # a curvature comb's tips
 COMB_TOOTH = "#b0b0b0"  # a curvature comb's teeth
+COMPARE = "#ff7f0e"  # a curve drawn against the main one (the polynomial arc against NURBS)
+BOUND = "#b8b8b8"  # a proven error bound, drawn broad under the measured errors
+SAMPLE = "orange"  # sample points a curve interpolates
+
+# Surfaces (Hovey ch. 5): patch colours in the order of his figures (blue, orange, green, red,
+# purple, cyan), the control net a lighter red, the evaluation grid navy.
+PATCH_COLORS = ["#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#17becf"]
+NET = "#f03c3c"
+EVALUATION = "navy"
 
 DPI = 100
 GRAPH_WIDTH = 10.0  # inches: every graph is 1000 px wide

@@ -17,6 +17,8 @@ import numpy as np
 
 from bsviz.errors import BsvizError
 from bsviz.figures.description import Markers, Polyline, Scene, Surface, View3D
+from bsviz.figures.style import NET as CONTROL
+from bsviz.figures.style import PATCH_COLORS
 from bsviz.geometry.surface import BSplineSurface, DirectionError
 
 __all__ = [
@@ -27,11 +29,6 @@ __all__ = [
     "surfaces_from_config",
     "surface_scene_from_config",
 ]
-
-#: Hovey's patch colours, in the order of his figures: blue, orange, green, red, purple, cyan.
-PATCH_COLORS = ["#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#17becf"]
-CONTROL = "#f03c3c"
-EVALUATION = "navy"
 
 
 def net_polylines(net) -> list[np.ndarray]:

@@ -29,12 +29,9 @@ from bsviz.geometry.knots import (
     span_samples,
     validate_knots,
 )
+from bsviz.geometry.knots import format_number as _fmt
 
 __all__ = ["BSplineCurve"]
-
-
-def _fmt(x: float) -> str:
-    return f"{x:g}"
 
 
 def as_control_points(control_points) -> np.ndarray:

@@ -31,6 +31,7 @@ import numpy as np
 from bsviz.errors import BsvizError
 from bsviz.geometry.basis import basis_functions
 from bsviz.geometry.knots import check_degree, nonempty_spans, validate_knots
+from bsviz.geometry.knots import format_number as _fmt
 
 __all__ = ["BSplineSurface", "BSplineVolume", "refined_parameters", "morph", "morph_frames"]
 
@@ -41,10 +42,6 @@ _DEGENERATE = 1e-10
 # --------------------------------------------------------------------------------------------
 # shared helpers
 # --------------------------------------------------------------------------------------------
-
-
-def _fmt(x: float) -> str:
-    return f"{x:g}"
 
 
 class DirectionError(BsvizError):

@@ -6,18 +6,13 @@ The curve, its polygon and its knot markers follow the dragged point live. The u
 
 from __future__ import annotations
 
-import os
-
 import numpy as np
 
+from bsviz.display import has_display
 from bsviz.errors import BsvizError
+from bsviz.figures import style
 from bsviz.figures.curves import moved_control_point
 from bsviz.figures.description import Scene, View2D
-
-
-def has_display() -> bool:
-    """True when a window can be opened (an X or Wayland display is set)."""
-    return bool(os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY"))
 
 
 class LiveScene:
@@ -71,7 +66,7 @@ class LiveScene:
             dragged,
             center=centers,
             radius=radius,
-            color="red",
+            color=style.CONTROL,
             interaction_event="always",
             test_callback=False,
         )

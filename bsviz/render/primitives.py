@@ -3,12 +3,11 @@ line mesh, dashes of fixed length, rings, screen text and axis ticks."""
 
 from __future__ import annotations
 
-import os
 from pathlib import Path
 
-if not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
-    # no display: go straight to EGL instead of failing on X first (live windows need X)
-    os.environ.setdefault("VTK_DEFAULT_OPENGL_WINDOW", "vtkEGLRenderWindow")
+from bsviz.display import offscreen_without_display
+
+offscreen_without_display()  # before VTK is imported
 
 import matplotlib  # noqa: E402
 import numpy as np  # noqa: E402

@@ -9,11 +9,9 @@ ever reset from data bounds. 3-D scenes are drawn by :mod:`bsviz.render.scene3d`
 
 from __future__ import annotations
 
-import os
+from bsviz.display import offscreen_without_display
 
-if not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
-    # no display: go straight to EGL instead of failing on X first (live windows need X)
-    os.environ.setdefault("VTK_DEFAULT_OPENGL_WINDOW", "vtkEGLRenderWindow")
+offscreen_without_display()  # before VTK is imported
 
 import numpy as np  # noqa: E402
 import pyvista as pv  # noqa: E402
