@@ -7,6 +7,7 @@ import pytest
 
 from bsviz import bernstein
 from bsviz.app.lessons import select
+from bsviz.errors import BsvizError
 from bsviz.figures.curves import moved_control_point
 from bsviz.geometry.casteljau import de_casteljau
 from bsviz.geometry.fit import fit_knots, sample_parameters
@@ -18,7 +19,7 @@ def content(fid):
 
 
 def curve_of(fid):
-    return content(fid).model["curve"]
+    return content(fid).editable.curve
 
 
 def test_declared():
@@ -46,7 +47,7 @@ def test_2_2_inputs_and_knot_labels():
 
 def test_2_3_double_knot_interpolates_p5():
     scene = content("hovey-2.3")
-    c = scene.model["curve"]
+    c = scene.editable.curve
     assert np.allclose(c([4.0])[0], (5, 4), atol=1e-14)
     (knots,) = scene.of_role("knots")
     assert any(np.allclose(p, (5, 4)) for p in knots.points)
@@ -105,7 +106,7 @@ def test_3_1_piegl_example_9_1():
     T = fit_knots(tau, 3, 5, "average")
     assert np.allclose(T, [0, 0, 0, 0, 28 / 51, 1, 1, 1, 1], atol=1e-15)
     scene = content("hovey-3.1")
-    c = scene.model["curve"]
+    c = scene.editable.curve
     assert np.allclose(c.knots, T, atol=1e-15)
     assert np.allclose(c(tau), Q, atol=1e-12)  # passes through each Q_k at tau_k
     (samples,) = scene.of_role("samples")
@@ -117,9 +118,27 @@ def test_drag_update_moves_the_curve():
     before = scene.of_role("curve")[0].points
     moved = moved_control_point(scene, 3, (15, 20))
     after = moved.of_role("curve")[0].points
-    assert moved.model["curve"].control_points[3].tolist() == [15, 20]
+    assert moved.editable.control_points[3].tolist() == [15, 20]
     assert not np.allclose(before, after)
     assert np.allclose(moved.of_role("polygon")[0].points[3], (15, 20))
+
+
+def test_the_live_window_edits_an_explicit_curve_object():
+    from bsviz.figures.description import EditableCurve
+    from bsviz.render.live import LiveScene
+
+    scene = content("hovey-2.2")
+    assert isinstance(scene.editable, EditableCurve)
+    assert scene.editable.degree == scene.editable.curve.degree
+    moved = scene.editable.moved(0, (1.0, 2.0))
+    assert moved.view == scene.view and moved.size == scene.size  # the look is kept
+    assert np.array_equal(moved.editable.knots, scene.editable.knots)
+    with pytest.raises(BsvizError, match="does not exist"):
+        scene.editable.moved(len(scene.editable.control_points), (0, 0))
+    surface = select(["hovey-5.3"])[0].make()
+    assert getattr(surface, "editable", None) is None
+    with pytest.raises(BsvizError, match="no movable control points"):
+        LiveScene(surface, plotter=None)
 
 
 def test_live_scene_offscreen():

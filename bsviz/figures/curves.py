@@ -8,11 +8,23 @@ data.
 
 from __future__ import annotations
 
+from functools import partial
+
 import numpy as np
 
 from bsviz.errors import BsvizError
 from bsviz.figures.config import ViewConfig
-from bsviz.figures.description import Graph, Label, Markers, Panel, Polyline, Scene, Series, View2D
+from bsviz.figures.description import (
+    EditableCurve,
+    Graph,
+    Label,
+    Markers,
+    Panel,
+    Polyline,
+    Scene,
+    Series,
+    View2D,
+)
 from bsviz.figures.layout import normal_offsets, outward_offsets, subscript
 from bsviz.figures.style import CONTROL, CURVE, KNOT, SAMPLE
 from bsviz.geometry.basis import basis_functions
@@ -84,19 +96,11 @@ def curve_scene(
     if xlim is None or ylim is None:
         auto_x, auto_y = nice_limits(np.vstack([P, points]))
         xlim, ylim = xlim or auto_x, ylim or auto_y
-    model = {
-        "curve": curve,
-        "nbi": nbi,
-        "knots_shown": knots_shown,
-        "control_points_shown": control_points_shown,
-        "xlim": xlim,
-        "ylim": ylim,
-        "xticks": xticks,
-        "yticks": yticks,
-        "title": title,
-        "size": size,
-    }
-    return Scene(layers, View2D(xlim, ylim, xticks, yticks), size=size, title=title, model=model)
+    look = dict(nbi=nbi, knots_shown=knots_shown, control_points_shown=control_points_shown)
+    look |= dict(xlim=xlim, ylim=ylim, xticks=xticks, yticks=yticks, title=title, size=size)
+    editable = EditableCurve(curve, partial(curve_scene, **look))
+    view = View2D(xlim, ylim, xticks, yticks)
+    return Scene(layers, view, size=size, title=title, editable=editable)
 
 
 def moved_control_point(scene: Scene, index: int, point) -> Scene:
@@ -104,16 +108,9 @@ def moved_control_point(scene: Scene, index: int, point) -> Scene:
 
     This is the update behind ``bsviz show``'s dragging: curve, polygon and knot markers follow.
     """
-    if not scene.model or "curve" not in scene.model:
+    if scene.editable is None:
         raise BsvizError("this figure has no movable control points")
-    model = dict(scene.model)
-    curve = model.pop("curve")
-    P = np.array(curve.control_points, dtype=float)
-    if not 0 <= index < len(P):
-        raise BsvizError(f"control point {index} does not exist (0..{len(P) - 1})")
-    P[index] = np.asarray(point, dtype=float)[: P.shape[1]]
-    moved = BSplineCurve(curve.knots, curve.degree, P, curve.weights)
-    return curve_scene(moved, **model)
+    return scene.editable.moved(index, point)
 
 
 def basis_graph(knots, degree: int, nbi: int = 5) -> Graph:

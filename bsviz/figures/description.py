@@ -12,6 +12,9 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from bsviz.errors import BsvizError
+from bsviz.geometry.curve import BSplineCurve
+
 __all__ = [
     "Source",
     "Series",
@@ -26,6 +29,7 @@ __all__ = [
     "Surface",
     "View2D",
     "View3D",
+    "EditableCurve",
     "Scene",
     "Panels",
     "Table",
@@ -245,16 +249,53 @@ class View3D:
     zlabel: str = "z"
 
 
+@dataclass(frozen=True)
+class EditableCurve:
+    """The curve a plane scene was drawn from, and how to draw it again (``bsviz show``).
+
+    A live window moves one control point (:meth:`moved`) and draws the scene ``rebuild``
+    returns for the moved curve: curve, polygon and knot markers follow; the rest of the look
+    (view, sampling, which layers are shown) is the one ``rebuild`` was made with.
+    """
+
+    curve: BSplineCurve
+    rebuild: Callable[[BSplineCurve], Scene]
+
+    @property
+    def control_points(self) -> np.ndarray:
+        return self.curve.control_points
+
+    @property
+    def knots(self) -> np.ndarray:
+        return self.curve.knots
+
+    @property
+    def degree(self) -> int:
+        return self.curve.degree
+
+    def moved(self, index: int, point) -> Scene:
+        """The scene of the same curve with control point ``index`` moved to ``point``."""
+        P = np.array(self.curve.control_points, dtype=float)
+        if not 0 <= index < len(P):
+            raise BsvizError(f"control point {index} does not exist (0..{len(P) - 1})")
+        P[index] = np.asarray(point, dtype=float)[: P.shape[1]]
+        c = self.curve
+        return self.rebuild(BSplineCurve(c.knots, c.degree, P, c.weights))
+
+
 @dataclass
 class Scene:
-    """A geometric scene: layers drawn in order, a fixed view, a fixed window size (pixels)."""
+    """A geometric scene: layers drawn in order, a fixed view, a fixed window size (pixels).
+
+    ``editable`` is set on plane curve scenes whose control points a live window may drag.
+    """
 
     layers: list
     view: View2D | View3D
     size: tuple[int, int] = (1000, 800)
     title: str | None = None
     legend: bool = False
-    model: dict | None = None  # what the scene was computed from (e.g. a curve), for live views
+    editable: EditableCurve | None = None
 
     def of_role(self, role: str) -> list:
         """The layers of one role (tests use it to find the curve, the knots, ...)."""

@@ -13,13 +13,14 @@ from bsviz.errors import BsvizError
 from bsviz.figures import style
 from bsviz.figures.curves import moved_control_point
 from bsviz.figures.description import Scene, View2D
+from bsviz.geometry.curve import BSplineCurve
 
 
 class LiveScene:
     """A plane scene drawn into a plotter, redrawn whenever a control point moves."""
 
     def __init__(self, scene: Scene, plotter):
-        if not isinstance(scene.view, View2D) or not scene.model or "curve" not in scene.model:
+        if not isinstance(scene.view, View2D) or scene.editable is None:
             raise BsvizError(
                 "this figure has no movable control points; 'bsviz show' works on "
                 "curve figures such as hovey-2.2"
@@ -30,8 +31,9 @@ class LiveScene:
         self.draw()
 
     @property
-    def curve(self):
-        return self.scene.model["curve"]
+    def curve(self) -> BSplineCurve:
+        """The curve being edited, as it is now."""
+        return self.scene.editable.curve
 
     def curve_points(self) -> np.ndarray:
         """The drawn curve's points (what a viewer sees move)."""
