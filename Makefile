@@ -8,7 +8,7 @@ OUT ?= out
 JOBS ?= 2
 export VTK_DEFAULT_OPENGL_WINDOW ?= vtkEGLRenderWindow
 
-.PHONY: figures test baselines bench lint clean
+.PHONY: figures test test-fast baselines bench lint clean
 
 $(BIN)/python:
 	$(PYTHON) -m venv $(VENV)
@@ -24,9 +24,15 @@ figures: $(VENV)/.installed
 test: $(VENV)/.installed
 	$(BIN)/python -m pytest -q
 
-# Regenerate the image baselines on purpose, after looking at every changed image.
+# Everything that needs no renderer (no test marked render, browser or slow): the loop to run
+# while working. A test that draws without its 'render' mark fails here (BSVIZ_NO_RENDER=1).
+test-fast: $(VENV)/.installed
+	BSVIZ_NO_RENDER=1 $(BIN)/python -m pytest -q -m "not render and not browser and not slow"
+
+# Regenerate the image baselines on purpose, after looking at every changed image:
+# all of them, or one figure (or pattern) with `make baselines ID=hovey-1.5`.
 baselines: $(VENV)/.installed
-	$(BIN)/bsviz build --out tests/baseline --jobs $(JOBS) --force
+	$(BIN)/bsviz build $(ID) --out tests/baseline --jobs $(JOBS) --force
 	rm -f tests/baseline/index.html tests/baseline/.bsviz-cache.json tests/baseline/*.gif
 
 bench: $(VENV)/.installed

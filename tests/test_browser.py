@@ -20,7 +20,12 @@ from bsviz.app.lessons import all_figures
 CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
 if CHROMIUM is None and os.environ.get("BSVIZ_REQUIRE_BROWSER"):
     raise RuntimeError("BSVIZ_REQUIRE_BROWSER is set but no chromium is installed")
-pytestmark = pytest.mark.skipif(CHROMIUM is None, reason="chromium is not installed")
+pytestmark = [
+    pytest.mark.skipif(CHROMIUM is None, reason="chromium is not installed"),
+    pytest.mark.browser,
+    pytest.mark.render,
+    pytest.mark.slow,
+]
 
 PROBE = """<script>
 window.addEventListener('load', () => {

@@ -61,12 +61,19 @@ def test_list_unknown_pattern():
     assert "unknown figure id" in one_error_line(bsviz("list", "nothing-*"))
 
 
-@pytest.mark.skipif(os.geteuid() == 0, reason="root can write anywhere; see the file case")
 def test_unwritable_out_dir(tmp_path):
-    d = tmp_path / "ro"
-    d.mkdir()
-    d.chmod(0o500)
-    assert "cannot write" in one_error_line(bsviz("build", "hovey-1.1", "--out", str(d)))
+    """One line, exit 2, nothing written. Root may write into any folder whatever its mode, so
+    for root the folder is one no user can make: a path below a regular file."""
+    if os.geteuid() == 0:
+        blocker = tmp_path / "file"
+        blocker.write_text("x")
+        d, message = blocker / "ro", "cannot create output folder"
+    else:
+        d, message = tmp_path / "ro", "cannot write"
+        d.mkdir()
+        d.chmod(0o500)
+    assert message in one_error_line(bsviz("build", "hovey-1.1", "--out", str(d)))
+    assert sorted(p.name for p in tmp_path.rglob("*")) in (["file"], ["ro"])
 
 
 def test_out_dir_that_is_a_file(tmp_path):
@@ -82,6 +89,7 @@ def test_bad_jobs(tmp_path, jobs):
     assert list(tmp_path.iterdir()) == []
 
 
+@pytest.mark.render
 def test_building_one_id_writes_exactly_that_file(tmp_path):
     proc = bsviz("build", "hovey-1.17", "--out", str(tmp_path))
     assert proc.returncode == 0, proc.stderr
@@ -89,12 +97,14 @@ def test_building_one_id_writes_exactly_that_file(tmp_path):
     assert (tmp_path / "index.html").exists()
 
 
+@pytest.mark.render
 def test_pattern_and_parallel_build(tmp_path):
     proc = bsviz("build", "hovey-1.1?", "--out", str(tmp_path), "--jobs", "2")
     assert proc.returncode == 0, proc.stderr
     assert figure_files(tmp_path) == sorted(f"hovey-1.{k}.png" for k in range(10, 20))
 
 
+@pytest.mark.render
 def test_lesson_file_runs_on_its_own(tmp_path):
     proc = subprocess.run(
         [
@@ -113,6 +123,7 @@ def test_lesson_file_runs_on_its_own(tmp_path):
     assert figure_files(tmp_path) == ["hovey-1.1.png"]
 
 
+@pytest.mark.render
 def test_a_failing_figure_does_not_stop_the_others(tmp_path, monkeypatch):
     from bsviz.app import build as build_mod
     from bsviz.app.lessons import select
@@ -142,6 +153,7 @@ def test_interrupt_leaves_no_partial_file(tmp_path):
     assert list(tmp_path.iterdir()) == []
 
 
+@pytest.mark.render
 def test_cache_rebuilds_only_what_changed(tmp_path):
     from bsviz.app import build as build_mod
     from bsviz.app.lessons import select

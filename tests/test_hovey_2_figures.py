@@ -141,6 +141,7 @@ def test_the_live_window_edits_an_explicit_curve_object():
         LiveScene(surface, plotter=None)
 
 
+@pytest.mark.render
 def test_live_scene_offscreen():
     from bsviz.render.live import LiveScene
     from bsviz.render.scene import make_plotter

@@ -101,6 +101,7 @@ def test_morph_frames_start_and_end_nets():
     assert anim.sheet == list(range(0, 20, 2))
 
 
+@pytest.mark.render
 def test_gif_is_21_frames_forward_then_back_at_100_ms(tmp_path):
     from PIL import Image
 
@@ -153,6 +154,7 @@ def test_surface_scene_from_config_defaults_and_errors():
         surface_scene_from_config({k: v for k, v in config.items() if k != "knot_vector_u"})
 
 
+@pytest.mark.render
 def test_movie_is_written_when_asked(tmp_path):
     """``bsviz build --movie``: the animation also as MP4 (imageio-ffmpeg, extra ``movie``)."""
     pytest.importorskip("imageio_ffmpeg")

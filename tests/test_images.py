@@ -5,7 +5,9 @@ Metric: ``pyvista.compare_images`` (vtkImageDifference, mean error per pixel), t
 smallest meaningful change tried, one cell label of hovey-1.9, gives 106; moving one curve of
 hovey-1.21 by 0.02 gives 2524; a changed legend entry 12119. A threshold of 20 keeps a wide
 margin on both sides. On failure the new image and an amplified diff are written to
-``tests/failed/`` for a person to look at. Baselines change only through ``make baselines``.
+``tests/failed/`` for a person to look at. Baselines change only through ``make baselines``
+(one figure: ``make baselines ID=hovey-1.5``). Only the selected tests' figures are built
+(``pytest -k hovey-1.1`` builds one).
 """
 
 from pathlib import Path
@@ -15,6 +17,8 @@ import pytest
 
 from bsviz.app.build import build_one
 from bsviz.app.lessons import all_figures, select
+
+pytestmark = pytest.mark.render
 
 THRESHOLD = 20.0
 HERE = Path(__file__).parent
@@ -36,11 +40,10 @@ def _write_diff(a: Path, b: Path, out: Path) -> None:
 
 
 @pytest.mark.parametrize("figure_id", [f.id for f in all_figures()])
-def test_figure_matches_baseline(figure_id, built):
+def test_figure_matches_baseline(figure_id, figure_pngs):
     import pyvista
 
-    paths, _ = built
-    new = paths[figure_id]
+    new = figure_pngs[figure_id]
     assert new.exists(), f"{figure_id} was not built"
     base = BASELINE / f"{figure_id}.png"
     assert base.exists(), f"no baseline for {figure_id}: look at {new}, then run 'make baselines'"

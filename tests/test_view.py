@@ -35,6 +35,7 @@ GOOD = {
 }
 
 
+@pytest.mark.render
 @pytest.mark.parametrize("name", ["Piegl_Fig3p2.json", "Cottrell_Fig2p5.json", "Piegl_Ex9p1.json"])
 def test_hovey_files_render(tmp_path, name):
     proc = run("view", str(ROOT / "data" / name), cwd=tmp_path)
@@ -43,6 +44,7 @@ def test_hovey_files_render(tmp_path, name):
     assert [p.name for p in tmp_path.iterdir()] == [f"{stem}.png"]
 
 
+@pytest.mark.render
 def test_out_option_and_warnings(tmp_path):
     data = {**GOOD, "foo": 1}
     data.pop("knot_vector_t")
@@ -52,6 +54,7 @@ def test_out_option_and_warnings(tmp_path):
     assert (tmp_path / "x.png").exists()
 
 
+@pytest.mark.render
 def test_degree_zero_is_valid(tmp_path):
     data = {"class": "basis", "name": "b0", "degree_t": 0, "knot_vector_t": [0, 1, 2, 3]}
     assert run("view", str(write(tmp_path, data)), cwd=tmp_path).returncode == 0

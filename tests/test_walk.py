@@ -41,6 +41,7 @@ def bsviz(*args):
     )
 
 
+@pytest.mark.render
 @pytest.mark.parametrize("figure_id", WALKED)
 def test_construction_figures_declare_walks(figure_id):
     (spec,) = select([figure_id])
@@ -68,6 +69,7 @@ def test_boehm_walk_narrates_the_text():
     assert walk_of(spec7).narration == walk.narration
 
 
+@pytest.mark.render
 def test_frames_show_earlier_steps_faint_and_later_ones_not_at_all():
     (spec,) = select(["sederberg-5.6"])
     walk = walk_of(spec)
@@ -78,6 +80,7 @@ def test_frames_show_earlier_steps_faint_and_later_ones_not_at_all():
     assert len(shown) == sum(1 for lay in faint if hasattr(lay, "opacity"))
 
 
+@pytest.mark.render
 def test_walk_writes_step_files_and_gif(tmp_path):
     from PIL import Image
 
@@ -107,6 +110,7 @@ def test_unknown_id_is_the_build_error():
     assert len(walk.stderr.strip().splitlines()) == 1
 
 
+@pytest.mark.render
 def test_walk_frames_match_baselines(tmp_path):
     import pyvista
 
@@ -123,6 +127,7 @@ def test_walk_frames_match_baselines(tmp_path):
             pytest.fail(f"{REGRESSION} {new.name}: image error {error:.1f}; see {kept}")
 
 
+@pytest.mark.render
 def test_window_keys_step_forward_and_back_offscreen():
     from bsviz.app.walk import WalkView
     from bsviz.render.scene import make_plotter
