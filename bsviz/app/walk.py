@@ -121,6 +121,7 @@ class WalkView:
         self.show()
 
     def show(self) -> None:
+        """Draw the current step and print its narration."""
         from bsviz.render.scene import draw_scene
 
         self.plotter.clear_actors()
@@ -130,6 +131,7 @@ class WalkView:
         self.plotter.render()
 
     def move(self, delta: int) -> None:
+        """Go ``delta`` steps forward (or back), staying within the walk."""
         new = min(max(self.step + delta, 1), self.walk.count)
         if new != self.step:
             self.step = new

@@ -263,14 +263,17 @@ class EditableCurve:
 
     @property
     def control_points(self) -> np.ndarray:
+        """The curve's control points (rows)."""
         return self.curve.control_points
 
     @property
     def knots(self) -> np.ndarray:
+        """The curve's full knot vector."""
         return self.curve.knots
 
     @property
     def degree(self) -> int:
+        """The curve's degree."""
         return self.curve.degree
 
     def moved(self, index: int, point) -> Scene:
@@ -339,6 +342,7 @@ class Walk:
 
     @property
     def count(self) -> int:
+        """How many steps the walk has."""
         return len(self.narration)
 
 

@@ -101,6 +101,7 @@ def knot_layers(curve: BSplineCurve, closed: bool = False):
 
 
 def curve_layer(points: np.ndarray, **kw) -> Polyline:
+    """The curve through ``points``: navy and 3 px wide unless ``kw`` says otherwise."""
     return Polyline(points, color=kw.pop("color", style.CURVE), width=kw.pop("width", 3.0), **kw)
 
 
@@ -135,14 +136,17 @@ def spline_scene(
 
 
 def b_label(i, k) -> str:
+    """The legend entry B_{i,k}."""
     return rf"$B_{{{i},{k}}}$"
 
 
 def sum_series(t, values, label=r"$\sum_i B_{i,k}$") -> Series:
+    """The sum of the basis functions, black and dotted (1 where the basis is complete)."""
     return Series(t, values, label=label, color=style.SUM, linestyle=":", linewidth=2.0, role="sum")
 
 
 def basis_panel(knots, k: int, xlim, title=None) -> Panel:
+    """Every B_{i,k} of ``knots`` (Cao's notation: degree k) and their sum, on one panel."""
     t = span_samples(knots, 64)
     B = basis_functions(knots, k, t)
     series = [

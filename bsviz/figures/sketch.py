@@ -165,12 +165,14 @@ class Sketch:
         return self.step
 
     def add(self, layer):
+        """Append ``layer`` to the scene, as part of the current step."""
         self.layers.append(layer)
         self.step_of.append(self.step)
         return layer
 
     # -- geometry ------------------------------------------------------------------------------
     def curve(self, points, color=CURVE, width=3.0, role="curve", label=None, closed=False):
+        """The curve through ``points`` (navy, solid)."""
         return self.add(
             Polyline(np.asarray(points, float), color, width, False, closed, role, label)
         )
@@ -187,17 +189,20 @@ class Sketch:
         label=None,
         size=14.0,
     ):
+        """A control polygon (red, dashed) and, with ``markers``, its points as hollow circles."""
         P = np.asarray(points, dtype=float)
         self.add(Polyline(P, color, width, dashed, closed, role, label))
         if markers:
             self.add(Markers(P, color, size, True, "control_points"))
 
     def points(self, points, color, size=12.0, hollow=False, role="construction"):
+        """Construction points (filled, or ``hollow`` circles)."""
         return self.add(
             Markers(np.atleast_2d(np.asarray(points, float)), color, size, hollow, role)
         )
 
     def segment(self, a, b, color, width=1.5, dashed=False, role="construction_line"):
+        """The segment from ``a`` to ``b``."""
         pts = np.array([np.asarray(a, float)[:2], np.asarray(b, float)[:2]])
         return self.add(Polyline(pts, color, width, dashed, False, role))
 
@@ -218,6 +223,7 @@ class Sketch:
         )
 
     def labels_outward(self, points, texts, color=TEXT, size=16, center=None, role="label"):
+        """One label per point, each pushed away from ``center`` (default: the centroid)."""
         P = np.asarray(points, dtype=float)[:, :2]
         c = P.mean(axis=0) if center is None else np.asarray(center, dtype=float)[:2]
         for p, t in zip(P, texts, strict=True):
@@ -280,5 +286,6 @@ class Sketch:
         self.step_of.append(p.step)
 
     def walk(self) -> Walk:
+        """The construction step by step: the scene and, per layer, the step that draws it."""
         scene = self.scene()
         return Walk(scene, list(self.step_of), list(self.narration))

@@ -8,13 +8,14 @@ from __future__ import annotations
 from math import comb
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from bsviz.geometry.knots import check_degree
 
 __all__ = ["bernstein"]
 
 
-def bernstein(n: int, t) -> np.ndarray:
+def bernstein(n: int, t: ArrayLike) -> np.ndarray:
     """The n + 1 Bernstein polynomials of degree n at every t, shape (len(t), n + 1).
 
     >>> bernstein(2, [0.5])

@@ -8,6 +8,7 @@ intermediate points also splits the curve in two (Sederberg Figure 5.5).
 from __future__ import annotations
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from bsviz.errors import BsvizError
 from bsviz.geometry.bezier import bernstein
@@ -30,7 +31,7 @@ def _as_points(points) -> np.ndarray:
     return P
 
 
-def bezier_curve(points, t) -> np.ndarray:
+def bezier_curve(points: ArrayLike, t: ArrayLike) -> np.ndarray:
     """The Bézier curve S(t) = Σ_k B_k^n(t) P_k at every t, shape (len(t), d).
 
     Bernstein form (cao §"Courbes de Bézier"; Hovey eq. 1.20 for n = 2). A polygon of n + 1
@@ -41,7 +42,7 @@ def bezier_curve(points, t) -> np.ndarray:
     return bernstein(P.shape[0] - 1, x) @ P
 
 
-def de_casteljau(points, t) -> list[np.ndarray]:
+def de_casteljau(points: ArrayLike, t: ArrayLike) -> list[np.ndarray]:
     """Every level of the de Casteljau triangle at t.
 
     Level 0 is the control polygon; level r holds P_k^r = (1 − t) P_k^{r−1} + t P_{k+1}^{r−1},
@@ -61,7 +62,7 @@ def de_casteljau(points, t) -> list[np.ndarray]:
     return levels
 
 
-def subdivide(points, t: float) -> tuple[np.ndarray, np.ndarray]:
+def subdivide(points: ArrayLike, t: float) -> tuple[np.ndarray, np.ndarray]:
     """Split a Bézier curve at t into two Bézier curves of the same degree (Sederberg Fig. 5.5).
 
     The left polygon is the first point of every de Casteljau level, the right polygon the last

@@ -12,6 +12,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from bsviz.errors import BsvizError
 from bsviz.geometry.bezier import bernstein
@@ -38,7 +39,7 @@ def _parameters(t) -> np.ndarray:
     return x
 
 
-def periodic_curve(points, degree: int) -> BSplineCurve:
+def periodic_curve(points: ArrayLike, degree: int) -> BSplineCurve:
     """The closed B-spline of degree k through the polygon P_0..P_{n−1} (cao, spline périodique).
 
     Control points P_0..P_{n−1}, P_0..P_{k−1} (that is P_{i+n} = P_i), uniform knots t_i = i,
@@ -111,7 +112,9 @@ class PeriodicElement:
         return self(1.0)[0]
 
 
-def periodic_modified_bezier_elements(points, degree: int) -> list[tuple[int, PeriodicElement]]:
+def periodic_modified_bezier_elements(
+    points: ArrayLike, degree: int
+) -> list[tuple[int, PeriodicElement]]:
     """The n elements of Hovey's periodic modified Bézier closed curve, degree 1 or 2.
 
     Returns ``[(k, element), …]``, one per control point. For degree 2 element k is

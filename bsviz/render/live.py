@@ -41,6 +41,7 @@ class LiveScene:
         return np.asarray(line.points)
 
     def draw(self) -> None:
+        """Draw the scene into the plotter, remembering the actors it added."""
         from bsviz.render.scene import draw_scene
 
         before = set(self.plotter.renderer.actors)
