@@ -1,7 +1,8 @@
 """Hovey, B-Spline Geometry, chapter 1: basis functions (Figures 1.1–1.23).
 
-Each figure is a small function that computes with bsviz and returns a figure description.
-Run on its own: ``python lessons/hovey_1_basis.py --out DIR``.
+Each figure is a small function that computes with bsviz and returns a figure description;
+the graphs are drawn by :mod:`bsviz.figures.basis_graphs`, the recursion diagrams by
+:mod:`bsviz.figures.recursion`. Run on its own: ``python lessons/hovey_1_basis.py --out DIR``.
 """
 
 from __future__ import annotations
@@ -9,10 +10,7 @@ from __future__ import annotations
 import numpy as np
 
 from bsviz.figures import (
-    Diagram,
     Graph,
-    Link,
-    Node,
     Panel,
     Series,
     Source,
@@ -20,12 +18,18 @@ from bsviz.figures import (
     load_json,
     style,
 )
-from bsviz.geometry.basis import basis_functions, basis_table
-from bsviz.geometry.bezier import bernstein
-from bsviz.geometry.knots import span_samples, validate_knots
+from bsviz.figures.basis_graphs import (
+    all_functions,
+    bernstein_comparison,
+    element_basis,
+    n_label,
+    stacked_panels,
+)
+from bsviz.figures.recursion import recursion_grid, recursion_triangle
+from bsviz.geometry.basis import basis_functions
+from bsviz.geometry.knots import validate_knots
 
 UNIFORM = [0, 1, 2, 3, 4, 5, 6]  # Hovey eq. 1.7
-PER_SPAN = 32  # evaluation points per knot span, as in Hovey's plots
 
 
 def json_basis(name: str) -> tuple[np.ndarray, int]:
@@ -33,94 +37,6 @@ def json_basis(name: str) -> tuple[np.ndarray, int]:
     config = load_json(f"{name}.json")
     p = int(config["degree_t"])
     return validate_knots(config["knot_vector_t"], degree=p), p
-
-
-def n_label(i: int, p: int, hat: str = "") -> str:
-    accent = {"": "N", "hat": r"\hat{N}", "breve": r"\breve{N}"}[hat]
-    return rf"${accent}_{{{i}}}^{{{p}}}$"
-
-
-def knot_ticks(knots) -> list[float]:
-    return [float(k) for k in np.unique(knots)]
-
-
-def stacked_panels(knots, p: int, indices, dots: bool) -> Graph:
-    """One panel per N_i^p, stacked, over all of [T_0, T_I] (Hovey Figs. 1.1–1.4, 1.7, 1.8)."""
-    t = span_samples(knots, PER_SPAN)
-    N = basis_functions(knots, p, t)
-    panels = [
-        Panel(
-            [Series(t, N[:, i], index=i, marker="." if dots else None)],
-            ylabel=n_label(i, p) + r"$(t)$",
-            ylim=(-0.12, 1.12),
-            yticks=[0, 1],
-            xticks=knot_ticks(knots),
-            xlim=(knots[0] - 0.1, knots[-1] + 0.1),
-        )
-        for i in indices
-    ]
-    return Graph(panels, rows=len(panels))
-
-
-def all_functions(knots, p: int, with_sum: bool = False, legend_columns: int = 1) -> Graph:
-    """Every N_i^p of a knot vector on one axes with a legend (Hovey Figs. 1.11–1.23)."""
-    t = span_samples(knots, PER_SPAN)
-    N = basis_functions(knots, p, t)
-    series = [Series(t, N[:, i], label=n_label(i, p), index=i) for i in range(N.shape[1])]
-    if with_sum:
-        series.append(
-            Series(
-                t,
-                N.sum(axis=1),
-                label=r"$\sum_i N_i$",
-                color=style.SUM,
-                linestyle=":",
-                linewidth=1.5,
-                role="sum",
-            )
-        )
-    panel = Panel(
-        series,
-        ylabel=rf"$N_i^{{{p}}}(t)$",
-        ylim=(-0.06, 1.1),
-        yticks=[0, 0.5, 1],
-        xticks=knot_ticks(knots),
-        legend=True,
-        legend_columns=legend_columns,
-        knots=list(map(float, knots)),
-    )
-    return Graph([panel], size=(10.0, 3.8))
-
-
-def recovery(name: str) -> Graph:
-    """N_i^p on {0×(p+1), 1×(p+1)} drawn with the Bernstein B_i^p over them (Hovey Table 1.1)."""
-    knots, p = json_basis(name)
-    t = np.linspace(0.0, 1.0, 257)
-    N = basis_functions(knots, p, t)
-    B = bernstein(p, t)
-    series = [Series(t, N[:, i], label=n_label(i, p), index=i) for i in range(p + 1)]
-    series += [
-        Series(
-            t,
-            B[:, i],
-            label=(rf"$B_i^{{{p}}}$ (Bernstein)" if i == 0 else None),
-            color=style.SUM,
-            linestyle=(0, (1, 2)),
-            linewidth=1.2,
-            role="bernstein",
-        )
-        for i in range(p + 1)
-    ]
-    panel = Panel(
-        series,
-        ylabel=rf"$N_i^{{{p}}}(t)$",
-        ylim=(-0.05, 1.08),
-        xticks=[0, 0.5, 1],
-        yticks=[0, 0.5, 1],
-        legend=True,
-        knots=[0.0, 1.0],
-    )
-    return Graph([panel], size=(7.5, 4.6))
 
 
 SRC = "hovey"
@@ -171,39 +87,6 @@ def fig_1_4():
 
 # -- the recursion diagrams --------------------------------------------------------------------
 
-DIAGRAM_KNOTS = [0, 1, 2, 3, 4]  # the cells' graphs: i = 0 on T = {0, 1, 2, 3, 4}
-
-
-def _recursion_values():
-    t = np.linspace(0.0, 4.0, 161)
-    return t, basis_table(DIAGRAM_KNOTS, 3, t)
-
-
-def _sub(k: int) -> str:
-    return "i" if k == 0 else f"i+{k}"
-
-
-def _knot_text(k: int) -> str:
-    return rf"$\mathsf{{T}}_{{{_sub(k)}}}$"
-
-
-def _n_text(k: int, q: int) -> str:
-    return rf"$N_{{{_sub(k)}}}^{{{q}}}$"
-
-
-def up_coefficient(t, j: int, q: int):
-    """(t − T_j)/(T_{j+q} − T_j), the weight of N_j^{q−1} in N_j^q (eq. 1.8), 0/0 = 0."""
-    T = DIAGRAM_KNOTS
-    d = T[j + q] - T[j]
-    return (t - T[j]) / d if d else np.zeros_like(t)
-
-
-def right_coefficient(t, j: int, q: int):
-    """(T_{j+q+1} − t)/(T_{j+q+1} − T_{j+1}), the weight of N_{j+1}^{q−1} in N_j^q (eq. 1.8)."""
-    T = DIAGRAM_KNOTS
-    d = T[j + q + 1] - T[j + 1]
-    return (T[j + q + 1] - t) / d if d else np.zeros_like(t)
-
 
 @figure(
     "Cox–de Boor recursion triangle up to the cubic",
@@ -212,81 +95,7 @@ def right_coefficient(t, j: int, q: int):
     Source(SRC, "1.5", 17),
 )
 def fig_1_5():
-    t, table = _recursion_values()
-    nodes = [Node(c, 0, _knot_text(c), index=None) for c in range(5)]
-    cell = {}
-    for q in range(4):
-        for c in range(4 - q):
-            cell[q, c] = len(nodes)
-            nodes.append(Node(c, q + 1, _n_text(c, q), degree=q, index=c, curve=table[q][:, c]))
-    links = []
-    for (q, c), k in cell.items():
-        for parent_col, weight in ((c, up_coefficient), (c + 1, right_coefficient)):
-            parent = parent_col if q == 0 else cell[q - 1, parent_col]  # knot cells are 0..4
-            links.append(Link(k, parent, "dots", weight=None if q == 0 else weight(t, c, q)))
-    return Diagram(nodes, links, x=t, knots=DIAGRAM_KNOTS, col_pitch=2.1, row_pitch=1.9)
-
-
-def _grid(with_coefficients: bool) -> Diagram:
-    """Hovey Figs. 1.6/1.9: row p holds N_i^p → N_{i+1}^{p−1} → … → N_{i+p}^0 → T_{i+p+1}."""
-    t, table = _recursion_values()
-    nodes = [Node(3, 0, _knot_text(0))]  # T_i above N_i^0
-    cell = {("T", 0): 0}
-    for p in range(4):
-        for c in range(p + 1):
-            q, j = p - c, c
-            cell[p, c] = len(nodes)
-            nodes.append(Node(3 + c, p + 1, _n_text(j, q), degree=q, index=j, curve=table[q][:, j]))
-        cell[p, p + 1] = len(nodes)
-        nodes.append(Node(3 + p + 1, p + 1, _knot_text(p + 1)))
-
-    def frac(num: str, den: str) -> str:
-        return rf"$\dfrac{{{num}}}{{{den}}}$"
-
-    def T(k: int) -> str:
-        return rf"\mathsf{{T}}_{{{_sub(k)}}}"
-
-    links = []
-    for p in range(4):
-        for c in range(p + 1):
-            q, j = p - c, c
-            k = cell[p, c]
-            up = cell[p - 1, c] if p > 0 else 0
-            right = cell[p, c + 1]
-            if q == 0:
-                up_label, right_label = "1", "0"
-                w_up = w_right = None
-            else:
-                up_label = frac(f"t-{T(j)}", f"{T(j + q)}-{T(j)}")
-                right_label = frac(f"{T(j + q + 1)}-t", f"{T(j + q + 1)}-{T(j + 1)}")
-                w_up, w_right = up_coefficient(t, j, q), right_coefficient(t, j, q)
-            links.append(Link(k, up, "arrow", up_label if with_coefficients else None, w_up))
-            links.append(
-                Link(k, right, "arrow", right_label if with_coefficients else None, w_right)
-            )
-    columns = [
-        ("degree", {p + 1: f"$p = {p}$" for p in range(4)}),
-        ("# spans", {p + 1: str(p + 1) for p in range(4)}),
-        ("# knots", {p + 1: str(p + 2) for p in range(4)}),
-    ]
-    banner = (
-        r"From eq. 1.8:  $N_i^p(t) = \dfrac{t-\mathsf{T}_i}{\mathsf{T}_{i+p}-\mathsf{T}_i}"
-        r"\,N_i^{p-1}(t) + \dfrac{\mathsf{T}_{i+p+1}-t}{\mathsf{T}_{i+p+1}-\mathsf{T}_{i+1}}"
-        r"\,N_{i+1}^{p-1}(t)$"
-        if with_coefficients
-        else None
-    )
-    col_pitch, row_pitch = (2.75, 2.3) if with_coefficients else (2.1, 1.9)
-    return Diagram(
-        nodes,
-        links,
-        x=t,
-        knots=DIAGRAM_KNOTS,
-        columns=columns,
-        banner=banner,
-        col_pitch=col_pitch,
-        row_pitch=row_pitch,
-    )
+    return recursion_triangle()
 
 
 @figure(
@@ -296,7 +105,7 @@ def _grid(with_coefficients: bool) -> Diagram:
     Source(SRC, "1.6", 18),
 )
 def fig_1_6():
-    return _grid(with_coefficients=False)
+    return recursion_grid(with_coefficients=False)
 
 
 @figure(
@@ -306,7 +115,7 @@ def fig_1_6():
     Source(SRC, "1.9", 22),
 )
 def fig_1_9():
-    return _grid(with_coefficients=True)
+    return recursion_grid(with_coefficients=True)
 
 
 @figure(
@@ -383,26 +192,6 @@ def fig_1_12():
     return all_functions(*json_basis("quadratic_expanded"))
 
 
-def _element_basis(matrix: np.ndarray, hat: str, source_fig: str) -> Graph:
-    t = np.linspace(0.0, 1.0, 129)
-    N = (matrix @ np.vstack([t**2, t, np.ones_like(t)])).T
-    series = [Series(t, N[:, i], label=n_label(i, 2, hat), index=i) for i in range(3)]
-    series.append(
-        Series(
-            t, N.sum(axis=1), label="sum", color=style.SUM, linestyle=":", linewidth=1.5, role="sum"
-        )
-    )
-    panel = Panel(
-        series,
-        ylabel=r"$N_i^{2}(t)$",
-        ylim=(-0.05, 1.1),
-        xticks=[0, 0.5, 1],
-        yticks=[0, 0.5, 1],
-        legend=True,
-    )
-    return Graph([panel], size=(7.5, 4.6))
-
-
 #: Hovey eq. 1.23: ⟨N̂_0, N̂_1, N̂_2⟩ = ½ [[1, −2, 1], [−2, 2, 1], [1, 0, 0]] [t², t, 1]ᵀ
 PERIODIC_MATRIX = 0.5 * np.array([[1.0, -2.0, 1.0], [-2.0, 2.0, 1.0], [1.0, 0.0, 0.0]])
 #: Hovey eq. 1.27: N̆_0 = (1−t)², N̆_1 = 2(1−t)t + t²/2, N̆_2 = t²/2
@@ -416,7 +205,7 @@ LEFT_OPEN_MATRIX = np.array([[1.0, -2.0, 1.0], [-1.5, 2.0, 0.0], [0.5, 0.0, 0.0]
     Source(SRC, "1.13", 29),
 )
 def fig_1_13():
-    return _element_basis(PERIODIC_MATRIX, "hat", "1.13")
+    return element_basis(PERIODIC_MATRIX, "hat", "1.13")
 
 
 @figure(
@@ -426,7 +215,7 @@ def fig_1_13():
     Source(SRC, "1.14", 31),
 )
 def fig_1_14():
-    return _element_basis(LEFT_OPEN_MATRIX, "breve", "1.14")
+    return element_basis(LEFT_OPEN_MATRIX, "breve", "1.14")
 
 
 @figure(
@@ -455,7 +244,7 @@ def fig_1_16():
     Source(SRC, "1.17", 35),
 )
 def fig_1_17():
-    return recovery("recover_bezier_linear")
+    return bernstein_comparison(*json_basis("recover_bezier_linear"))
 
 
 @figure(
@@ -464,7 +253,7 @@ def fig_1_17():
     Source(SRC, "1.18", 36),
 )
 def fig_1_18():
-    return recovery("recover_bezier_quadratic")
+    return bernstein_comparison(*json_basis("recover_bezier_quadratic"))
 
 
 @figure(
@@ -473,7 +262,7 @@ def fig_1_18():
     Source(SRC, "1.19", 37),
 )
 def fig_1_19():
-    return recovery("recover_bezier_cubic")
+    return bernstein_comparison(*json_basis("recover_bezier_cubic"))
 
 
 @figure(
@@ -483,7 +272,7 @@ def fig_1_19():
     Source(SRC, "1.20", 38),
 )
 def fig_1_20():
-    return recovery("recover_bezier_quartic")
+    return bernstein_comparison(*json_basis("recover_bezier_quartic"))
 
 
 @figure(
