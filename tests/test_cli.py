@@ -98,6 +98,7 @@ def test_building_one_id_writes_exactly_that_file(tmp_path):
 
 
 @pytest.mark.render
+@pytest.mark.slow  # over 9 s here
 def test_pattern_and_parallel_build(tmp_path):
     proc = bsviz("build", "hovey-1.1?", "--out", str(tmp_path), "--jobs", "2")
     assert proc.returncode == 0, proc.stderr

@@ -102,6 +102,7 @@ def test_morph_frames_start_and_end_nets():
 
 
 @pytest.mark.render
+@pytest.mark.slow  # over 9 s here
 def test_gif_is_21_frames_forward_then_back_at_100_ms(tmp_path):
     from PIL import Image
 
@@ -155,6 +156,7 @@ def test_surface_scene_from_config_defaults_and_errors():
 
 
 @pytest.mark.render
+@pytest.mark.slow  # over 9 s here
 def test_movie_is_written_when_asked(tmp_path):
     """``bsviz build --movie``: the animation also as MP4 (imageio-ffmpeg, extra ``movie``)."""
     pytest.importorskip("imageio_ffmpeg")

@@ -81,6 +81,7 @@ def test_frames_show_earlier_steps_faint_and_later_ones_not_at_all():
 
 
 @pytest.mark.render
+@pytest.mark.slow  # over 9 s here
 def test_walk_writes_step_files_and_gif(tmp_path):
     from PIL import Image
 
