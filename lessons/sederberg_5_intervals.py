@@ -27,9 +27,12 @@ from bsviz.figures.polar import (
     draw_control,
     interval_label_edges,
     interval_labels,
+    interval_text,
     interval_texts,
     intervals_data,
+    p_i,
     p_name,
+    p_of,
     periodic_data,
     periodic_interval_sketch,
     ratio_text,
@@ -124,22 +127,6 @@ def fig_5_16():
     a = periodic_interval_sketch(P, double, "(a) d₀ = 0: double knot", v=v)
     b = periodic_interval_sketch(P, triple, "(b) d₀ = d₁ = 0: triple knot", v=v)
     return Panels([a.scene(), b.scene()], cols=2)
-
-
-def interval_text(text: str) -> str:
-    """'P(-d_3,0,d_0+d_1)' → 'P(−d₃,0,d₀+d₁)' (subscripts in the scenes' font)."""
-    out, k = [], 0
-    while k < len(text):
-        if text.startswith("d_", k):
-            j = k + 2
-            while j < len(text) and text[j].isdigit():
-                j += 1
-            out.append("d" + subscript(text[k + 2 : j]))
-            k = j
-        else:
-            out.append("−" if text[k] == "-" else text[k])
-            k += 1
-    return "".join(out)
 
 
 @figure(
@@ -433,19 +420,6 @@ def cubic_525():
     """The cubic of Figures 5.25 and 5.26: knots, control points, and the piece i they show."""
     d = intervals_data("fig_5_25")
     return [float(k) for k in d["knots"]], np.array(d["control_points"], float), int(d["i"])
-
-
-def p_i(k: int) -> str:
-    """Sederberg's P_{i+k} (k relative to the extracted curve's index i)."""
-    return "Pᵢ" + (subscript(f"{k:+d}") if k else "")
-
-
-def p_of(label, knots, i) -> str:
-    """The name P_{i+k} of a control point given by its polar label."""
-    for j, lab in enumerate(control_point_labels(knots, 3)):
-        if str(lab) == str(label):
-            return p_i(j + 1 - i)  # control point j (0-based) is P_{j+1}
-    return str(label)
 
 
 def closed_form_sketch(knots, P, title) -> Sketch:

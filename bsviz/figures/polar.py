@@ -17,6 +17,7 @@ from bsviz.figures.layout import subscript
 from bsviz.figures.recipe import load_json
 from bsviz.figures.sketch import Sketch
 from bsviz.figures.style import CONTROL, GUIDE, INTERVAL, KNOT, LEVEL_COLORS, TEXT
+from bsviz.geometry.blossom import control_point_labels
 from bsviz.geometry.casteljau import bezier_curve
 from bsviz.geometry.constructions import Construction, Step
 from bsviz.geometry.curve import BSplineCurve
@@ -36,9 +37,12 @@ __all__ = [
     "interval_label_edges",
     "interval_label_vertices",
     "intervals_data",
+    "interval_text",
     "interval_texts",
     "main_cubic",
+    "p_i",
     "p_name",
+    "p_of",
     "periodic_data",
     "periodic_interval_sketch",
     "ratio_text",
@@ -106,6 +110,35 @@ def d_name(j) -> str:
 def p_name(j) -> str:
     """The control point P_j, subscript in the scenes' font."""
     return "P" + subscript(j)
+
+
+def interval_text(text: str) -> str:
+    """'P(-d_3,0,d_0+d_1)' → 'P(−d₃,0,d₀+d₁)' (subscripts in the scenes' font)."""
+    out, k = [], 0
+    while k < len(text):
+        if text.startswith("d_", k):
+            j = k + 2
+            while j < len(text) and text[j].isdigit():
+                j += 1
+            out.append("d" + subscript(text[k + 2 : j]))
+            k = j
+        else:
+            out.append("−" if text[k] == "-" else text[k])
+            k += 1
+    return "".join(out)
+
+
+def p_i(k: int) -> str:
+    """Sederberg's P_{i+k} (k relative to the extracted curve's index i)."""
+    return "Pᵢ" + (subscript(f"{k:+d}") if k else "")
+
+
+def p_of(label, knots, i) -> str:
+    """The name P_{i+k} of a control point given by its polar label."""
+    for j, lab in enumerate(control_point_labels(knots, 3)):
+        if str(lab) == str(label):
+            return p_i(j + 1 - i)  # control point j (0-based) is P_{j+1}
+    return str(label)
 
 
 def interval_texts(iv: KnotIntervals, names: bool = True) -> list[str]:
