@@ -1,21 +1,28 @@
-"""The gallery and a 3-D page opened in headless Chromium (Debian's ``chromium``).
+"""The gallery, the presenter and a 3-D page opened in headless Chromium (Debian's ``chromium``).
 
 Checks: every figure is listed, no image or link is broken, no console error, and the screenshots
-are not blank. ``.ci/run`` installs Chromium when it is missing and sets BSVIZ_REQUIRE_BROWSER=1,
-so in CI a missing browser fails instead of skipping.
+are not blank. The presenter and the gallery's filter are driven through the DevTools protocol
+(:class:`DevTools`: ``--remote-debugging-pipe``, so no websocket library is needed): key events
+with ``Input.dispatchKeyEvent``, the page read back with ``Runtime.evaluate``.
+``.ci/run`` installs Chromium when it is missing and sets BSVIZ_REQUIRE_BROWSER=1, so in CI a
+missing browser fails instead of skipping.
 """
 
+import base64
+import fcntl
 import html.parser
 import json
 import os
 import shutil
 import subprocess
+import time
 from pathlib import Path
 
 import numpy as np
 import pytest
 
-from bsviz.app.lessons import all_figures
+from bsviz.app.lessons import all_figures, select
+from bsviz.app.walk import walk_of
 
 CHROMIUM = shutil.which("chromium") or shutil.which("chromium-browser")
 if CHROMIUM is None and os.environ.get("BSVIZ_REQUIRE_BROWSER"):
@@ -123,3 +130,241 @@ def test_interactive_3d_page_in_chromium(built, tmp_path):
     assert shot.exists(), proc.stderr[-2000:]
     assert not_blank(shot)
     assert console_errors(proc.stderr) == []
+
+
+# -- driving Chromium through the DevTools protocol -----------------------------------------------
+
+
+class DevTools:
+    """Headless Chromium with ``--remote-debugging-pipe``: the protocol's JSON messages go in on
+    the child's fd 3 and come back on its fd 4, each ended by a NUL byte."""
+
+    def __init__(self, profile: Path, size=(1280, 900)):
+        to_r, self.wfd = os.pipe()
+        self.rfd, from_w = os.pipe()
+        # copies above 2..4 so that the child's dup2 onto 3 and 4 cannot clobber one another
+        child_r = fcntl.fcntl(to_r, fcntl.F_DUPFD, 10)
+        child_w = fcntl.fcntl(from_w, fcntl.F_DUPFD, 10)
+
+        def wire():
+            os.dup2(child_r, 3)
+            os.dup2(child_w, 4)
+
+        self.proc = subprocess.Popen(
+            [
+                CHROMIUM,
+                "--headless",
+                "--no-sandbox",
+                "--disable-gpu",
+                "--disable-background-networking",
+                "--remote-debugging-pipe",
+                f"--user-data-dir={profile}",
+                f"--window-size={size[0]},{size[1]}",
+                "about:blank",
+            ],
+            preexec_fn=wire,
+            close_fds=False,
+            stdout=subprocess.DEVNULL,
+            stderr=subprocess.DEVNULL,
+        )
+        for fd in (to_r, from_w, child_r, child_w):
+            os.close(fd)
+        self.buffer = b""
+        self.last_id = 0
+        self.events: list[dict] = []
+        self.session = None
+        self.deadline = time.monotonic() + 120
+
+    def _read(self) -> dict:
+        while b"\0" not in self.buffer:
+            if time.monotonic() > self.deadline:
+                raise TimeoutError("chromium did not answer in time")
+            chunk = os.read(self.rfd, 1 << 16)
+            if not chunk:
+                raise RuntimeError("chromium closed the DevTools pipe")
+            self.buffer += chunk
+        message, self.buffer = self.buffer.split(b"\0", 1)
+        return json.loads(message)
+
+    def send(self, method: str, browser: bool = False, **params) -> dict:
+        self.last_id += 1
+        message = {"id": self.last_id, "method": method, "params": params}
+        if self.session and not browser:
+            message["sessionId"] = self.session
+        os.write(self.wfd, json.dumps(message).encode() + b"\0")
+        while True:
+            reply = self._read()
+            if reply.get("id") == self.last_id:
+                if "error" in reply:
+                    raise RuntimeError(f"{method}: {reply['error']}")
+                return reply.get("result", {})
+            self.events.append(reply)
+
+    def wait_for(self, method: str) -> dict:
+        while True:
+            for k, event in enumerate(self.events):
+                if event.get("method") == method:
+                    return self.events.pop(k)
+            self.events.append(self._read())
+
+    def open(self, url: str) -> None:
+        if self.session is None:
+            target = self.send("Target.createTarget", browser=True, url="about:blank")
+            self.session = self.send(
+                "Target.attachToTarget", browser=True, targetId=target["targetId"], flatten=True
+            )["sessionId"]
+            self.send("Page.enable")
+            self.send("Runtime.enable")
+        self.send("Page.navigate", url=url)
+        self.wait_for("Page.loadEventFired")
+
+    def eval(self, expression: str):
+        result = self.send("Runtime.evaluate", expression=expression, returnByValue=True)
+        if "exceptionDetails" in result:
+            raise RuntimeError(f"{expression}: {result['exceptionDetails']}")
+        return result["result"].get("value")
+
+    KEYS = {  # key: (code, Windows virtual key code)
+        "ArrowRight": ("ArrowRight", 39),
+        "ArrowLeft": ("ArrowLeft", 37),
+        "ArrowDown": ("ArrowDown", 40),
+        "ArrowUp": ("ArrowUp", 38),
+        "PageDown": ("PageDown", 34),
+        "PageUp": ("PageUp", 33),
+        "Home": ("Home", 36),
+        "End": ("End", 35),
+        " ": ("Space", 32),
+    }
+
+    def press(self, key: str) -> None:
+        code, vk = self.KEYS[key]
+        common = {"key": key, "code": code, "windowsVirtualKeyCode": vk}
+        text = {"text": key} if len(key) == 1 else {}
+        self.send("Input.dispatchKeyEvent", type="keyDown", **common, **text)
+        self.send("Input.dispatchKeyEvent", type="keyUp", **common)
+
+    def errors(self) -> list[str]:
+        """Uncaught exceptions and console errors seen so far."""
+        found = []
+        for event in self.events:
+            if event.get("method") == "Runtime.exceptionThrown":
+                found.append(str(event["params"]["exceptionDetails"].get("exception")))
+            elif event.get("method") == "Runtime.consoleAPICalled" and event["params"].get(
+                "type"
+            ) in ("error", "assert"):
+                found.append(str(event["params"].get("args")))
+        return found
+
+    def screenshot(self, path: Path) -> None:
+        data = self.send("Page.captureScreenshot", format="png")["data"]
+        path.write_bytes(base64.b64decode(data))
+
+    def close(self) -> None:
+        try:
+            self.send("Browser.close", browser=True)
+        except (RuntimeError, OSError, TimeoutError):
+            pass
+        os.close(self.wfd)
+        os.close(self.rfd)
+        try:
+            self.proc.wait(timeout=30)
+        except subprocess.TimeoutExpired:
+            self.proc.kill()
+            self.proc.wait()
+
+
+@pytest.fixture
+def browser(tmp_path):
+    b = DevTools(tmp_path / "profile")
+    yield b
+    b.close()
+
+
+CLASS = ["hovey-1.9", "hovey-5.9", "sederberg-5.5", "sederberg-5.6"]  # graph-free mix, two walks
+
+
+@pytest.fixture(scope="module")
+def classroom(tmp_path_factory):
+    """A few figures built with their walkthroughs, the gallery and the presenter."""
+    from bsviz.app.build import build_cli
+
+    out = tmp_path_factory.mktemp("classroom")
+    assert build_cli(CLASS, str(out), 1, quiet=True, force=True, walks=True) == 0
+    return out
+
+
+STATE = """JSON.stringify({hash: location.hash, src: document.getElementById('figure')
+  .getAttribute('src'), text: document.getElementById('text').innerText,
+  loaded: document.getElementById('figure').complete
+    && document.getElementById('figure').naturalWidth > 0})"""
+
+
+def state(b: DevTools) -> dict:
+    for _ in range(100):  # until the shown image has loaded
+        now = json.loads(b.eval(STATE))
+        if now["loaded"]:
+            return now
+        time.sleep(0.05)
+    raise AssertionError(f"image {now['src']} did not load")
+
+
+def test_presenter_keys_steps_and_hash(classroom, browser):
+    page = classroom / "present.html"
+    assert 'href="present.html"' in (classroom / "index.html").read_text()
+    text = page.read_text()
+    assert "://" not in text.replace("http://www.w3.org/1998/Math/MathML", "")  # offline
+    narration = walk_of(select(["sederberg-5.6"])[0]).narration
+    browser.open(page.as_uri() + "#sederberg-5.6/2")
+    now = state(browser)
+    assert now["hash"] == "#sederberg-5.6/2"
+    assert now["src"] == "sederberg-5.6/step-02.png"
+    assert narration[1] in now["text"] and narration[2] not in now["text"]
+    seen = [now["text"]]
+    for key, step in [
+        ("ArrowRight", 3),
+        ("PageDown", 4),
+        ("PageUp", 3),
+        (" ", 4),
+        ("ArrowLeft", 3),
+    ]:
+        browser.press(key)
+        now = state(browser)
+        assert now["hash"] == f"#sederberg-5.6/{step}", key
+        assert now["src"] == f"sederberg-5.6/step-{step:02d}.png", key
+        assert narration[step - 1] in now["text"], key
+        seen.append(now["text"])
+    assert len(set(seen[:3])) == 3  # the narration changes with the step
+    # Home: the first figure, its caption; ← there stays; → reaches the next figure
+    browser.press("Home")
+    now = state(browser)
+    first = select([CLASS[0]])[0]
+    assert now["hash"] == f"#{CLASS[0]}" and now["src"] == f"{CLASS[0]}.png"
+    assert "Fig. 1.9" in now["text"] and "_{" not in now["text"] and "^{" not in now["text"]
+    browser.press("ArrowLeft")
+    assert state(browser)["hash"] == f"#{first.id}"
+    browser.press("PageDown")
+    now = state(browser)
+    assert now["hash"] == "#hovey-5.9" and now["src"] == "hovey-5.9.gif"  # the animation plays
+    # End: the last step of the last figure; one more → stays there; ← from a figure's first
+    # screen goes to the previous figure's last step
+    browser.press("End")
+    assert state(browser)["hash"] == f"#sederberg-5.6/{len(narration)}"
+    browser.press("ArrowRight")
+    assert state(browser)["hash"] == f"#sederberg-5.6/{len(narration)}"
+    browser.press("ArrowUp")
+    assert state(browser)["hash"] == "#sederberg-5.5"
+    browser.press("ArrowLeft")
+    steps_55 = len(list((classroom / "sederberg-5.5").glob("step-*.png")))
+    assert state(browser)["hash"] == "#hovey-5.9"
+    browser.press("ArrowRight")
+    browser.press("ArrowRight")
+    assert state(browser)["hash"] == "#sederberg-5.5/1" and steps_55 > 1
+    # the address typed by hand opens that screen
+    browser.eval("location.hash = '#sederberg-5.6/5'")
+    time.sleep(0.2)
+    now = state(browser)
+    assert now["src"] == "sederberg-5.6/step-05.png" and narration[4] in now["text"]
+    assert browser.errors() == []
+    shot = classroom / "present-shot.png"
+    browser.screenshot(shot)
+    assert not_blank(shot)

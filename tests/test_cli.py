@@ -22,10 +22,9 @@ def bsviz(*args, cwd=None):
 
 
 def figure_files(folder):
-    """The figure files in a build folder (not the gallery page or the build cache)."""
-    return sorted(
-        p.name for p in folder.iterdir() if p.name not in ("index.html", ".bsviz-cache.json")
-    )
+    """The figure files in a build folder (not the gallery and presenter pages or the cache)."""
+    pages = ("index.html", "present.html", ".bsviz-cache.json")
+    return sorted(p.name for p in folder.iterdir() if p.name not in pages)
 
 
 def one_error_line(proc):
@@ -86,7 +85,7 @@ def test_building_one_id_writes_exactly_that_file(tmp_path):
     proc = bsviz("build", "hovey-1.17", "--out", str(tmp_path))
     assert proc.returncode == 0, proc.stderr
     assert figure_files(tmp_path) == ["hovey-1.17.png"]
-    assert (tmp_path / "index.html").exists()
+    assert (tmp_path / "index.html").exists() and (tmp_path / "present.html").exists()
 
 
 def test_pattern_and_parallel_build(tmp_path):

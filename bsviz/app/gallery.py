@@ -1,7 +1,11 @@
 """The classroom gallery: ``out/index.html``, every built figure grouped by document and chapter.
 
-Self-contained and offline (no script, no CDN, no network: it opens from file://), large type and
-high contrast for a projector, one column on a phone.
+Self-contained and offline (no CDN, no network: it opens from file://), large type and high
+contrast for a projector, one column on a phone. Captions' TeX-ish notation (``N_i^{p−1}``) is
+drawn as MathML (:mod:`bsviz.figures.notation`). A table of contents links every document and
+chapter; a filter box (a few lines of inline script; without script every card stays shown) hides
+the cards whose id, title and caption do not contain what is typed. ``out/present.html``, the
+presenter (:mod:`bsviz.app.present`), is written beside it and linked from its header.
 """
 
 from __future__ import annotations
@@ -10,6 +14,7 @@ import html
 from pathlib import Path
 
 from bsviz.figures.description import FigureSpec
+from bsviz.figures.notation import plain_text, to_mathml, to_unicode
 
 DOCUMENTS = {
     "hovey": "Hovey — B-Spline Geometry",
@@ -44,6 +49,16 @@ figcaption{margin-top:.4rem;overflow-wrap:anywhere}
 .steps{display:flex;gap:.3rem;overflow-x:auto;margin-top:.4rem}
 .steps img{height:90px;width:auto}
 a{color:#0b3d91}
+header a{color:#fff}
+nav.toc{padding:.4rem 1.5rem;background:#eef1f8;border-bottom:2px solid #0b1f4d}
+nav.toc ul{margin:.2rem 0;padding-left:1.2rem}
+nav.toc>ul{columns:2 22rem}
+nav.toc li{break-inside:avoid}
+.filter{display:flex;gap:.6rem;align-items:center;margin:.8rem 0 0}
+.filter input{font:inherit;padding:.3rem .5rem;width:min(30rem,100%);border:2px solid #333;
+  border-radius:4px}
+[hidden]{display:none!important}
+math{font-size:1em}
 @media (max-width:600px){
   body{font-size:18px}
   main{padding:0 .6rem 1rem}
@@ -82,47 +97,101 @@ def _card(spec: FigureSpec, out: Path) -> str:
             + "</div>"
         )
     return (
-        f'<figure id="{e(spec.id)}"><a href="{e(png)}"><img src="{e(shown)}" '
-        f'alt="{e(spec.title)}" loading="lazy"></a><figcaption><span class="id">{e(spec.id)}'
-        f"</span> — <b>{e(spec.title)}</b><br>{e(spec.caption)}<br>"
+        f'<figure id="{e(spec.id)}" data-search="{e(_search_text(spec))}">'
+        f'<a href="{e(png)}"><img src="{e(shown)}" '
+        f'alt="{e(to_unicode(spec.title))}" loading="lazy"></a>'
+        f'<figcaption><span class="id">{e(spec.id)}'
+        f"</span> — <b>{to_mathml(spec.title)}</b><br>{to_mathml(spec.caption)}<br>"
         f'<span class="src">{e(str(spec.source))} · {" · ".join(links)}</span></figcaption>'
         f"{strip}</figure>"
     )
+
+
+def _search_text(spec: FigureSpec) -> str:
+    """What the filter box searches: id, title and caption, lowercase, in source and Unicode."""
+    return " ".join((spec.id.lower(), plain_text(spec.title), plain_text(spec.caption)))
+
+
+def _anchor(*parts: str) -> str:
+    """A section's anchor; ``doc-``/``ch-`` prefixes keep it apart from the figure ids."""
+    return "-".join(p.replace(" ", "_") for p in parts)
+
+
+FILTER_SCRIPT = """<script>
+(() => {
+  const box = document.getElementById('filter'), count = document.getElementById('shown');
+  const cards = [...document.querySelectorAll('figure[data-search]')];
+  function apply() {
+    const words = box.value.toLowerCase().split(/\\s+/).filter(Boolean);
+    let shown = 0;
+    for (const c of cards) {
+      const hit = words.every(w => c.dataset.search.includes(w));
+      c.hidden = !hit; shown += hit;
+    }
+    for (const group of document.querySelectorAll('[data-group]'))
+      group.hidden = !group.querySelector('figure[data-search]:not([hidden])');
+    count.textContent = words.length ? shown + ' of ' + cards.length + ' shown' : '';
+  }
+  box.addEventListener('input', apply);
+  apply();
+})();
+</script>"""
 
 
 def gallery_html(figures: list[FigureSpec], out: Path) -> str:
     """The page for the figures whose PNG exists in ``out``."""
     out = Path(out)
     present = [f for f in figures if (out / f"{f.id}.png").exists()]
+    e = html.escape
     parts = []
+    toc = []
     for doc, title in DOCUMENTS.items():
         mine = [f for f in present if f.source.document == doc]
         if not mine:
             continue
-        parts.append(f"<section><h2>{html.escape(title)}</h2>")
+        doc_anchor = _anchor("doc", doc)
+        parts.append(f'<section id="{e(doc_anchor)}" data-group><h2>{e(title)}</h2>')
         chapters: dict[str, list[FigureSpec]] = {}
         for f in mine:
             chapters.setdefault(_chapter(f)[1], []).append(f)
-        for chapter, specs in chapters.items():
-            parts.append(f"<h3>{html.escape(chapter)}</h3><div class='grid'>")
+        toc_chapters = []
+        for k, (chapter, specs) in enumerate(chapters.items(), 1):
+            ch_anchor = _anchor("ch", doc, str(k))
+            parts.append(
+                f'<div id="{e(ch_anchor)}" data-group><h3>{e(chapter)}</h3><div class="grid">'
+            )
             parts.extend(_card(s, out) for s in specs)
-            parts.append("</div>")
+            parts.append("</div></div>")
+            toc_chapters.append(
+                f'<li><a href="#{e(ch_anchor)}">{e(chapter)}</a> ({len(specs)})</li>'
+            )
         parts.append("</section>")
+        toc.append(
+            f'<li><a href="#{e(doc_anchor)}">{e(title)}</a><ul>{"".join(toc_chapters)}</ul></li>'
+        )
+    presenter = ' <a href="present.html">Presenter mode</a>: one figure per screen, → or a clicker.'
     return (
         "<!DOCTYPE html><html lang='en'><head><meta charset='utf-8'>"
         "<meta name='viewport' content='width=device-width, initial-scale=1'>"
         f"<title>bsviz gallery</title><style>{STYLE}</style></head><body>"
         "<header><h1>bsviz — B-splines, rebuilt from the mathematics</h1>"
-        f"<p>{len(present)} figures. Click a figure for the full image.</p></header>"
-        f"<main>{''.join(parts)}</main></body></html>\n"
+        f"<p>{len(present)} figures. Click a figure for the full image.{presenter}</p>"
+        '<p class="filter"><label for="filter">Filter</label>'
+        '<input id="filter" type="search" placeholder="id, title or caption: knot insertion, '
+        'hovey-1." autocomplete="off"><span id="shown" aria-live="polite"></span></p></header>'
+        f'<nav class="toc" aria-label="Contents"><ul>{"".join(toc)}</ul></nav>'
+        f"<main>{''.join(parts)}</main>{FILTER_SCRIPT}</body></html>\n"
     )
 
 
 def write_gallery(figures: list[FigureSpec], out) -> Path:
-    """Write ``out/index.html`` atomically and return its path."""
+    """Write ``out/index.html`` and the presenter ``out/present.html`` atomically; return the
+    gallery's path."""
+    from bsviz.app.present import write_presenter
     from bsviz.files import write_atomically
 
     path = Path(out) / "index.html"
     text = gallery_html(figures, Path(out))
     write_atomically(path, lambda tmp: Path(tmp).write_text(text, encoding="utf-8"))
+    write_presenter(figures, out)
     return path

@@ -1,0 +1,180 @@
+"""Presenter mode: ``out/present.html``, one figure per screen, for a projector and a clicker.
+
+Written by ``bsviz build`` beside the gallery (``out/index.html`` links to it). Each screen fills
+the window: the figure as large as it fits, its id and title, and its caption in large type. A
+figure built with ``--walks`` has its construction steps (``out/<id>/step-NN.png``) as further
+screens, each with its narration in large type: the same sentences ``bsviz walk`` prints (the
+figure's :class:`~bsviz.figures.description.Walk`).
+
+Keys: → / PageDown / Space / Enter the next step or figure, ← / PageUp / Backspace / Shift+Space
+back (clickers send PageDown and PageUp), ↓ / ↑ the next / previous figure skipping steps,
+Home / End the first / last screen, F full screen. The address follows: ``present.html#hovey-1.9``
+is a figure, ``#sederberg-5.6/2`` its step 2; opening such an address shows that screen.
+
+Offline from file://: the style, the script and the data are inline; the images are the files of
+``out`` beside it, linked relatively. No network, no CDN.
+"""
+
+from __future__ import annotations
+
+import html
+import json
+from pathlib import Path
+
+from bsviz.figures.description import FigureSpec
+from bsviz.figures.notation import to_mathml, to_unicode
+
+STYLE = """
+*{box-sizing:border-box}
+html,body{height:100%;margin:0}
+body{font:22px/1.35 "DejaVu Sans",Verdana,sans-serif;background:#fff;color:#111;
+  display:flex;flex-direction:column;overflow:hidden}
+#top{display:flex;justify-content:space-between;align-items:baseline;gap:1rem;
+  padding:.4rem 1rem;background:#0b1f4d;color:#fff;font-size:clamp(18px,2.2vw,34px)}
+#top a{color:#fff;font-size:.6em}
+#heading{font-weight:bold;overflow:hidden;text-overflow:ellipsis;white-space:nowrap}
+#where{font-size:.7em;white-space:nowrap}
+#stage{flex:1;min-height:0;display:flex;align-items:center;justify-content:center;padding:.4rem}
+#stage img{max-width:100%;max-height:100%;object-fit:contain}
+#text{padding:.5rem 1.2rem .8rem;font-size:clamp(20px,2.4vw,40px);border-top:3px solid #0b1f4d;
+  max-height:38vh;overflow:auto}
+#text.step{font-size:clamp(24px,3.2vw,54px);background:#fff8e1}
+#source{font-size:.55em;color:#333;margin-top:.3rem}
+#help{position:fixed;right:.6rem;bottom:.3rem;font-size:14px;color:#555}
+math{font-size:1em}
+"""
+
+SCRIPT = r"""
+(() => {
+  const slides = JSON.parse(document.getElementById('slides').textContent);
+  const img = document.getElementById('figure'), heading = document.getElementById('heading');
+  const text = document.getElementById('text'), where = document.getElementById('where');
+  let f = 0, s = 0;  // figure index; step (0: the figure itself, 1..n: its walkthrough)
+  const last = i => slides[i].steps.length;
+
+  function fromHash() {
+    const h = decodeURIComponent(location.hash.replace(/^#/, ''));
+    const m = h.match(/^(.*?)(?:\/(\d+))?$/);
+    const i = slides.findIndex(x => x.id === m[1]);
+    if (i < 0) return false;
+    f = i; s = Math.min(Math.max(m[2] ? +m[2] : 0, 0), last(i));
+    return true;
+  }
+
+  function show() {
+    const x = slides[f], step = s ? x.steps[s - 1] : null;
+    img.src = step ? step.src : x.src;
+    img.alt = x.alt + (step ? ', step ' + s : '');
+    heading.innerHTML = x.heading;
+    text.className = step ? 'step' : '';
+    text.innerHTML = step
+      ? '<b>Step ' + s + '/' + last(f) + '.</b> ' + step.html
+      : x.caption + '<div id="source">' + x.source + '</div>';
+    where.textContent = (f + 1) + '/' + slides.length
+      + (last(f) ? ' · step ' + s + '/' + last(f) : '');
+    document.title = x.id + (step ? ' step ' + s : '') + ' — bsviz presenter';
+    const hash = '#' + x.id + (s ? '/' + s : '');
+    if (location.hash !== hash) history.replaceState(null, '', hash);
+    const next = s < last(f) ? x.steps[s].src : (slides[f + 1] || {}).src;
+    if (next) new Image().src = next;  // preload: the clicker never waits
+  }
+
+  function forward() {
+    if (s < last(f)) s++; else if (f < slides.length - 1) { f++; s = 0; }
+    show();
+  }
+  function back() {
+    if (s > 0) s--; else if (f > 0) { f--; s = last(f); }
+    show();
+  }
+  function figure(d) { f = Math.min(Math.max(f + d, 0), slides.length - 1); s = 0; show(); }
+
+  document.addEventListener('keydown', ev => {
+    if (ev.altKey || ev.ctrlKey || ev.metaKey) return;
+    const k = ev.key;
+    if (k === 'ArrowRight' || k === 'PageDown' || k === 'Enter' || (k === ' ' && !ev.shiftKey))
+      forward();
+    else if (k === 'ArrowLeft' || k === 'PageUp' || k === 'Backspace' || k === ' ') back();
+    else if (k === 'ArrowDown') figure(+1);
+    else if (k === 'ArrowUp') figure(-1);
+    else if (k === 'Home') { f = 0; s = 0; show(); }
+    else if (k === 'End') { f = slides.length - 1; s = last(f); show(); }
+    else if (k === 'f' || k === 'F') {
+      if (document.fullscreenElement) document.exitFullscreen();
+      else document.documentElement.requestFullscreen().catch(() => {});
+    } else return;
+    ev.preventDefault();
+  });
+  window.addEventListener('hashchange', () => { if (fromHash()) show(); });
+  if (!slides.length) { text.textContent = 'No figures built yet: run bsviz build.'; return; }
+  fromHash();
+  show();
+})();
+"""
+
+
+def _narration(spec: FigureSpec, count: int) -> list[str]:
+    """The sentences of the figure's walk (as ``bsviz walk`` prints them), ``count`` of them."""
+    from bsviz.app.walk import walk_of
+
+    try:
+        sentences = list(walk_of(spec).narration)
+    except Exception:  # a walk that fails to compute still shows its images
+        sentences = []
+    return (sentences + [""] * count)[:count]
+
+
+def slides(figures: list[FigureSpec], out: Path) -> list[dict]:
+    """One entry per figure whose PNG exists in ``out``, with its steps found beside it."""
+    out = Path(out)
+    e = html.escape
+    result = []
+    for spec in figures:
+        if not (out / f"{spec.id}.png").exists():
+            continue
+        gif = out / f"{spec.id}.gif"
+        folder = out / spec.id
+        steps = sorted(folder.glob("step-*.png")) if spec.steps and folder.is_dir() else []
+        sentences = _narration(spec, len(steps)) if steps else []
+        result.append(
+            {
+                "id": spec.id,
+                "src": gif.name if gif.exists() else f"{spec.id}.png",
+                "alt": to_unicode(spec.title),
+                "heading": f"{e(spec.id)} — {to_mathml(spec.title)}",
+                "caption": to_mathml(spec.caption),
+                "source": e(str(spec.source)),
+                "steps": [
+                    {"src": f"{spec.id}/{p.name}", "html": to_mathml(text), "text": text}
+                    for p, text in zip(steps, sentences, strict=True)
+                ],
+            }
+        )
+    return result
+
+
+def presenter_html(figures: list[FigureSpec], out: Path) -> str:
+    """The presenter page for the figures built in ``out``."""
+    data = json.dumps(slides(figures, out), ensure_ascii=False)
+    data = data.replace("<", "\\u003c")  # nothing in the data can close the script element
+    return (
+        "<!DOCTYPE html><html lang='en'><head><meta charset='utf-8'>"
+        "<meta name='viewport' content='width=device-width, initial-scale=1'>"
+        f"<title>bsviz presenter</title><style>{STYLE}</style></head><body>"
+        '<div id="top"><span id="heading"></span><span id="where"></span>'
+        '<a href="index.html">gallery</a></div>'
+        '<div id="stage"><img id="figure" alt=""></div><div id="text"></div>'
+        '<div id="help">→ / PageDown next · ← / PageUp back · ↓ ↑ figure · Home End · F</div>'
+        f'<script type="application/json" id="slides">{data}</script>'
+        f"<script>{SCRIPT}</script></body></html>\n"
+    )
+
+
+def write_presenter(figures: list[FigureSpec], out) -> Path:
+    """Write ``out/present.html`` atomically and return its path."""
+    from bsviz.files import write_atomically
+
+    path = Path(out) / "present.html"
+    text = presenter_html(figures, Path(out))
+    write_atomically(path, lambda tmp: Path(tmp).write_text(text, encoding="utf-8"))
+    return path
