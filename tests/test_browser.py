@@ -11,8 +11,10 @@ missing browser fails instead of skipping.
 import base64
 import fcntl
 import html.parser
+import importlib.util
 import json
 import os
+import re
 import shutil
 import subprocess
 import time
@@ -75,6 +77,27 @@ def not_blank(png: Path) -> bool:
     return img.std() > 5 and (img < 200).mean() > 0.01
 
 
+class VisibleText(html.parser.HTMLParser):
+    """The character data a reader sees (not scripts, styles or attributes)."""
+
+    def __init__(self):
+        super().__init__()
+        self.parts, self.skip = [], 0
+
+    def handle_starttag(self, tag, attrs):
+        self.skip += tag in ("script", "style")
+
+    def handle_endtag(self, tag):
+        self.skip -= tag in ("script", "style")
+
+    def handle_data(self, data):
+        if not self.skip:
+            self.parts.append(data)
+
+    def text(self) -> str:
+        return "".join(self.parts)
+
+
 class Links(html.parser.HTMLParser):
     def __init__(self):
         super().__init__()
@@ -108,6 +131,20 @@ def test_gallery_in_chromium(built, tmp_path):
     assert with_steps and all(f'href="{fid}/step-01.png"' in text for fid in with_steps)
     assert console_errors(proc.stderr) == []
     assert not result["wide"]
+    shown = VisibleText()
+    shown.feed(text)
+    raw = re.search(r"(?<![A-Za-z])[A-Za-z)]+[_^][{(A-Za-z0-9]", shown.text())
+    assert raw is None, f"raw notation in the gallery: {raw.group()}"
+    present = (out / "present.html").read_text()
+    data = present[present.index('id="slides">') + len('id="slides">') :]
+    slides = json.loads(data[: data.index("</script>")])
+    assert [s["id"] for s in slides] == [f.id for f in all_figures()]
+    for slide in slides:
+        assert (out / slide["src"]).exists()
+        assert all((out / step["src"]).exists() and step["text"] for step in slide["steps"])
+    assert sum(len(s["steps"]) for s in slides) == sum(
+        walk_of(f).count for f in all_figures() if f.steps is not None
+    )
     # a phone: headless Chromium clamps the window to 500 px wide, still one column
     phone = chromium(tmp_path, "--dump-dom", "--window-size=390,844", url=probe.as_uri())
     start = phone.stdout.index('<pre id="probe">') + len('<pre id="probe">')
@@ -280,16 +317,19 @@ def browser(tmp_path):
     b.close()
 
 
-CLASS = ["hovey-1.9", "hovey-5.9", "sederberg-5.5", "sederberg-5.6"]  # graph-free mix, two walks
+# a diagram, an animation, a 3-D surface and two walks, from two documents
+CLASS = ["hovey-1.9", "hovey-5.3", "hovey-5.9", "sederberg-5.5", "sederberg-5.6"]
+HAS_HTML = importlib.util.find_spec("trame_pyvista") is not None
 
 
 @pytest.fixture(scope="module")
 def classroom(tmp_path_factory):
-    """A few figures built with their walkthroughs, the gallery and the presenter."""
+    """A few figures built with their walkthroughs (and 3-D page), the gallery and presenter."""
     from bsviz.app.build import build_cli
 
     out = tmp_path_factory.mktemp("classroom")
-    assert build_cli(CLASS, str(out), 1, quiet=True, force=True, walks=True) == 0
+    code = build_cli(CLASS, str(out), 1, quiet=True, force=True, walks=True, html=HAS_HTML)
+    assert code == 0
     return out
 
 
@@ -343,6 +383,7 @@ def test_presenter_keys_steps_and_hash(classroom, browser):
     browser.press("ArrowLeft")
     assert state(browser)["hash"] == f"#{first.id}"
     browser.press("PageDown")
+    browser.press("PageDown")
     now = state(browser)
     assert now["hash"] == "#hovey-5.9" and now["src"] == "hovey-5.9.gif"  # the animation plays
     # End: the last step of the last figure; one more → stays there; ← from a figure's first
@@ -366,5 +407,75 @@ def test_presenter_keys_steps_and_hash(classroom, browser):
     assert now["src"] == "sederberg-5.6/step-05.png" and narration[4] in now["text"]
     assert browser.errors() == []
     shot = classroom / "present-shot.png"
+    browser.screenshot(shot)
+    assert not_blank(shot)
+
+
+RAW = r"/(^|[^A-Za-z])[A-Za-z)]+[_^][{(A-Za-z0-9]/"  # N_i, B_{0, )^(2 in the visible text
+
+GALLERY = (
+    """JSON.stringify({
+  text: document.body.innerText,
+  raw: (document.body.innerText.match(RAW) || [null])[0],
+  math: document.querySelectorAll('figcaption math').length,
+  toc: [...document.querySelectorAll('nav.toc a')].map(a => {
+    const t = document.getElementById(decodeURIComponent(a.hash.slice(1)));
+    return [a.getAttribute('href'), !!t && t.querySelectorAll('figure').length];
+  }),
+  shown: [...document.querySelectorAll('figure')].filter(f => f.offsetParent !== null)
+    .map(f => f.id),
+  sections: [...document.querySelectorAll('section')].filter(s => s.offsetParent !== null)
+    .map(s => s.id),
+  count: document.getElementById('shown').textContent})"""
+).replace("RAW", RAW)
+
+
+def test_gallery_math_contents_and_filter(classroom, browser):
+    browser.open((classroom / "index.html").as_uri())
+    page = json.loads(browser.eval(GALLERY))
+    assert page["raw"] is None, page["raw"]
+    assert "_{" not in page["text"] and "^{" not in page["text"]
+    assert page["math"] >= 5  # hovey-1.9's caption alone has several terms
+    assert sorted(page["shown"]) == sorted(CLASS)
+    # every entry of the contents leads to a section holding figures
+    assert len(page["toc"]) == 5  # two documents, three chapters
+    assert all(n for _, n in page["toc"]), page["toc"]
+    # typing in the filter hides the other cards, and the sections left empty
+    browser.eval("document.getElementById('filter').focus()")
+    browser.send("Input.insertText", text="Böhm")
+    page = json.loads(browser.eval(GALLERY))
+    assert page["shown"] == ["sederberg-5.6"], page["shown"]
+    assert page["sections"] == ["doc-sederberg"]
+    assert page["count"] == f"1 of {len(CLASS)} shown"
+    # the caption's notation is searchable in its Unicode form and in its source form
+    for query, hits in [("p₀₀", ["hovey-5.3"]), ("t_{i+p", ["hovey-1.9"]), ("zzz", [])]:
+        browser.eval("{ const b = document.getElementById('filter'); b.value = ''; b.focus(); }")
+        browser.send("Input.insertText", text=query)
+        assert json.loads(browser.eval(GALLERY))["shown"] == hits, query
+    browser.eval(
+        "{ const b = document.getElementById('filter'); b.value = '';"
+        " b.dispatchEvent(new Event('input')); }"
+    )
+    assert sorted(json.loads(browser.eval(GALLERY))["shown"]) == sorted(CLASS)
+    assert browser.errors() == []
+
+
+@pytest.mark.skipif(not HAS_HTML, reason="no 3-D pages: install bsviz[html] (trame-pyvista)")
+def test_3d_page_has_id_caption_and_link_back(classroom, browser):
+    spec = select(["hovey-5.3"])[0]
+    browser.open((classroom / "hovey-5.3.html").as_uri())
+    for _ in range(100):  # the bar is put back after vtk.js empties the page
+        if browser.eval("!!document.getElementById('bsviz-heading')"):
+            break
+        time.sleep(0.05)
+    assert browser.eval("document.title") == "hovey-5.3 — Surface at 2¹ evaluation intervals"
+    bar = browser.eval("document.getElementById('bsviz-heading').innerText")
+    assert "hovey-5.3" in bar and spec.title.split(" at ")[0] in bar and "nine points" in bar
+    back = browser.eval("document.querySelector('#bsviz-heading a').getAttribute('href')")
+    assert back == "index.html#hovey-5.3"
+    assert 'id="hovey-5.3"' in (classroom / "index.html").read_text()
+    time.sleep(1)  # vtk.js draws; the bar is still there
+    assert browser.eval("document.querySelectorAll('#bsviz-heading').length") == 1
+    shot = classroom / "page3d.png"
     browser.screenshot(shot)
     assert not_blank(shot)

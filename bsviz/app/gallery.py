@@ -194,4 +194,19 @@ def write_gallery(figures: list[FigureSpec], out) -> Path:
     text = gallery_html(figures, Path(out))
     write_atomically(path, lambda tmp: Path(tmp).write_text(text, encoding="utf-8"))
     write_presenter(figures, out)
+    title_3d_pages(figures, out)
     return path
+
+
+def title_3d_pages(figures: list[FigureSpec], out) -> None:
+    """Title each 3-D page ``out/<id>.html`` with its figure's id, title and caption."""
+    from bsviz.render.html3d import heading_html, set_heading
+
+    for spec in figures:
+        page = Path(out) / f"{spec.id}.html"
+        if page.exists():
+            set_heading(
+                page,
+                f"{spec.id} — {to_unicode(spec.title)}",
+                heading_html(spec.id, to_mathml(spec.title), to_mathml(spec.caption)),
+            )
