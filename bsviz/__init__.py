@@ -1,7 +1,11 @@
 """bsviz — Bézier curves, B-splines, NURBS and B-spline surfaces, taught by figures.
 
-The mathematics (this package above ``bsviz.render``) imports numpy only.
+The mathematics (this package above ``bsviz.render``) imports numpy only. ``bsviz.figure(id)``,
+``bsviz.render(description, path)`` and ``bsviz.curve_scene(curve)`` come from :mod:`bsviz.api`,
+loaded on first use, so that ``import bsviz`` draws in nothing.
 """
+
+import sys
 
 from bsviz.errors import BsvizError
 from bsviz.geometry.basis import basis_functions, basis_nonzero, basis_table
@@ -26,11 +30,29 @@ __all__ = [
     "basis_table",
     "bernstein",
     "bezier_curve",
+    "curve_scene",
     "de_casteljau",
+    "figure",
     "interpolate",
     "periodic_curve",
     "periodic_modified_bezier_elements",
+    "render",
     "sample_parameters",
     "spline_approximation",
     "subdivide",
 ]
+
+FACADE = ("curve_scene", "figure", "render")
+
+
+def __getattr__(name: str):
+    """``bsviz.figure``, ``bsviz.render`` and ``bsviz.curve_scene``, imported on first use.
+
+    ``bsviz.render`` is the subpackage :mod:`bsviz.render`, which is callable: once imported it is
+    an attribute of this package and this function is no longer asked for it.
+    """
+    if name in FACADE:
+        import bsviz.api
+
+        return sys.modules["bsviz.render"] if name == "render" else getattr(bsviz.api, name)
+    raise AttributeError(f"module 'bsviz' has no attribute {name!r}")

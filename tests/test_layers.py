@@ -2,12 +2,19 @@
 imports included), no private names across modules, and no drawing library outside render/.
 
 Layers, in order: the base (``bsviz.errors``, ``bsviz.files``, the package itself), ``geometry``
-(mathematics), ``figures`` (figures as data), ``render`` (pixels), ``app`` (the application).
+(mathematics), ``figures`` (figures as data), ``render`` (pixels), ``app`` (the application), and
+on top ``bsviz.api``, the public facade (``bsviz.figure``, ``bsviz.render``, ``bsviz.curve_scene``)
+that may use them all.
+
+The package ``bsviz/__init__.py`` re-exports the mathematics, so it counts as geometry, with one
+exception: it may import the facade ``bsviz.api``, and only inside its module ``__getattr__``
+(lazily, on first use of a facade name), so that ``import bsviz`` loads the mathematics alone.
 """
 
 from __future__ import annotations
 
 import ast
+import json
 import subprocess
 import sys
 from pathlib import Path
@@ -16,7 +23,8 @@ import pytest
 
 ROOT = Path(__file__).resolve().parent.parent
 PKG = ROOT / "bsviz"
-LAYERS = ["base", "geometry", "figures", "render", "app"]
+LAYERS = ["base", "geometry", "figures", "render", "app", "api"]
+FACADE = "bsviz.api"
 DRAWING = ("matplotlib", "pyvista", "vtk", "vtkmodules", "PIL", "imageio", "trame")
 
 
@@ -85,10 +93,35 @@ def test_layers_import_only_earlier_layers(module):
     # the package itself is the public API: it re-exports the mathematics
     mine = LAYERS.index("geometry" if module == "bsviz" else layer(module))
     for target, _ in imports(MODULES[module]):
+        if module == "bsviz" and target == FACADE:
+            continue  # allowed lazily: see test_package_reaches_the_facade_only_lazily
         if target in MODULES and target != "bsviz":
             assert LAYERS.index(layer(target)) <= mine, (
                 f"{module} ({layer(module)}) imports {target}"
             )
+
+
+def test_package_reaches_the_facade_only_lazily():
+    tree = ast.parse((PKG / "__init__.py").read_text())
+    lazy = set()
+    for node in tree.body:
+        if isinstance(node, ast.FunctionDef) and node.name == "__getattr__":
+            lazy |= {id(n) for n in ast.walk(node)}
+    found = 0
+    for node in ast.walk(tree):
+        names = []
+        if isinstance(node, ast.Import):
+            names = [a.name for a in node.names]
+        elif isinstance(node, ast.ImportFrom) and node.module:
+            names = [node.module] + [f"{node.module}.{a.name}" for a in node.names]
+        if FACADE in names:
+            found += 1
+            assert id(node) in lazy, f"bsviz/__init__.py imports {FACADE} outside __getattr__"
+    assert found, "bsviz.figure/render come from the facade"
+    code = "import json, sys, bsviz; print(json.dumps([m for m in sys.modules if 'bsviz.' in m]))"
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    loaded = json.loads(out.stdout)
+    assert all(layer(m) in ("base", "geometry") for m in loaded), loaded
 
 
 @pytest.mark.parametrize("module", sorted(MODULES))

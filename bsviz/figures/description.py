@@ -1,7 +1,8 @@
 """A figure as data: what to draw, computed from the mathematics, before any pixel exists.
 
 A lesson function returns one of the *content* types below; ``bsviz.render`` turns it into a PNG
-(matplotlib for :class:`Graph` and :class:`Diagram`, PyVista for scenes). Tests check the numbers
+(matplotlib for :class:`Graph` and :class:`Diagram`, PyVista for scenes). In Jupyter a content
+object shows as its image (``_repr_png_``, :mod:`bsviz.figures.display`). Tests check the numbers
 in these objects directly, without rendering.
 """
 
@@ -11,6 +12,8 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import numpy as np
+
+from bsviz.figures.display import ShowsInline
 
 __all__ = [
     "Source",
@@ -97,7 +100,7 @@ class Panel:
 
 
 @dataclass
-class Graph:
+class Graph(ShowsInline):
     """Graphs of functions on one or more panels, stacked in ``rows`` × ``cols``."""
 
     panels: list[Panel]
@@ -138,7 +141,7 @@ class Link:
 
 
 @dataclass
-class Diagram:
+class Diagram(ShowsInline):
     """A symbolic diagram of the recursion: nodes on a grid, links between them, header columns."""
 
     nodes: list[Node]
@@ -246,7 +249,7 @@ class View3D:
 
 
 @dataclass
-class Scene:
+class Scene(ShowsInline):
     """A geometric scene: layers drawn in order, a fixed view, a fixed window size (pixels)."""
 
     layers: list
@@ -262,7 +265,7 @@ class Scene:
 
 
 @dataclass
-class Panels:
+class Panels(ShowsInline):
     """Several scenes side by side (e.g. a before/after pair), ``cols`` across."""
 
     scenes: list[Scene]
@@ -270,7 +273,7 @@ class Panels:
 
 
 @dataclass
-class Table:
+class Table(ShowsInline):
     """A table drawn as an image (e.g. Sederberg Figure 5.11's before/after of a knot insertion).
 
     ``header`` names the columns, ``rows`` hold the cell texts (``""`` for an empty cell);
@@ -302,7 +305,7 @@ class Walk:
 
 
 @dataclass
-class Animation:
+class Animation(ShowsInline):
     """A sequence of scenes played as a movie, and the flip-book sheet a document prints of it.
 
     ``frames`` are the distinct frames in order; ``sequence`` the order they are played in

@@ -1,10 +1,23 @@
-"""Turning figure descriptions into pixels: the only part of bsviz that imports drawing code."""
+"""Turning figure descriptions into pixels: the only part of bsviz that imports drawing code.
+
+:func:`render_png` draws one description as PNG; :func:`render_file` writes it in the format a
+path's suffix (or ``format``) names: ``png``, ``svg`` or ``pdf`` (:mod:`bsviz.render.vector`).
+Called, the package itself is the public ``bsviz.render(description, path, format=None)``
+(:class:`RenderPackage`). Importing it registers the PNG renderer that shows descriptions inline
+in Jupyter (:mod:`bsviz.figures.display`); the drawing libraries themselves load on first use.
+"""
 
 from __future__ import annotations
 
+import sys
+import types
 from pathlib import Path
 
+from bsviz.errors import BsvizError
 from bsviz.figures.description import Animation, Diagram, Graph, Panels, Scene, Table
+from bsviz.figures.display import set_png_renderer
+
+FORMATS = ("png", "svg", "pdf")
 
 
 def render_png(content, path: str | Path) -> None:
@@ -59,3 +72,69 @@ def check_movie_support() -> None:
 
     if importlib.util.find_spec("imageio_ffmpeg") is None:
         raise BsvizError("--movie needs imageio-ffmpeg: pip install 'bsviz[movie]'")
+
+
+def output_format(path: str | Path, format: str | None = None) -> str:
+    """The format to write ``path`` in: ``format`` if given, else the path's suffix."""
+    name = (format or Path(path).suffix.lstrip(".")).lower()
+    if not name:
+        raise BsvizError(
+            f"{path}: cannot tell the format; end the name in .png, .svg or .pdf or pass format="
+        )
+    if name not in FORMATS:
+        raise BsvizError(f"unknown format {name!r}: choose one of {', '.join(FORMATS)}")
+    return name
+
+
+def render_file(content, path: str | Path, format: str | None = None) -> Path:
+    """Write ``content`` to ``path`` in ``format`` (default: from the suffix), atomically; a path
+    without a suffix gets the format's. Returns the path written."""
+    from bsviz.files import write_atomically
+
+    path = Path(path)
+    name = output_format(path, format)
+    if not path.suffix:
+        path = path.with_suffix(f".{name}")
+    elif path.suffix.lower() != f".{name}":
+        raise BsvizError(f"{path}: a {name} file must end in .{name}; rename it")
+    if not path.parent.is_dir():
+        raise BsvizError(f"{path}: folder {path.parent} does not exist; create it first")
+    if name == "png":
+        draw = render_png
+    else:
+        from bsviz.render.vector import render_vector
+
+        def draw(content, tmp):
+            render_vector(content, tmp, name)
+
+    try:
+        write_atomically(path, lambda tmp: draw(content, tmp))
+    except PermissionError:
+        raise BsvizError(f"{path}: cannot write there; choose another path") from None
+    return path
+
+
+def png_bytes(content) -> bytes:
+    """``content`` drawn as PNG, in memory (Jupyter's ``_repr_png_``)."""
+    import tempfile
+
+    with tempfile.TemporaryDirectory(prefix="bsviz-") as folder:
+        path = Path(folder) / "figure.png"
+        render_png(content, path)
+        return path.read_bytes()
+
+
+set_png_renderer(png_bytes)
+
+
+class RenderPackage(types.ModuleType):
+    """``bsviz.render`` is both this package and the public call ``bsviz.render(description,
+    path, format=None)``: the import system binds the subpackage to the name ``render`` of
+    ``bsviz``, so the package is made callable instead of fighting over the name."""
+
+    def __call__(self, description, path: str | Path, format: str | None = None) -> Path:
+        """Write ``description`` to ``path`` as png, svg or pdf (see :func:`render_file`)."""
+        return render_file(description, path, format)
+
+
+sys.modules[__name__].__class__ = RenderPackage
