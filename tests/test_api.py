@@ -31,7 +31,8 @@ def test_readme_draws_a_curve_with_knots_and_polygon_in_five_lines(tmp_path, mon
     scene = namespace["scene"]
     assert isinstance(scene, Scene)
     assert scene.of_role("knots") and scene.of_role("polygon") and scene.of_role("curve")
-    assert (tmp_path / "my-curve.png").read_bytes().startswith(PNG)
+    svg = (tmp_path / "my-curve.svg").read_text()
+    assert "<svg" in svg and "<text" in svg  # the knot labels T_i stay text
     assert scene._repr_png_().startswith(PNG)
 
 
@@ -54,6 +55,8 @@ def test_render_format_from_suffix_or_argument(tmp_path):
     assert bsviz.render(scene, tmp_path / "a.png").read_bytes().startswith(PNG)
     written = bsviz.render(scene, tmp_path / "b", format="png")
     assert written == tmp_path / "b.png" and written.read_bytes().startswith(PNG)
+    assert bsviz.render(scene, tmp_path / "c.PDF").read_bytes().startswith(b"%PDF-")
+    assert bsviz.render(bsviz.figure("hovey-1.1"), tmp_path / "d", "svg").suffix == ".svg"
     assert bsviz.render is sys.modules["bsviz.render"]  # the package is the call
     assert bsviz.render.render_png  # and still the package
 

@@ -62,7 +62,7 @@ def _build_in_worker(lesson_path: str, figure_id: str, out: str, extras=()) -> R
 
 
 def _outputs(out: Path, figure_id: str) -> list[str]:
-    names = [f"{figure_id}.png", f"{figure_id}.gif", f"{figure_id}.mp4", f"{figure_id}.html"]
+    names = [f"{figure_id}.{ext}" for ext in ("png", "gif", "mp4", "html", "svg", "pdf")]
     steps = sorted(p.relative_to(out).as_posix() for p in (out / figure_id).glob("step-*.png"))
     return [n for n in names if (out / n).exists()] + steps
 
@@ -142,8 +142,12 @@ def build_cli(
     gallery: bool = True,
     html: bool = False,
     walks: bool = False,
+    formats=(),
 ) -> int:
-    """The ``build`` command: progress bar, closing summary, exit status (0, 1 or 2)."""
+    """The ``build`` command: progress bar, closing summary, exit status (0, 1 or 2).
+
+    ``formats`` may add ``"svg"`` and ``"pdf"`` (written beside each PNG, which is always made:
+    the gallery, the presenter and the cache need it)."""
     from rich.console import Console
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn
 
@@ -164,7 +168,7 @@ def build_cli(
             check_html_support()
         extras = tuple(
             name for name, on in (("movie", movie), ("html", html), ("walks", walks)) if on
-        )
+        ) + tuple(f for f in dict.fromkeys(formats) if f != "png")
         jobs = jobs or os.cpu_count() or 1
         with Progress(
             TextColumn("[bold]building"),

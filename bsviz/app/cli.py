@@ -95,13 +95,41 @@ def build(
     walks: bool = typer.Option(
         False, "--walks", help="Also write each construction's steps as OUT/<id>/step-NN.png."
     ),
+    formats: list[str] = typer.Option(
+        None,
+        "--format",
+        "-f",
+        help="png, svg or pdf; repeat for several (--format svg --format pdf). SVG and PDF are "
+        "written beside the PNG, which is always made for the gallery.",
+    ),
 ) -> None:
     """Build figures into OUT/<id>.png (animations also as OUT/<id>.gif)."""
     from bsviz.app.build import build_cli
 
+    formats = checked_formats(formats or [])
     raise typer.Exit(
-        build_cli(patterns or [], out, jobs, movie=movie, force=force, html=html, walks=walks)
+        build_cli(
+            patterns or [],
+            out,
+            jobs,
+            movie=movie,
+            force=force,
+            html=html,
+            walks=walks,
+            formats=formats,
+        )
     )
+
+
+def checked_formats(formats: list[str]) -> tuple[str, ...]:
+    """The ``--format`` values, lowercase, each png, svg or pdf (else a one-line error)."""
+    from bsviz.render import FORMATS
+
+    chosen = tuple(dict.fromkeys(f.lower().lstrip(".") for f in formats))
+    for f in chosen:
+        if f not in FORMATS:
+            raise BsvizError(f"--format {f}: choose png, svg or pdf (repeat for several)")
+    return chosen
 
 
 @app.command()

@@ -52,7 +52,11 @@ def render_png(content, path: str | Path) -> None:
 
 def write_extras(content, png_path: str | Path, extras=()) -> None:
     """Files beside a figure's PNG: an animation's GIF (and its MP4 with ``"movie"`` in
-    ``extras``); a 3-D scene's interactive page with ``"html"``."""
+    ``extras``); a 3-D scene's interactive page with ``"html"``; the figure as SVG and PDF with
+    ``"svg"`` and ``"pdf"`` (``bsviz build --format``)."""
+    for fmt in ("svg", "pdf"):
+        if fmt in extras:
+            render_file(content, Path(png_path).with_suffix(f".{fmt}"), fmt)
     if isinstance(content, Animation):
         from bsviz.render.animate import write_animation_files
 

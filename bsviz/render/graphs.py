@@ -6,6 +6,8 @@ in worker processes.
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import matplotlib
 
 matplotlib.use("Agg")
@@ -18,10 +20,16 @@ from matplotlib.patches import FancyArrowPatch  # noqa: E402
 from bsviz.figures import style  # noqa: E402
 from bsviz.figures.description import Diagram, Graph, Panel, Series  # noqa: E402
 
+# no dates or versions in the files, so that two renders are the same bytes
+METADATA = {"png": {"Software": None}, "svg": {"Date": None}, "pdf": {"CreationDate": None}}
+
 
 def _save(fig: Figure, path) -> None:
+    """Write ``fig`` in the format of ``path``'s suffix: png, or svg/pdf (bsviz.render.vector)."""
     FigureCanvasAgg(fig)
-    fig.savefig(path, format="png", dpi=style.DPI, metadata={"Software": None})
+    fmt = Path(path).suffix.lstrip(".").lower()
+    fmt = fmt if fmt in METADATA else "png"
+    fig.savefig(path, format=fmt, dpi=style.DPI, metadata=METADATA[fmt])
 
 
 def _draw_series(ax, s: Series) -> None:
