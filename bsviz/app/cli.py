@@ -134,11 +134,16 @@ def checked_formats(formats: list[str]) -> tuple[str, ...]:
 
 @app.command()
 def walk(
-    figure_id: str = typer.Argument(..., help="Figure id with a construction (sederberg-5.6)."),
+    figure_id: str = typer.Argument(
+        None, help="Figure id with a construction (sederberg-5.6); see --list."
+    ),
     out: str = typer.Option(
         None, "--out", "-o", help="Write OUT/<id>/step-NN.png (default without a display: out)."
     ),
     gif: bool = typer.Option(False, "--gif", help="Also write the steps as an animated GIF."),
+    list_walks: bool = typer.Option(
+        False, "--list", help="List the figures that have a walkthrough, with their step counts."
+    ),
 ) -> None:
     """Walk through a figure's construction step by step, each step narrated.
 
@@ -149,6 +154,14 @@ def walk(
 
     from bsviz.app.lessons import select
     from bsviz.app.walk import show_live, walk_of, write_frames
+
+    if list_walks:
+        if figure_id is not None:
+            raise BsvizError("walk --list takes no figure id")
+        list_walkthroughs()
+        return
+    if figure_id is None:
+        raise BsvizError("walk needs a figure id; 'bsviz walk --list' shows the figures with steps")
 
     specs = select([figure_id])
     if len(specs) != 1:
@@ -162,6 +175,22 @@ def walk(
         return
     paths = write_frames(spec, out or "out", gif=gif, console=console)
     console.print(f"wrote {len(paths)} file(s) into {os.path.dirname(paths[0])}")
+
+
+def list_walkthroughs() -> None:
+    """``bsviz walk --list``: id, number of steps and title of every figure with a walkthrough."""
+    from rich.console import Console
+    from rich.table import Table
+
+    from bsviz.app.lessons import all_figures
+    from bsviz.app.walk import walks
+    from bsviz.figures.notation import to_unicode
+
+    found = walks(all_figures())
+    table = Table("id", "steps", "title", title=f"{len(found)} walkthroughs")
+    for spec, count in found:
+        table.add_row(spec.id, str(count), to_unicode(spec.title))
+    Console().print(table)
 
 
 @app.command()

@@ -149,3 +149,8 @@ def show_live(spec: FigureSpec, console=None) -> None:
     for key in ("Left", "p"):
         plotter.add_key_event(key, lambda: view.move(-1))
     plotter.show(title=f"bsviz walk {spec.id}")
+
+
+def walks(figures) -> list[tuple[FigureSpec, int]]:
+    """The figures of ``figures`` that have a walkthrough, each with its number of steps."""
+    return [(spec, walk_of(spec).count) for spec in figures if spec.steps is not None]
