@@ -118,7 +118,10 @@ def test_gallery_in_chromium(built, tmp_path):
     assert parser.targets
     for target in parser.targets:  # every link is a local file that exists: offline
         assert "://" not in target, target
-        assert (out / target).exists(), f"broken link {target}"
+        if target.startswith("#"):  # the contents: an element of this page
+            assert f'id="{target[1:]}"' in text, f"broken anchor {target}"
+        else:
+            assert (out / target).exists(), f"broken link {target}"
     probe = out / "_probe.html"
     probe.write_text(text.replace("</body>", PROBE + "</body>"))
     proc = chromium(tmp_path, "--dump-dom", url=probe.as_uri())
