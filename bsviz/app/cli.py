@@ -95,22 +95,55 @@ def build(
     walks: bool = typer.Option(
         False, "--walks", help="Also write each construction's steps as OUT/<id>/step-NN.png."
     ),
+    formats: list[str] = typer.Option(
+        None,
+        "--format",
+        "-f",
+        help="png, svg or pdf; repeat for several (--format svg --format pdf). SVG and PDF are "
+        "written beside the PNG, which is always made for the gallery.",
+    ),
 ) -> None:
     """Build figures into OUT/<id>.png (animations also as OUT/<id>.gif)."""
     from bsviz.app.build import build_cli
 
+    formats = checked_formats(formats or [])
     raise typer.Exit(
-        build_cli(patterns or [], out, jobs, movie=movie, force=force, html=html, walks=walks)
+        build_cli(
+            patterns or [],
+            out,
+            jobs,
+            movie=movie,
+            force=force,
+            html=html,
+            walks=walks,
+            formats=formats,
+        )
     )
+
+
+def checked_formats(formats: list[str]) -> tuple[str, ...]:
+    """The ``--format`` values, lowercase, each png, svg or pdf (else a one-line error)."""
+    from bsviz.render import FORMATS
+
+    chosen = tuple(dict.fromkeys(f.lower().lstrip(".") for f in formats))
+    for f in chosen:
+        if f not in FORMATS:
+            raise BsvizError(f"--format {f}: choose png, svg or pdf (repeat for several)")
+    return chosen
 
 
 @app.command()
 def walk(
-    figure_id: str = typer.Argument(..., help="Figure id with a construction (sederberg-5.6)."),
+    figure_id: str = typer.Argument(
+        None, help="Figure id with a construction (sederberg-5.6); see --list."
+    ),
     out: str = typer.Option(
         None, "--out", "-o", help="Write OUT/<id>/step-NN.png (default without a display: out)."
     ),
     gif: bool = typer.Option(False, "--gif", help="Also write the steps as an animated GIF."),
+    list_walks: bool = typer.Option(
+        False, "--list", help="List the figures that have a walkthrough, with their step counts."
+    ),
 ) -> None:
     """Walk through a figure's construction step by step, each step narrated.
 
@@ -121,6 +154,14 @@ def walk(
 
     from bsviz.app.lessons import select
     from bsviz.app.walk import show_live, walk_of, write_frames
+
+    if list_walks:
+        if figure_id is not None:
+            raise BsvizError("walk --list takes no figure id")
+        list_walkthroughs()
+        return
+    if figure_id is None:
+        raise BsvizError("walk needs a figure id; 'bsviz walk --list' shows the figures with steps")
 
     specs = select([figure_id])
     if len(specs) != 1:
@@ -134,6 +175,22 @@ def walk(
         return
     paths = write_frames(spec, out or "out", gif=gif, console=console)
     console.print(f"wrote {len(paths)} file(s) into {os.path.dirname(paths[0])}")
+
+
+def list_walkthroughs() -> None:
+    """``bsviz walk --list``: id, number of steps and title of every figure with a walkthrough."""
+    from rich.console import Console
+    from rich.table import Table
+
+    from bsviz.app.lessons import all_figures
+    from bsviz.app.walk import walks
+    from bsviz.figures.notation import to_unicode
+
+    found = walks(all_figures())
+    table = Table("id", "steps", "title", title=f"{len(found)} walkthroughs")
+    for spec, count in found:
+        table.add_row(spec.id, str(count), to_unicode(spec.title))
+    Console().print(table)
 
 
 @app.command()

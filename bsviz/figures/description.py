@@ -1,7 +1,8 @@
 """A figure as data: what to draw, computed from the mathematics, before any pixel exists.
 
 A lesson function returns one of the *content* types below; ``bsviz.render`` turns it into a PNG
-(matplotlib for :class:`Graph` and :class:`Diagram`, PyVista for scenes). Tests check the numbers
+(matplotlib for :class:`Graph` and :class:`Diagram`, PyVista for scenes). In Jupyter a content
+object shows as its image (``_repr_png_``, :mod:`bsviz.figures.display`). Tests check the numbers
 in these objects directly, without rendering.
 """
 
@@ -13,6 +14,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from bsviz.errors import BsvizError
+from bsviz.figures.display import ShowsInline
 from bsviz.geometry.curve import BSplineCurve
 
 __all__ = [
@@ -101,7 +103,7 @@ class Panel:
 
 
 @dataclass
-class Graph:
+class Graph(ShowsInline):
     """Graphs of functions on one or more panels, stacked in ``rows`` × ``cols``."""
 
     panels: list[Panel]
@@ -142,7 +144,7 @@ class Link:
 
 
 @dataclass
-class Diagram:
+class Diagram(ShowsInline):
     """A symbolic diagram of the recursion: nodes on a grid, links between them, header columns."""
 
     nodes: list[Node]
@@ -287,7 +289,7 @@ class EditableCurve:
 
 
 @dataclass
-class Scene:
+class Scene(ShowsInline):
     """A geometric scene: layers drawn in order, a fixed view, a fixed window size (pixels).
 
     ``editable`` is set on plane curve scenes whose control points a live window may drag.
@@ -306,7 +308,7 @@ class Scene:
 
 
 @dataclass
-class Panels:
+class Panels(ShowsInline):
     """Several scenes side by side (e.g. a before/after pair), ``cols`` across."""
 
     scenes: list[Scene]
@@ -314,7 +316,7 @@ class Panels:
 
 
 @dataclass
-class Table:
+class Table(ShowsInline):
     """A table drawn as an image (e.g. Sederberg Figure 5.11's before/after of a knot insertion).
 
     ``header`` names the columns, ``rows`` hold the cell texts (``""`` for an empty cell);
@@ -347,7 +349,7 @@ class Walk:
 
 
 @dataclass
-class Animation:
+class Animation(ShowsInline):
     """A sequence of scenes played as a movie, and the flip-book sheet a document prints of it.
 
     ``frames`` are the distinct frames in order; ``sequence`` the order they are played in
