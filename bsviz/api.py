@@ -16,11 +16,14 @@ from pathlib import Path
 import bsviz.render  # noqa: F401  (registers the Jupyter PNG renderer)
 from bsviz.errors import BsvizError
 from bsviz.figures.curves import curve_scene
+from bsviz.figures.description import Animation, Diagram, Graph, Panels, Scene, Table
+
+Content = Graph | Diagram | Scene | Panels | Table | Animation
 
 __all__ = ["curve_scene", "figure", "render"]
 
 
-def figure(id: str):
+def figure(id: str) -> Content:
     """The description of the catalogue figure ``id`` (``bsviz list`` shows them all).
 
     An unknown id is a :class:`~bsviz.errors.BsvizError` that names the closest ids.

@@ -21,6 +21,7 @@ def readme_example() -> str:
     return re.search(r"```python\n(.*?)```", section, re.S).group(1)
 
 
+@pytest.mark.render
 def test_readme_draws_a_curve_with_knots_and_polygon_in_five_lines(tmp_path, monkeypatch):
     code = readme_example()
     lines = [line for line in code.splitlines() if line.strip() and not line.startswith("#")]
@@ -49,6 +50,7 @@ def test_unknown_figure_names_close_matches():
         bsviz.figure("nothing-like-it")
 
 
+@pytest.mark.render
 def test_render_format_from_suffix_or_argument(tmp_path):
     curve = bsviz.BSplineCurve([0, 0, 1, 1], 1, [(0, 0), (1, 1)])
     scene = bsviz.curve_scene(curve)
@@ -78,6 +80,7 @@ def test_render_refuses_bad_paths_in_one_line(tmp_path, name, fmt, message):
     assert list(tmp_path.iterdir()) == []  # no partial file
 
 
+@pytest.mark.render
 def test_descriptions_show_inline_from_a_plain_import():
     """The Jupyter path: ``import bsviz`` and a description; IPython calls ``_repr_png_``."""
     code = (

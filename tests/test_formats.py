@@ -21,6 +21,8 @@ KINDS = {  # one figure of each kind of content, and the text it must carry as t
 SCENES = {"sederberg-5.6", "sederberg-5.14", "hovey-5.4", "hovey-5.9"}
 SVG = "{http://www.w3.org/2000/svg}"
 
+pytestmark = pytest.mark.render
+
 
 @pytest.fixture(scope="module")
 def formats_out(tmp_path_factory):

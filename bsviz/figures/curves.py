@@ -72,12 +72,12 @@ def curve_scene(
     nbi: int = 5,
     knots_shown: bool = True,
     control_points_shown: bool = True,
-    xlim=None,
-    ylim=None,
-    xticks=None,
-    yticks=None,
+    xlim: tuple[float, float] | None = None,
+    ylim: tuple[float, float] | None = None,
+    xticks: list[float] | None = None,
+    yticks: list[float] | None = None,
     title: str | None = None,
-    size=(900, 800),
+    size: tuple[int, int] = (900, 800),
 ) -> Scene:
     """A plane B-spline curve as Hovey draws it (Figs. 2.1–2.5)."""
     if curve.dim != 2:
