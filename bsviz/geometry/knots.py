@@ -160,13 +160,17 @@ def greville_abscissae(knots, degree: int) -> np.ndarray:
     """Greville abscissae t_i* = (T_{i+1} + ... + T_{i+p}) / p (Sederberg §5.10; cao's t_i*).
 
     For degree 0 the span midpoints are returned. With control points x_i = t_i* the curve has
-    x(t) = t (linear precision).
+    x(t) = t (linear precision). Each t_i* is the mean of its own p knots, clipped to
+    [T_{i+1}, T_{i+p}] where the mean lies exactly: a difference of running sums would lose
+    digits and can put the last abscissa one ulp beyond T_I, outside every basis function.
     """
     T = np.asarray(knots, dtype=float)
     p = check_degree(degree)
     n = T.size - p - 1
     if p == 0:
         return 0.5 * (T[:-1] + T[1:])
-    c = np.concatenate([[0.0], np.cumsum(T)])
-    i = np.arange(n)
-    return (c[i + p + 1] - c[i + 1]) / p
+    g = T[1 : n + 1].copy()
+    for k in range(2, p + 1):
+        g += T[k : n + k]
+    g /= p
+    return np.clip(g, T[1 : n + 1], T[p : n + p], out=g)
