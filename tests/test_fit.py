@@ -9,7 +9,11 @@ from hypothesis import strategies as st
 from scipy.interpolate import make_interp_spline
 
 from bsviz.errors import BsvizError
-from bsviz.geometry.banded import solve_banded
+from bsviz.geometry.banded import (
+    normal_equations,
+    solve_collocation,
+    solve_positive_definite,
+)
 from bsviz.geometry.basis import basis_functions
 from bsviz.geometry.fit import (
     approximate,
@@ -125,16 +129,54 @@ def test_too_few_points():
         approximate(Q31[:4], 3, 5)
 
 
-def test_banded_solver_matches_dense():
+def _compact(rng, rows, n, width):
+    """A random compact matrix: row k has ``width`` values from column first[k] (sorted)."""
+    first = np.sort(rng.integers(-width + 1, n, rows))
+    values = rng.random((rows, width)) + 0.1
+    cols = first[:, None] + np.arange(width)
+    values[(cols < 0) | (cols >= n)] = 0.0
+    dense = np.zeros((rows, n))
+    ok = values != 0
+    dense[np.broadcast_to(np.arange(rows)[:, None], cols.shape)[ok], cols[ok]] = values[ok]
+    return first, values, dense
+
+
+def test_collocation_solver_matches_dense():
     rng = np.random.default_rng(7)
-    n, w = 300, 5
-    A = np.zeros((n, n))
-    for d in range(-w, w + 1):
-        A += np.diag(rng.random(n - abs(d)), d)
-    A += 2 * w * np.eye(n)
-    r, c = np.nonzero(A)
-    b = rng.random((n, 2))
-    np.testing.assert_allclose(solve_banded(r, c, A[r, c], n, b), np.linalg.solve(A, b), atol=1e-12)
+    for n, width in ((300, 4), (40, 6), (5, 2), (1, 1)):
+        first = np.clip(np.arange(n) - rng.integers(0, width, n), 0, None)
+        first = np.maximum.accumulate(np.minimum(first, n - 1))
+        values = rng.random((n, width)) + 0.1
+        values[np.arange(n), np.clip(np.arange(n) - first, 0, width - 1)] += 2 * width
+        cols = first[:, None] + np.arange(width)
+        values[cols >= n] = 0.0
+        dense = np.zeros((n, n))
+        ok = values != 0
+        dense[np.broadcast_to(np.arange(n)[:, None], cols.shape)[ok], cols[ok]] = values[ok]
+        b = rng.random((n, 2))
+        x = solve_collocation(first, values, b, "test system")
+        np.testing.assert_allclose(x, np.linalg.solve(dense, b), atol=1e-12)
+        assert solve_collocation(first, values, b[:, 0], "test system").shape == (n,)
+
+
+def test_collocation_solver_reports_singular():
+    first = np.array([0, 0, 1])
+    values = np.array([[1.0, 0.0], [1.0, 0.0], [1.0, 1.0]])  # rows 0 and 1 are equal
+    with pytest.raises(BsvizError, match="the test system is singular"):
+        solve_collocation(first, values, np.ones(3), "test system")
+
+
+def test_normal_equations_match_dense():
+    rng = np.random.default_rng(8)
+    first, values, dense = _compact(rng, 200, 30, 4)
+    R = rng.random((200, 3))
+    band, rhs = normal_equations(first, values, R, 30)
+    M = dense.T @ dense
+    for d in range(4):
+        np.testing.assert_allclose(band[d, : 30 - d], np.diagonal(M, -d), atol=1e-12)
+    np.testing.assert_allclose(rhs, dense.T @ R, atol=1e-12)
+    x = solve_positive_definite(band, rhs, "test system")
+    np.testing.assert_allclose(x, np.linalg.lstsq(dense, R, rcond=None)[0], atol=1e-9)
 
 
 # -- cao: spline approximation of a function ------------------------------------------------

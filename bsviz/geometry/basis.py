@@ -19,7 +19,7 @@ import numpy as np
 from bsviz.errors import BsvizError
 from bsviz.geometry.knots import check_degree, validate_knots
 
-__all__ = ["basis_functions", "basis_nonzero", "basis_table", "find_spans"]
+__all__ = ["basis_functions", "basis_nonzero", "basis_table", "compact_basis", "find_spans"]
 
 
 def _as_parameters(t) -> np.ndarray:
@@ -58,29 +58,28 @@ def _pad(T: np.ndarray, p: int) -> np.ndarray:
     return np.concatenate([left, T, right])
 
 
-def _local_values(T: np.ndarray, p: int, x: np.ndarray, j: np.ndarray) -> np.ndarray:
-    """The p + 1 non-zero values N_{j−p..j}^p(x) on span j, for every x at once.
+def _local_values(T: np.ndarray, p: int, x: np.ndarray, j: np.ndarray, out: np.ndarray) -> None:
+    """The p + 1 non-zero values N_{j−p..j}^p(x) on span j, for every x at once, into ``out``.
 
     This is Cox–de Boor (Hovey eq. 1.8) restricted to the functions that are non-zero on the span
-    (the triangular scheme of Piegl & Tiller, algorithm A2.2), run on whole columns at once.
-    ``T`` is padded (see :func:`_pad`) and ``j`` indexes it, so j − p ≥ 0 and j + p < len(T).
-    Returns shape (len(x), p + 1); column r holds N_{j−p+r}^p.
+    (the triangular scheme of Piegl & Tiller, algorithm A2.2), each degree r computed for all its
+    r + 1 functions and all x in a few array operations. ``T`` is padded (see :func:`_pad`) and
+    ``j`` indexes it, so j − p ≥ 0 and j + p < len(T). ``out`` has shape (p + 1, len(x)); row r
+    receives N_{j−p+r}^p. On a non-empty span no denominator T_{j+s+1} − T_{j+1−r+s} is 0.
     """
-    left = [None] + [x - T[j + 1 - r] for r in range(1, p + 1)]
-    right = [None] + [T[j + r] - x for r in range(1, p + 1)]
-    N = np.empty((p + 1, x.size))
+    r = np.arange(1, p + 1)[:, None]
+    left = np.empty((p + 1, x.size))  # left[r] = x − T_{j+1−r}, right[r] = T_{j+r} − x
+    right = np.empty((p + 1, x.size))
+    np.subtract(x, T[j + 1 - r], out=left[1:])
+    np.subtract(T[j + r], x, out=right[1:])
+    N = out
     N[0] = 1.0
-    temp, saved, denom = np.empty_like(x), np.empty_like(x), np.empty_like(x)
-    for r in range(1, p + 1):  # in place: the temporaries stay in cache
-        saved.fill(0.0)
-        for s in range(r):
-            np.add(right[s + 1], left[r - s], out=denom)
-            np.divide(N[s], denom, out=temp)
-            np.multiply(right[s + 1], temp, out=N[s])
-            N[s] += saved
-            np.multiply(left[r - s], temp, out=saved)
-        N[r] = saved
-    return N.T
+    for q in range(1, p + 1):
+        temp = N[:q] / (right[1 : q + 1] + left[q:0:-1])
+        saved = left[q:0:-1] * temp
+        np.multiply(right[1 : q + 1], temp, out=N[:q])
+        N[q] = saved[q - 1]
+        N[1:q] += saved[: q - 1]
 
 
 _CHUNK = 4096  # points per block: keeps the recursion's temporaries in cache
@@ -97,32 +96,44 @@ def basis_nonzero(knots, degree: int, t) -> tuple[np.ndarray, np.ndarray]:
     p = check_degree(degree)
     T = validate_knots(knots, degree=p)
     x = _as_parameters(t)
-    return _nonzero(T, p, x)
+    return compact_basis(T, p, x)
 
 
-def _nonzero(T: np.ndarray, p: int, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+def compact_basis(T: np.ndarray, p: int, x: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """:func:`basis_nonzero` without its checks, for callers that have validated their inputs.
+
+    ``T`` a valid float knot vector (``validate_knots``), ``p`` an int degree, ``x`` a flat
+    float array of finite parameters.
+    """
     n = T.size - p - 1
-    j = find_spans(T, x)
-    inside = j >= 0
-    jj = np.where(inside, j, int(np.flatnonzero(np.diff(T) > 0)[0])) + p
-    padded = _pad(T, p)
-    values = np.empty((x.size, p + 1))
-    for s in range(0, x.size, _CHUNK):
-        sl = slice(s, s + _CHUNK)
-        values[sl] = _local_values(padded, p, x[sl], jj[sl])
-    first = jj - 2 * p
-    if first.min() < 0 or first.max() + p >= n:  # spans whose functions run off the vector
+    # the non-empty spans run from lo to hi; t = T_I belongs to the last (its closed right end)
+    lo = int(np.searchsorted(T, T[0], side="right")) - 1
+    hi = int(np.searchsorted(T, T[-1], side="left")) - 1
+    j = np.searchsorted(T, x, side="right") - 1
+    np.clip(j, lo, hi, out=j)
+    values = np.empty((p + 1, x.size))
+    if p == 0:
+        values.fill(1.0)
+    else:
+        padded = _pad(T, p)
+        jp = j + p
+        for s in range(0, x.size, _CHUNK):
+            sl = slice(s, s + _CHUNK)
+            _local_values(padded, p, x[sl], jp[sl], values[:, sl])
+    values = values.T
+    first = j - p
+    if lo < p or hi > n - 1:  # spans whose functions run off the vector
         cols = first[:, None] + np.arange(p + 1)
         values[(cols < 0) | (cols >= n)] = 0.0
-    if not inside.all():
-        values[~inside] = 0.0
+    if x.size and (x.min() < T[0] or x.max() > T[-1]):
+        values[(x < T[0]) | (x > T[-1])] = 0.0
     return first, values
 
 
 def _dense_values(T: np.ndarray, p: int, x: np.ndarray) -> np.ndarray:
     """All n = len(T) − p − 1 functions N_i^p at every x, shape (len(x), n)."""
     n = T.size - p - 1
-    first, values = _nonzero(T, p, x)
+    first, values = compact_basis(T, p, x)
     out = np.zeros((x.size, n))
     if x.size > 64 * T.size and np.all(x[1:] >= x[:-1]):
         # sorted t (the usual case): each span's points are one block of rows; copy block-wise

@@ -19,8 +19,8 @@ from math import comb
 import numpy as np
 
 from bsviz.errors import BsvizError
-from bsviz.geometry.banded import solve_banded
-from bsviz.geometry.basis import basis_nonzero
+from bsviz.geometry.banded import solve_collocation
+from bsviz.geometry.basis import compact_basis
 from bsviz.geometry.knots import (
     check_degree,
     greville_abscissae,
@@ -103,7 +103,7 @@ class _Pieces:
         self.inv_half = 2.0 / (right - left)
         nodes, inverse = _chebyshev_inverse(p)
         x = (self.mid[:, None] + nodes[None, :] / self.inv_half[:, None]).ravel()
-        first, values = basis_nonzero(T, p, x)
+        first, values = compact_basis(T, p, x)
         idx = np.clip(first[:, None] + np.arange(p + 1), 0, A.shape[0] - 1)
         samples = np.einsum("kr,krd->kd", values, A[idx]).reshape(spans.size, p + 1, -1)
         coef = np.einsum("ka,jad->dkj", inverse, samples)  # (width, p + 1, spans)
@@ -241,6 +241,9 @@ class BSplineCurve:
             raise BsvizError(f"degree {p} needs at least {p + 1} control points, got {P.shape[0]}")
         T = validate_knots(knots, degree=p, n_control=P.shape[0])
         w = _as_weights(weights, P.shape[0])
+        self._store(T, p, P, w)
+
+    def _store(self, T, p, P, w) -> None:
         for array in (T, P, w):
             if array is not None:
                 array.setflags(write=False)
@@ -248,6 +251,19 @@ class BSplineCurve:
         self._pieces: _Pieces | None = None
         self._derivatives: dict[int, tuple[np.ndarray, np.ndarray]] = {}
         self._derivative_pieces: dict[int, _Pieces] = {}
+
+    @classmethod
+    def from_checked(cls, knots, degree, control_points, weights=None) -> BSplineCurve:
+        """A curve from arrays that already satisfy every rule of the constructor, unchecked.
+
+        For the mathematics that produces curves (fitting, knot insertion, degree elevation):
+        ``knots`` a valid float knot vector of degree + 1 + n knots, ``degree`` an int,
+        ``control_points`` an (n, 2) or (n, 3) finite float array, ``weights`` None or n
+        positive floats. The arrays are kept (and made read-only), not copied.
+        """
+        curve = cls.__new__(cls)
+        curve._store(knots, int(degree), control_points, weights)
+        return curve
 
     # -- properties ------------------------------------------------------------------------
     @property
@@ -430,11 +446,11 @@ class BSplineCurve:
     # -- knot insertion and Bézier segments --------------------------------------------------
     def _from_coefficients(self, T: np.ndarray, p: int, A: np.ndarray) -> BSplineCurve:
         if self._weights is None:
-            return BSplineCurve(T, p, A)
+            return BSplineCurve.from_checked(T, p, A)
         w = A[:, -1]
         if np.any(w <= 0):
             raise BsvizError("the operation produced a non-positive NURBS weight")
-        return BSplineCurve(T, p, A[:, :-1] / w[:, None], w)
+        return BSplineCurve.from_checked(T, p, A[:, :-1] / w[:, None], w)
 
     def insert_knot(self, u: float, times: int = 1) -> BSplineCurve:
         """The same curve with knot u inserted ``times`` times (Boehm; Sederberg §5.8).
@@ -527,10 +543,6 @@ class BSplineCurve:
         if self._pieces is None:
             self._pieces = _Pieces(T, p, self._coefficients(), b)
         samples = self._pieces(g)
-        first, vals = basis_nonzero(new_T, q, g)
-        n = g.size
-        cols = first[:, None] + np.arange(q + 1)
-        keep = (cols >= 0) & (cols < n) & (vals != 0)
-        rows = np.broadcast_to(np.arange(n)[:, None], cols.shape)
-        A = solve_banded(rows[keep], cols[keep], vals[keep], n, samples, "elevation system")
+        first, vals = compact_basis(new_T, q, g)
+        A = solve_collocation(first, vals, samples, "elevation system")
         return self._from_coefficients(new_T, q, A)

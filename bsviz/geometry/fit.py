@@ -3,7 +3,8 @@
 Interpolation (s = n, Hovey §3.1.2) and least-squares approximation (s > n, Hovey §3.1.3 after
 Piegl & Tiller §9.4.1) solve with the sample basis matrix N of Hovey eq. 3.2–3.5. N has at most
 p + 1 non-zeros per row, in consecutive columns, so bsviz builds it in compact form from
-``basis_nonzero`` and solves banded systems (:mod:`bsviz.geometry.banded`), never a dense one.
+``basis_nonzero`` and solves banded systems with LAPACK (:mod:`bsviz.geometry.banded`), never a
+dense one.
 """
 
 from __future__ import annotations
@@ -13,8 +14,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from bsviz.errors import BsvizError
-from bsviz.geometry.banded import solve_banded
-from bsviz.geometry.basis import basis_nonzero
+from bsviz.geometry.banded import normal_equations, solve_collocation, solve_positive_definite
+from bsviz.geometry.basis import basis_nonzero, compact_basis
 from bsviz.geometry.curve import BSplineCurve
 from bsviz.geometry.knots import (
     check_degree,
@@ -43,8 +44,8 @@ def _as_samples(points) -> np.ndarray:
         raise BsvizError("sample points must be an (s + 1, 2) or (s + 1, 3) array") from None
     if Q.ndim != 2 or Q.shape[0] < 2:
         raise BsvizError(f"sample points must be an (s + 1, d) array of 2 or more, got {Q.shape}")
-    bad = np.flatnonzero(~np.all(np.isfinite(Q), axis=1))
-    if bad.size:
+    if not np.isfinite(Q).all():
+        bad = np.flatnonzero(~np.all(np.isfinite(Q), axis=1))
         raise BsvizError(f"sample point {bad[0]} is {tuple(Q[bad[0]])}: coordinates must be finite")
     return Q
 
@@ -62,7 +63,8 @@ def sample_parameters(points, method: str = "chord") -> np.ndarray:
         return np.arange(s + 1) / s
     if method not in _PARAMETER_METHODS:
         raise BsvizError(f"unknown parameter method {method!r}; use one of {_PARAMETER_METHODS}")
-    steps = np.linalg.norm(np.diff(Q, axis=0), axis=1)
+    d = np.diff(Q, axis=0)
+    steps = np.sqrt(np.einsum("ij,ij->i", d, d))
     same = np.flatnonzero(steps == 0)
     if same.size:
         k = int(same[0])
@@ -148,39 +150,30 @@ def _setup(points, degree, n_control, parameters, knots):
     return Q, p, tau, T
 
 
-def _sample_matrix(T: np.ndarray, p: int, tau: np.ndarray, n: int):
-    """Compact sample basis matrix (Hovey eq. 3.3): row k, columns first_k..first_k + p."""
-    first, values = basis_nonzero(T, p, tau)
-    cols = first[:, None] + np.arange(p + 1)
-    values = np.where((cols >= 0) & (cols < n), values, 0.0)
-    return np.clip(cols, 0, n - 1), values
-
-
 def interpolate(points, degree: int = 3, parameters="chord", knots="average") -> BSplineCurve:
     """The B-spline curve of ``degree`` through every sample point (Hovey §3.1.2, s = n).
 
     ``parameters``: a method of :func:`sample_parameters` or the τ_k themselves; ``knots``: a
-    method of :func:`fit_knots` or a knot vector. Solves N P̃ = Π (Hovey eq. 3.4–3.5) with a
-    banded solver. The Schoenberg–Whitney condition N_k(τ_k) ≠ 0 is checked first, so a singular
-    system is reported with the sample point that causes it.
+    method of :func:`fit_knots` or a knot vector. Solves N P̃ = Π (Hovey eq. 3.4–3.5), N in LAPACK
+    band storage (LU, ``dgbsv``). The Schoenberg–Whitney condition N_k(τ_k) ≠ 0 is checked first,
+    so a singular system is reported with the sample point that causes it.
     """
     Q0 = _as_samples(points)
     n = Q0.shape[0]
     Q, p, tau, T = _setup(Q0, degree, n, parameters, knots)
-    cols, values = _sample_matrix(T, p, tau, n)
-    diagonal = np.where(cols == np.arange(n)[:, None], values, 0.0).sum(axis=1)
-    bad = np.flatnonzero(diagonal <= 1e-14)
-    if bad.size:
-        k = int(bad[0])
+    first, values = compact_basis(T, p, tau)
+    k = np.arange(n)
+    offset = np.clip(k - first, 0, p)  # N_k(τ_k) is in column k − first_k, if that is in 0..p
+    diagonal = np.where(first + offset == k, values[k, offset], 0.0)
+    if diagonal.min() <= 1e-14:
+        k = int(np.flatnonzero(diagonal <= 1e-14)[0])
         raise BsvizError(
             f"sample point {k} (τ = {tau[k]:g}) lies outside the support of basis function N_{k}: "
             f"the knots fail the Schoenberg–Whitney condition T_{k} < τ_{k} < T_{k + p + 1}; "
             "use knots='average'"
         )
-    rows = np.broadcast_to(np.arange(n)[:, None], cols.shape)
-    keep = values != 0
-    P = solve_banded(rows[keep], cols[keep], values[keep], n, Q, "interpolation system")
-    return BSplineCurve(T, p, P)
+    P = solve_collocation(first, values, Q, "interpolation system")
+    return BSplineCurve.from_checked(T, p, P)
 
 
 def approximate(
@@ -208,35 +201,23 @@ def approximate(
     P = np.empty((N, Q.shape[1]))
     P[0], P[-1] = Q[0], Q[-1]
     if N > 2:
-        cols, values = _sample_matrix(T, p, tau[1:-1], N)
-        R = Q[1:-1].copy()
-        for end, point in ((0, Q[0]), (N - 1, Q[-1])):
-            R -= np.where(cols == end, values, 0.0).sum(axis=1)[:, None] * point
-        inner = (cols >= 1) & (cols <= N - 2) & (values != 0)
-        v = np.where(inner, values, 0.0)
-        m = N - 2
-        c = np.clip(cols - 1, 0, m - 1)
-        i1 = np.repeat(c, p + 1, axis=1).ravel()
-        i2 = np.tile(c, (1, p + 1)).ravel()
-        w = (np.repeat(v, p + 1, axis=1) * np.tile(v, (1, p + 1))).ravel()
-        diagonal = np.bincount(i1[i1 == i2], weights=w[i1 == i2], minlength=m)
-        bad = np.flatnonzero(diagonal <= 1e-14)
+        first, values = compact_basis(T, p, tau[1:-1])
+        cols = first[:, None] + np.arange(p + 1)
+        R = Q[1:-1] - (
+            np.where(cols == 0, values, 0.0).sum(axis=1)[:, None] * Q[0]
+            + np.where(cols == N - 1, values, 0.0).sum(axis=1)[:, None] * Q[-1]
+        )
+        # unknowns P̃_1..P̃_{N−2}: columns 1..N − 2 of N, renumbered from 0
+        band, rhs = normal_equations(first - 1, values, R, N - 2)
+        bad = np.flatnonzero(band[0] <= 1e-14)
         if bad.size:
             i = int(bad[0]) + 1
             raise BsvizError(
                 f"control point {i} influences no sample point: no parameter lies in "
                 f"(T_{i}, T_{i + p + 1}); use fewer control points or knots='average'"
             )
-        rhs = np.stack(
-            [
-                np.bincount(c.ravel(), weights=(v * R[:, d : d + 1]).ravel(), minlength=m)
-                for d in range(Q.shape[1])
-            ],
-            axis=1,
-        )
-        keep = w != 0
-        P[1:-1] = solve_banded(i1[keep], i2[keep], w[keep], m, rhs, "least-squares system")
-    return BSplineCurve(T, p, P)
+        P[1:-1] = solve_positive_definite(band, rhs, "least-squares system")
+    return BSplineCurve.from_checked(T, p, P)
 
 
 @dataclass(frozen=True)

@@ -59,16 +59,14 @@ def validate_knots(knots, degree=None, n_control: int | None = None) -> np.ndarr
         raise BsvizError(f"knot vector must be a flat list of numbers, got shape {T.shape}")
     if T.size < 2:
         raise BsvizError(f"knot vector needs at least two knots, got {T.size}")
-    bad = np.flatnonzero(~np.isfinite(T))
-    if bad.size:
-        i = int(bad[0])
+    if not np.isfinite(T).all():
+        i = int(np.flatnonzero(~np.isfinite(T))[0])
         raise BsvizError(f"knot {i} is {float(T[i])}: every knot must be a finite number")
     with np.errstate(over="ignore"):  # knots near ±1e308: their difference may overflow
-        gaps = np.diff(T)
+        gaps = T[1:] - T[:-1]
         width = T[-1] - T[0]
-    drops = np.flatnonzero(gaps < 0)
-    if drops.size:
-        i = int(drops[0]) + 1
+    if gaps.min() < 0:
+        i = int(np.flatnonzero(gaps < 0)[0]) + 1
         raise BsvizError(
             f"knot vector decreases at index {i}: T_{i} = {_fmt(T[i])} < T_{i - 1} = "
             f"{_fmt(T[i - 1])}; knots must be non-decreasing"
@@ -99,7 +97,8 @@ def validate_knots(knots, degree=None, n_control: int | None = None) -> np.ndarr
                 f"degree {p} needs at least {p + 2} knots for one basis function, got {T.size}"
             )
         inner = T[1:-1]
-        if inner.size:
+        # sorted, so a value repeated more than p + 1 times has inner[i] == inner[i + p + 1]
+        if inner.size > p + 1 and np.any(inner[p + 1 :] == inner[: -p - 1]):
             values, counts = np.unique(inner, return_counts=True)
             over = np.flatnonzero(counts > p + 1)
             if over.size:
