@@ -73,8 +73,10 @@ def _local_values(T: np.ndarray, p: int, x: np.ndarray, j: np.ndarray, out: np.n
     np.subtract(x, T[j + 1 - r], out=left[1:])
     np.subtract(T[j + r], x, out=right[1:])
     N = out
-    N[0] = 1.0
-    for q in range(1, p + 1):
+    np.add(right[1], left[1], out=N[0])  # degree 1: N_{j−1} = right / (left + right), ...
+    np.divide(left[1], N[0], out=N[1])
+    np.subtract(1.0, N[1], out=N[0])
+    for q in range(2, p + 1):
         temp = N[:q] / (right[1 : q + 1] + left[q:0:-1])
         saved = left[q:0:-1] * temp
         np.multiply(right[1 : q + 1], temp, out=N[:q])
@@ -109,20 +111,22 @@ def compact_basis(T: np.ndarray, p: int, x: np.ndarray) -> tuple[np.ndarray, np.
     # the non-empty spans run from lo to hi; t = T_I belongs to the last (its closed right end)
     lo = int(np.searchsorted(T, T[0], side="right")) - 1
     hi = int(np.searchsorted(T, T[-1], side="left")) - 1
-    j = np.searchsorted(T, x, side="right") - 1
-    np.clip(j, lo, hi, out=j)
+    j = np.searchsorted(T, x, side="right")
+    j -= 1
+    np.maximum(j, lo, out=j)
+    np.minimum(j, hi, out=j)
+    clamped = lo >= p and hi <= n - 1  # every span has its p knots on either side
     values = np.empty((p + 1, x.size))
     if p == 0:
         values.fill(1.0)
     else:
-        padded = _pad(T, p)
-        jp = j + p
+        padded, jp = (T, j) if clamped else (_pad(T, p), j + p)
         for s in range(0, x.size, _CHUNK):
             sl = slice(s, s + _CHUNK)
             _local_values(padded, p, x[sl], jp[sl], values[:, sl])
     values = values.T
     first = j - p
-    if lo < p or hi > n - 1:  # spans whose functions run off the vector
+    if not clamped:  # spans whose functions run off the vector
         cols = first[:, None] + np.arange(p + 1)
         values[(cols < 0) | (cols >= n)] = 0.0
     if x.size and (x.min() < T[0] or x.max() > T[-1]):

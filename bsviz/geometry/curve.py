@@ -47,9 +47,8 @@ def as_control_points(control_points) -> np.ndarray:
         raise BsvizError(
             f"control points must be an (n, 2) or (n, 3) array of coordinates, got shape {P.shape}"
         )
-    bad = np.flatnonzero(~np.all(np.isfinite(P), axis=1))
-    if bad.size:
-        i = int(bad[0])
+    if not np.isfinite(P).all():
+        i = int(np.flatnonzero(~np.isfinite(P).all(axis=1))[0])
         coords = ", ".join(_fmt(v) for v in P[i])
         raise BsvizError(f"control point {i} is ({coords}): every coordinate must be finite")
     return P
@@ -76,6 +75,7 @@ def _as_weights(weights, n: int) -> np.ndarray | None:
 
 
 _CHUNK = 8192  # points per block in evaluation: keeps the temporaries in cache
+_SMALL = 1024  # up to this many points: one binary search and one gather of the coefficients
 
 
 @cache
@@ -86,11 +86,24 @@ def _chebyshev_inverse(p: int) -> tuple[np.ndarray, np.ndarray]:
     return s, np.linalg.inv(np.vander(s, p + 1, increasing=True))
 
 
+def _direct(T: np.ndarray, p: int, A: np.ndarray, x: np.ndarray) -> np.ndarray:
+    """Σ_i N_i^p(x) A_i from the p + 1 non-zero basis values at each x (Hovey eq. 2.1).
+
+    No set-up: the cheapest way to evaluate a curve once, at fewer points than building its
+    span polynomials would take. t = T_I belongs to the last non-empty span.
+    """
+    first, values = compact_basis(T, p, x)
+    idx = first[:, None] + np.arange(p + 1)
+    np.maximum(idx, 0, out=idx)  # functions beyond either end of the vector: their values are 0
+    np.minimum(idx, A.shape[0] - 1, out=idx)
+    return (values[:, None, :] @ A[idx])[:, 0]
+
+
 class _Pieces:
     """The spline C(t) = Σ N_i^p(t) A_i (A of any width) as one polynomial per non-empty span.
 
     On span [T_j, T_{j+1}) the sum of eq. 2.1 is a polynomial of degree p. It is sampled by the
-    Cox–de Boor basis (``basis_nonzero``) at p + 1 Chebyshev points of the span and stored in
+    Cox–de Boor basis (``compact_basis``) at p + 1 Chebyshev points of the span and stored in
     the local variable s = (2t − T_j − T_{j+1}) / (T_{j+1} − T_j) ∈ [−1, 1]; evaluation is then a
     span search and Horner's rule, the same work as scipy's ``BSpline``.
     """
@@ -103,25 +116,25 @@ class _Pieces:
         self.inv_half = 2.0 / (right - left)
         nodes, inverse = _chebyshev_inverse(p)
         x = (self.mid[:, None] + nodes[None, :] / self.inv_half[:, None]).ravel()
-        first, values = compact_basis(T, p, x)
-        idx = np.clip(first[:, None] + np.arange(p + 1), 0, A.shape[0] - 1)
-        samples = np.einsum("kr,krd->kd", values, A[idx]).reshape(spans.size, p + 1, -1)
-        coef = np.einsum("ka,jad->dkj", inverse, samples)  # (width, p + 1, spans)
-        self.coef = [
-            [np.ascontiguousarray(coef[d, k]) for k in range(p + 1)] for d in range(coef.shape[0])
-        ]
+        samples = _direct(T, p, A, x).reshape(spans.size, p + 1, -1)
+        # flat[k][j * width + d]: coefficient of s^k on span j for coordinate d
+        coef = (inverse @ samples).transpose(1, 0, 2)
+        self.width = coef.shape[2]
+        self.flat = [np.ascontiguousarray(c).ravel() for c in coef]
         self.p = p
         self.domain_end = domain_end
         # a parameter equal to the domain end is evaluated on the last span inside the domain
         self.end_span = int(np.searchsorted(self.breaks, domain_end, side="left")) - 1
-        self._build_lookup()
+        self.fix_end = self.end_span != spans.size - 1
+        self.inner_breaks = self.breaks[1:-1]
+        self.steps = 0  # the lookup grid is built on the first large call
 
     def _build_lookup(self) -> None:
         """A uniform grid over [T_0, T_I] that tells each cell the first span it can meet.
 
         Locating t is then one multiplication and a few vectorised "step right" corrections,
-        cheaper than a binary search when the t are in random order. If the knots are so uneven
-        that a cell meets more than a few spans, the binary search is used instead.
+        cheaper than a binary search when the t are many and in random order. If the knots are
+        so uneven that a cell meets more than a few spans, the binary search is used instead.
         """
         nspans = self.mid.size
         cells = 4 * nspans
@@ -136,33 +149,42 @@ class _Pieces:
 
     def locate(self, x: np.ndarray) -> np.ndarray:
         """Index of the non-empty span holding each x (the last span is closed on the right)."""
-        if self.steps > 4:
-            j = np.searchsorted(self.breaks, x, side="right") - 1
-            np.clip(j, 0, self.mid.size - 1, out=j)
+        if not self.steps and x.size > _SMALL:
+            self._build_lookup()
+        if self.steps > 4 or x.size <= _SMALL:
+            j = np.searchsorted(self.inner_breaks, x, side="right")
         else:
             cell = ((x - self.breaks[0]) * self.scale).astype(np.intp)
-            np.clip(cell, 0, self.cells - 1, out=cell)
+            np.minimum(cell, self.cells - 1, out=cell)
+            np.maximum(cell, 0, out=cell)
             j = self.cell_start[cell]
             for _ in range(self.steps):
                 j += x >= self.next_break[j]
-        j[x == self.domain_end] = self.end_span
+        if self.fix_end:
+            j[x == self.domain_end] = self.end_span
         return j
 
     def __call__(self, x: np.ndarray) -> np.ndarray:
-        out = np.empty((x.size, len(self.coef)))
+        out = np.empty((x.size, self.width))
         for start in range(0, x.size, _CHUNK):
-            self._horner(x[start : start + _CHUNK], out[start : start + _CHUNK])
+            self._horner(x[start : start + _CHUNK], out[start : start + _CHUNK].ravel())
         return out
 
     def _horner(self, x: np.ndarray, out: np.ndarray) -> None:
+        """Horner's rule on all coordinates at once, in flat arrays of len(x) × width."""
         j = self.locate(x)
         s = (x - self.mid[j]) * self.inv_half[j]
-        for d, c in enumerate(self.coef):
-            acc = c[self.p][j]
-            for k in range(self.p - 1, -1, -1):
-                acc *= s
-                acc += c[k][j]
-            out[:, d] = acc
+        w = self.width
+        if w > 1:
+            idx = (j[:, None] * w + np.arange(w)).ravel()
+            s = np.repeat(s, w)
+        else:
+            idx = j
+        c = self.flat
+        np.take(c[self.p], idx, out=out)
+        for k in range(self.p - 1, -1, -1):
+            out *= s
+            out += c[k][idx]
 
 
 def _hodograph(T: np.ndarray, p: int, A: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -249,6 +271,8 @@ class BSplineCurve:
                 array.setflags(write=False)
         self._knots, self._degree, self._points, self._weights = T, p, P, w
         self._pieces: _Pieces | None = None
+        # t = T_n takes the left limit; compact_basis does so only if T_n is the last knot
+        self._direct_ok = bool(T[P.shape[0]] == T[-1])
         self._derivatives: dict[int, tuple[np.ndarray, np.ndarray]] = {}
         self._derivative_pieces: dict[int, _Pieces] = {}
 
@@ -343,9 +367,16 @@ class BSplineCurve:
     def __call__(self, t) -> np.ndarray:
         """Curve points C(t), shape (len(t), dim), for t in [T_0, T_I] (Hovey eq. 2.1 / 4.3)."""
         x = self._parameters(t, self._knots[0], self._knots[-1], "the knot vector")
-        if self._pieces is None:
+        if self._pieces is not None:
+            values = self._pieces(x)
+        elif self._direct_ok and x.size <= 4 * (self._degree + 1) * self._knots.size:
+            # a first evaluation at few points (what a figure does): no set-up; the span
+            # polynomials are built by the next call
+            self._direct_ok = False
+            values = _direct(self._knots, self._degree, self._coefficients(), x)
+        else:
             self._pieces = _Pieces(self._knots, self._degree, self._coefficients(), self.domain[1])
-        values = self._pieces(x)
+            values = self._pieces(x)
         if self._weights is None:
             return values
         return values[:, :-1] / values[:, -1:]
@@ -392,17 +423,14 @@ class BSplineCurve:
             self._derivatives[k] = (T, A)
         return self._derivatives[k]
 
-    def _homogeneous_derivatives(self, x: np.ndarray, order: int) -> list[np.ndarray]:
-        out = []
-        for k in range(order + 1):
-            if k > self._degree:
-                out.append(np.zeros((x.size, self._coefficients().shape[1])))
-                continue
-            if k not in self._derivative_pieces:
-                T, A = self._derivative_form(k)
-                self._derivative_pieces[k] = _Pieces(T, self._degree - k, A, self.domain[1])
-            out.append(self._derivative_pieces[k](x))
-        return out
+    def _homogeneous_derivative(self, x: np.ndarray, k: int) -> np.ndarray:
+        """The k-th derivative of the (homogeneous) coefficient curve at x, by its hodograph."""
+        if k > self._degree:
+            return np.zeros((x.size, self._coefficients().shape[1]))
+        if k not in self._derivative_pieces:
+            T, A = self._derivative_form(k)
+            self._derivative_pieces[k] = _Pieces(T, self._degree - k, A, self.domain[1])
+        return self._derivative_pieces[k](x)
 
     def derivative_values(self, t, order: int = 1) -> np.ndarray:
         """The order-th derivative C^(order)(t) on the domain, shape (len(t), dim).
@@ -417,8 +445,8 @@ class BSplineCurve:
         if self._weights is None:
             if k > self._degree:
                 return np.zeros((x.size, self.dim))
-            return self._homogeneous_derivatives(x, k)[k]
-        H = self._homogeneous_derivatives(x, k)
+            return self._homogeneous_derivative(x, k)  # only the order asked for
+        H = [self._homogeneous_derivative(x, q) for q in range(k + 1)]  # the quotient rule's
         A = [h[:, :-1] for h in H]
         W = [h[:, -1:] for h in H]
         C = []

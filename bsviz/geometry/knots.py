@@ -71,9 +71,9 @@ def validate_knots(knots, degree=None, n_control: int | None = None) -> np.ndarr
             f"knot vector decreases at index {i}: T_{i} = {_fmt(T[i])} < T_{i - 1} = "
             f"{_fmt(T[i - 1])}; knots must be non-decreasing"
         )
-    tiny = np.flatnonzero((gaps > 0) & (gaps < 1e-12 * width))
-    if tiny.size:
-        i = int(tiny[0])
+    tiny = (gaps > 0) & (gaps < 1e-12 * width)
+    if tiny.any():
+        i = int(np.flatnonzero(tiny)[0])
         raise BsvizError(
             f"knots {i} and {i + 1} differ by only {gaps[i]:.3g}: too close to compute with; "
             "make them equal (a repeated knot) or move them apart"
@@ -98,7 +98,7 @@ def validate_knots(knots, degree=None, n_control: int | None = None) -> np.ndarr
             )
         inner = T[1:-1]
         # sorted, so a value repeated more than p + 1 times has inner[i] == inner[i + p + 1]
-        if inner.size > p + 1 and np.any(inner[p + 1 :] == inner[: -p - 1]):
+        if inner.size > p + 1 and (inner[p + 1 :] == inner[: -p - 1]).any():
             values, counts = np.unique(inner, return_counts=True)
             over = np.flatnonzero(counts > p + 1)
             if over.size:
