@@ -1,128 +1,106 @@
-"""Benchmark: a bicubic B-spline surface (20 × 20 net) on a 200 × 200 parameter grid.
+"""Benchmark: bicubic B-spline surfaces on parameter grids, against scipy (a script, not a test).
 
-bsviz (Nt · P · Nuᵀ from dense basis matrices, Hovey eq. 5.8) against scipy: the same tensor
-product from two sparse ``BSpline.design_matrix`` matrices, and ``NdBSpline`` at the 40 000 grid
-points. Each timing is the median of several runs, including building the basis matrices.
+bsviz's ``BSplineSurface.evaluate`` (compact basis, contracted per knot span) against scipy's
+tensor product: two sparse ``BSpline.design_matrix`` matrices and two sparse products, the
+cheapest grid evaluation scipy offers; ``NdBSpline`` at the grid points once for scale. Grids
+17² to 1000² (17² and 65² are Hovey's nbi = 4 figures), nets 4² (a Bézier patch) to 100². Every
+timing includes building the basis. Then splinepy and splipy, where installed.
+
+Paired, interleaved medians in one process, one BLAS thread (``common.py``); the target, ≤ 1.0×
+scipy, is printed beside each ratio.
 
 Run:  .venv/bin/python benchmarks/bench_surface.py
-
-BLAS runs single-threaded unless OPENBLAS_NUM_THREADS is set: scipy's sparse products are
-single-threaded too, and on a small shared machine a threaded BLAS call of this size (a 200 × 20
-by 20 × 600 product) can stall for milliseconds waiting for a busy core. Run with
-OPENBLAS_NUM_THREADS=2 (or more) to see the threaded figures.
 """
 
 from __future__ import annotations
 
-import os
+import common  # noqa: I001  (sets the BLAS thread count before numpy loads)
+import numpy as np
+from scipy.interpolate import BSpline, NdBSpline
 
-os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+from bsviz.geometry.knots import open_uniform_knots
+from bsviz.geometry.surface import BSplineSurface
 
-import statistics  # noqa: E402
-import time  # noqa: E402
-
-import numpy as np  # noqa: E402
-from scipy.interpolate import BSpline, NdBSpline  # noqa: E402
-
-from bsviz.geometry.knots import open_uniform_knots  # noqa: E402
-from bsviz.geometry.surface import BSplineSurface  # noqa: E402
-
-N_CONTROL = 20
-N_GRID = 200
 DEGREE = 3
-RUNS = 31
+CASES = [(17, 4), (17, 10), (65, 4), (65, 20), (200, 20), (200, 100), (1000, 20), (1000, 100)]
 
 
-def interleaved_medians(fns: dict, runs: int = RUNS) -> dict[str, float]:
-    """Median time of each function, the functions taking turns in every round.
-
-    Taking turns keeps a load change on the machine from favouring one contender.
-    """
-    for fn in fns.values():
-        fn()  # warm up
-    times = {name: [] for name in fns}
-    for _ in range(runs):
-        for name, fn in fns.items():
-            start = time.perf_counter()
-            fn()
-            times[name].append(time.perf_counter() - start)
-    return {name: statistics.median(ts) for name, ts in times.items()}
+def scipy_tensor(t, u, knots_t, knots_u, net):
+    n_t, n_u, d = net.shape
+    Dt = BSpline.design_matrix(t, knots_t, DEGREE)
+    Du = BSpline.design_matrix(u, knots_u, DEGREE)
+    A = (Dt @ net.reshape(n_t, -1)).reshape(t.size, n_u, d)  # along t
+    B = Du @ A.transpose(1, 0, 2).reshape(n_u, -1)  # along u: (len u, len t · d)
+    return B.reshape(u.size, t.size, d).transpose(1, 0, 2)
 
 
 def main() -> None:
     rng = np.random.default_rng(0)
-    knots = open_uniform_knots(DEGREE, N_CONTROL, end=1.0)
-    net = rng.normal(size=(N_CONTROL, N_CONTROL, 3))
-    t = np.linspace(0.0, 1.0, N_GRID)
-    u = np.linspace(0.0, 1.0, N_GRID)
+    print("bicubic surfaces, same knots in t and u unless said; times include the basis")
+    print(common.header())
+    for grid, n in CASES:
+        knots = open_uniform_knots(DEGREE, n, end=1.0)
+        knots_u = np.concatenate([[0.0] * 4, np.sort(rng.uniform(0, 1, n - 4)), [1.0] * 4])
+        net = rng.normal(size=(n, n, 3))
+        t = np.linspace(0.0, 1.0, grid)
+        same = BSplineSurface(knots, knots, DEGREE, DEGREE, net)
+        other = BSplineSurface(knots, knots_u, DEGREE, DEGREE, net)
+        for s, ku in ((same, knots), (other, knots_u)):
+            assert np.abs(s.evaluate(t, t) - scipy_tensor(t, t, knots, ku, net)).max() < 1e-11
+        big = grid * grid * n > 2e7
+        r = common.medians(
+            {
+                "same": lambda s=same, t=t: s.evaluate(t, t),
+                "same_ref": lambda t=t, k=knots, p=net: scipy_tensor(t, t, k, k, p),
+                "other": lambda s=other, t=t: s.evaluate(t, t),
+                "other_ref": lambda t=t, k=knots, ku=knots_u, p=net: scipy_tensor(t, t, k, ku, p),
+            },
+            rounds=7 if big else 21,
+            target=0.05 if big else 0.003,
+        )
+        label = f"{grid}² grid, {n}² net"
+        print(common.row(label, r["same"], r["same_ref"], 1.0))
+        print(common.row(label + ", two knot vectors", r["other"], r["other_ref"], 1.0))
+
+    grid, n = 200, 20
+    knots = open_uniform_knots(DEGREE, n, end=1.0)
+    net = rng.normal(size=(n, n, 3))
+    t = np.linspace(0.0, 1.0, grid)
     surface = BSplineSurface(knots, knots, DEGREE, DEGREE, net)
+    xi = np.stack(np.meshgrid(t, t, indexing="ij"), axis=-1).reshape(-1, 2)
+    nd = NdBSpline((knots, knots), net, (DEGREE, DEGREE))
+    fns = {
+        "bsviz": lambda: surface.evaluate(t, t),
+        "nd": lambda: nd(xi),
+        "normals": lambda: surface.normals(t, t),
+    }
+    if common.has("splinepy"):
+        import splinepy
 
-    def bsviz_grid():
-        return surface.evaluate(t, u)
+        sp = splinepy.BSpline(
+            degrees=[DEGREE] * 2, knot_vectors=[knots] * 2, control_points=net.reshape(-1, 3)
+        )
+        # splinepy numbers control points with the first parametric direction fastest
+        sp.control_points = net.transpose(1, 0, 2).reshape(-1, 3)
+        assert (
+            np.abs(sp.evaluate(xi, nthreads=1).reshape(grid, grid, 3) - fns["bsviz"]()).max()
+            < 1e-11
+        )
+        fns["splinepy"] = lambda: sp.evaluate(xi, nthreads=1)
+    if common.has("splipy"):
+        import splipy
 
-    def scipy_tensor():
-        Dt = BSpline.design_matrix(t, knots, DEGREE)
-        Du = BSpline.design_matrix(u, knots, DEGREE)
-        A = (Dt @ net.reshape(N_CONTROL, -1)).reshape(N_GRID, N_CONTROL, 3)
-        B = Du @ A.transpose(1, 0, 2).reshape(N_CONTROL, -1)  # (len u, len t * 3)
-        return B.reshape(N_GRID, N_GRID, 3).transpose(1, 0, 2)
-
-    spline = NdBSpline((knots, knots), net, (DEGREE, DEGREE))
-    xi = np.stack(np.meshgrid(t, u, indexing="ij"), axis=-1).reshape(-1, 2)
-
-    def scipy_ndbspline():
-        return spline(xi).reshape(N_GRID, N_GRID, 3)
-
-    ref = scipy_tensor()
-    err_tensor = np.max(np.abs(bsviz_grid() - ref))
-    err_nd = np.max(np.abs(scipy_ndbspline() - ref))
-
-    # a second case whose t and u knot vectors differ (no shared basis evaluation)
-    knots_u = np.concatenate([[0.0] * 4, np.sort(rng.uniform(0, 1, N_CONTROL - 4)), [1.0] * 4])
-    other = BSplineSurface(knots, knots_u, DEGREE, DEGREE, net)
-
-    def bsviz_other():
-        return other.evaluate(t, u)
-
-    def scipy_other():
-        Dt = BSpline.design_matrix(t, knots, DEGREE)
-        Du = BSpline.design_matrix(u, knots_u, DEGREE)
-        A = (Dt @ net.reshape(N_CONTROL, -1)).reshape(N_GRID, N_CONTROL, 3)
-        B = Du @ A.transpose(1, 0, 2).reshape(N_CONTROL, -1)
-        return B.reshape(N_GRID, N_GRID, 3).transpose(1, 0, 2)
-
-    err_other = np.max(np.abs(bsviz_other() - scipy_other()))
-
-    med = interleaved_medians(
-        {
-            "bsviz": bsviz_grid,
-            "scipy": scipy_tensor,
-            "bsviz2": bsviz_other,
-            "scipy2": scipy_other,
-        }
-    )
-    med.update(interleaved_medians({"normals": lambda: surface.normals(t, u)}, runs=11))
-    med.update(interleaved_medians({"nd": scipy_ndbspline}, runs=5))
-
-    print(
-        f"bicubic surface, {N_CONTROL}x{N_CONTROL} net, {N_GRID}x{N_GRID} grid, median of "
-        f"{RUNS} interleaved runs, OPENBLAS_NUM_THREADS={os.environ['OPENBLAS_NUM_THREADS']}"
-    )
-    print("same open uniform knot vector in t and u:")
-    print(f"  bsviz BSplineSurface.evaluate   {med['bsviz'] * 1e3:8.3f} ms")
-    print(f"  scipy design_matrix tensor      {med['scipy'] * 1e3:8.3f} ms")
-    print(f"  scipy NdBSpline (40 000 points) {med['nd'] * 1e3:8.3f} ms")
-    print(f"  ratio bsviz / scipy tensor      {med['bsviz'] / med['scipy']:8.2f}  (target <= 1.5)")
-    print(f"  ratio bsviz / NdBSpline         {med['bsviz'] / med['nd']:8.3f}")
-    print("different knot vectors in t and u:")
-    print(f"  bsviz BSplineSurface.evaluate   {med['bsviz2'] * 1e3:8.3f} ms")
-    print(f"  scipy design_matrix tensor      {med['scipy2'] * 1e3:8.3f} ms")
-    print(f"  ratio bsviz / scipy tensor      {med['bsviz2'] / med['scipy2']:8.2f}")
-    print(f"unit normals on the grid (bsviz)  {med['normals'] * 1e3:8.3f} ms")
-    print(
-        f"max |bsviz - scipy| = {max(err_tensor, err_other):.1e}, "
-        f"max |NdBSpline - tensor| = {err_nd:.1e}"
-    )
+        basis = splipy.BSplineBasis(DEGREE + 1, knots)
+        ss = splipy.Surface(basis, basis, net.transpose(1, 0, 2).reshape(-1, 3))
+        assert np.abs(ss(t, t) - fns["bsviz"]()).max() < 1e-11
+        fns["splipy"] = lambda: ss(t, t)
+    r = common.medians(fns, rounds=7, target=0.01)
+    print(f"\n{grid}² grid, {n}² net, other libraries")
+    print(common.row("vs scipy NdBSpline at the grid points", r["bsviz"], r["nd"]))
+    for peer in ("splinepy", "splipy"):
+        if peer in r:
+            print(common.row(f"vs {peer}", r["bsviz"], r[peer], 1.0))
+    print(f"unit normals on the grid (bsviz): {common.fmt_time(r['normals'])}")
 
 
 if __name__ == "__main__":

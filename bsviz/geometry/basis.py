@@ -19,7 +19,14 @@ import numpy as np
 from bsviz.errors import BsvizError
 from bsviz.geometry.knots import check_degree, validate_knots
 
-__all__ = ["basis_functions", "basis_nonzero", "basis_table", "compact_basis", "find_spans"]
+__all__ = [
+    "basis_functions",
+    "basis_nonzero",
+    "basis_table",
+    "compact_basis",
+    "compact_derivative",
+    "find_spans",
+]
 
 
 def _as_parameters(t) -> np.ndarray:
@@ -131,6 +138,43 @@ def compact_basis(T: np.ndarray, p: int, x: np.ndarray) -> tuple[np.ndarray, np.
         values[(cols < 0) | (cols >= n)] = 0.0
     if x.size and (x.min() < T[0] or x.max() > T[-1]):
         values[(x < T[0]) | (x > T[-1])] = 0.0
+    return first, values
+
+
+def compact_derivative(
+    T: np.ndarray, p: int, x: np.ndarray, k: int
+) -> tuple[np.ndarray, np.ndarray]:
+    """The k-th derivatives of the p + 1 basis functions alive at each x, in compact form.
+
+    Same layout as :func:`compact_basis` (``first`` is the same): ``values[m, r]`` is
+    d^k/dt^k N_{first[m] + r}^p(x_m). Built from the compact degree p − k values by the
+    derivative formula d/dt N_i^q = q N_i^{q−1}/(T_{i+q} − T_i) − q N_{i+1}^{q−1}/(T_{i+q+1} −
+    T_{i+1}) (Piegl & Tiller eq. 2.7; 0/0 = 0, Hovey eq. 1.9), once per order; zero for k > p.
+    Inputs unchecked, as for :func:`compact_basis`.
+    """
+    if k == 0:
+        return compact_basis(T, p, x)
+    low_degree = max(p - k, 0)
+    first, low = compact_basis(T, low_degree, x)
+    j = first + low_degree  # the span index, the same for every degree
+    if k > p:
+        return j - p, np.zeros((x.size, p + 1))
+    n = T.size - p - 1
+    padded = _pad(T, p)
+    values = low
+    for q in range(p - k + 1, p + 1):
+        i = (j - q + p)[:, None] + np.arange(q + 1)  # functions j − q .. j, in padded indices
+        d1 = padded[i + q] - padded[i]
+        d2 = padded[i + q + 1] - padded[i + 1]
+        a = np.divide(q, d1, out=np.zeros_like(d1), where=d1 > 0)
+        b = np.divide(q, d2, out=np.zeros_like(d2), where=d2 > 0)
+        new = np.zeros((x.size, q + 1))
+        new[:, 1:] = a[:, 1:] * values
+        new[:, :-1] -= b[:, :-1] * values
+        values = new
+    first = j - p
+    cols = first[:, None] + np.arange(p + 1)
+    values[(cols < 0) | (cols >= n)] = 0.0
     return first, values
 
 

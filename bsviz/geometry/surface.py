@@ -14,8 +14,9 @@ R_ij = N_i N_j w_ij / Σ_kl N_k N_l w_kl, the tensor-product form of Hovey eq. 4
 in homogeneous coordinates (w P, w), which keeps the tensor-product structure, and divided by w
 at the end.
 
-Evaluation on a parameter grid is one product of basis matrices, Nt · P · Nuᵀ, with no Python
-loop over points or control points.
+Evaluation on a parameter grid contracts the net with the compact basis (the p + 1 functions alive
+at each parameter, ``compact_derivative``): along u by gathers, along t by one small matrix product
+per knot span — never the dense basis matrices, whose zeros would cost n / (p + 1) times the work.
 
 The parameter domain of each direction is the base interval [T_p, T_{n_t}] (for Hovey's open
 knot vectors, eq. 5.1, this is all of [T_a, T_b]); parameters outside it raise
@@ -27,9 +28,10 @@ from __future__ import annotations
 import numbers
 
 import numpy as np
+from scipy.sparse import csr_array
 
 from bsviz.errors import BsvizError
-from bsviz.geometry.basis import basis_functions
+from bsviz.geometry.basis import basis_functions, compact_derivative
 from bsviz.geometry.knots import check_degree, nonempty_spans, validate_knots
 
 __all__ = ["BSplineSurface", "BSplineVolume", "refined_parameters", "morph", "morph_frames"]
@@ -154,11 +156,91 @@ def _parameters(name: str, values, T: np.ndarray, p: int, n: int) -> np.ndarray:
     return x
 
 
-def _basis(T: np.ndarray, p: int, x: np.ndarray, k: int) -> np.ndarray:
-    """k-th derivative of every basis function at x; zero when k exceeds the degree."""
-    if k > p:
-        return np.zeros((x.size, T.size - p - 1))
-    return basis_functions(T, p, x, derivative=k)
+class _Compact:
+    """The k-th derivatives of the p + 1 basis functions alive at each parameter, and where.
+
+    ``values[a, r]`` belongs to function ``index[a, r]`` (clipped into 0..n − 1: the values of
+    functions beyond either end of the vector are 0) and ``first[a] = index[a, 0]`` before the
+    clip. This is the information of one row of a basis matrix, without its zeros.
+    """
+
+    __slots__ = ("first", "values", "index")
+
+    def __init__(self, T: np.ndarray, p: int, x: np.ndarray, k: int):
+        first, values = compact_derivative(T, p, x, k)
+        index = first[:, None] + np.arange(p + 1)
+        np.maximum(index, 0, out=index)
+        np.minimum(index, T.size - p - 2, out=index)
+        self.first, self.values, self.index = first, values, index
+
+    def rows(self, sl: slice) -> _Compact:
+        part = _Compact.__new__(_Compact)
+        part.first, part.values, part.index = self.first[sl], self.values[sl], self.index[sl]
+        return part
+
+
+_DENSE = 4096  # basis matrices up to this many entries are used dense
+
+
+def _blocks(first: np.ndarray) -> np.ndarray | None:
+    """Where a sorted ``first`` changes value (cut points), or None if the runs are short.
+
+    A run of parameters on one span shares its p + 1 functions, so it is one small matrix
+    product; that pays when the runs hold a few parameters each on average.
+    """
+    if first.size < 2 or not (first[1:] >= first[:-1]).all():
+        return None
+    cuts = np.flatnonzero(first[1:] != first[:-1]) + 1
+    if 8 * (cuts.size + 1) > first.size:
+        return None
+    return np.concatenate([[0], cuts, [first.size]])
+
+
+def _contract_rows(b: _Compact, M: np.ndarray) -> np.ndarray:
+    """R[a] = Σ_r N[a, r] M[index[a, r]] for a matrix M of rows: one direction of eq. 5.8.
+
+    Per run of parameters in one span, one matrix product (BLAS) of the run's basis values with
+    the p + 1 rows of M they touch; unsorted or scattered parameters go through scipy's sparse
+    product, the compact rows being a CSR matrix as they stand. A small basis matrix (at most
+    ``_DENSE`` entries) is filled in, zeros and all, for one BLAS product: less overhead.
+    Otherwise (p + 1) products per output entry, where a dense basis matrix would take n.
+    """
+    v, idx = b.values, b.index
+    m, width = v.shape
+    if m * M.shape[0] <= _DENSE:  # small: one BLAS product with the basis matrix, zeros and all
+        flat = (np.arange(m)[:, None] * M.shape[0] + idx).ravel()
+        D = np.bincount(flat, v.ravel(), minlength=m * M.shape[0]).reshape(m, M.shape[0])
+        return D @ M
+    cuts = _blocks(b.first)
+    if cuts is None:  # scipy's sparse product: the compact rows are a CSR matrix as they stand
+        A = csr_array(
+            (v.ravel(), idx.ravel(), np.arange(0, m * width + 1, width)), shape=(m, M.shape[0])
+        )
+        return A @ M
+    R = np.empty((v.shape[0], M.shape[1]))
+    for lo, hi in zip(cuts[:-1], cuts[1:], strict=True):
+        np.matmul(v[lo:hi], M[idx[lo]], out=R[lo:hi])
+    return R
+
+
+def _grid_contract(bt: _Compact, bu: _Compact, coeffs: np.ndarray) -> np.ndarray:
+    """S[a, b] = Σ_r Σ_s Nt[a, r] Nu[b, s] P[it[a, r], iu[b, s]] on the grid (Hovey eq. 5.8).
+
+    First along u, on the net as rows P[:, j] (n_u × n_t·dim): C[b] = Σ_s Nu[b, s] P[:, iu[b, s]];
+    then, C turned to rows C[i] (n_t × len(u)·dim), along t. Every array operation runs along a
+    long last axis; the dense product Nt · P · Nuᵀ would do n / (p + 1) times the work.
+    """
+    n_t, n_u, d = coeffs.shape
+    mu = bu.values.shape[0]
+    C = _contract_rows(bu, coeffs.transpose(1, 0, 2).reshape(n_u, n_t * d))
+    C = np.ascontiguousarray(C.reshape(mu, n_t, d).transpose(1, 0, 2)).reshape(n_t, mu * d)
+    return _contract_rows(bt, C).reshape(-1, mu, d)
+
+
+def _point_contract(bt: _Compact, bu: _Compact, coeffs: np.ndarray) -> np.ndarray:
+    """S[k] = Σ_r Σ_s Nt[k, r] Nu[k, s] P[it[k, r], iu[k, s]] at paired parameters."""
+    G = coeffs[bt.index[:, :, None], bu.index[:, None, :]]  # (k, p + 1, q + 1, dim)
+    return np.einsum("kr,ks,krsd->kd", bt.values, bu.values, G, optimize=True)
 
 
 def refined_parameters(knots, nbi: int, degree: int | None = None) -> np.ndarray:
@@ -193,13 +275,6 @@ def _tensor_contract(bases: list[np.ndarray], coeffs: np.ndarray) -> np.ndarray:
     for d, N in enumerate(bases):
         out = np.moveaxis(np.tensordot(N, out, axes=(1, d)), 0, d)
     return out
-
-
-def _pointwise_contract(bases: list[np.ndarray], coeffs: np.ndarray) -> np.ndarray:
-    """Like :func:`_tensor_contract` but for paired parameters: all bases share the row index."""
-    if len(bases) == 2:
-        return np.einsum("ki,ijd,kj->kd", bases[0], coeffs, bases[1], optimize=True)
-    return np.einsum("ki,ijld,kj,kl->kd", bases[0], coeffs, bases[1], bases[2], optimize=True)
 
 
 def _rational(H: dict[tuple[int, ...], np.ndarray]) -> dict[tuple[int, ...], np.ndarray]:
@@ -342,15 +417,15 @@ class BSplineSurface:
         if self.is_rational:  # the quotient rule needs every lower order too
             for a, b in list(need):
                 need |= {(i, j) for i in range(a + 1) for j in range(b + 1)}
-        Nt, Nu = self._basis_matrices(t, u, {k[0] for k in need}, {k[1] for k in need})
-        contract = _pointwise_contract if pointwise else _tensor_contract
-        H = {k: self._contract_grid(Nt[k[0]], Nu[k[1]], contract) for k in need}
+        Nt, Nu = self._compact_bases(t, u, {k[0] for k in need}, {k[1] for k in need})
+        contract = _point_contract if pointwise else _grid_contract
+        H = {k: contract(Nt[k[0]], Nu[k[1]], self._coeffs) for k in need}
         if self.is_rational:
             H = _rational(H)
         return {k: H[k] for k in orders}
 
-    def _basis_matrices(self, t, u, orders_t, orders_u):
-        """Basis matrices (or their derivatives) per order in each direction.
+    def _compact_bases(self, t, u, orders_t, orders_u):
+        """Compact basis values (or their derivatives) per order in each direction.
 
         When both directions share knot vector and degree (every Hovey §5.3 patch), each order
         takes one basis evaluation of the parameters t and u together.
@@ -364,23 +439,13 @@ class BSplineSurface:
         if same:
             tu = np.concatenate([t, u])
             for k in orders_t & orders_u:
-                N = _basis(self.knots_t, self.degree_t, tu, k)
-                Nt[k], Nu[k] = N[: t.size], N[t.size :]
+                N = _Compact(self.knots_t, self.degree_t, tu, k)
+                Nt[k], Nu[k] = N.rows(slice(0, t.size)), N.rows(slice(t.size, None))
         for k in orders_t - Nt.keys():
-            Nt[k] = _basis(self.knots_t, self.degree_t, t, k)
+            Nt[k] = _Compact(self.knots_t, self.degree_t, t, k)
         for k in orders_u - Nu.keys():
-            Nu[k] = _basis(self.knots_u, self.degree_u, u, k)
+            Nu[k] = _Compact(self.knots_u, self.degree_u, u, k)
         return Nt, Nu
-
-    def _contract_grid(self, Nt, Nu, contract) -> np.ndarray:
-        if contract is _pointwise_contract:
-            return contract([Nt, Nu], self._coeffs)
-        # Nt · P · Nuᵀ as two BLAS matrix products: first the small one along u,
-        # B[i, b, :] = Σ_j P[i, j, :] N_j(u_b), then one (len t × n_t) · (n_t × len u·dim).
-        n_t, n_u, d = self._coeffs.shape
-        B = Nu @ self._coeffs.transpose(1, 0, 2).reshape(n_u, n_t * d)
-        B = np.ascontiguousarray(B.reshape(Nu.shape[0], n_t, d).transpose(1, 0, 2))
-        return (Nt @ B.reshape(n_t, -1)).reshape(Nt.shape[0], Nu.shape[0], d)
 
     def evaluate(self, t, u) -> np.ndarray:
         """Surface points S(t_a, u_b) on the grid t × u, shape (len(t), len(u), dim) (eq. 5.8)."""
