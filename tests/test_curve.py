@@ -255,3 +255,48 @@ def test_bad_knot_insertion():
         curve.insert_knot(2.0)
     with pytest.raises(BsvizError, match="multiplicity 3"):
         curve.insert_knot(1.0)
+
+
+@FAST
+@given(curves(), st.lists(st.integers(0, 100), min_size=1, max_size=12))
+def test_batch_insertion_equals_one_by_one(curve, where):
+    a, b = curve.domain
+    p = curve.degree
+    X = []
+    counts = {}
+    for w in where:  # keep every multiplicity within p + 1
+        u = a + w / 100 * (b - a)
+        have = int(np.count_nonzero(curve.knots == u)) + counts.get(u, 0)
+        if have < p + 1:
+            X.append(u)
+            counts[u] = counts.get(u, 0) + 1
+    if not X:
+        return
+    batch = curve.insert_knots(X[::-1])
+    one = curve
+    for u in X:
+        one = one.insert_knot(u)
+    np.testing.assert_array_equal(batch.knots, one.knots)
+    scale = max(1.0, np.abs(curve.control_points).max())
+    assert np.abs(batch.control_points - one.control_points).max() <= 1e-11 * scale
+    t = domain_points(curve)
+    assert np.abs(batch(t) - curve(t)).max() <= 1e-11 * scale
+
+
+def test_batch_insertion_against_scipy_and_its_errors():
+    rng = np.random.default_rng(5)
+    T = np.array([0, 0, 0, 0, 0.2, 0.5, 0.5, 0.7, 1, 1, 1, 1.0])
+    P = rng.random((8, 2))
+    X = [0.1, 0.5, 0.5 + 1e-3, 0.9, 0.9]
+    ref = BSpline(T, P, 3)
+    for u in X:
+        ref = ref.insert_knot(u)
+    got = BSplineCurve(T, 3, P).insert_knots(X)
+    np.testing.assert_array_equal(got.knots, ref.t)
+    np.testing.assert_allclose(got.control_points, ref.c, atol=1e-14)
+    with pytest.raises(BsvizError, match="outside the domain"):
+        BSplineCurve(T, 3, P).insert_knots([0.5, 1.5])
+    with pytest.raises(BsvizError, match="multiplicity above the 4"):
+        BSplineCurve(T, 3, P).insert_knots([0.5, 0.5, 0.5])
+    with pytest.raises(BsvizError, match="must be numbers"):
+        BSplineCurve(T, 3, P).insert_knots(["x"])

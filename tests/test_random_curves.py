@@ -5,8 +5,9 @@ repeat, up to multiplicity p) and then shifted and scaled by random amounts (so 
 not round numbers and the arithmetic rounds). For every curve:
 
 * evaluation agrees with ``scipy.interpolate.BSpline``;
-* inserting a random knot (an existing one or a new one, once or several times) gives the knots
-  and control points of ``BSpline.insert_knot`` (Boehm's algorithm in scipy's implementation);
+* inserting a random knot (an existing one or a new one, once or several times), and a few
+  random knots in one ``insert_knots`` pass, gives the knots and control points of
+  ``BSpline.insert_knot`` (Boehm's algorithm in scipy's implementation);
 * degree elevation by 1 or 2 gives a curve that scipy, evaluating its knots and control points,
   finds equal to the original (Sederberg §5.12.4), with every interior multiplicity raised by
   the elevation;
@@ -74,6 +75,15 @@ def _check_curve(rng: np.random.Generator, index: int) -> None:
         theirs = ref.insert_knot(u, m)
         assert np.array_equal(mine.knots, theirs.t), f"inserted knots, u = {u}, m = {m}, {where}"
         assert np.abs(mine.control_points - theirs.c).max() <= TOL, f"insertion of {u}, {where}"
+
+    # batch insertion of a few knots (one pass) against scipy's one-by-one insertions
+    X = np.sort(rng.uniform(a, b, int(rng.integers(1, 4))))
+    batch = curve.insert_knots(X)
+    theirs = ref
+    for v in X:
+        theirs = theirs.insert_knot(float(v))
+    assert np.array_equal(batch.knots, theirs.t), f"batch knots {X.tolist()}, {where}"
+    assert np.abs(batch.control_points - theirs.c).max() <= TOL, f"batch {X.tolist()}, {where}"
 
     # degree elevation: same curve, every interior multiplicity raised by r
     r = int(rng.integers(1, 3))

@@ -17,7 +17,7 @@ from __future__ import annotations
 import numpy as np
 
 from bsviz.errors import BsvizError
-from bsviz.geometry.knots import check_degree, validate_knots
+from bsviz.geometry.knots import check_degree, padded_knots, validate_knots
 
 __all__ = [
     "basis_functions",
@@ -51,26 +51,12 @@ def find_spans(knots, t) -> np.ndarray:
     return np.where((x < T[0]) | (x > T[-1]), -1, j)
 
 
-def _pad(T: np.ndarray, p: int) -> np.ndarray:
-    """Knot vector extended by p distinct knots on each side.
-
-    N_i^p depends on T_i..T_{i+p+1} only, so the extra knots change none of the real functions;
-    they let the local triangular scheme run unchanged in the first and last p spans.
-    """
-    if p == 0:
-        return T
-    h = max(T[-1] - T[0], 1.0)
-    left = T[0] - h * np.arange(p, 0, -1)
-    right = T[-1] + h * np.arange(1, p + 1)
-    return np.concatenate([left, T, right])
-
-
 def _local_values(T: np.ndarray, p: int, x: np.ndarray, j: np.ndarray, out: np.ndarray) -> None:
     """The p + 1 non-zero values N_{j−p..j}^p(x) on span j, for every x at once, into ``out``.
 
     This is Cox–de Boor (Hovey eq. 1.8) restricted to the functions that are non-zero on the span
     (the triangular scheme of Piegl & Tiller, algorithm A2.2), each degree r computed for all its
-    r + 1 functions and all x in a few array operations. ``T`` is padded (see :func:`_pad`) and
+    r + 1 functions and all x in a few array operations. ``T`` is padded (see ``padded_knots``) and
     ``j`` indexes it, so j − p ≥ 0 and j + p < len(T). ``out`` has shape (p + 1, len(x)); row r
     receives N_{j−p+r}^p. On a non-empty span no denominator T_{j+s+1} − T_{j+1−r+s} is 0.
     """
@@ -127,7 +113,7 @@ def compact_basis(T: np.ndarray, p: int, x: np.ndarray) -> tuple[np.ndarray, np.
     if p == 0:
         values.fill(1.0)
     else:
-        padded, jp = (T, j) if clamped else (_pad(T, p), j + p)
+        padded, jp = (T, j) if clamped else (padded_knots(T, p), j + p)
         for s in range(0, x.size, _CHUNK):
             sl = slice(s, s + _CHUNK)
             _local_values(padded, p, x[sl], jp[sl], values[:, sl])
@@ -160,7 +146,7 @@ def compact_derivative(
     if k > p:
         return j - p, np.zeros((x.size, p + 1))
     n = T.size - p - 1
-    padded = _pad(T, p)
+    padded = padded_knots(T, p)
     values = low
     for q in range(p - k + 1, p + 1):
         i = (j - q + p)[:, None] + np.arange(q + 1)  # functions j − q .. j, in padded indices

@@ -26,6 +26,7 @@ from bsviz.geometry.knots import (
     greville_abscissae,
     multiplicity,
     nonempty_spans,
+    padded_knots,
     validate_knots,
 )
 
@@ -201,21 +202,40 @@ def _hodograph(T: np.ndarray, p: int, A: np.ndarray) -> tuple[np.ndarray, np.nda
     return T[1:-1], scale[:, None] * (A[1:] - A[:-1])
 
 
-def _insert_once(T: np.ndarray, p: int, A: np.ndarray, u: float) -> tuple[np.ndarray, np.ndarray]:
-    """Boehm's knot insertion of one knot u in the domain (Sederberg §5.8; Piegl & Tiller A5.1).
+def _refine(T: np.ndarray, p: int, A: np.ndarray, X: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Insert all the knots X (in the domain [T_p, T_n]) at once (Oslo algorithm, by blossoms).
 
-    With T_k ≤ u ≤ T_{k+1}, the control points P_{k−p+1}..P_k are replaced by
-    Q_i = α_i P_i + (1 − α_i) P_{i−1}, α_i = (u − T_i) / (T_{i+p} − T_i), and one point is added.
+    With τ the merged knot vector, the new control points are blossom values of the curve,
+    Q_i = b(τ_{i+1}, …, τ_{i+p}) (Sederberg §6.3, the polar form; Lyche–Mørken's Oslo algorithm
+    computes the same numbers), where b is the polar form of the polynomial piece on an old span
+    containing a non-empty new span τ_k < τ_{k+1} with i ≤ k ≤ i + p (N_i's support has one).
+    Each blossom is de Boor's algorithm (Piegl & Tiller A3.1) with the arguments τ_{i+r} at level
+    r, run for every i at once: p array steps whatever the number of knots inserted. The knots
+    and coefficients are padded by p knots and p zero coefficients at each end
+    (``padded_knots``), which changes no function of the curve and gives every old span its
+    p + 1 control points. Returns (τ, Q).
     """
-    n = A.shape[0]
-    k = min(int(np.searchsorted(T, u, side="right")) - 1, n - 1)
-    i = np.arange(k - p + 1, k + 1)
-    d = T[i + p] - T[i]
-    alpha = np.divide(u - T[i], d, out=np.ones(i.size), where=d > 0)[:, None]
-    Q = alpha * A[i] + (1.0 - alpha) * A[i - 1]
-    A_new = np.concatenate([A[: k - p + 1], Q, A[k:]])
-    T_new = np.concatenate([T[: k + 1], [u], T[k + 1 :]])
-    return T_new, A_new
+    if X.size == 0:
+        return T, A
+    tau = np.sort(np.concatenate([T, X]))
+    if p == 0:
+        return tau, A[np.minimum(np.searchsorted(T, tau[:-1], side="right") - 1, A.shape[0] - 1)]
+    Tp, taup = padded_knots(T, p), padded_knots(tau, p)
+    zeros = np.zeros((p, A.shape[1]))
+    Ap = np.concatenate([zeros, A, zeros])
+    n_new = tau.size - p - 1
+    i = np.arange(p, p + n_new)  # padded indices of the new functions
+    start = np.where(taup[1:] > taup[:-1], np.arange(taup.size - 1), 0)
+    k = np.maximum.accumulate(start)[i + p]  # the last non-empty new span at or before i + p
+    mu = np.searchsorted(Tp, taup[k], side="right") - 1  # the old span holding it
+    r = np.arange(p + 1)
+    D = Ap[(mu - p)[:, None] + r]  # (n_new, p + 1, dim)
+    for level in range(1, p + 1):
+        idx = (mu - p + level)[:, None] + r[: p + 1 - level]
+        left = Tp[idx]
+        alpha = ((taup[i + level][:, None] - left) / (Tp[idx + p + 1 - level] - left))[..., None]
+        D = D[:, :-1] + alpha * (D[:, 1:] - D[:, :-1])
+    return tau, D[:, 0]
 
 
 def _clamp(T: np.ndarray, p: int, A: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -227,9 +247,8 @@ def _clamp(T: np.ndarray, p: int, A: np.ndarray) -> tuple[np.ndarray, np.ndarray
     """
     n = A.shape[0]
     a, b = T[p], T[n]
-    for v in (a, b):
-        for _ in range(p - int(np.count_nonzero(T == v))):
-            T, A = _insert_once(T, p, A, float(v))
+    X = [v for v in (a, b) for _ in range(p - int(np.count_nonzero(T == v)))]
+    T, A = _refine(T, p, A, np.array(X, dtype=float))
     spans = nonempty_spans(T)
     inside = spans[(T[spans] >= a) & (T[spans + 1] <= b)]
     s, e = int(inside[0]), int(inside[-1])
@@ -503,19 +522,48 @@ class BSplineCurve:
                 f"knot {_fmt(u)} has multiplicity {m}; inserting it {r} more times exceeds the "
                 f"{p + 1} that degree {p} allows"
             )
-        T, A = self._knots, self._coefficients()
-        for _ in range(r):
-            T, A = _insert_once(T, p, A, u)
+        T, A = _refine(self._knots, p, self._coefficients(), np.full(r, u))
         return self._from_coefficients(T, p, A)
 
-    def _bezier_form(self) -> tuple[np.ndarray, np.ndarray, list[int]]:
-        """Knots and coefficients after raising every domain knot to multiplicity p."""
-        T, A, p = self._knots, self._coefficients(), self._degree
+    def insert_knots(self, values) -> BSplineCurve:
+        """The same curve with every knot in ``values`` inserted, all in one pass.
+
+        ``values`` may repeat a knot (each occurrence is one insertion) and be in any order;
+        each must lie in the domain [T_p, T_n] and no multiplicity may exceed p + 1. The new
+        control points come from the Oslo algorithm in its polar form (see :func:`_refine`),
+        the same curve as inserting the knots one by one with Boehm's algorithm (Sederberg
+        §5.8), at the cost of one insertion. NURBS curves are refined in homogeneous coordinates.
+        """
+        try:
+            X = np.sort(np.array(values, dtype=float).reshape(-1))
+        except (TypeError, ValueError):
+            raise BsvizError(f"the knots to insert must be numbers, got {values!r}") from None
         a, b = self.domain
-        for v in np.unique(T[(T >= a) & (T <= b)]):
-            for _ in range(p - multiplicity(T, v)):
-                T, A = _insert_once(T, p, A, float(v))
-        spans = [int(j) for j in nonempty_spans(T) if a <= T[j] and T[j + 1] <= b]
+        bad = np.flatnonzero(~np.isfinite(X) | (X < a) | (X > b))
+        if bad.size:
+            raise BsvizError(
+                f"knot {X[bad[0]]!r} is outside the domain [{_fmt(a)}, {_fmt(b)}]; "
+                "insert knots inside it"
+            )
+        p = self._degree
+        merged = np.sort(np.concatenate([self._knots[1:-1], X]))
+        if merged.size > p + 1 and (merged[p + 1 :] == merged[: -p - 1]).any():
+            v = merged[p + 1 :][merged[p + 1 :] == merged[: -p - 1]][0]
+            raise BsvizError(
+                f"inserting these knots gives knot {_fmt(v)} a multiplicity above the "
+                f"{p + 1} that degree {p} allows; insert it fewer times"
+            )
+        T, A = _refine(self._knots, p, self._coefficients(), X)
+        return self._from_coefficients(T, p, A)
+
+    def _bezier_form(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Knots and coefficients after raising every domain knot to multiplicity p."""
+        T, p = self._knots, self._degree
+        a, b = self.domain
+        values, counts = np.unique(T[(T >= a) & (T <= b)], return_counts=True)
+        T, A = _refine(T, p, self._coefficients(), np.repeat(values, np.maximum(p - counts, 0)))
+        spans = nonempty_spans(T)
+        spans = spans[(T[spans] >= a) & (T[spans + 1] <= b)]
         return T, A, spans
 
     def bezier_segments(self) -> list[tuple]:
@@ -529,15 +577,13 @@ class BSplineCurve:
         """
         T, A, spans = self._bezier_form()
         p = self._degree
-        out = []
-        for j in spans:
-            block = A[j - p : j + 1]
-            if self._weights is None:
-                out.append((float(T[j]), float(T[j + 1]), block.copy()))
-            else:
-                w = block[:, -1]
-                out.append((float(T[j]), float(T[j + 1]), block[:, :-1] / w[:, None], w.copy()))
-        return out
+        blocks = A[(spans - p)[:, None] + np.arange(p + 1)]  # (segments, p + 1, width), one gather
+        t0, t1 = T[spans].tolist(), T[spans + 1].tolist()
+        if self._weights is None:
+            return list(zip(t0, t1, blocks, strict=True))
+        w = blocks[:, :, -1]
+        points = blocks[:, :, :-1] / w[:, :, None]
+        return list(zip(t0, t1, points, w, strict=True))
 
     # -- degree elevation ------------------------------------------------------------------
     def elevate_degree(self, times: int = 1) -> BSplineCurve:

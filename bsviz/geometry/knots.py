@@ -22,6 +22,7 @@ __all__ = [
     "uniform_knots",
     "open_uniform_knots",
     "greville_abscissae",
+    "padded_knots",
 ]
 
 
@@ -173,3 +174,19 @@ def greville_abscissae(knots, degree: int) -> np.ndarray:
         g += T[k : n + k]
     g /= p
     return np.clip(g, T[1 : n + 1], T[p : n + p], out=g)
+
+
+def padded_knots(T: np.ndarray, p: int) -> np.ndarray:
+    """The knot vector extended by p distinct knots on each side (steps of max(T_I − T_0, 1)).
+
+    N_i^p depends on T_i..T_{i+p+1} only, so the extra knots change none of the real functions;
+    they give every span of [T_0, T_I] its p knots on either side, so local schemes (Cox–de
+    Boor's triangle, de Boor's algorithm) run unchanged in the first and last spans. Two knot
+    vectors with the same end knots get the same padding.
+    """
+    if p == 0:
+        return T
+    h = max(float(T[-1] - T[0]), 1.0)
+    left = T[0] - h * np.arange(p, 0, -1)
+    right = T[-1] + h * np.arange(1, p + 1)
+    return np.concatenate([left, T, right])
