@@ -228,14 +228,14 @@ def _refine(T: np.ndarray, p: int, A: np.ndarray, X: np.ndarray) -> tuple[np.nda
     start = np.where(taup[1:] > taup[:-1], np.arange(taup.size - 1), 0)
     k = np.maximum.accumulate(start)[i + p]  # the last non-empty new span at or before i + p
     mu = np.searchsorted(Tp, taup[k], side="right") - 1  # the old span holding it
-    r = np.arange(p + 1)
-    D = Ap[(mu - p)[:, None] + r]  # (n_new, p + 1, dim)
+    r = np.arange(p + 1)[:, None]
+    D = Ap.T[:, mu - p + r]  # (dim, p + 1, n_new): the long axis last, for fast array steps
     for level in range(1, p + 1):
-        idx = (mu - p + level)[:, None] + r[: p + 1 - level]
+        idx = mu - p + level + r[: p + 1 - level]
         left = Tp[idx]
-        alpha = ((taup[i + level][:, None] - left) / (Tp[idx + p + 1 - level] - left))[..., None]
+        alpha = (taup[i + level] - left) / (Tp[idx + p + 1 - level] - left)
         D = D[:, :-1] + alpha * (D[:, 1:] - D[:, :-1])
-    return tau, D[:, 0]
+    return tau, np.ascontiguousarray(D[:, 0].T)
 
 
 def _clamp(T: np.ndarray, p: int, A: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -560,8 +560,11 @@ class BSplineCurve:
         """Knots and coefficients after raising every domain knot to multiplicity p."""
         T, p = self._knots, self._degree
         a, b = self.domain
-        values, counts = np.unique(T[(T >= a) & (T <= b)], return_counts=True)
-        T, A = _refine(T, p, self._coefficients(), np.repeat(values, np.maximum(p - counts, 0)))
+        D = T[np.searchsorted(T, a, side="left") : np.searchsorted(T, b, side="right")]
+        starts = np.flatnonzero(np.concatenate([[True], D[1:] != D[:-1], [True]]))
+        counts = np.diff(starts)  # multiplicity of each distinct knot of the (sorted) domain
+        X = np.repeat(D[starts[:-1]], np.maximum(p - counts, 0))
+        T, A = _refine(T, p, self._coefficients(), X)
         spans = nonempty_spans(T)
         spans = spans[(T[spans] >= a) & (T[spans + 1] <= b)]
         return T, A, spans
