@@ -1,10 +1,15 @@
-"""Benchmark: all basis functions of a cubic with 50 control points at 100,000 values of t.
+"""Benchmark: all basis functions of a cubic with 50 control points at 100 to 100,000 values of t.
 
-bsviz against scipy (an independent reference, never used by bsviz itself); medians of 7 runs in
-one process, ratios printed. Then the time to build Hovey chapter 1's 23 figures with --jobs 1
-and --jobs 2. Not a test: these machines are shared and noisy, so read the ratios, not the times.
+bsviz's compact basis (``basis_nonzero``: the p + 1 live values a row, what scipy's sparse
+``design_matrix`` holds) and dense basis (``basis_functions``) against scipy, and, where
+installed, splinepy's ``basis_and_support`` and splipy's ``BSplineBasis.evaluate``. The dense
+array of 100,000 × 50 floats costs at least the time to write it: that *memory-write limit* is
+measured as ``np.empty(shape).fill(0.0)`` and the dense basis is kept within 1.3× of it.
 
-    python benchmarks/bench_basis.py
+Paired, interleaved medians of CPU time, one BLAS thread (``common.py``).
+With ``--build``, also the time to build Hovey chapter 1's 23 figures with --jobs 1 and 2.
+
+    python benchmarks/bench_basis.py [--build]
 """
 
 from __future__ import annotations
@@ -15,6 +20,7 @@ import sys
 import tempfile
 import time
 
+import common  # noqa: I001  (sets the BLAS thread count before numpy loads)
 import numpy as np
 from scipy.interpolate import BSpline
 
@@ -22,65 +28,61 @@ from bsviz import basis_functions
 from bsviz.geometry.basis import basis_nonzero
 from bsviz.geometry.knots import open_uniform_knots
 
-RUNS = 7
-
-
-def median_time(f, runs=RUNS):
-    f()  # warm up
-    times = []
-    for _ in range(runs):
-        start = time.perf_counter()
-        f()
-        times.append(time.perf_counter() - start)
-    return statistics.median(times)
-
 
 def main() -> None:
-    p, n, m = 3, 50, 100_000
+    p, n = 3, 50
     T = open_uniform_knots(p, n, end=1.0)
-    x = np.linspace(0.0, 1.0, m)
-    assert np.allclose(basis_functions(T, p, x), BSpline.design_matrix(x, T, p).toarray())
-    rows = [
-        ("bsviz basis_nonzero (compact, like CSR)", median_time(lambda: basis_nonzero(T, p, x))),
-        ("bsviz basis_functions (dense array)", median_time(lambda: basis_functions(T, p, x))),
-        ("scipy BSpline.design_matrix (CSR)", median_time(lambda: BSpline.design_matrix(x, T, p))),
-        (
-            "scipy BSpline(T, eye(n), p)(x) (dense)",
-            median_time(lambda: BSpline(T, np.eye(n), p)(x)),
-        ),
-    ]
-    ref = rows[2][1]
-    print(f"cubic, {n} control points, clamped uniform knots, {m:,} values of t; median of {RUNS}")
-    print(f"{'':44s}{'ms':>9s}{'× design_matrix':>18s}")
-    for name, secs in rows:
-        print(f"{name:44s}{secs * 1e3:9.2f}{secs / ref:18.2f}")
-    dense = rows[3][1]
-    print(f"dense against dense: bsviz / scipy BSpline(eye) = {rows[1][1] / dense:.2f}")
+    print(f"cubic, {n} control points, clamped uniform knots")
+    print(common.header(ref="reference"))
+    for m in (100, 10_000, 100_000):
+        x = np.linspace(0.0, 1.0, m)
+        assert np.allclose(basis_functions(T, p, x), BSpline.design_matrix(x, T, p).toarray())
+        fns = {
+            "compact": lambda x=x: basis_nonzero(T, p, x),
+            "dense": lambda x=x: basis_functions(T, p, x),
+            "design_matrix": lambda x=x: BSpline.design_matrix(x, T, p),
+            "scipy_dense": lambda x=x: BSpline(T, np.eye(n), p)(x),
+            "write": lambda m=m: np.empty((m, n)).fill(0.0),
+        }
+        if common.has("splinepy"):
+            import splinepy
 
-    print("\nbuilding Hovey chapter 1 (23 figures), median of 3 cold runs:")
+            sp = splinepy.BSpline(degrees=[p], knot_vectors=[T], control_points=np.zeros((n, 1)))
+            q = x[:, None]
+            fns["splinepy"] = lambda q=q, sp=sp: sp.basis_and_support(q, nthreads=1)
+        if common.has("splipy"):
+            import splipy
+
+            basis = splipy.BSplineBasis(p + 1, T)
+            fns["splipy"] = lambda x=x, b=basis: b.evaluate(x)  # a scipy sparse matrix
+        big = m >= 100_000
+        r = common.medians(fns, rounds=7 if big else 21, target=0.05 if big else 0.003)
+        dm = r["design_matrix"]
+        print(common.row(f"{m:,} t: compact vs design_matrix", r["compact"], dm, 0.5))
+        print(common.row(f"{m:,} t: dense vs design_matrix", r["dense"], r["design_matrix"]))
+        print(common.row(f"{m:,} t: dense vs scipy dense", r["dense"], r["scipy_dense"], 1.0))
+        print(common.row(f"{m:,} t: dense vs memory-write limit", r["dense"], r["write"], 1.3))
+        for peer in ("splinepy", "splipy"):
+            if peer in r:
+                print(common.row(f"{m:,} t: compact vs {peer}", r["compact"], r[peer], 1.0))
+
+
+def build_times() -> None:
+    print("\nbuilding Hovey chapter 1 (23 figures), median of 3 cold runs (wall time):")
     for jobs in (1, 2):
-
-        def run(jobs=jobs):
+        times = []
+        for _ in range(3):
             with tempfile.TemporaryDirectory() as out:
-                subprocess.run(
-                    [
-                        sys.executable,
-                        "-m",
-                        "bsviz.app.cli",
-                        "build",
-                        "hovey-1.*",
-                        "--out",
-                        out,
-                        "--jobs",
-                        str(jobs),
-                    ],
-                    check=True,
-                    capture_output=True,
-                )
-
-        secs = median_time(run, runs=3)
+                start = time.perf_counter()
+                cmd = [sys.executable, "-m", "bsviz.app.cli", "build", "hovey-1.*"]
+                cmd += ["--out", out, "--jobs", str(jobs)]
+                subprocess.run(cmd, check=True, capture_output=True)
+                times.append(time.perf_counter() - start)
+        secs = statistics.median(times)
         print(f"  --jobs {jobs}: {secs:6.2f} s in all, {secs / 23:5.3f} s a figure")
 
 
 if __name__ == "__main__":
     main()
+    if "--build" in sys.argv[1:]:
+        build_times()
