@@ -14,13 +14,14 @@ storage, with no triplets and no dense matrix, and solves:
 
 The routines are called through ``scipy.linalg.lapack`` rather than ``solve_banded``: that
 function's batching wrapper costs about 25 µs a call, as much as the rest of a 100-point
-interpolation. The inputs are validated by the callers, once.
+interpolation. The inputs are validated by the callers, once. scipy is imported on the first
+solve, not with bsviz: ``scipy.linalg`` takes 0.15–0.35 s to import, which every CLI start and
+build worker would pay whether or not it fits a curve.
 """
 
 from __future__ import annotations
 
 import numpy as np
-from scipy.linalg.lapack import dgbsv, dpbsv
 
 from bsviz.errors import BsvizError
 
@@ -51,6 +52,8 @@ def solve_collocation(first: np.ndarray, values: np.ndarray, rhs: np.ndarray, wh
         index += rows - 1
     ab = buf[p : p + n].T
     b = np.array(np.reshape(rhs, (n, -1)), dtype=float, order="F")  # a copy: dgbsv overwrites it
+    from scipy.linalg.lapack import dgbsv
+
     _, _, x, info = dgbsv(kl, ku, ab, b, overwrite_ab=1, overwrite_b=1)
     if info != 0 or not np.all(np.isfinite(x)):
         raise BsvizError(f"the {what} is singular; check for repeated parameters or knots")
@@ -89,6 +92,8 @@ def solve_positive_definite(band: np.ndarray, rhs: np.ndarray, what: str) -> np.
     """
     ab = np.array(band, order="F")  # copies: dpbsv overwrites both
     b = np.array(rhs, dtype=float, order="F")
+    from scipy.linalg.lapack import dpbsv
+
     _, x, info = dpbsv(ab, b, lower=1, overwrite_ab=1, overwrite_b=1)
     if info != 0 or not np.all(np.isfinite(x)):
         raise BsvizError(f"the {what} is singular; use fewer control points or knots='average'")

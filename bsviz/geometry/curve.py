@@ -122,6 +122,8 @@ class _Pieces:
         coef = (inverse @ samples).transpose(1, 0, 2)
         self.width = coef.shape[2]
         self.flat = [np.ascontiguousarray(c).ravel() for c in coef]
+        # block[j] = coefficients of span j, powers then coordinates: one gather for few points
+        self.block = np.ascontiguousarray(coef.transpose(1, 0, 2)).reshape(spans.size, -1)
         self.p = p
         self.domain_end = domain_end
         # a parameter equal to the domain end is evaluated on the last span inside the domain
@@ -166,6 +168,20 @@ class _Pieces:
         return j
 
     def __call__(self, x: np.ndarray) -> np.ndarray:
+        if x.size <= _SMALL:  # few points: one gather of their spans' coefficients
+            j = self.inner_breaks.searchsorted(x, "right")
+            if self.fix_end:
+                j[x == self.domain_end] = self.end_span
+            s = ((x - self.mid[j]) * self.inv_half[j])[:, None]
+            C, w = self.block[j], self.width
+            if self.p == 0:
+                return C
+            out = C[:, self.p * w :] * s
+            for k in range(self.p - 1, 0, -1):
+                out += C[:, k * w : (k + 1) * w]
+                out *= s
+            out += C[:, :w]
+            return out
         out = np.empty((x.size, self.width))
         for start in range(0, x.size, _CHUNK):
             self._horner(x[start : start + _CHUNK], out[start : start + _CHUNK].ravel())
@@ -367,14 +383,18 @@ class BSplineCurve:
 
     # -- evaluation ------------------------------------------------------------------------
     def _parameters(self, t, lo: float, hi: float, where: str) -> np.ndarray:
-        x = np.atleast_1d(np.asarray(t, dtype=float))
+        x = np.asarray(t, dtype=float)
         if x.ndim != 1:
-            raise BsvizError(f"parameter values t must be a flat list, got shape {x.shape}")
+            if x.ndim:
+                raise BsvizError(f"parameter values t must be a flat list, got shape {x.shape}")
+            x = x.reshape(1)
         if x.size == 0:
+            return x
+        low, high = x.min(), x.max()
+        if low >= lo and high <= hi:  # also false for NaN: one test for the usual case
             return x
         if not np.all(np.isfinite(x)):
             raise BsvizError("parameter values t must be finite numbers")
-        low, high = x.min(), x.max()
         if low < lo or high > hi:
             bad = low if low < lo else high
             raise BsvizError(

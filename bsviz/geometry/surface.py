@@ -28,7 +28,6 @@ from __future__ import annotations
 import numbers
 
 import numpy as np
-from scipy.sparse import csr_array
 
 from bsviz.errors import BsvizError
 from bsviz.geometry.basis import basis_functions, compact_derivative
@@ -213,6 +212,8 @@ def _contract_rows(b: _Compact, M: np.ndarray) -> np.ndarray:
         return D @ M
     cuts = _blocks(b.first)
     if cuts is None:  # scipy's sparse product: the compact rows are a CSR matrix as they stand
+        from scipy.sparse import csr_array  # here, not at import: scipy.sparse is slow to load
+
         A = csr_array(
             (v.ravel(), idx.ravel(), np.arange(0, m * width + 1, width)), shape=(m, M.shape[0])
         )
