@@ -55,7 +55,7 @@ def solve_collocation(first: np.ndarray, values: np.ndarray, rhs: np.ndarray, wh
     from scipy.linalg.lapack import dgbsv
 
     _, _, x, info = dgbsv(kl, ku, ab, b, overwrite_ab=1, overwrite_b=1)
-    if info != 0 or not np.all(np.isfinite(x)):
+    if info != 0 or not np.isfinite(x).all():
         raise BsvizError(f"the {what} is singular; check for repeated parameters or knots")
     return x[:, 0] if np.ndim(rhs) == 1 else x
 
@@ -95,6 +95,6 @@ def solve_positive_definite(band: np.ndarray, rhs: np.ndarray, what: str) -> np.
     from scipy.linalg.lapack import dpbsv
 
     _, x, info = dpbsv(ab, b, lower=1, overwrite_ab=1, overwrite_b=1)
-    if info != 0 or not np.all(np.isfinite(x)):
+    if info != 0 or not np.isfinite(x).all():
         raise BsvizError(f"the {what} is singular; use fewer control points or knots='average'")
     return x

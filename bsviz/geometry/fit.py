@@ -81,13 +81,13 @@ def sample_parameters(points, method: str = "chord") -> np.ndarray:
 
 def _as_parameters(params, count: int | None = None) -> np.ndarray:
     tau = np.asarray(params, dtype=float)
-    if tau.ndim != 1 or tau.size < 2 or not np.all(np.isfinite(tau)):
+    if tau.ndim != 1 or tau.size < 2 or not np.isfinite(tau).all():
         raise BsvizError("parameters must be a flat list of at least two finite numbers")
     if count is not None and tau.size != count:
         raise BsvizError(f"need one parameter per sample point ({count}), got {tau.size}")
-    drop = np.flatnonzero(np.diff(tau) <= 0)
-    if drop.size:
-        k = int(drop[0])
+    steps = tau[1:] - tau[:-1]
+    if steps.min() <= 0:
+        k = int(np.flatnonzero(steps <= 0)[0])
         raise BsvizError(
             f"parameters must increase: τ_{k + 1} = {tau[k + 1]:g} does not exceed "
             f"τ_{k} = {tau[k]:g} (sample points {k} and {k + 1})"
@@ -163,7 +163,7 @@ def interpolate(points, degree: int = 3, parameters="chord", knots="average") ->
     Q, p, tau, T = _setup(Q0, degree, n, parameters, knots)
     first, values = compact_basis(T, p, tau)
     k = np.arange(n)
-    offset = np.clip(k - first, 0, p)  # N_k(τ_k) is in column k − first_k, if that is in 0..p
+    offset = np.minimum(np.maximum(k - first, 0), p)  # N_k(τ_k): column k − first_k, if in 0..p
     diagonal = np.where(first + offset == k, values[k, offset], 0.0)
     if diagonal.min() <= 1e-14:
         k = int(np.flatnonzero(diagonal <= 1e-14)[0])
