@@ -30,7 +30,7 @@ baselines: $(VENV)/.installed
 	rm -f tests/baseline/index.html tests/baseline/.bsviz-cache.json tests/baseline/*.gif
 
 bench: $(VENV)/.installed
-	$(BIN)/python benchmarks/bench_basis.py
+	for b in basis curve surface knots; do $(BIN)/python benchmarks/bench_$$b.py || exit 1; done
 
 lint: $(VENV)/.installed
 	$(BIN)/ruff check bsviz lessons tests benchmarks
