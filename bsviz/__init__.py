@@ -1,7 +1,7 @@
 """bsviz — Bézier curves, B-splines, NURBS and B-spline surfaces, taught by figures.
 
 The mathematics (this package above ``bsviz.render``) imports numpy, and scipy for
-LAPACK's banded solvers (``bsviz.geometry.banded``), only.
+LAPACK's banded solvers and sparse products, only (imported on first use).
 """
 
 from bsviz.errors import BsvizError

@@ -222,7 +222,7 @@ def _refine(T: np.ndarray, p: int, A: np.ndarray, X: np.ndarray) -> tuple[np.nda
     """Insert all the knots X (in the domain [T_p, T_n]) at once (Oslo algorithm, by blossoms).
 
     With τ the merged knot vector, the new control points are blossom values of the curve,
-    Q_i = b(τ_{i+1}, …, τ_{i+p}) (Sederberg §6.3, the polar form; Lyche–Mørken's Oslo algorithm
+    Q_i = b(τ_{i+1}, …, τ_{i+p}) (Sederberg §5.1 rule 2, §5.9; Lyche–Mørken's Oslo algorithm
     computes the same numbers), where b is the polar form of the polynomial piece on an old span
     containing a non-empty new span τ_k < τ_{k+1} with i ≤ k ≤ i + p (N_i's support has one).
     Each blossom is de Boor's algorithm (Piegl & Tiller A3.1) with the arguments τ_{i+r} at level
