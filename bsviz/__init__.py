@@ -1,6 +1,7 @@
 """bsviz — Bézier curves, B-splines, NURBS and B-spline surfaces, taught by figures.
 
-The mathematics (this package above ``bsviz.render``) imports numpy only. ``bsviz.figure(id)``,
+The mathematics (this package above ``bsviz.render``) imports numpy, and scipy for LAPACK's
+banded solvers and sparse products (imported on first use). ``bsviz.figure(id)``,
 ``bsviz.render(description, path)`` and ``bsviz.curve_scene(curve)`` come from :mod:`bsviz.api`,
 loaded on first use, so that ``import bsviz`` draws in nothing.
 """

@@ -19,13 +19,14 @@ from math import comb
 import numpy as np
 
 from bsviz.errors import BsvizError
-from bsviz.geometry.banded import solve_banded
-from bsviz.geometry.basis import basis_nonzero
+from bsviz.geometry.banded import solve_collocation
+from bsviz.geometry.basis import compact_basis
 from bsviz.geometry.knots import (
     check_degree,
     greville_abscissae,
     multiplicity,
     nonempty_spans,
+    padded_knots,
     span_samples,
     validate_knots,
 )
@@ -45,9 +46,8 @@ def as_control_points(control_points) -> np.ndarray:
         raise BsvizError(
             f"control points must be an (n, 2) or (n, 3) array of coordinates, got shape {P.shape}"
         )
-    bad = np.flatnonzero(~np.all(np.isfinite(P), axis=1))
-    if bad.size:
-        i = int(bad[0])
+    if not np.isfinite(P).all():
+        i = int(np.flatnonzero(~np.isfinite(P).all(axis=1))[0])
         coords = ", ".join(_fmt(v) for v in P[i])
         raise BsvizError(f"control point {i} is ({coords}): every coordinate must be finite")
     return P
@@ -74,6 +74,7 @@ def _as_weights(weights, n: int) -> np.ndarray | None:
 
 
 _CHUNK = 8192  # points per block in evaluation: keeps the temporaries in cache
+_SMALL = 1024  # up to this many points: one binary search and one gather of the coefficients
 
 
 @cache
@@ -84,11 +85,24 @@ def _chebyshev_inverse(p: int) -> tuple[np.ndarray, np.ndarray]:
     return s, np.linalg.inv(np.vander(s, p + 1, increasing=True))
 
 
+def _direct(T: np.ndarray, p: int, A: np.ndarray, x: np.ndarray) -> np.ndarray:
+    """Σ_i N_i^p(x) A_i from the p + 1 non-zero basis values at each x (Hovey eq. 2.1).
+
+    No set-up: the cheapest way to evaluate a curve once, at fewer points than building its
+    span polynomials would take. t = T_I belongs to the last non-empty span.
+    """
+    first, values = compact_basis(T, p, x)
+    idx = first[:, None] + np.arange(p + 1)
+    np.maximum(idx, 0, out=idx)  # functions beyond either end of the vector: their values are 0
+    np.minimum(idx, A.shape[0] - 1, out=idx)
+    return (values[:, None, :] @ A[idx])[:, 0]
+
+
 class _Pieces:
     """The spline C(t) = Σ N_i^p(t) A_i (A of any width) as one polynomial per non-empty span.
 
     On span [T_j, T_{j+1}) the sum of eq. 2.1 is a polynomial of degree p. It is sampled by the
-    Cox–de Boor basis (``basis_nonzero``) at p + 1 Chebyshev points of the span and stored in
+    Cox–de Boor basis (``compact_basis``) at p + 1 Chebyshev points of the span and stored in
     the local variable s = (2t − T_j − T_{j+1}) / (T_{j+1} − T_j) ∈ [−1, 1]; evaluation is then a
     span search and Horner's rule, the same work as scipy's ``BSpline``.
     """
@@ -101,25 +115,27 @@ class _Pieces:
         self.inv_half = 2.0 / (right - left)
         nodes, inverse = _chebyshev_inverse(p)
         x = (self.mid[:, None] + nodes[None, :] / self.inv_half[:, None]).ravel()
-        first, values = basis_nonzero(T, p, x)
-        idx = np.clip(first[:, None] + np.arange(p + 1), 0, A.shape[0] - 1)
-        samples = np.einsum("kr,krd->kd", values, A[idx]).reshape(spans.size, p + 1, -1)
-        coef = np.einsum("ka,jad->dkj", inverse, samples)  # (width, p + 1, spans)
-        self.coef = [
-            [np.ascontiguousarray(coef[d, k]) for k in range(p + 1)] for d in range(coef.shape[0])
-        ]
+        samples = _direct(T, p, A, x).reshape(spans.size, p + 1, -1)
+        # flat[k][j * width + d]: coefficient of s^k on span j for coordinate d
+        coef = (inverse @ samples).transpose(1, 0, 2)
+        self.width = coef.shape[2]
+        self.flat = [np.ascontiguousarray(c).ravel() for c in coef]
+        # block[j] = coefficients of span j, powers then coordinates: one gather for few points
+        self.block = np.ascontiguousarray(coef.transpose(1, 0, 2)).reshape(spans.size, -1)
         self.p = p
         self.domain_end = domain_end
         # a parameter equal to the domain end is evaluated on the last span inside the domain
         self.end_span = int(np.searchsorted(self.breaks, domain_end, side="left")) - 1
-        self._build_lookup()
+        self.fix_end = self.end_span != spans.size - 1
+        self.inner_breaks = self.breaks[1:-1]
+        self.steps = 0  # the lookup grid is built on the first large call
 
     def _build_lookup(self) -> None:
         """A uniform grid over [T_0, T_I] that tells each cell the first span it can meet.
 
         Locating t is then one multiplication and a few vectorised "step right" corrections,
-        cheaper than a binary search when the t are in random order. If the knots are so uneven
-        that a cell meets more than a few spans, the binary search is used instead.
+        cheaper than a binary search when the t are many and in random order. If the knots are
+        so uneven that a cell meets more than a few spans, the binary search is used instead.
         """
         nspans = self.mid.size
         cells = 4 * nspans
@@ -134,33 +150,56 @@ class _Pieces:
 
     def locate(self, x: np.ndarray) -> np.ndarray:
         """Index of the non-empty span holding each x (the last span is closed on the right)."""
-        if self.steps > 4:
-            j = np.searchsorted(self.breaks, x, side="right") - 1
-            np.clip(j, 0, self.mid.size - 1, out=j)
+        if not self.steps and x.size > _SMALL:
+            self._build_lookup()
+        if self.steps > 4 or x.size <= _SMALL:
+            j = np.searchsorted(self.inner_breaks, x, side="right")
         else:
             cell = ((x - self.breaks[0]) * self.scale).astype(np.intp)
-            np.clip(cell, 0, self.cells - 1, out=cell)
+            np.minimum(cell, self.cells - 1, out=cell)
+            np.maximum(cell, 0, out=cell)
             j = self.cell_start[cell]
             for _ in range(self.steps):
                 j += x >= self.next_break[j]
-        j[x == self.domain_end] = self.end_span
+        if self.fix_end:
+            j[x == self.domain_end] = self.end_span
         return j
 
     def __call__(self, x: np.ndarray) -> np.ndarray:
-        out = np.empty((x.size, len(self.coef)))
+        if x.size <= _SMALL:  # few points: one gather of their spans' coefficients
+            j = self.inner_breaks.searchsorted(x, "right")
+            if self.fix_end:
+                j[x == self.domain_end] = self.end_span
+            s = ((x - self.mid[j]) * self.inv_half[j])[:, None]
+            C, w = self.block[j], self.width
+            if self.p == 0:
+                return C
+            out = C[:, self.p * w :] * s
+            for k in range(self.p - 1, 0, -1):
+                out += C[:, k * w : (k + 1) * w]
+                out *= s
+            out += C[:, :w]
+            return out
+        out = np.empty((x.size, self.width))
         for start in range(0, x.size, _CHUNK):
-            self._horner(x[start : start + _CHUNK], out[start : start + _CHUNK])
+            self._horner(x[start : start + _CHUNK], out[start : start + _CHUNK].ravel())
         return out
 
     def _horner(self, x: np.ndarray, out: np.ndarray) -> None:
+        """Horner's rule on all coordinates at once, in flat arrays of len(x) × width."""
         j = self.locate(x)
         s = (x - self.mid[j]) * self.inv_half[j]
-        for d, c in enumerate(self.coef):
-            acc = c[self.p][j]
-            for k in range(self.p - 1, -1, -1):
-                acc *= s
-                acc += c[k][j]
-            out[:, d] = acc
+        w = self.width
+        if w > 1:
+            idx = (j[:, None] * w + np.arange(w)).ravel()
+            s = np.repeat(s, w)
+        else:
+            idx = j
+        c = self.flat
+        np.take(c[self.p], idx, out=out)
+        for k in range(self.p - 1, -1, -1):
+            out *= s
+            out += c[k][idx]
 
 
 def _hodograph(T: np.ndarray, p: int, A: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -177,21 +216,40 @@ def _hodograph(T: np.ndarray, p: int, A: np.ndarray) -> tuple[np.ndarray, np.nda
     return T[1:-1], scale[:, None] * (A[1:] - A[:-1])
 
 
-def _insert_once(T: np.ndarray, p: int, A: np.ndarray, u: float) -> tuple[np.ndarray, np.ndarray]:
-    """Boehm's knot insertion of one knot u in the domain (Sederberg §5.8; Piegl & Tiller A5.1).
+def _refine(T: np.ndarray, p: int, A: np.ndarray, X: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Insert all the knots X (in the domain [T_p, T_n]) at once (Oslo algorithm, by blossoms).
 
-    With T_k ≤ u ≤ T_{k+1}, the control points P_{k−p+1}..P_k are replaced by
-    Q_i = α_i P_i + (1 − α_i) P_{i−1}, α_i = (u − T_i) / (T_{i+p} − T_i), and one point is added.
+    With τ the merged knot vector, the new control points are blossom values of the curve,
+    Q_i = b(τ_{i+1}, …, τ_{i+p}) (Sederberg §5.1 rule 2, §5.9; Lyche–Mørken's Oslo algorithm
+    computes the same numbers), where b is the polar form of the polynomial piece on an old span
+    containing a non-empty new span τ_k < τ_{k+1} with i ≤ k ≤ i + p (N_i's support has one).
+    Each blossom is de Boor's algorithm (Piegl & Tiller A3.1) with the arguments τ_{i+r} at level
+    r, run for every i at once: p array steps whatever the number of knots inserted. The knots
+    and coefficients are padded by p knots and p zero coefficients at each end
+    (``padded_knots``), which changes no function of the curve and gives every old span its
+    p + 1 control points. Returns (τ, Q).
     """
-    n = A.shape[0]
-    k = min(int(np.searchsorted(T, u, side="right")) - 1, n - 1)
-    i = np.arange(k - p + 1, k + 1)
-    d = T[i + p] - T[i]
-    alpha = np.divide(u - T[i], d, out=np.ones(i.size), where=d > 0)[:, None]
-    Q = alpha * A[i] + (1.0 - alpha) * A[i - 1]
-    A_new = np.concatenate([A[: k - p + 1], Q, A[k:]])
-    T_new = np.concatenate([T[: k + 1], [u], T[k + 1 :]])
-    return T_new, A_new
+    if X.size == 0:
+        return T, A
+    tau = np.sort(np.concatenate([T, X]))
+    if p == 0:
+        return tau, A[np.minimum(np.searchsorted(T, tau[:-1], side="right") - 1, A.shape[0] - 1)]
+    Tp, taup = padded_knots(T, p), padded_knots(tau, p)
+    zeros = np.zeros((p, A.shape[1]))
+    Ap = np.concatenate([zeros, A, zeros])
+    n_new = tau.size - p - 1
+    i = np.arange(p, p + n_new)  # padded indices of the new functions
+    start = np.where(taup[1:] > taup[:-1], np.arange(taup.size - 1), 0)
+    k = np.maximum.accumulate(start)[i + p]  # the last non-empty new span at or before i + p
+    mu = np.searchsorted(Tp, taup[k], side="right") - 1  # the old span holding it
+    r = np.arange(p + 1)[:, None]
+    D = Ap.T[:, mu - p + r]  # (dim, p + 1, n_new): the long axis last, for fast array steps
+    for level in range(1, p + 1):
+        idx = mu - p + level + r[: p + 1 - level]
+        left = Tp[idx]
+        alpha = (taup[i + level] - left) / (Tp[idx + p + 1 - level] - left)
+        D = D[:, :-1] + alpha * (D[:, 1:] - D[:, :-1])
+    return tau, np.ascontiguousarray(D[:, 0].T)
 
 
 def _clamp(T: np.ndarray, p: int, A: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -203,9 +261,8 @@ def _clamp(T: np.ndarray, p: int, A: np.ndarray) -> tuple[np.ndarray, np.ndarray
     """
     n = A.shape[0]
     a, b = T[p], T[n]
-    for v in (a, b):
-        for _ in range(p - int(np.count_nonzero(T == v))):
-            T, A = _insert_once(T, p, A, float(v))
+    X = [v for v in (a, b) for _ in range(p - int(np.count_nonzero(T == v)))]
+    T, A = _refine(T, p, A, np.array(X, dtype=float))
     spans = nonempty_spans(T)
     inside = spans[(T[spans] >= a) & (T[spans + 1] <= b)]
     s, e = int(inside[0]), int(inside[-1])
@@ -239,13 +296,31 @@ class BSplineCurve:
             raise BsvizError(f"degree {p} needs at least {p + 1} control points, got {P.shape[0]}")
         T = validate_knots(knots, degree=p, n_control=P.shape[0])
         w = _as_weights(weights, P.shape[0])
+        self._store(T, p, P, w)
+
+    def _store(self, T, p, P, w) -> None:
         for array in (T, P, w):
             if array is not None:
                 array.setflags(write=False)
         self._knots, self._degree, self._points, self._weights = T, p, P, w
         self._pieces: _Pieces | None = None
+        # t = T_n takes the left limit; compact_basis does so only if T_n is the last knot
+        self._direct_ok = bool(T[P.shape[0]] == T[-1])
         self._derivatives: dict[int, tuple[np.ndarray, np.ndarray]] = {}
         self._derivative_pieces: dict[int, _Pieces] = {}
+
+    @classmethod
+    def from_checked(cls, knots, degree, control_points, weights=None) -> BSplineCurve:
+        """A curve from arrays that already satisfy every rule of the constructor, unchecked.
+
+        For the mathematics that produces curves (fitting, knot insertion, degree elevation):
+        ``knots`` a valid float knot vector of degree + 1 + n knots, ``degree`` an int,
+        ``control_points`` an (n, 2) or (n, 3) finite float array, ``weights`` None or n
+        positive floats. The arrays are kept (and made read-only), not copied.
+        """
+        curve = cls.__new__(cls)
+        curve._store(knots, int(degree), control_points, weights)
+        return curve
 
     # -- properties ------------------------------------------------------------------------
     @property
@@ -306,14 +381,18 @@ class BSplineCurve:
 
     # -- evaluation ------------------------------------------------------------------------
     def _parameters(self, t, lo: float, hi: float, where: str) -> np.ndarray:
-        x = np.atleast_1d(np.asarray(t, dtype=float))
+        x = np.asarray(t, dtype=float)
         if x.ndim != 1:
-            raise BsvizError(f"parameter values t must be a flat list, got shape {x.shape}")
+            if x.ndim:
+                raise BsvizError(f"parameter values t must be a flat list, got shape {x.shape}")
+            x = x.reshape(1)
         if x.size == 0:
+            return x
+        low, high = x.min(), x.max()
+        if low >= lo and high <= hi:  # also false for NaN: one test for the usual case
             return x
         if not np.all(np.isfinite(x)):
             raise BsvizError("parameter values t must be finite numbers")
-        low, high = x.min(), x.max()
         if low < lo or high > hi:
             bad = low if low < lo else high
             raise BsvizError(
@@ -325,9 +404,16 @@ class BSplineCurve:
     def __call__(self, t) -> np.ndarray:
         """Curve points C(t), shape (len(t), dim), for t in [T_0, T_I] (Hovey eq. 2.1 / 4.3)."""
         x = self._parameters(t, self._knots[0], self._knots[-1], "the knot vector")
-        if self._pieces is None:
+        if self._pieces is not None:
+            values = self._pieces(x)
+        elif self._direct_ok and x.size <= 4 * (self._degree + 1) * self._knots.size:
+            # a first evaluation at few points (what a figure does): no set-up; the span
+            # polynomials are built by the next call
+            self._direct_ok = False
+            values = _direct(self._knots, self._degree, self._coefficients(), x)
+        else:
             self._pieces = _Pieces(self._knots, self._degree, self._coefficients(), self.domain[1])
-        values = self._pieces(x)
+            values = self._pieces(x)
         if self._weights is None:
             return values
         return values[:, :-1] / values[:, -1:]
@@ -374,17 +460,14 @@ class BSplineCurve:
             self._derivatives[k] = (T, A)
         return self._derivatives[k]
 
-    def _homogeneous_derivatives(self, x: np.ndarray, order: int) -> list[np.ndarray]:
-        out = []
-        for k in range(order + 1):
-            if k > self._degree:
-                out.append(np.zeros((x.size, self._coefficients().shape[1])))
-                continue
-            if k not in self._derivative_pieces:
-                T, A = self._derivative_form(k)
-                self._derivative_pieces[k] = _Pieces(T, self._degree - k, A, self.domain[1])
-            out.append(self._derivative_pieces[k](x))
-        return out
+    def _homogeneous_derivative(self, x: np.ndarray, k: int) -> np.ndarray:
+        """The k-th derivative of the (homogeneous) coefficient curve at x, by its hodograph."""
+        if k > self._degree:
+            return np.zeros((x.size, self._coefficients().shape[1]))
+        if k not in self._derivative_pieces:
+            T, A = self._derivative_form(k)
+            self._derivative_pieces[k] = _Pieces(T, self._degree - k, A, self.domain[1])
+        return self._derivative_pieces[k](x)
 
     def derivative_values(self, t, order: int = 1) -> np.ndarray:
         """The order-th derivative C^(order)(t) on the domain, shape (len(t), dim).
@@ -399,8 +482,8 @@ class BSplineCurve:
         if self._weights is None:
             if k > self._degree:
                 return np.zeros((x.size, self.dim))
-            return self._homogeneous_derivatives(x, k)[k]
-        H = self._homogeneous_derivatives(x, k)
+            return self._homogeneous_derivative(x, k)  # only the order asked for
+        H = [self._homogeneous_derivative(x, q) for q in range(k + 1)]  # the quotient rule's
         A = [h[:, :-1] for h in H]
         W = [h[:, -1:] for h in H]
         C = []
@@ -420,11 +503,11 @@ class BSplineCurve:
     # -- knot insertion and Bézier segments --------------------------------------------------
     def _from_coefficients(self, T: np.ndarray, p: int, A: np.ndarray) -> BSplineCurve:
         if self._weights is None:
-            return BSplineCurve(T, p, A)
+            return BSplineCurve.from_checked(T, p, A)
         w = A[:, -1]
         if np.any(w <= 0):
             raise BsvizError("the operation produced a non-positive NURBS weight")
-        return BSplineCurve(T, p, A[:, :-1] / w[:, None], w)
+        return BSplineCurve.from_checked(T, p, A[:, :-1] / w[:, None], w)
 
     def insert_knot(self, u: float, times: int = 1) -> BSplineCurve:
         """The same curve with knot u inserted ``times`` times (Boehm; Sederberg §5.8).
@@ -449,19 +532,51 @@ class BSplineCurve:
                 f"knot {_fmt(u)} has multiplicity {m}; inserting it {r} more times exceeds the "
                 f"{p + 1} that degree {p} allows"
             )
-        T, A = self._knots, self._coefficients()
-        for _ in range(r):
-            T, A = _insert_once(T, p, A, u)
+        T, A = _refine(self._knots, p, self._coefficients(), np.full(r, u))
         return self._from_coefficients(T, p, A)
 
-    def _bezier_form(self) -> tuple[np.ndarray, np.ndarray, list[int]]:
-        """Knots and coefficients after raising every domain knot to multiplicity p."""
-        T, A, p = self._knots, self._coefficients(), self._degree
+    def insert_knots(self, values) -> BSplineCurve:
+        """The same curve with every knot in ``values`` inserted, all in one pass.
+
+        ``values`` may repeat a knot (each occurrence is one insertion) and be in any order;
+        each must lie in the domain [T_p, T_n] and no multiplicity may exceed p + 1. The new
+        control points come from the Oslo algorithm in its polar form (see :func:`_refine`),
+        the same curve as inserting the knots one by one with Boehm's algorithm (Sederberg
+        §5.8), at the cost of one insertion. NURBS curves are refined in homogeneous coordinates.
+        """
+        try:
+            X = np.sort(np.array(values, dtype=float).reshape(-1))
+        except (TypeError, ValueError):
+            raise BsvizError(f"the knots to insert must be numbers, got {values!r}") from None
         a, b = self.domain
-        for v in np.unique(T[(T >= a) & (T <= b)]):
-            for _ in range(p - multiplicity(T, v)):
-                T, A = _insert_once(T, p, A, float(v))
-        spans = [int(j) for j in nonempty_spans(T) if a <= T[j] and T[j + 1] <= b]
+        bad = np.flatnonzero(~np.isfinite(X) | (X < a) | (X > b))
+        if bad.size:
+            raise BsvizError(
+                f"knot {X[bad[0]]!r} is outside the domain [{_fmt(a)}, {_fmt(b)}]; "
+                "insert knots inside it"
+            )
+        p = self._degree
+        merged = np.sort(np.concatenate([self._knots[1:-1], X]))
+        if merged.size > p + 1 and (merged[p + 1 :] == merged[: -p - 1]).any():
+            v = merged[p + 1 :][merged[p + 1 :] == merged[: -p - 1]][0]
+            raise BsvizError(
+                f"inserting these knots gives knot {_fmt(v)} a multiplicity above the "
+                f"{p + 1} that degree {p} allows; insert it fewer times"
+            )
+        T, A = _refine(self._knots, p, self._coefficients(), X)
+        return self._from_coefficients(T, p, A)
+
+    def _bezier_form(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Knots and coefficients after raising every domain knot to multiplicity p."""
+        T, p = self._knots, self._degree
+        a, b = self.domain
+        D = T[np.searchsorted(T, a, side="left") : np.searchsorted(T, b, side="right")]
+        starts = np.flatnonzero(np.concatenate([[True], D[1:] != D[:-1], [True]]))
+        counts = np.diff(starts)  # multiplicity of each distinct knot of the (sorted) domain
+        X = np.repeat(D[starts[:-1]], np.maximum(p - counts, 0))
+        T, A = _refine(T, p, self._coefficients(), X)
+        spans = nonempty_spans(T)
+        spans = spans[(T[spans] >= a) & (T[spans + 1] <= b)]
         return T, A, spans
 
     def bezier_segments(self) -> list[tuple]:
@@ -475,15 +590,13 @@ class BSplineCurve:
         """
         T, A, spans = self._bezier_form()
         p = self._degree
-        out = []
-        for j in spans:
-            block = A[j - p : j + 1]
-            if self._weights is None:
-                out.append((float(T[j]), float(T[j + 1]), block.copy()))
-            else:
-                w = block[:, -1]
-                out.append((float(T[j]), float(T[j + 1]), block[:, :-1] / w[:, None], w.copy()))
-        return out
+        blocks = A[(spans - p)[:, None] + np.arange(p + 1)]  # (segments, p + 1, width), one gather
+        t0, t1 = T[spans].tolist(), T[spans + 1].tolist()
+        if self._weights is None:
+            return list(zip(t0, t1, blocks, strict=True))
+        w = blocks[:, :, -1]
+        points = blocks[:, :, :-1] / w[:, :, None]
+        return list(zip(t0, t1, points, w, strict=True))
 
     # -- degree elevation ------------------------------------------------------------------
     def elevate_degree(self, times: int = 1) -> BSplineCurve:
@@ -517,10 +630,6 @@ class BSplineCurve:
         if self._pieces is None:
             self._pieces = _Pieces(T, p, self._coefficients(), b)
         samples = self._pieces(g)
-        first, vals = basis_nonzero(new_T, q, g)
-        n = g.size
-        cols = first[:, None] + np.arange(q + 1)
-        keep = (cols >= 0) & (cols < n) & (vals != 0)
-        rows = np.broadcast_to(np.arange(n)[:, None], cols.shape)
-        A = solve_banded(rows[keep], cols[keep], vals[keep], n, samples, "elevation system")
+        first, vals = compact_basis(new_T, q, g)
+        A = solve_collocation(first, vals, samples, "elevation system")
         return self._from_coefficients(new_T, q, A)

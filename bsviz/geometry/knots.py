@@ -24,6 +24,7 @@ __all__ = [
     "greville_abscissae",
     "format_number",
     "span_samples",
+    "padded_knots",
 ]
 
 
@@ -81,23 +82,21 @@ def validate_knots(knots, degree=None, n_control: int | None = None) -> np.ndarr
         raise BsvizError(f"knot vector must be a flat list of numbers, got shape {T.shape}")
     if T.size < 2:
         raise BsvizError(f"knot vector needs at least two knots, got {T.size}")
-    bad = np.flatnonzero(~np.isfinite(T))
-    if bad.size:
-        i = int(bad[0])
+    if not np.isfinite(T).all():
+        i = int(np.flatnonzero(~np.isfinite(T))[0])
         raise BsvizError(f"knot {i} is {float(T[i])}: every knot must be a finite number")
     with np.errstate(over="ignore"):  # knots near ±1e308: their difference may overflow
-        gaps = np.diff(T)
+        gaps = T[1:] - T[:-1]
         width = T[-1] - T[0]
-    drops = np.flatnonzero(gaps < 0)
-    if drops.size:
-        i = int(drops[0]) + 1
+    if gaps.min() < 0:
+        i = int(np.flatnonzero(gaps < 0)[0]) + 1
         raise BsvizError(
             f"knot vector decreases at index {i}: T_{i} = {format_number(T[i])} < T_{i - 1} = "
             f"{format_number(T[i - 1])}; knots must be non-decreasing"
         )
-    tiny = np.flatnonzero((gaps > 0) & (gaps < 1e-12 * width))
-    if tiny.size:
-        i = int(tiny[0])
+    tiny = (gaps > 0) & (gaps < 1e-12 * width)
+    if tiny.any():
+        i = int(np.flatnonzero(tiny)[0])
         raise BsvizError(
             f"knots {i} and {i + 1} differ by only {gaps[i]:.3g}: too close to compute with; "
             "make them equal (a repeated knot) or move them apart"
@@ -121,7 +120,8 @@ def validate_knots(knots, degree=None, n_control: int | None = None) -> np.ndarr
                 f"degree {p} needs at least {p + 2} knots for one basis function, got {T.size}"
             )
         inner = T[1:-1]
-        if inner.size:
+        # sorted, so a value repeated more than p + 1 times has inner[i] == inner[i + p + 1]
+        if inner.size > p + 1 and (inner[p + 1 :] == inner[: -p - 1]).any():
             values, counts = np.unique(inner, return_counts=True)
             over = np.flatnonzero(counts > p + 1)
             if over.size:
@@ -183,13 +183,33 @@ def greville_abscissae(knots, degree: int) -> np.ndarray:
     """Greville abscissae t_i* = (T_{i+1} + ... + T_{i+p}) / p (Sederberg §5.10; cao's t_i*).
 
     For degree 0 the span midpoints are returned. With control points x_i = t_i* the curve has
-    x(t) = t (linear precision).
+    x(t) = t (linear precision). Each t_i* is the mean of its own p knots, clipped to
+    [T_{i+1}, T_{i+p}] where the mean lies exactly: a difference of running sums would lose
+    digits and can put the last abscissa one ulp beyond T_I, outside every basis function.
     """
     T = np.asarray(knots, dtype=float)
     p = check_degree(degree)
     n = T.size - p - 1
     if p == 0:
         return 0.5 * (T[:-1] + T[1:])
-    c = np.concatenate([[0.0], np.cumsum(T)])
-    i = np.arange(n)
-    return (c[i + p + 1] - c[i + 1]) / p
+    g = T[1 : n + 1].copy()
+    for k in range(2, p + 1):
+        g += T[k : n + k]
+    g /= p
+    return np.clip(g, T[1 : n + 1], T[p : n + p], out=g)
+
+
+def padded_knots(T: np.ndarray, p: int) -> np.ndarray:
+    """The knot vector extended by p distinct knots on each side (steps of max(T_I − T_0, 1)).
+
+    N_i^p depends on T_i..T_{i+p+1} only, so the extra knots change none of the real functions;
+    they give every span of [T_0, T_I] its p knots on either side, so local schemes (Cox–de
+    Boor's triangle, de Boor's algorithm) run unchanged in the first and last spans. Two knot
+    vectors with the same end knots get the same padding.
+    """
+    if p == 0:
+        return T
+    h = max(float(T[-1] - T[0]), 1.0)
+    left = T[0] - h * np.arange(p, 0, -1)
+    right = T[-1] + h * np.arange(1, p + 1)
+    return np.concatenate([left, T, right])
