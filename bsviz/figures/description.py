@@ -200,7 +200,8 @@ class Surface:
     """A tensor-product patch sampled on a grid: points (n_t, n_u, 3), drawn as a structured grid.
 
     ``isolines`` draws the grid's parameter lines lightly; ``points_shown`` marks each evaluation
-    point as a small dot (Hovey's evaluation points).
+    point as a small dot (Hovey's evaluation points). ``faceted`` shades each cell flat (ignoring
+    ``normals``), for coarse evaluations whose point is that the cells are facets.
     """
 
     points: np.ndarray
@@ -210,6 +211,7 @@ class Surface:
     points_shown: bool = False
     role: str = "surface"
     normals: np.ndarray | None = None  # (n_t, n_u, 3) unit normals for shading; None: computed
+    faceted: bool = False
 
 
 @dataclass

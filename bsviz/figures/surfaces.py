@@ -56,6 +56,8 @@ def patch_layers(
 
     Each surface is evaluated at 2^nbi intervals per knot span in t and u (Hovey eq. 5.8) and
     carries its unit normals (limits at collapsed control points, so shading stays finite).
+    At nbi ≤ 1 the cells are shaded flat (``faceted``), so a coarse evaluation looks coarse
+    (Hovey Fig. 5.3) instead of like one smooth sheet.
     """
     colors = list(colors or PATCH_COLORS)
     layers: list = []
@@ -70,13 +72,14 @@ def patch_layers(
                     isolines=isolines,
                     points_shown=evaluation_points,
                     normals=patch.normals(t, u),
+                    faceted=nbi <= 1,
                     role="surface",
                 )
             )
     if control_net:
         for patch in patches:
             for line in net_polylines(patch.net):
-                layers.append(Polyline(line, color=CONTROL, width=1.6, dashed=True, role="net"))
+                layers.append(Polyline(line, color=CONTROL, width=2.0, dashed=True, role="net"))
     if control_points:
         for patch in patches:
             layers.append(

@@ -21,6 +21,7 @@ from bsviz.errors import BsvizError
 from bsviz.figures.description import Animation
 
 SHEET_GAP = 6  # pixels between flip-book panels (the page shows thin gaps)
+CELL_PAD = 10  # white pixels kept around the drawing in each flip-book cell
 
 
 def frame_images(animation: Animation) -> list[np.ndarray]:
@@ -42,10 +43,35 @@ def frame_images(animation: Animation) -> list[np.ndarray]:
     return images
 
 
+def content_box(images, pad: int = CELL_PAD) -> tuple[int, int, int, int]:
+    """(top, bottom, left, right) of the union of the images' non-white pixels, ``pad`` wider
+    (clipped to the image): one box for every panel, so the panels stay aligned frame to frame."""
+    h, w = images[0].shape[:2]
+    ink = np.zeros((h, w), dtype=bool)
+    for img in images:
+        ink |= np.any(img[..., :3] < 250, axis=-1)
+    rows, cols = np.flatnonzero(ink.any(axis=1)), np.flatnonzero(ink.any(axis=0))
+    if not len(rows):
+        return 0, h, 0, w
+    return (
+        max(int(rows[0]) - pad, 0),
+        min(int(rows[-1]) + 1 + pad, h),
+        max(int(cols[0]) - pad, 0),
+        min(int(cols[-1]) + 1 + pad, w),
+    )
+
+
 def sheet_image(animation: Animation) -> np.ndarray:
-    """The printed flip-book: the ``sheet`` frames in rows of ``sheet_cols``, thin grey gaps."""
+    """The printed flip-book: the ``sheet`` frames in rows of ``sheet_cols``, thin grey gaps.
+
+    Each frame is cropped to the box that holds the drawing of every chosen frame (plus
+    ``CELL_PAD``), so the panels fill their cells instead of half their width being margin.
+    """
     images = frame_images(animation)
     chosen = [images[k] for k in animation.sheet]
+    if len({i.shape for i in chosen}) == 1:
+        top, bottom, left, right = content_box(chosen)
+        chosen = [i[top:bottom, left:right] for i in chosen]
     h = max(i.shape[0] for i in chosen)
     w = max(i.shape[1] for i in chosen)
     cols = animation.sheet_cols
@@ -55,7 +81,7 @@ def sheet_image(animation: Animation) -> np.ndarray:
     for k, img in enumerate(chosen):
         r, c = divmod(k, cols)
         y, x = g + r * (h + g), g + c * (w + g)
-        sheet[y : y + img.shape[0], x : x + img.shape[1]] = img
+        sheet[y : y + img.shape[0], x : x + img.shape[1]] = img[..., :3]
     return sheet
 
 

@@ -12,19 +12,45 @@ lines at the ticks, tick marks and tick labels on the front edges, axis titles. 
 always set explicitly, never reset from data bounds. Text is placed in pixels, at the projection
 of its 3-D anchor, with DejaVu Sans (the font of the plane scenes).
 
+Unlike matplotlib, VTK hides what lies behind an opaque pane, so a view's limits are widened to
+cover every layer (:func:`covering_view`): the panes sit on the far side of the box and the data
+inside it, so no pane can occlude data. Tick labels are placed beyond their tick marks and axis
+titles beyond the tick labels, by measured text extents; a tick label that would pile onto
+another axis's label at a shared corner is dropped. Translucent patches are blended by depth
+peeling (also under the SSAA render pass, which otherwise disables it).
+
 Control points are hollow circles of a fixed pixel size (rings facing the camera), evaluation
-points small dots, dashed lines have a fixed pixel dash length.
+points dark dots with a white rim (visible on any patch colour), dashed lines have a fixed dash
+length measured on the screen, so foreshortened segments keep their dashes.
 """
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 import pyvista as pv
+import vtkmodules.vtkRenderingFreeType  # noqa: F401  (the FreeType text renderer)
+from vtkmodules.vtkRenderingCore import vtkTextProperty, vtkTextRenderer
+from vtkmodules.vtkRenderingOpenGL2 import (
+    vtkDualDepthPeelingPass,
+    vtkRenderStepsPass,
+    vtkSequencePass,
+    vtkTranslucentPass,
+    vtkVolumetricPass,
+)
 
 from bsviz.figures import style
 from bsviz.figures.description import Label, Markers, Polyline, Scene, Surface, View3D
-from bsviz.figures.layout import spread_labels
-from bsviz.render.primitives import add_polyline, lift, lines_mesh, screen_text, tick_text, ticks
+from bsviz.render.primitives import (
+    FONT_FILE,
+    add_polyline,
+    lift,
+    lines_mesh,
+    screen_text,
+    tick_text,
+    ticks,
+)
 
 PANE = "#f2f2f2"
 PANE_EDGE = "#c8c8c8"
@@ -33,6 +59,86 @@ AXIS = "#202020"
 VIEW_ANGLE = 22.0  # degrees: matplotlib's mild perspective
 TICK_FONT, TITLE_FONT = 10, 12
 DISTANCE = 2.9  # camera distance in units of the world box diagonal
+TICK_IN, TICK_OUT = 3.0, 6.0  # tick marks: pixels inside and outside the box edge
+TICK_GAP, TITLE_GAP = 4.0, 6.0  # pixels between tick mark and label, labels and axis title
+WIDEN = 0.04  # a limit widened to cover the data leaves this fraction of the extent as margin
+DASH_PX, GAP_PX = 9.0, 6.0  # dashes of the control nets, measured on the screen
+EVAL_RADIUS, EVAL_RIM = 3.2, 1.4  # evaluation points: dot radius and white rim (pixels)
+DENSE_EVAL = (2.3, 1.0)  # the same on grids of more than 5 × 5 points
+EVAL_COLOR = "#0b0b3b"
+PEELS = 8  # depth peeling layers for translucent patches
+
+
+def _layer_points(layer) -> np.ndarray | None:
+    if isinstance(layer, Surface):
+        return np.asarray(layer.points, dtype=float).reshape(-1, 3)
+    if isinstance(layer, Polyline | Markers):
+        P = np.asarray(layer.points, dtype=float)
+        return P if P.ndim == 2 and P.shape[1] == 3 else None
+    return None
+
+
+def covering_view(view: View3D, layers) -> View3D:
+    """``view`` with each axis limit widened, where needed, to cover every layer's points.
+
+    matplotlib draws data outside its 3-D limits over the panes; VTK's opaque panes would hide
+    it (Hovey Table 5.2 has P_02 and P_31 at z = −3 under a z = −2 floor). A limit the data
+    passes is moved beyond the data by ``WIDEN`` of the axis extent; limits that already cover
+    the data, and the ticks, are kept.
+    """
+    clouds = [P for P in map(_layer_points, layers) if P is not None and len(P)]
+    if not clouds:
+        return view
+    P = np.concatenate(clouds)
+    lo, hi = P.min(axis=0), P.max(axis=0)
+    changes = {}
+    for k, name in enumerate(("xlim", "ylim", "zlim")):
+        a, b = (float(v) for v in getattr(view, name))
+        pad = WIDEN * (b - a)
+        na = min(a, lo[k] - pad) if lo[k] < a - 1e-9 * (b - a) else a
+        nb = max(b, hi[k] + pad) if hi[k] > b + 1e-9 * (b - a) else b
+        if (na, nb) != (a, b):
+            changes[name] = (na, nb)
+    return dataclasses.replace(view, **changes) if changes else view
+
+
+def enable_peeling(plotter) -> None:
+    """Depth peeling for translucent patches, also under a render pass such as SSAA.
+
+    ``plotter.enable_depth_peeling()`` only affects VTK's default rendering; once a render pass
+    is set (PyVista's SSAA), translucent geometry goes through the pass's render steps, whose
+    translucent step is replaced here by a dual depth peeling pass.
+    """
+    plotter.enable_depth_peeling(number_of_peels=PEELS, occlusion_ratio=0.0)
+    p = plotter.renderer.GetPass()
+    while p is not None and not isinstance(p, vtkSequencePass):
+        p = p.GetDelegatePass() if hasattr(p, "GetDelegatePass") else None
+    if p is None:
+        return
+    passes = p.GetPasses()
+    for i in range(passes.GetNumberOfItems()):
+        steps = passes.GetItemAsObject(i)
+        if isinstance(steps, vtkRenderStepsPass) and not isinstance(
+            steps.GetTranslucentPass(), vtkDualDepthPeelingPass
+        ):
+            peel = vtkDualDepthPeelingPass()
+            peel.SetTranslucentPass(vtkTranslucentPass())
+            peel.SetVolumetricPass(vtkVolumetricPass())
+            peel.SetMaximumNumberOfPeels(PEELS)
+            peel.SetOcclusionRatio(0.0)
+            steps.SetTranslucentPass(peel)
+
+
+def text_extent(text: str, size: int) -> tuple[float, float]:
+    """Width and height in pixels of ``text`` drawn by :func:`screen_text` at ``size``
+    (PyVista's ``add_text`` sets the VTK font size to twice its ``font_size``)."""
+    prop = vtkTextProperty()
+    prop.SetFontFamilyAsString("File")
+    prop.SetFontFile(FONT_FILE)
+    prop.SetFontSize(int(size * 2))
+    bbox = [0, 0, 0, 0]
+    vtkTextRenderer.GetInstance().GetBoundingBox(prop, text, bbox, 72)
+    return float(bbox[1] - bbox[0] + 1), float(bbox[3] - bbox[2] + 1)
 
 
 class Frame3D:
@@ -112,20 +218,54 @@ def _rings(centers, normal, radii, inner_frac) -> pv.PolyData:
     return pv.merge(discs) if len(discs) > 1 else discs[0]
 
 
-def _dashes_px(points: np.ndarray, frame: Frame3D, dash_px=9.0, gap_px=6.0) -> list[np.ndarray]:
-    """Split a world polyline into dashes of a fixed pixel length (at each piece's depth)."""
+def _clip(plotter, world_points) -> tuple[np.ndarray, np.ndarray]:
+    """Display pixels (x right, y up) and the homogeneous w of world points (current camera)."""
+    P = np.atleast_2d(np.asarray(world_points, dtype=float))
+    w, h = plotter.window_size
+    M = plotter.camera.GetCompositeProjectionTransformMatrix(w / h, -1, 1)
+    A = np.array([[M.GetElement(i, j) for j in range(4)] for i in range(4)])
+    Q = np.column_stack([P, np.ones(len(P))]) @ A.T
+    ndc = Q[:, :2] / Q[:, 3:4]
+    return np.column_stack([(ndc[:, 0] + 1) * w / 2, (ndc[:, 1] + 1) * h / 2]), Q[:, 3]
+
+
+def project(plotter, world_points) -> np.ndarray:
+    """Display pixels (x right, y up) of world points, through the plotter's current camera."""
+    return _clip(plotter, world_points)[0]
+
+
+def dashes_screen(points: np.ndarray, plotter, dash_px=DASH_PX, gap_px=GAP_PX):
+    """Split a world polyline into dashes of ``dash_px`` screen pixels, ``gap_px`` apart.
+
+    Lengths are measured along the projected polyline, and the pattern runs on across the
+    joins, so a foreshortened segment keeps the same dashes as one seen face-on (its world
+    dashes get longer instead of turning into dots). Within a segment the screen fraction σ
+    maps to the world fraction λ = σ w_a / ((1 − σ) w_b + σ w_a) (perspective division by the
+    homogeneous w at its ends), so the dashes are even on the screen, not in the world.
+    """
+    P = np.asarray(points, dtype=float)
+    if len(P) < 2:
+        return []
+    px, wh = _clip(plotter, P)
+    s = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(px, axis=0), axis=1))])
+    if s[-1] <= 0:
+        return []
+
+    def at(values):
+        k = np.clip(np.searchsorted(s, values, side="right") - 1, 0, len(P) - 2)
+        span = np.maximum(s[k + 1] - s[k], 1e-12)
+        sigma = np.clip((values - s[k]) / span, 0.0, 1.0)
+        wa, wb = wh[k], wh[k + 1]
+        lam = sigma * wa / ((1 - sigma) * wb + sigma * wa)
+        return P[k] + lam[:, None] * (P[k + 1] - P[k])
+
     out = []
-    for a, b in zip(points[:-1], points[1:], strict=True):
-        length = float(np.linalg.norm(b - a))
-        if length == 0:
-            continue
-        px = float(frame.pixel((a + b) / 2)[0])
-        dash, gap = dash_px * px, gap_px * px
-        s = 0.0
-        while s < length:
-            e = min(s + dash, length)
-            out.append(np.array([a + (b - a) * s / length, a + (b - a) * e / length]))
-            s = e + gap
+    start = 0.0
+    while start < s[-1]:
+        stop = min(start + dash_px, s[-1])
+        ts = np.concatenate([[start], s[(s > start) & (s < stop)], [stop]])
+        out.append(at(ts))
+        start = stop + gap_px
     return out
 
 
@@ -133,7 +273,7 @@ def _draw_surface(plotter, layer: Surface, frame: Frame3D) -> None:
     P = frame.world(layer.points)
     grid = pv.StructuredGrid(P[..., 0], P[..., 1], P[..., 2])
     smooth = False
-    if layer.normals is not None:
+    if layer.normals is not None and not layer.faceted:
         # Normals scale with the inverse box scaling; the structured grid's points are ordered
         # with the first index fastest (Fortran order), like its coordinates.
         N = np.asarray(layer.normals, dtype=float) / frame.scale
@@ -152,19 +292,22 @@ def _draw_surface(plotter, layer: Surface, frame: Frame3D) -> None:
         show_edges=False,
     )
     if layer.isolines:
-        lines = [P[i, :, :] for i in range(P.shape[0])] + [P[:, j, :] for j in range(P.shape[1])]
+        # a hair in front of the patch, so that depth peeling does not z-fight them into dashes
+        Q = frame.toward_camera(P.reshape(-1, 3), 0.002).reshape(P.shape)
+        lines = [Q[i, :, :] for i in range(Q.shape[0])] + [Q[:, j, :] for j in range(Q.shape[1])]
         plotter.add_mesh(
             lines_mesh(lines), color="white", line_width=1, opacity=0.45, lighting=False
         )
     if layer.points_shown:
-        pts = P.reshape(-1, 3)
-        r = 1.6 * frame.pixel(pts)
-        plotter.add_mesh(
-            _rings(frame.toward_camera(pts, 0.004), frame.direction, r, np.zeros(len(pts))),
-            color=style.CURVE,
-            opacity=0.8,
-            lighting=False,
-        )
+        # opaque dark dots with a white rim, just in front of the patch: visible on any colour
+        pts = frame.toward_camera(P.reshape(-1, 3), 0.004)
+        px = frame.pixel(pts)
+        zero = np.zeros(len(pts))
+        radius, rim = (EVAL_RADIUS, EVAL_RIM) if max(P.shape[:2]) <= 5 else DENSE_EVAL
+        rim = _rings(pts, frame.direction, (radius + rim) * px, zero)
+        plotter.add_mesh(rim, color="white", lighting=False)
+        dots = _rings(frame.toward_camera(pts, 0.002), frame.direction, radius * px, zero)
+        plotter.add_mesh(dots, color=EVAL_COLOR, lighting=False)
 
 
 def _draw_layer_3d(plotter, layer, frame: Frame3D) -> None:
@@ -172,7 +315,7 @@ def _draw_layer_3d(plotter, layer, frame: Frame3D) -> None:
         _draw_surface(plotter, layer, frame)
     elif isinstance(layer, Polyline):
         points = frame.world(lift(layer.points, 0.0))
-        add_polyline(plotter, layer, points, lambda p: _dashes_px(p, frame))
+        add_polyline(plotter, layer, points, lambda p: dashes_screen(p, plotter))
     elif isinstance(layer, Markers):
         pts = frame.world(lift(layer.points, 0.0))
         lifted = frame.toward_camera(pts, 0.12)
@@ -237,18 +380,17 @@ def _draw_axes_3d(plotter, frame: Frame3D) -> None:
         plotter.add_mesh(lines_mesh(grid), color=GRID_3D, line_width=1, lighting=False)
 
     frame.apply(plotter)
-    center_px = np.array(_to_display(plotter, frame.center))
+    center_px = project(plotter, frame.center)[0]
     names = (view.xlabel, view.ylabel, view.zlabel)
     # the edge that carries each axis: x and y on the bottom pane's front edges, z on the
     # vertical edge that projects furthest left (matplotlib's usual choice)
     edges_of = {
         0: (None, near[1], far[2]),
         1: (near[0], None, far[2]),
+        2: (near[0], far[1], None),  # matplotlib's z edge in every view of the documents
     }
-    zx, zy = near[0], far[1]  # matplotlib's z edge in every view of the documents
-    edges_of[2] = (zx, zy, None)
     axis_lines, tick_marks = [], []
-    labels = []
+    labels: list[AxisText] = []
     for k in range(3):
         if not visible[k]:
             continue
@@ -257,49 +399,87 @@ def _draw_axes_3d(plotter, frame: Frame3D) -> None:
         b = a.copy()
         a[k], b[k] = 0.0, B[k]
         axis_lines.append(np.array([a, b]))
-        mid = (a + b) / 2
-        mid_px = np.array(_to_display(plotter, mid))
+        a_px, b_px = project(plotter, [a, b])
+        mid_px = (a_px + b_px) / 2
+        along = (b_px - a_px) / max(np.linalg.norm(b_px - a_px), 1e-9)
         # outward direction on screen: away from the box centre, perpendicular to the axis
-        a_px, b_px = np.array(_to_display(plotter, a)), np.array(_to_display(plotter, b))
-        along = b_px - a_px
-        along = along / max(np.linalg.norm(along), 1e-9)
         out = mid_px - center_px
         out = out - np.dot(out, along) * along
         out = out / max(np.linalg.norm(out), 1e-9)
         # tick marks outward in world space, from the carrying edge away from the box
-        outward = np.zeros(3)
-        for i in range(3):
-            if i != k:
-                outward[i] = 1.0 if a[i] > B[i] / 2 else -1.0
+        outward = np.array(
+            [0.0 if i == k else (1.0 if a[i] > B[i] / 2 else -1.0) for i in range(3)]
+        )
         outward = outward / np.linalg.norm(outward)
-        px = float(frame.pixel(mid)[0])
-        for v in ticks[k]:
-            w = (v - frame.lo[k]) * frame.scale[k]
-            if not -1e-9 <= w <= B[k] + 1e-9:
-                continue
+        px = float(frame.pixel((a + b) / 2)[0])
+        reach = 0.0  # furthest extent of this axis's tick labels from the axis line (pixels)
+        values = [v for v in ticks[k] if -1e-9 <= (v - frame.lo[k]) * frame.scale[k] <= B[k] + 1e-9]
+        for v in values:
             p = a.copy()
-            p[k] = w
-            tick_marks.append(np.array([p - 3 * px * outward, p + 6 * px * outward]))
-            x, y = _to_display(plotter, p)
-            labels.append((tick_text(v), x + 20 * out[0], y + 20 * out[1], TICK_FONT))
-        labels.append((names[k], mid_px[0] + 44 * out[0], mid_px[1] + 44 * out[1], TITLE_FONT))
+            p[k] = (v - frame.lo[k]) * frame.scale[k]
+            inner, outer = p - TICK_IN * px * outward, p + TICK_OUT * px * outward
+            tick_marks.append(np.array([inner, outer]))
+            p_px, tip_px = project(plotter, [p, outer])
+            text = tick_text(v)
+            size = np.array(text_extent(text, TICK_FONT))
+            half = abs(out[0]) * size[0] / 2 + abs(out[1]) * size[1] / 2
+            d = max(float(np.dot(tip_px - p_px, out)), 0.0) + TICK_GAP + half
+            at_end = abs(v - ticks[k][0]) < 1e-12 or abs(v - ticks[k][-1]) < 1e-12
+            labels.append(AxisText(k, False, text, p_px + d * out, size, TICK_FONT, at_end))
+            reach = max(reach, d + half)
+        if not values:
+            reach = TICK_OUT + TICK_GAP
+        size = np.array(text_extent(names[k], TITLE_FONT))
+        half = abs(out[0]) * size[0] / 2 + abs(out[1]) * size[1] / 2
+        centre = mid_px + (reach + TITLE_GAP + half) * out
+        labels.append(AxisText(k, True, names[k], centre, size, TITLE_FONT))
     if axis_lines:
         plotter.add_mesh(lines_mesh(axis_lines), color=AXIS, line_width=1.2, lighting=False)
     if tick_marks:
         plotter.add_mesh(lines_mesh(tick_marks), color=AXIS, line_width=1.2, lighting=False)
-    ticks_at = [(x, y) for text, x, y, fs in labels if fs == TICK_FONT]
-    moved = spread_labels(ticks_at, [(0.0, 0.0)] * len(ticks_at), min_gap=20.0)
-    k = 0
-    for text, x, y, fs in labels:
-        if fs == TICK_FONT:
-            x, y = x + moved[k][0], y + moved[k][1]
-            k += 1
-        screen_text(plotter, text, x, y, fs, style.TEXT)
+    for label in unpiled(labels):
+        x, y = label.centre
+        screen_text(plotter, label.text, x, y, label.font, style.TEXT)
+
+
+@dataclasses.dataclass(eq=False)
+class AxisText:
+    """A tick label or axis title of the 3-D furniture, placed in display pixels."""
+
+    axis: int
+    title: bool
+    text: str
+    centre: np.ndarray
+    size: np.ndarray  # width, height (pixels)
+    font: int
+    at_end: bool = False  # the first or last tick of its axis (where axes share corners)
+
+
+def _overlap(p: AxisText, q: AxisText, pad=6.0) -> bool:
+    d = np.abs(np.asarray(p.centre) - np.asarray(q.centre))
+    return bool(np.all(d < (np.asarray(p.size) + np.asarray(q.size)) / 2 + pad))
+
+
+def unpiled(labels: list[AxisText]) -> list[AxisText]:
+    """The axis labels without pile-ups: where two labels of different axes overlap (at a
+    corner the axes share), the tick label is dropped (z's before y's before x's, an end tick
+    before an inner one), so "0 0" at a corner becomes one "0"; titles are always kept."""
+    kept = list(labels)
+    # candidates for dropping, in order: z end ticks, y end ticks, x end ticks, then inner ticks
+    ticks_only = [lab for lab in labels if not lab.title]
+    order = sorted(ticks_only, key=lambda lab: (not lab.at_end, -lab.axis))
+    for lab in order:
+        others = [o for o in kept if o is not lab and o.axis != lab.axis]
+        if any(_overlap(lab, o) for o in others):
+            kept.remove(lab)
+    return kept
 
 
 def render_scene_3d(scene: Scene, plotter: pv.Plotter) -> Frame3D:
     """Draw a 3-D scene: axes furniture first, then the layers in order, then the camera."""
-    frame = Frame3D(scene.view, scene.size)
+    frame = Frame3D(covering_view(scene.view, scene.layers), scene.size)
+    if any(getattr(layer, "opacity", 1.0) < 1.0 for layer in scene.layers):
+        enable_peeling(plotter)
     frame.apply(plotter)
     if getattr(scene.view, "axes", True):
         _draw_axes_3d(plotter, frame)

@@ -1,0 +1,142 @@
+"""The 3-D renderer's furniture: limits that cover the data, depth peeling under SSAA, measured
+text, screen-space dashes, corner pile-ups, and flip-book cells that fill with their drawing."""
+
+import numpy as np
+import pytest
+
+from bsviz.figures import load_json
+from bsviz.figures.description import Animation, Markers, Polyline, Scene, View3D
+from bsviz.figures.surfaces import surface_scene_from_config
+from bsviz.render.animate import CELL_PAD, content_box, sheet_image
+from bsviz.render.primitives import make_plotter, screen_text
+from bsviz.render.scene3d import (
+    DASH_PX,
+    AxisText,
+    Frame3D,
+    covering_view,
+    dashes_screen,
+    enable_peeling,
+    project,
+    render_scene_3d,
+    text_extent,
+    unpiled,
+)
+
+
+def test_covering_view_widens_only_the_limits_the_data_pass():
+    """Hovey Table 5.2: P_02 and P_31 at z = −3 under the file's zlim [−2, 6]."""
+    scene = surface_scene_from_config(load_json("hovey_5_2_table_5_2.json"))
+    assert scene.view.zlim == (-2.0, 6.0)
+    view = covering_view(scene.view, scene.layers)
+    assert view.zlim[0] < -3.0 and view.zlim[1] == 6.0
+    assert view.xlim == scene.view.xlim and view.ylim == scene.view.ylim
+    assert view.zticks == scene.view.zticks
+    inside = View3D((0, 8), (0, 8), (-4, 6))
+    assert covering_view(inside, scene.layers) is inside
+
+
+def test_points_below_the_files_floor_are_drawn_not_hidden_by_the_pane():
+    config = load_json("hovey_5_1_table_5_2.json")
+    scene = surface_scene_from_config(config)
+    low = np.array([[0.0, 8.0, -3.0], [6.0, 4.0, -3.0]])
+    scene.layers.append(Markers(low, color="#00ff00", size=16, hollow=False))
+    plotter = make_plotter(scene.size)
+    try:
+        frame = render_scene_3d(scene, plotter)
+        image = plotter.screenshot(return_img=True)
+        pixels = project(plotter, frame.world(low))
+    finally:
+        plotter.close()
+    h = image.shape[0]
+    for x, y in np.rint(pixels).astype(int):
+        r, g, b = image[h - 1 - y, x][:3]
+        assert g > 200 and r < 80 and b < 80, (x, y, image[h - 1 - y, x])
+
+
+def test_depth_peeling_survives_the_ssaa_pass():
+    from vtkmodules.vtkRenderingOpenGL2 import (
+        vtkDualDepthPeelingPass,
+        vtkRenderStepsPass,
+        vtkSequencePass,
+    )
+
+    plotter = make_plotter((200, 200))
+    try:
+        plotter.enable_anti_aliasing("ssaa")
+        enable_peeling(plotter)
+        p = plotter.renderer.GetPass()
+        while not isinstance(p, vtkSequencePass):
+            p = p.GetDelegatePass()
+        passes = p.GetPasses()
+        steps = [passes.GetItemAsObject(i) for i in range(passes.GetNumberOfItems())]
+        steps = [s for s in steps if isinstance(s, vtkRenderStepsPass)]
+        assert steps and all(
+            isinstance(s.GetTranslucentPass(), vtkDualDepthPeelingPass) for s in steps
+        )
+        assert plotter.renderer.GetUseDepthPeeling()
+    finally:
+        plotter.close()
+
+
+@pytest.mark.parametrize("text", ["0", "0.75", "−1", "x"])
+def test_text_extent_is_the_drawn_size(text):
+    import vtkmodules.vtkRenderingFreeType  # noqa: F401
+    from vtkmodules.vtkRenderingCore import vtkTextRenderer
+
+    plotter = make_plotter((300, 200))
+    try:
+        actor = screen_text(plotter, text, 100, 100, 10, "black")
+        bbox = [0, 0, 0, 0]
+        vtkTextRenderer.GetInstance().GetBoundingBox(actor.GetTextProperty(), text, bbox, 72)
+    finally:
+        plotter.close()
+    assert text_extent(text, 10) == (bbox[1] - bbox[0] + 1, bbox[3] - bbox[2] + 1)
+
+
+def test_dashes_keep_their_screen_length_on_a_foreshortened_segment():
+    """A segment nearly along the line of sight: world-length dashes would turn to dots."""
+    view = View3D((0, 1), (0, 1), (0, 1), elevation=30, azimuth=-60)
+    frame = Frame3D(view, (600, 600))
+    plotter = make_plotter((600, 600))
+    try:
+        frame.apply(plotter)
+        a = frame.center - 0.4 * frame.direction
+        b = frame.center + 0.4 * frame.direction + np.array([0.0, 0.0, 0.15])
+        pieces = dashes_screen(np.array([a, b]), plotter)
+        lengths = [
+            np.linalg.norm(np.diff(project(plotter, d), axis=0), axis=1).sum() for d in pieces
+        ]
+    finally:
+        plotter.close()
+    assert len(pieces) >= 2
+    assert np.allclose(lengths[:-1], DASH_PX, atol=0.05)
+    assert lengths[-1] <= DASH_PX + 0.05
+
+
+def _label(axis, x, y, title=False, at_end=True):
+    return AxisText(axis, title, "0", np.array([x, y]), np.array([12.0, 20.0]), 10, at_end)
+
+
+def test_a_corner_pile_up_keeps_one_label_and_every_title():
+    z0, y0 = _label(2, 100, 100), _label(1, 104, 96)
+    inner = _label(1, 300, 100, at_end=False)
+    x_title = _label(0, 300, 110, title=True)  # over the inner y tick
+    kept = unpiled([z0, y0, inner, x_title])
+    assert z0 not in kept and y0 in kept  # z's end tick gives way at the corner
+    assert inner not in kept and x_title in kept  # a title is never dropped
+    apart = [_label(2, 100, 100), _label(1, 140, 100)]
+    assert unpiled(apart) == apart
+
+
+def test_flip_book_cells_are_cropped_to_their_drawing():
+    white = np.full((100, 120, 3), 255, np.uint8)
+    a, b = white.copy(), white.copy()
+    a[40:50, 30:40] = 0
+    b[45:70, 35:90] = 0
+    assert content_box([a, b], pad=5) == (35, 75, 25, 95)
+    scene = Scene(layers=[Polyline(np.zeros((2, 3)))], view=View3D((0, 1), (0, 1), (0, 1)))
+    animation = Animation(frames=[scene, scene], sequence=[0, 1], sheet=[0, 1], sheet_cols=2)
+    animation._images = [a, b]
+    sheet = sheet_image(animation)
+    pad = CELL_PAD  # the drawing spans rows 40–70, columns 30–90 of both frames
+    assert sheet.shape == (30 + 2 * pad + 2 * 6, 2 * (60 + 2 * pad) + 3 * 6, 3)
