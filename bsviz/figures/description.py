@@ -61,7 +61,9 @@ class Series:
     ``index`` picks the basis-function colour and line style (one per N_i, the same in every
     figure); ``color``/``linestyle`` override it. ``marker='.'`` draws the samples as dots (Hovey
     draws piecewise constants so, which shows the half-open ends). ``role`` tells tests what a
-    series is (e.g. ``"basis"``, ``"sum"``, ``"bernstein"``).
+    series is (e.g. ``"basis"``, ``"sum"``, ``"bernstein"``). ``steps`` draws a piecewise
+    constant with a filled dot at the closed (left) end of each piece and a hollow one at the
+    open (right) end, Hovey eq. 1.6's T_i ≤ t < T_{i+1}; ``None``: so when every value is 0 or 1.
     """
 
     x: np.ndarray
@@ -74,6 +76,7 @@ class Series:
     linewidth: float | None = None
     role: str = "basis"
     meta: dict = field(default_factory=dict)
+    steps: bool | None = None
 
 
 @dataclass
@@ -92,8 +95,10 @@ class Panel:
     title: str | None = None
     xscale: str = "linear"
     yscale: str = "linear"
-    knots: list[float] | None = None  # drawn as light vertical lines
+    knots: list[float] | None = None  # hollow circles under the axis, one per repeat
     equal_aspect: bool = False  # one unit is as long in x as in y (geometry, not a graph)
+    minor: float | None = None  # minor grid step on linear axes; None: quarters or automatic
+    legend_inside: bool = False  # the legend inside the axes instead of the legend column
 
 
 @dataclass

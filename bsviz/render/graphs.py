@@ -10,13 +10,23 @@ import matplotlib
 
 matplotlib.use("Agg")
 
+import numpy as np  # noqa: E402
 from matplotlib import rc_context  # noqa: E402
 from matplotlib.backends.backend_agg import FigureCanvasAgg  # noqa: E402
 from matplotlib.figure import Figure  # noqa: E402
 from matplotlib.patches import FancyArrowPatch  # noqa: E402
+from matplotlib.ticker import AutoMinorLocator, FuncFormatter, MultipleLocator  # noqa: E402
+from matplotlib.transforms import ScaledTranslation, blended_transform_factory  # noqa: E402
 
 from bsviz.figures import style  # noqa: E402
 from bsviz.figures.description import Diagram, Graph, Panel, Series  # noqa: E402
+
+ZERO = 1e-12  # |N_i(t)| below this is the zero part outside the support
+MIN_LINEWIDTH = 1.5  # points: 2.1 px at 100 dpi, the thinnest data line of any graph
+KNOT_SIZE, KNOT_STEP = 7.0, 8.0  # knot circles under the axis: size and stacking pitch (pt)
+JUMP_SIZE = 7.5  # the filled and hollow dots at the jumps of a piecewise constant (pt)
+LEGEND_WIDTH = 1.3  # inches per legend column: a fixed column, so plot areas do not jump
+BERNSTEIN_MARKS = 11  # hollow markers per Bernstein overlay curve
 
 
 def _save(fig: Figure, path) -> None:
@@ -24,15 +34,101 @@ def _save(fig: Figure, path) -> None:
     fig.savefig(path, format="png", dpi=style.DPI, metadata={"Software": None})
 
 
-def _draw_series(ax, s: Series) -> None:
+def tick_label(v: float, _pos=None) -> str:
+    """Tick text as the documents print it: 0, 0.5, 1 (not 0.0, 1.0), with a true minus."""
+    text = f"{v:g}" if abs(v) >= 1e-12 else "0"
+    return text.replace("-", "\u2212")
+
+
+def support_only(y: np.ndarray) -> np.ndarray:
+    """``y`` with NaN where it is zero and so are both neighbours: a basis function drawn over
+    its support only (it still reaches the axis at the support's ends), so the zero parts of
+    many functions do not pile up into a band along y = 0."""
+    y = np.asarray(y, dtype=float)
+    nonzero = np.abs(y) > ZERO
+    keep = nonzero.copy()
+    keep[1:] |= nonzero[:-1]
+    keep[:-1] |= nonzero[1:]
+    return np.where(keep, y, np.nan)
+
+
+def is_steps(s: Series) -> bool:
+    """A piecewise constant to be drawn with its jumps: ``s.steps``, or every value 0 or 1."""
+    if s.steps is not None:
+        return s.steps
+    if s.role in ("sum", "bernstein") or (s.marker not in (None, ".")):
+        return False
+    y = np.asarray(s.y, dtype=float)
+    finite = y[np.isfinite(y)]
+    return len(finite) > 1 and bool(np.all((finite == 0) | (finite == 1)))
+
+
+def step_runs(x, y):
+    """The pieces of a piecewise constant: (start, stop, value) index ranges [start, stop)."""
+    y = np.asarray(y, dtype=float)
+    runs, a = [], None
+    for j in range(len(y) + 1):
+        end = j == len(y) or not np.isfinite(y[j]) or (a is not None and y[j] != y[a])
+        if a is not None and end:
+            runs.append((a, j, float(y[a])))
+            a = None
+        if j < len(y) and np.isfinite(y[j]) and a is None:
+            a = j
+    return runs
+
+
+def _draw_steps(ax, s: Series, color, ls, lw, zeros: bool, dot: float = JUMP_SIZE) -> None:
+    """Hovey eq. 1.6: each piece closed at its left end (filled dot), open at its right end
+    (hollow dot at the jump); the last piece closed where it reaches the end of the data."""
+    x, y = np.asarray(s.x, dtype=float), np.asarray(s.y, dtype=float)
+    labelled = False
+    filled, hollow = [], []
+    for a, b, v in step_runs(x, y):
+        if v == 0 and not zeros:
+            continue
+        x_end = x[b] if b < len(x) else x[b - 1]
+        label = None if labelled else s.label
+        labelled = True
+        if s.marker == ".":  # Hovey's sampled dots
+            ax.plot(x[a:b], y[a:b], ls="none", marker=".", ms=4, color=color, label=label)
+        else:
+            ax.plot([x[a], x_end], [v, v], ls=ls, lw=lw, color=color, label=label)
+        if a > 0 or v != 0:
+            filled.append((x[a], v))
+        if b < len(x):
+            hollow.append((x[b], v))
+        elif v != 0:
+            filled.append((x[b - 1], v))
+    common = {"ls": "none", "marker": "o", "ms": dot, "mew": 1.6, "color": color, "clip_on": False}
+    if filled:
+        ax.plot(*np.transpose(filled), mfc=color, zorder=4, **common)
+    if hollow:
+        ax.plot(*np.transpose(hollow), mfc="white", zorder=4, **common)
+
+
+def _draw_series(ax, s: Series, many: bool, k: int = 0) -> None:
     color = s.color or (style.basis_color(s.index) if s.index is not None else style.CURVE)
+    lw = max(s.linewidth or style.LINEWIDTH, MIN_LINEWIDTH)
+    ls = s.linestyle or (style.basis_linestyle(s.index) if s.index is not None else "-")
+    if s.role == "bernstein":  # sparse hollow markers: both curves visibly present, coinciding
+        n = len(s.x)
+        step = max(n // (BERNSTEIN_MARKS - 1), 1)
+        ax.plot(
+            s.x, s.y, ls="none", marker="o", ms=7, mfc="none", mew=1.4, color=style.TEXT,
+            markevery=slice((k * step // 3) % step, None, step), label=s.label, zorder=3,
+        )  # fmt: skip
+        return
+    if is_steps(s):
+        _draw_steps(ax, s, color, s.linestyle or "-", lw, zeros=not many)
+        return
+    y = support_only(s.y) if many and s.index is not None and s.role == "basis" else s.y
     if s.marker:
         hollow = s.marker == "o"  # hollow circles, like the control points of the scenes
         ax.plot(
             s.x,
-            s.y,
+            y,
             linestyle=s.linestyle or "none",
-            lw=s.linewidth or style.LINEWIDTH,
+            lw=lw,
             marker=s.marker,
             markersize=7 if hollow else 4,
             markerfacecolor="none" if hollow else color,
@@ -41,18 +137,49 @@ def _draw_series(ax, s: Series) -> None:
             label=s.label,
         )
         return
-    ls = s.linestyle or (style.basis_linestyle(s.index) if s.index is not None else "-")
-    ax.plot(s.x, s.y, linestyle=ls, color=color, lw=s.linewidth or style.LINEWIDTH, label=s.label)
+    ax.plot(s.x, y, linestyle=ls, color=color, lw=lw, label=s.label)
 
 
-def _draw_panel(ax, panel: Panel) -> None:
+def knot_rows(knots) -> list[np.ndarray]:
+    """The knot values drawn in each row under the axis: row r holds every knot of
+    multiplicity > r, so a knot repeated r times shows r stacked circles."""
+    values, counts = np.unique(np.round(np.asarray(knots, dtype=float), 12), return_counts=True)
+    return [values[counts > r] for r in range(int(counts.max()))] if len(values) else []
+
+
+def _draw_knots(ax, knots) -> int:
+    """Knots as dark-cyan hollow circles just under the x axis, stacked one per repeat; returns
+    the number of rows (the tick labels move down by as many pitches)."""
+    rows = knot_rows(knots)
+    base = blended_transform_factory(ax.transData, ax.transAxes)
+    for r, xs in enumerate(rows):
+        down = (KNOT_SIZE / 2 + 2.0 + r * KNOT_STEP) / 72
+        shift = ScaledTranslation(0, -down, ax.figure.dpi_scale_trans)
+        ax.plot(
+            xs, np.zeros(len(xs)), transform=base + shift, ls="none", marker="o", ms=KNOT_SIZE,
+            mfc="white", mec=style.KNOT, mew=1.6, clip_on=False, zorder=6,
+        )  # fmt: skip
+    return len(rows)
+
+
+def _minor_locator(panel: Panel, ticks, lim):
+    """Quarters where the major ticks fall on quarters at most a unit apart (Hovey's grid, so ½
+    and ¾ lie on grid lines), else matplotlib's automatic minors; ``panel.minor`` overrides."""
+    if panel.minor:
+        return MultipleLocator(panel.minor)
+    if ticks is not None and len(ticks) > 1:
+        q = np.sort(np.asarray(ticks, dtype=float)) * 4
+        if np.allclose(q, np.round(q)) and np.diff(q).min() <= 4 and q[-1] - q[0] <= 64:
+            return MultipleLocator(0.25)
+    return AutoMinorLocator()
+
+
+def _draw_panel(ax, panel: Panel, show_x: bool = True) -> None:
     ax.set_xscale(panel.xscale)
     ax.set_yscale(panel.yscale)
-    if panel.knots is not None:
-        for k in sorted(set(panel.knots)):
-            ax.axvline(k, color="#b0b0b0", lw=0.8, zorder=0)
-    for s in panel.series:
-        _draw_series(ax, s)
+    many = sum(1 for s in panel.series if s.role == "basis" and s.index is not None) > 1
+    for k, s in enumerate(panel.series):
+        _draw_series(ax, s, many, k)
     if panel.xlim:
         ax.set_xlim(*panel.xlim)
     if panel.ylim:
@@ -61,36 +188,102 @@ def _draw_panel(ax, panel: Panel) -> None:
         ax.set_xticks(panel.xticks)
     if panel.yticks is not None:
         ax.set_yticks(panel.yticks)
-    ax.set_xlabel(panel.xlabel)
+    ax.set_xlabel(panel.xlabel if show_x else "")
     ax.set_ylabel(panel.ylabel)
     if panel.title:
         ax.set_title(panel.title)
     if panel.equal_aspect:
         ax.set_aspect("equal", adjustable="box")
-    ax.minorticks_on() if panel.xscale == "linear" else None
+    if panel.xscale == "linear":
+        ax.xaxis.set_minor_locator(_minor_locator(panel, panel.xticks, ax.get_xlim()))
+        ax.xaxis.set_major_formatter(FuncFormatter(tick_label))
+    if panel.yscale == "linear":
+        ax.yaxis.set_minor_locator(_minor_locator(panel, panel.yticks, ax.get_ylim()))
+        ax.yaxis.set_major_formatter(FuncFormatter(tick_label))
     ax.grid(True, which="major", linestyle="-", color=style.GRID, lw=0.8)
     ax.grid(True, which="minor", linestyle=":", color=style.GRID, lw=0.6)
-    if panel.legend:
-        ax.legend(
-            loc="upper left",
-            bbox_to_anchor=(1.01, 1.0),
-            ncols=panel.legend_columns,
-            frameon=True,
-            borderaxespad=0.0,
-        )
+    ax.set_axisbelow(True)
+    if panel.knots is not None and len(panel.knots):
+        rows = _draw_knots(ax, panel.knots)
+        ax.tick_params(axis="x", which="both", direction="in")
+        ax.tick_params(axis="x", pad=3.0 + rows * KNOT_STEP)
+    if not show_x:
+        ax.tick_params(axis="x", which="both", labelbottom=False)
+
+
+def _shares_x(graph: Graph) -> bool:
+    """Stacked panels over the same x axis show its ticks and label once, at the bottom."""
+    panels = graph.panels
+    if graph.cols != 1 or len(panels) < 2:
+        return False
+    first = panels[0]
+    return all(
+        (p.xlim, p.xticks, p.xlabel, p.xscale)
+        == (first.xlim, first.xticks, first.xlabel, first.xscale)
+        and p.xlim is not None
+        for p in panels
+    )
+
+
+def _legend(target, ax, panel: Panel, inside: bool):
+    handles, labels = ax.get_legend_handles_labels()
+    if not labels:
+        return None
+    if inside:
+        return ax.legend(handles, labels, loc="best", ncols=panel.legend_columns, frameon=True)
+    return target.legend(
+        handles, labels, loc="upper left", bbox_to_anchor=(0.0, 1.0), ncols=panel.legend_columns,
+        frameon=True, borderaxespad=0.0,
+    )  # fmt: skip
 
 
 def render_graph(graph: Graph, path) -> None:
-    """Draw ``graph`` into the PNG file ``path``."""
+    """Draw ``graph`` into the PNG file ``path`` (see :func:`graph_figure`)."""
     with rc_context(style.MPL_RC):
-        size = graph.size or (style.GRAPH_WIDTH, style.PANEL_HEIGHT * graph.rows + 0.4)
-        fig = Figure(figsize=size, layout="constrained")
-        axes = fig.subplots(graph.rows, graph.cols, squeeze=False)
-        for ax, panel in zip(axes.ravel(), graph.panels, strict=False):
-            _draw_panel(ax, panel)
-        for ax in axes.ravel()[len(graph.panels) :]:
-            ax.set_visible(False)
-        _save(fig, path)
+        _save(graph_figure(graph), path)
+
+
+def graph_figure(graph: Graph) -> Figure:
+    """The matplotlib figure of ``graph`` (call inside ``rc_context(style.MPL_RC)``).
+
+    Legends of a single column of panels sit in a fixed-width column on the right (one
+    ``LEGEND_WIDTH`` per legend column), so graphs of one size have plot areas of one size; a
+    legend repeated on stacked panels is shown once. Side-by-side panels, equal-aspect panels
+    and ``legend_inside`` panels keep their legend inside the axes.
+    """
+    size = graph.size or (style.GRAPH_WIDTH, style.PANEL_HEIGHT * graph.rows + 0.4)
+    fig = Figure(figsize=size, layout="constrained")
+    shared = _shares_x(graph)
+    outside = [p.legend and not p.legend_inside and not p.equal_aspect for p in graph.panels]
+    column = graph.cols == 1 and any(outside)
+    if column:
+        ncols = max(p.legend_columns for p, o in zip(graph.panels, outside, strict=True) if o)
+        width = LEGEND_WIDTH * ncols
+        gs = fig.add_gridspec(graph.rows, 2, width_ratios=[size[0] - width, width])
+        axes, legend_axes = [], []
+        for r in range(graph.rows):
+            share = axes[0] if shared and axes else None
+            axes.append(fig.add_subplot(gs[r, 0], sharex=share))
+            legend_axes.append(fig.add_subplot(gs[r, 1]))
+            legend_axes[-1].set_axis_off()
+    else:
+        grid = fig.subplots(graph.rows, graph.cols, squeeze=False, sharex=shared)
+        axes, legend_axes = list(grid.ravel()), [None] * (graph.rows * graph.cols)
+    shown = []
+    last = len(graph.panels) - 1
+    for k, (ax, panel) in enumerate(zip(axes, graph.panels, strict=False)):
+        _draw_panel(ax, panel, show_x=not shared or k == last)
+        if not panel.legend:
+            continue
+        inside = not (column and outside[k])
+        labels = ax.get_legend_handles_labels()[1]
+        if not inside and labels in shown:
+            continue  # the same legend as a panel above: shown once
+        shown.append(labels)
+        _legend(legend_axes[k] if not inside else None, ax, panel, inside)
+    for ax in axes[len(graph.panels) :]:
+        ax.set_visible(False)
+    return fig
 
 
 # -- recursion diagrams -------------------------------------------------------------------------
@@ -99,7 +292,7 @@ def render_graph(graph: Graph, path) -> None:
 LABEL_DY = 0.55  # label centre above the cell centre
 GRAPH_W, GRAPH_H = 1.3, 0.72  # the cell's graph
 GRAPH_TOP = 0.28  # graph top above the cell centre
-TICKS_BELOW = 0.2  # room taken by the graph's tick labels
+TICKS_BELOW = 0.3  # room taken by the graph's tick labels
 HEADER_W = 1.15  # width of each header column
 
 
@@ -165,13 +358,19 @@ def render_diagram(diagram: Diagram, path) -> None:
                 continue
             gx, gy = cx - GRAPH_W / 2, cy + GRAPH_TOP - GRAPH_H
             inset = fig.add_axes((gx / width, gy / height, GRAPH_W / width, GRAPH_H / height))
-            inset.plot(diagram.x, node.curve, color=style.basis_color(node.index or 0), lw=1.6)
+            color = style.basis_color(node.index or 0)
+            curve = Series(diagram.x, node.curve, index=node.index)
+            if node.degree == 0 and is_steps(curve):  # no riser: the jump as ● and ○
+                _draw_steps(inset, curve, color, "-", style.LINEWIDTH, zeros=True, dot=5.5)
+            else:
+                inset.plot(diagram.x, node.curve, color=color, lw=style.LINEWIDTH)
             inset.set_ylim(-0.1, 1.15)
             inset.set_xlim(diagram.x[0], diagram.x[-1])
             if diagram.knots is not None:
                 inset.set_xticks(sorted(set(diagram.knots)))
             inset.set_yticks([0, 1])
-            inset.tick_params(labelsize=8, length=2, pad=1)
+            # tick text as large as the graphs' tick labels (legible when projected)
+            inset.tick_params(labelsize=style.MPL_RC["xtick.labelsize"], length=2, pad=1)
             inset.grid(True, lw=0.4)
             for spine in inset.spines.values():
                 spine.set_color("#909090")

@@ -1,0 +1,106 @@
+"""The graph renderer: supports, jumps (Hovey eq. 1.6), knots with multiplicity, quarter grid,
+shared x axes, the fixed legend column, tick text."""
+
+import numpy as np
+from matplotlib import rc_context
+from matplotlib.ticker import MultipleLocator
+
+from bsviz.figures import style
+from bsviz.figures.description import Graph, Panel, Series
+from bsviz.geometry.basis import basis_functions
+from bsviz.render.graphs import (
+    graph_figure,
+    is_steps,
+    knot_rows,
+    step_runs,
+    support_only,
+    tick_label,
+)
+
+
+def test_support_only_keeps_the_support_and_its_end_zeros():
+    y = np.array([0, 0, 0, 0.5, 1, 0.5, 0, 0, 0.0])
+    masked = support_only(y)
+    assert np.array_equal(np.isnan(masked), [1, 1, 0, 0, 0, 0, 0, 1, 1])
+    assert np.array_equal(masked[2:7], y[2:7])
+
+
+def test_degree_zero_pieces_are_half_open():
+    """N_1^0 on T = {0,…,3}: 0 on [0,1), 1 on [1,2), 0 on [2,3] (eq. 1.6)."""
+    knots = [0, 1, 2, 3]
+    t = np.linspace(0, 3, 13)
+    y = basis_functions(knots, 0, t)[:, 1]
+    assert is_steps(Series(t, y))
+    assert not is_steps(Series(t, np.sin(t)))
+    assert not is_steps(Series(t, y, role="sum"))
+    runs = step_runs(t, y)
+    assert [(t[a], v) for a, b, v in runs] == [(0.0, 0.0), (1.0, 1.0), (2.0, 0.0)]
+    assert [b for a, b, v in runs] == [4, 8, 13]  # t[4] = 1 and t[8] = 2 start the next piece
+
+
+def test_jumps_are_drawn_filled_at_the_left_and_hollow_at_the_right():
+    t = np.linspace(0, 3, 13)
+    y = basis_functions([0, 1, 2, 3], 0, t)[:, 1]
+    with rc_context(style.MPL_RC):
+        fig = graph_figure(Graph([Panel([Series(t, y, index=1, marker=".")])]))
+    ax = fig.axes[0]
+    dots = [line for line in ax.lines if line.get_marker() == "o"]
+    filled = {tuple(p) for d in dots if d.get_markerfacecolor() != "white" for p in d.get_xydata()}
+    hollow = {tuple(p) for d in dots if d.get_markerfacecolor() == "white" for p in d.get_xydata()}
+    assert filled == {(1.0, 1.0), (2.0, 0.0)}
+    assert hollow == {(1.0, 0.0), (2.0, 1.0)}
+
+
+def test_knot_rows_stack_one_circle_per_repeat():
+    rows = knot_rows([0, 0, 0, 1, 2, 2, 3, 3, 3])
+    assert [list(r) for r in rows] == [[0, 1, 2, 3], [0, 2, 3], [0, 3]]
+
+
+def test_knots_are_drawn_as_circles_above_the_grid():
+    t = np.linspace(0, 2, 21)
+    knots = [0, 0, 1, 2, 2]
+    panel = Panel([Series(t, t / 2, index=0)], knots=knots, xticks=[0, 1, 2])
+    with rc_context(style.MPL_RC):
+        fig = graph_figure(Graph([panel]))
+    ax = fig.axes[0]
+    circles = [line for line in ax.lines if line.get_markeredgecolor() == style.KNOT]
+    assert sum(len(c.get_xdata()) for c in circles) == len(knots)
+    assert all(not c.get_clip_on() and c.get_zorder() > 2 for c in circles)
+    assert ax.get_axisbelow() is True  # the grid under everything
+
+
+def test_quarter_minor_grid_on_quarter_ticks():
+    t = np.linspace(0, 4, 9)
+    with rc_context(style.MPL_RC):
+        fig = graph_figure(Graph([Panel([Series(t, t)], xticks=[0, 1, 2, 3, 4], yticks=[0, 1])]))
+    ax = fig.axes[0]
+    assert isinstance(ax.xaxis.get_minor_locator(), MultipleLocator)
+    minors = ax.yaxis.get_minor_locator().tick_values(0, 1)
+    assert np.allclose(minors[(minors >= 0) & (minors <= 1)], [0, 0.25, 0.5, 0.75, 1])
+
+
+def test_stacked_panels_share_x_and_legends_keep_one_plot_width():
+    t = np.linspace(0, 1, 5)
+
+    def panel(label):
+        return Panel([Series(t, t, label=label, index=0)], xlim=(0, 1), legend=True)
+
+    with rc_context(style.MPL_RC):
+        stacked = graph_figure(Graph([panel("a"), panel("b")], rows=2))
+        short = graph_figure(Graph([panel("$N_0$")], size=(10, 4)))
+        longer = graph_figure(Graph([panel("$N_{10}^{4}$")], size=(10, 4)))
+    top, bottom = stacked.axes[0], stacked.axes[2]
+    assert top.get_shared_x_axes().joined(top, bottom)
+    assert not any(label.get_visible() for label in top.get_xticklabels())
+
+    def plot_width(fig):
+        from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+        FigureCanvasAgg(fig).draw()
+        return fig.axes[0].get_window_extent().width
+
+    assert abs(plot_width(short) - plot_width(longer)) < 1.0
+
+
+def test_tick_text_is_as_printed():
+    assert [tick_label(v) for v in (0.0, 1.0, 0.5, -0.25, 1e-17)] == ["0", "1", "0.5", "−0.25", "0"]
