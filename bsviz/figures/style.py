@@ -7,20 +7,35 @@ Sizes, fonts and anti-aliasing are fixed so that image baselines stay valid.
 
 from __future__ import annotations
 
-# matplotlib's tab10, the palette of Hovey's own plots, indexed by basis function i.
+# One colour per basis function i, readable on a projector: N_0…N_4 keep tab10's blue, orange,
+# green, red and purple (Hovey's own plots); tab10's washed-out members (light pink #e377c2, grey
+# #7f7f7f, olive #bcbd22, cyan #17becf) and its near-black brown #8c564b are replaced by
+# saturated colours of CIELAB lightness 30–70. Colours of similar hue sit at indices of different
+# line style (i mod 3), so colour plus dash tells any two apart; 16 entries, prime to the three
+# line styles, so N_i and N_{i+16} differ too.
 BASIS_COLORS = [
-    "#1f77b4",
-    "#ff7f0e",
-    "#2ca02c",
-    "#d62728",
-    "#9467bd",
-    "#8c564b",
-    "#e377c2",
-    "#7f7f7f",
-    "#bcbd22",
-    "#17becf",
+    "#1f77b4",  # 0 blue
+    "#ff7f0e",  # 1 orange
+    "#2ca02c",  # 2 green
+    "#d62728",  # 3 red
+    "#9467bd",  # 4 purple
+    "#a0522d",  # 5 sienna
+    "#e7298a",  # 6 magenta
+    "#00897b",  # 7 teal
+    "#b8860b",  # 8 dark goldenrod
+    "#6b8e23",  # 9 olive drab
+    "#a52a2a",  # 10 brown-red
+    "#3f51b5",  # 11 indigo
+    "#795548",  # 12 umber
+    "#827717",  # 13 dark olive
+    "#00838f",  # 14 dark cyan
+    "#7b1fa2",  # 15 violet
 ]
 BASIS_LINESTYLES = ["-", "--", "-."]
+
+# A sequential palette for figures where the degree p varies and the index does not (Hovey
+# Fig. 1.10): one hue (N_0's blue), darker with rising degree, so colour never claims an index.
+DEGREE_COLORS = ["#9ecae1", "#6baed6", "#3182bd", "#08519c", "#08306b"]
 
 CURVE = "navy"
 CONTROL = "red"
@@ -30,6 +45,9 @@ GRID = "#d0d0d0"
 TEXT = "#202020"
 # Construction levels (de Casteljau, Böhm, de Boor): one colour per step level in every figure.
 LEVEL_COLORS = ["#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b"]
+# The result of a construction (its new or Bézier polygon, the piece it produces): one colour in
+# every figure, far from every level colour, the control red and the curve navy.
+RESULT = "#ff1493"  # deep pink: ΔE(CIELAB) ≥ 54 from every level colour, red and navy
 
 DPI = 100
 GRAPH_WIDTH = 10.0  # inches: every graph is 1000 px wide
@@ -71,5 +89,10 @@ def basis_color(i: int) -> str:
 
 
 def basis_linestyle(i: int) -> str:
-    """The line style of N_i (period 3, prime to the palette's 10, so N_i and N_{i+10} differ)."""
+    """The line style of N_i (period 3, prime to the palette's 16, so N_i and N_{i+16} differ)."""
     return BASIS_LINESTYLES[i % len(BASIS_LINESTYLES)]
+
+
+def degree_color(p: int) -> str:
+    """The colour of degree p where the degree varies (Hovey Fig. 1.10)."""
+    return DEGREE_COLORS[min(p, len(DEGREE_COLORS) - 1)]
