@@ -104,3 +104,13 @@ def test_stacked_panels_share_x_and_legends_keep_one_plot_width():
 
 def test_tick_text_is_as_printed():
     assert [tick_label(v) for v in (0.0, 1.0, 0.5, -0.25, 1e-17)] == ["0", "1", "0.5", "−0.25", "0"]
+
+
+def test_a_row_of_knot_labels_takes_less_than_a_row_pitch():
+    from bsviz.figures.description import Node
+    from bsviz.render.graphs import KNOT_ROW_PITCH, row_offsets
+
+    nodes = [Node(0, 0, "T_i"), Node(1, 0, "T_i+1"), Node(0, 1, "N", degree=0, index=0)]
+    nodes += [Node(0, 2, "N", degree=1, index=0), Node(1, 1, "T", degree=None)]
+    down = row_offsets(nodes, 1.9)
+    assert down == {0: 0.0, 1: KNOT_ROW_PITCH, 2: KNOT_ROW_PITCH + 1.9}

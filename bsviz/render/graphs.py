@@ -296,6 +296,22 @@ TICKS_BELOW = 0.3  # room taken by the graph's tick labels
 HEADER_W = 1.15  # width of each header column
 
 
+KNOT_ROW_PITCH = 1.1  # inches below a row of knot labels only (it has no graphs)
+HEADER_DY = 0.5  # a column header above its first value
+
+
+def row_offsets(nodes, row_pitch: float) -> dict:
+    """Inches from the top row down to each row of a diagram: ``row_pitch`` per row, except
+    below a row holding only knot labels (no graphs), which takes ``KNOT_ROW_PITCH``."""
+    rows = sorted({n.row for n in nodes})
+    knot_only = {r for r in rows if all(n.degree is None for n in nodes if n.row == r)}
+    down = {rows[0]: 0.0}
+    for a, b in zip(rows[:-1], rows[1:], strict=True):
+        pitch = min(row_pitch, KNOT_ROW_PITCH) if a in knot_only else row_pitch
+        down[b] = down[a] + (b - a) * pitch
+    return down
+
+
 def _coef_box() -> dict:
     return {"boxstyle": "square,pad=0.25", "fc": "white", "ec": "#707070", "lw": 0.8}
 
@@ -309,10 +325,14 @@ def render_diagram(diagram: Diagram, path) -> None:
     top = 0.35 + (0.95 if diagram.banner else 0.0) + LABEL_DY + 0.25
     width = left + (max(cols) - min(cols)) * cp + GRAPH_W / 2 + 0.5
     bottom_pad = GRAPH_H - GRAPH_TOP + TICKS_BELOW + 0.3
-    height = top + (max(rows) - min(rows)) * rp + bottom_pad
+    down = row_offsets(diagram.nodes, rp)
+    height = top + max(down.values()) + bottom_pad
+
+    def row_y(row):
+        return height - top - down[row]
 
     def centre(node):
-        return left + (node.col - min(cols)) * cp, height - top - (node.row - min(rows)) * rp
+        return left + (node.col - min(cols)) * cp, row_y(node.row)
 
     with rc_context(style.MPL_RC):
         fig = Figure(figsize=(width, height))
@@ -334,11 +354,12 @@ def render_diagram(diagram: Diagram, path) -> None:
             )
         for h, (header, values) in enumerate(diagram.columns):
             hx = 0.3 + HEADER_W * (h + 0.5)
-            y_head = height - top + LABEL_DY
+            # the header directly above its first value (Hovey's Fig. 1.6), not at the top row
+            y_head = row_y(min(values, default=min(rows))) + LABEL_DY + HEADER_DY
             ax.text(hx, y_head, header, ha="center", va="center", fontsize=fs + 1)
-            ax.plot([hx - 0.45, hx + 0.45], [y_head - 0.2] * 2, color=style.TEXT, lw=1.0)
+            ax.plot([hx - 0.45, hx + 0.45], [y_head - 0.2] * 2, color=style.TEXT, lw=1.5)
             for row, v in values.items():
-                y = height - top - (row - min(rows)) * rp + LABEL_DY
+                y = row_y(row) + LABEL_DY
                 ax.text(hx, y, v, ha="center", va="center", fontsize=fs + 2)
 
         for node in diagram.nodes:
