@@ -140,3 +140,28 @@ def test_flip_book_cells_are_cropped_to_their_drawing():
     sheet = sheet_image(animation)
     pad = CELL_PAD  # the drawing spans rows 40–70, columns 30–90 of both frames
     assert sheet.shape == (30 + 2 * pad + 2 * 6, 2 * (60 + 2 * pad) + 3 * 6, 3)
+
+
+def test_the_box_and_its_axis_texts_fill_the_image_within_the_margin():
+    from bsviz.render.scene3d import FIT_MARGIN, content_box
+
+    view = View3D(
+        (0, 3), (0, 1), (0, 1), xticks=[0, 1, 2, 3], yticks=[0, 1], zticks=[0, 1],
+        box_aspect=(2.5, 1, 1),
+    )  # fmt: skip
+    scene = Scene(layers=[Markers(np.array([[1.0, 0.5, 0.5]]))], view=view, size=(1000, 820))
+    plotter = make_plotter(scene.size)
+    try:
+        frame = render_scene_3d(scene, plotter)
+        x0, y0, x1, y1 = content_box(plotter, frame, axes=True)
+    finally:
+        plotter.close()
+    w, h = scene.size
+    assert x0 >= FIT_MARGIN - 1 and y0 >= FIT_MARGIN - 1
+    assert x1 <= w - FIT_MARGIN + 1 and y1 <= h - FIT_MARGIN + 1
+    # filled: the content reaches the margins on two opposite sides
+    assert (
+        min(x0, w - x1) < FIT_MARGIN + 2
+        and max(x0, w - x1) < FIT_MARGIN + 2
+        or (min(y0, h - y1) < FIT_MARGIN + 2 and max(y0, h - y1) < FIT_MARGIN + 2)
+    )

@@ -67,6 +67,10 @@ EVAL_RADIUS, EVAL_RIM = 3.2, 1.4  # evaluation points: dot radius and white rim 
 DENSE_EVAL = (2.3, 1.0)  # the same on grids of more than 5 × 5 points
 EVAL_COLOR = "#0b0b3b"
 PEELS = 8  # depth peeling layers for translucent patches
+FIT_MARGIN = 14.0  # pixels kept free around the fitted box and its axis texts
+TITLE_BAND = 56.0  # pixels above the fitted content for a scene title
+MAX_FIT = 1.6  # the fit magnifies (or shrinks) the matplotlib-like framing at most this much
+FIT_PASSES = 3  # texts keep their pixel size, so the fit converges in a few passes
 
 
 def _layer_points(layer) -> np.ndarray | None:
@@ -157,7 +161,9 @@ class Frame3D:
         el, az = np.radians(view.elevation), np.radians(view.azimuth)
         self.direction = np.array([np.cos(el) * np.cos(az), np.cos(el) * np.sin(az), np.sin(el)])
         self.distance = DISTANCE / view.zoom
-        self.position = self.center + self.distance * self.direction
+        self.target = self.center.copy()  # the focal point (moved by fit)
+        self.position = self.target + self.distance * self.direction
+        self.view_angle = VIEW_ANGLE
         up = np.array([0.0, 0.0, 1.0])
         if abs(self.direction[2]) > 0.999:  # looking straight down: matplotlib keeps +y up
             up = np.array([-np.cos(az), -np.sin(az), 0.0])
@@ -178,7 +184,24 @@ class Frame3D:
         if self.view.parallel:
             return np.full(len(P), self.window / self.size[1])
         depth = (self.position - P) @ self.direction
-        return 2 * depth * np.tan(np.radians(VIEW_ANGLE) / 2) / self.size[1]
+        return 2 * depth * np.tan(np.radians(self.view_angle) / 2) / self.size[1]
+
+    def refit(self, shift_px, scale: float) -> None:
+        """Pan the camera so the pixel offset ``shift_px`` from the image centre moves to the
+        centre, then magnify by ``scale`` (a narrower view angle, or a smaller parallel scale)."""
+        forward = -self.direction
+        right = np.cross(forward, self.up)
+        right = right / np.linalg.norm(right)
+        screen_up = np.cross(right, forward)
+        per_px = self.window / self.size[1]
+        self.target = self.target + per_px * (shift_px[0] * right + shift_px[1] * screen_up)
+        self.position = self.target + self.distance * self.direction
+        self.window = self.window / scale
+        if self.view.parallel:
+            self.parallel_scale = self.parallel_scale / scale
+        else:
+            half = np.tan(np.radians(self.view_angle) / 2) / scale
+            self.view_angle = float(np.degrees(2 * np.arctan(half)))
 
     def toward_camera(self, world_points, amount: float) -> np.ndarray:
         """Points moved ``amount`` (world units) along their rays toward the camera.
@@ -193,9 +216,9 @@ class Frame3D:
         return P + amount * ray / np.linalg.norm(ray, axis=1, keepdims=True)
 
     def apply(self, plotter) -> None:
-        plotter.camera_position = [tuple(self.position), tuple(self.center), tuple(self.up)]
+        plotter.camera_position = [tuple(self.position), tuple(self.target), tuple(self.up)]
         cam = plotter.camera
-        cam.view_angle = VIEW_ANGLE
+        cam.view_angle = self.view_angle
         if self.view.parallel:
             cam.parallel_projection = True
             cam.parallel_scale = self.parallel_scale
@@ -344,7 +367,7 @@ def _axis_ticks(view: View3D):
     )
 
 
-def _draw_axes_3d(plotter, frame: Frame3D) -> None:
+def _draw_axes_3d(plotter, frame: Frame3D, draw: bool = True) -> list:
     """matplotlib's 3-D furniture: back panes, grid lines, front edges with ticks and labels."""
     view, d, B = frame.view, frame.direction, frame.box
     ticks = _axis_ticks(view)
@@ -373,11 +396,14 @@ def _draw_axes_3d(plotter, frame: Frame3D) -> None:
                 seg[:, other] = [0, B[other]]
                 grid.append(seg)
     faces = np.concatenate([[4, 4 * k, 4 * k + 1, 4 * k + 2, 4 * k + 3] for k in range(3)])
-    plotter.add_mesh(pv.PolyData(np.concatenate(panes), faces=faces), color=PANE, lighting=False)
-    edges = [np.vstack([c, c[:1]]) for c in panes]
-    plotter.add_mesh(lines_mesh(edges), color=PANE_EDGE, line_width=1, lighting=False)
-    if grid:
-        plotter.add_mesh(lines_mesh(grid), color=GRID_3D, line_width=1, lighting=False)
+    if draw:
+        plotter.add_mesh(
+            pv.PolyData(np.concatenate(panes), faces=faces), color=PANE, lighting=False
+        )
+        edges = [np.vstack([c, c[:1]]) for c in panes]
+        plotter.add_mesh(lines_mesh(edges), color=PANE_EDGE, line_width=1, lighting=False)
+        if grid:
+            plotter.add_mesh(lines_mesh(grid), color=GRID_3D, line_width=1, lighting=False)
 
     frame.apply(plotter)
     center_px = project(plotter, frame.center)[0]
@@ -433,13 +459,17 @@ def _draw_axes_3d(plotter, frame: Frame3D) -> None:
         half = abs(out[0]) * size[0] / 2 + abs(out[1]) * size[1] / 2
         centre = mid_px + (reach + TITLE_GAP + half) * out
         labels.append(AxisText(k, True, names[k], centre, size, TITLE_FONT))
+    kept = unpiled(labels)
+    if not draw:
+        return kept
     if axis_lines:
         plotter.add_mesh(lines_mesh(axis_lines), color=AXIS, line_width=1.2, lighting=False)
     if tick_marks:
         plotter.add_mesh(lines_mesh(tick_marks), color=AXIS, line_width=1.2, lighting=False)
-    for label in unpiled(labels):
+    for label in kept:
         x, y = label.centre
         screen_text(plotter, label.text, x, y, label.font, style.TEXT)
+    return kept
 
 
 @dataclasses.dataclass(eq=False)
@@ -475,13 +505,47 @@ def unpiled(labels: list[AxisText]) -> list[AxisText]:
     return kept
 
 
+def content_box(plotter, frame: Frame3D, axes: bool) -> np.ndarray:
+    """(x0, y0, x1, y1) display pixels of the box's corners and the axis texts."""
+    B = frame.box
+    corners = np.array(
+        [[i * B[0], j * B[1], k * B[2]] for i in (0, 1) for j in (0, 1) for k in (0, 1)]
+    )
+    px = project(plotter, corners)
+    lo, hi = px.min(axis=0), px.max(axis=0)
+    if axes:
+        for label in _draw_axes_3d(plotter, frame, draw=False):
+            half = np.asarray(label.size) / 2
+            lo = np.minimum(lo, np.asarray(label.centre) - half)
+            hi = np.maximum(hi, np.asarray(label.centre) + half)
+    return np.concatenate([lo, hi])
+
+
+def fit_frame(plotter, frame: Frame3D, axes: bool, title: bool) -> None:
+    """Centre the box and its axis texts in the image and magnify them to fill it, leaving
+    ``FIT_MARGIN`` pixels (and the title's band): the camera stays explicit, computed from the
+    view's limits (not from the data, and never by VTK's reset_camera), so a live view does
+    not jump while a point is dragged inside the box."""
+    w, h = frame.size
+    top = h - FIT_MARGIN - (TITLE_BAND if title else 0.0)
+    for _ in range(FIT_PASSES):
+        frame.apply(plotter)
+        x0, y0, x1, y1 = content_box(plotter, frame, axes)
+        scale = min((w - 2 * FIT_MARGIN) / (x1 - x0), (top - FIT_MARGIN) / (y1 - y0))
+        scale = float(np.clip(scale, 1 / MAX_FIT, MAX_FIT))
+        centre = np.array([w / 2, (top + FIT_MARGIN) / 2])
+        frame.refit(((x0 + x1) / 2 - centre[0], (y0 + y1) / 2 - centre[1]), scale)
+    frame.apply(plotter)
+
+
 def render_scene_3d(scene: Scene, plotter: pv.Plotter) -> Frame3D:
     """Draw a 3-D scene: axes furniture first, then the layers in order, then the camera."""
     frame = Frame3D(covering_view(scene.view, scene.layers), scene.size)
     if any(getattr(layer, "opacity", 1.0) < 1.0 for layer in scene.layers):
         enable_peeling(plotter)
-    frame.apply(plotter)
-    if getattr(scene.view, "axes", True):
+    axes = getattr(scene.view, "axes", True)
+    fit_frame(plotter, frame, axes, bool(scene.title))
+    if axes:
         _draw_axes_3d(plotter, frame)
     for layer in scene.layers:
         _draw_layer_3d(plotter, layer, frame)
