@@ -114,3 +114,10 @@ def test_a_row_of_knot_labels_takes_less_than_a_row_pitch():
     nodes += [Node(0, 2, "N", degree=1, index=0), Node(1, 1, "T", degree=None)]
     down = row_offsets(nodes, 1.9)
     assert down == {0: 0.0, 1: KNOT_ROW_PITCH, 2: KNOT_ROW_PITCH + 1.9}
+
+
+def test_legend_fractions_are_set_at_full_size():
+    from bsviz.render.graphs import legible
+
+    assert legible(r"bound $\frac{k+1}{24}h^2$") == r"bound $\dfrac{k+1}{24}h^2$"
+    assert legible("no math \\frac") == "no math \\frac"

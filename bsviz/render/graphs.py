@@ -225,10 +225,17 @@ def _shares_x(graph: Graph) -> bool:
     )
 
 
+def legible(text: str) -> str:
+    """Legend text whose fractions are set at full size: mathtext's inline ``\\frac`` shrinks
+    numerator and denominator to ≈8 px, below the tick labels; ``\\dfrac`` does not."""
+    return text.replace(r"\frac", r"\dfrac") if "$" in text else text
+
+
 def _legend(target, ax, panel: Panel, inside: bool):
     handles, labels = ax.get_legend_handles_labels()
     if not labels:
         return None
+    labels = [legible(label) for label in labels]
     if inside:
         return ax.legend(handles, labels, loc="best", ncols=panel.legend_columns, frameon=True)
     return target.legend(
