@@ -121,3 +121,14 @@ def test_legend_fractions_are_set_at_full_size():
 
     assert legible(r"bound $\frac{k+1}{24}h^2$") == r"bound $\dfrac{k+1}{24}h^2$"
     assert legible("no math \\frac") == "no math \\frac"
+
+
+def test_a_panel_note_is_printed_in_the_plot_at_tick_size():
+    t = np.linspace(0, 1, 5)
+    note = "closed at $T_I$, so $\\sum_i N_i(6) = 1$"
+    with rc_context(style.MPL_RC):
+        fig = graph_figure(Graph([Panel([Series(t, t)], note=note)]))
+        (text,) = [x for x in fig.axes[0].texts if x.get_text() == note]
+        assert text.get_fontsize() == style.MPL_RC["xtick.labelsize"]
+        plain = graph_figure(Graph([Panel([Series(t, t)])]))
+    assert len(plain.axes[0].texts) == 0

@@ -99,6 +99,7 @@ class Panel:
     equal_aspect: bool = False  # one unit is as long in x as in y (geometry, not a graph)
     minor: float | None = None  # minor grid step on linear axes; None: quarters or automatic
     legend_inside: bool = False  # the legend inside the axes instead of the legend column
+    note: str | None = None  # a short remark printed in the plot (e.g. a departure from the text)
 
 
 @dataclass

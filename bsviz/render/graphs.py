@@ -209,6 +209,12 @@ def _draw_panel(ax, panel: Panel, show_x: bool = True) -> None:
         ax.tick_params(axis="x", pad=3.0 + rows * KNOT_STEP)
     if not show_x:
         ax.tick_params(axis="x", which="both", labelbottom=False)
+    if panel.note:  # inside the plot, top left, as large as the tick labels
+        ax.text(
+            0.01, 0.97, panel.note, transform=ax.transAxes, ha="left", va="top",
+            fontsize=style.MPL_RC["xtick.labelsize"], color=style.TEXT, zorder=7,
+            bbox={"boxstyle": "round,pad=0.3", "fc": "white", "ec": style.GRID, "alpha": 0.9},
+        )  # fmt: skip
 
 
 def _shares_x(graph: Graph) -> bool:
