@@ -67,7 +67,9 @@ class Series:
     ``index`` picks the basis-function colour and line style (one per N_i, the same in every
     figure); ``color``/``linestyle`` override it. ``marker='.'`` draws the samples as dots (Hovey
     draws piecewise constants so, which shows the half-open ends). ``role`` tells tests what a
-    series is (e.g. ``"basis"``, ``"sum"``, ``"bernstein"``).
+    series is (e.g. ``"basis"``, ``"sum"``, ``"bernstein"``). ``steps`` draws a piecewise
+    constant with a filled dot at the closed (left) end of each piece and a hollow one at the
+    open (right) end, Hovey eq. 1.6's T_i ≤ t < T_{i+1}; ``None``: so when every value is 0 or 1.
     """
 
     x: np.ndarray
@@ -80,6 +82,7 @@ class Series:
     linewidth: float | None = None
     role: str = "basis"
     meta: dict = field(default_factory=dict)
+    steps: bool | None = None
 
 
 @dataclass
@@ -98,8 +101,11 @@ class Panel:
     title: str | None = None
     xscale: str = "linear"
     yscale: str = "linear"
-    knots: list[float] | None = None  # drawn as light vertical lines
+    knots: list[float] | None = None  # hollow circles under the axis, one per repeat
     equal_aspect: bool = False  # one unit is as long in x as in y (geometry, not a graph)
+    minor: float | None = None  # minor grid step on linear axes; None: quarters or automatic
+    legend_inside: bool = False  # the legend inside the axes instead of the legend column
+    note: str | None = None  # a short remark printed in the plot (e.g. a departure from the text)
 
 
 @dataclass
@@ -206,7 +212,8 @@ class Surface:
     """A tensor-product patch sampled on a grid: points (n_t, n_u, 3), drawn as a structured grid.
 
     ``isolines`` draws the grid's parameter lines lightly; ``points_shown`` marks each evaluation
-    point as a small dot (Hovey's evaluation points).
+    point as a small dot (Hovey's evaluation points). ``faceted`` shades each cell flat (ignoring
+    ``normals``), for coarse evaluations whose point is that the cells are facets.
     """
 
     points: np.ndarray
@@ -216,6 +223,7 @@ class Surface:
     points_shown: bool = False
     role: str = "surface"
     normals: np.ndarray | None = None  # (n_t, n_u, 3) unit normals for shading; None: computed
+    faceted: bool = False
 
 
 @dataclass
