@@ -239,8 +239,8 @@ def _shares_x(graph: Graph) -> bool:
 
 
 def legible(text: str) -> str:
-    """Legend text whose fractions are set at full size: mathtext's inline ``\\frac`` shrinks
-    numerator and denominator to ≈8 px, below the tick labels; ``\\dfrac`` does not."""
+    r"""Legend text whose fractions are set at full size: mathtext's inline ``\frac`` shrinks
+    numerator and denominator to ≈8 px, below the tick labels; ``\dfrac`` does not."""
     return text.replace(r"\frac", r"\dfrac") if "$" in text else text
 
 
