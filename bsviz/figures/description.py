@@ -156,7 +156,12 @@ class Diagram:
 
 @dataclass
 class Polyline:
-    """A curve or polygon through ``points`` (k, 2) or (k, 3); ``dashed`` for control polygons."""
+    """A curve or polygon through ``points`` (k, 2) or (k, 3); ``dashed`` for control polygons.
+
+    ``linestyle`` is ``"solid"``, ``"dashed"`` or ``"dashdot"`` (dashes of a fixed pixel length,
+    the pattern running on through the joins); None (the default) means ``"dashed"`` if
+    ``dashed`` else ``"solid"``. ``width`` is in pixels of the final image.
+    """
 
     points: np.ndarray
     color: str = "navy"
@@ -166,6 +171,7 @@ class Polyline:
     role: str = "curve"
     label: str | None = None  # a legend entry
     opacity: float = 1.0
+    linestyle: str | None = None
 
 
 @dataclass

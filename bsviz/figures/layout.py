@@ -59,6 +59,11 @@ class Frame2D:
         ) * self.scale
 
 
+def ring_radius(label) -> float:
+    """Pixel radius of the ring around a ``circled`` label: room for two digits inside."""
+    return 1.2 * label.size
+
+
 SUBSCRIPTS = str.maketrans("0123456789+-=()", "₀₁₂₃₄₅₆₇₈₉₊₋₌₍₎")
 
 

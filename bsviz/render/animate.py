@@ -1,9 +1,9 @@
 """Animations: the flip-book sheet (PNG), the movie as GIF, and optionally MP4.
 
 Each distinct frame of an :class:`~bsviz.figures.description.Animation` is rendered once
-(offscreen, the
-scene's fixed window) and kept on the object, so the sheet, the GIF and the MP4 of one build
-share the renders. Files are written through :func:`bsviz.files.write_atomically`.
+(offscreen, in the process's one plotter at the scene's fixed size) and kept on the object,
+so the sheet, the GIF and the MP4 of one build share the renders.
+Files are written through :func:`bsviz.files.write_atomically`.
 
 GIF: frames in ``sequence`` order, ``duration_ms`` each, ``loop`` (0 = forever). GIF encoders
 (Pillow's too) store two identical consecutive frames as one frame of twice the duration, so a
@@ -28,16 +28,9 @@ def frame_images(animation: Animation) -> list[np.ndarray]:
     cached = getattr(animation, "_images", None)
     if cached is not None and len(cached) == len(animation.frames):
         return cached
-    from bsviz.render.scene import draw_scene, make_plotter
+    from bsviz.render.scene import scene_image
 
-    images = []
-    for scene in animation.frames:
-        plotter = make_plotter(scene.size)
-        try:
-            draw_scene(scene, plotter)
-            images.append(plotter.screenshot(return_img=True))
-        finally:
-            plotter.close()
+    images = [scene_image(scene) for scene in animation.frames]
     animation._images = images
     return images
 

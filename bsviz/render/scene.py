@@ -20,18 +20,21 @@ import pyvista as pv  # noqa: E402
 
 from bsviz.figures import style  # noqa: E402
 from bsviz.figures.description import Label, Markers, Polyline, Scene, View2D  # noqa: E402
-from bsviz.figures.layout import MARGIN, Frame2D  # noqa: E402, F401
+from bsviz.figures.layout import MARGIN, Frame2D, ring_radius  # noqa: E402, F401
 from bsviz.render.primitives import (  # noqa: E402
-    add_polyline,
-    dashes,
+    add_stroke,
     lift,
-    lines_mesh,
     make_plotter,
-    ring,
+    ring_mesh,
     screen_text,
+    shared_plotter,
+    snapshot,
+    stroke_mesh,
     tick_text,
     ticks,
 )
+
+__all__ = ["draw_scene", "make_plotter", "render_panels", "render_scene", "scene_image"]
 
 
 def _draw_axes_2d(plotter, frame: Frame2D, view: View2D) -> None:
@@ -39,15 +42,21 @@ def _draw_axes_2d(plotter, frame: Frame2D, view: View2D) -> None:
     ys = [t for t in ticks(view.ylim, view.yticks) if view.ylim[0] <= t <= view.ylim[1]]
     x0, x1 = view.xlim
     y0, y1 = view.ylim
+    s = frame.scale
     grid = [np.array([[x, y0, -1], [x, y1, -1]]) for x in xs]
     grid += [np.array([[x0, y, -1], [x1, y, -1]]) for y in ys]
-    if grid:
-        plotter.add_mesh(lines_mesh(grid), color=style.GRID, line_width=1)
-    box = np.array([[x0, y0, 0.5], [x1, y0, 0.5], [x1, y1, 0.5], [x0, y1, 0.5], [x0, y0, 0.5]])
-    tick = 7 * frame.scale
+    if grid:  # the grid is background: 1.2 px, lighter than any content line
+        plotter.add_mesh(stroke_mesh(grid, 0.6 * s), color=style.GRID, lighting=False)
+    e = 1.0 * s  # half the frame's 2-px width: the corners close
+    box = np.array(
+        [[x0 - e, y0, 0.5], [x1 + e, y0, 0.5], [x1, y0, 0.5], [x1, y1 + e, 0.5], [x1, y1, 0.5]]
+    )
+    box = [box[:2], box[2:4], np.array([[x1 + e, y1, 0.5], [x0 - e, y1, 0.5]])]
+    box.append(np.array([[x0, y1 + e, 0.5], [x0, y0 - e, 0.5]]))
+    tick = 7 * s
     marks = [np.array([[x, y0, 0.5], [x, y0 - tick, 0.5]]) for x in xs]
     marks += [np.array([[x0, y, 0.5], [x0 - tick, y, 0.5]]) for y in ys]
-    plotter.add_mesh(lines_mesh([box, *marks]), color="#303030", line_width=1.5)
+    plotter.add_mesh(stroke_mesh([*box, *marks], 1.0 * s), color="#303030", lighting=False)
     fs = 13
     for x in xs:
         px, py = frame.to_px(x, y0)
@@ -64,20 +73,23 @@ def _draw_axes_2d(plotter, frame: Frame2D, view: View2D) -> None:
 def _draw_layer_2d(plotter, frame: Frame2D, layer, z: float) -> None:
     s = frame.scale
     if isinstance(layer, Polyline):
-        add_polyline(plotter, layer, lift(layer.points, z), lambda p: dashes(p, 10 * s, 6 * s))
+        add_stroke(plotter, layer, lift(layer.points, z), s)
     elif isinstance(layer, Markers):
+        if not len(layer.points):
+            return
         r = layer.size / 2 * s
         inner = r - 2.2 * s if layer.hollow else 0.0
-        discs = [ring(tuple(p), r, inner) for p in lift(layer.points, z)]
-        plotter.add_mesh(pv.merge(discs), color=layer.color, lighting=False, opacity=layer.opacity)
+        mesh = ring_mesh(lift(layer.points, z), r, inner)
+        plotter.add_mesh(mesh, color=layer.color, lighting=False, opacity=layer.opacity)
     elif isinstance(layer, Label):
         px, py = frame.to_px(float(layer.position[0]), float(layer.position[1]))
         px, py = px + layer.offset[0], py + layer.offset[1]
         if layer.circled or layer.boxed:
             center = (*frame.to_data(px, py), z)
-            r = (layer.size * 0.95) * s
-            plotter.add_mesh(ring(center, r, 0.0), color="white", lighting=False)
-            plotter.add_mesh(ring(center, r, r - 2 * s), color=layer.color, lighting=False)
+            r = ring_radius(layer) * s
+            plotter.add_mesh(ring_mesh([center], r, 0.0), color="white", lighting=False)
+            ring = ring_mesh([center], r, r - 2 * s)
+            plotter.add_mesh(ring, color=layer.color, lighting=False)
         screen_text(plotter, layer.text, px, py, layer.size, layer.color)
 
 
@@ -162,13 +174,13 @@ def draw_scene(scene: Scene, plotter: pv.Plotter):
 
 
 def scene_image(scene: Scene) -> np.ndarray:
-    """Render ``scene`` offscreen and return the RGB image (height, width, 3)."""
-    plotter = make_plotter(scene.size)
-    try:
-        draw_scene(scene, plotter)
-        return plotter.screenshot(return_img=True)
-    finally:
-        plotter.close()
+    """Render ``scene`` offscreen and return the RGB image (height, width, 3).
+
+    The process's one plotter is reused (:func:`bsviz.render.primitives.shared_plotter`).
+    """
+    plotter = shared_plotter(scene.size)
+    draw_scene(scene, plotter)
+    return snapshot(plotter)
 
 
 def render_scene(scene: Scene, path) -> None:
