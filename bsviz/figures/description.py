@@ -189,7 +189,13 @@ class Markers:
 
 @dataclass
 class Label:
-    """Text at a data point, moved ``offset`` pixels (dx, dy); ``circled`` rings it."""
+    """Text at a data point; ``circled`` rings it.
+
+    Where it goes is decided once, by :func:`bsviz.figures.layout.prepare_scene`: ``direction``
+    (dx, dy) is the side it prefers, ``distance`` the preferred pixels between the point and the
+    text (a legacy pixel ``offset`` still works as a preference). After placement ``offset`` is
+    the drawn pixel offset of the text's centre and ``placed`` is true.
+    """
 
     position: np.ndarray
     text: str
@@ -199,6 +205,9 @@ class Label:
     circled: bool = False
     boxed: bool = False
     role: str = "label"
+    direction: tuple[float, float] | None = None
+    distance: float | None = None
+    placed: bool = False
 
 
 @dataclass
@@ -261,6 +270,7 @@ class Scene:
     title: str | None = None
     legend: bool = False
     model: dict | None = None  # what the scene was computed from (e.g. a curve), for live views
+    prepared: bool = False  # labels placed and canvas fitted (bsviz.figures.layout.prepare_scene)
 
     def of_role(self, role: str) -> list:
         """The layers of one role (tests use it to find the curve, the knots, ...)."""

@@ -53,12 +53,21 @@ def figure(
     """
 
     def mark(make):
+        def described():
+            # labels are placed where the figure is described, once; the renderer draws them
+            from bsviz.figures.layout import prepare_content
+
+            return prepare_content(make())
+
+        described.__name__ = getattr(make, "__name__", "make")
+        described.__doc__ = make.__doc__
+        described.__wrapped__ = make
         make.__bsviz_figure__ = FigureSpec(
             id=id,
             title=title,
             caption=caption,
             source=source,
-            make=make,
+            make=described,
             data_files=data,
             steps=steps,
         )

@@ -1,12 +1,11 @@
 """Building plane scenes with labels that stay clear of everything else (no drawing imports).
 
 A :class:`Sketch` collects polylines, markers and labels in data coordinates, optionally grouped
-into numbered construction steps, and places every label at the end with
-:func:`bsviz.figures.layout.place_labels`, using the exact data-to-pixel map of the 2-D renderer
-(fixed
-margins, equal scales). ``scene()`` returns the :class:`~bsviz.figures.description.Scene`,
-``walk()`` the same
-scene as a :class:`~bsviz.figures.description.Walk` for ``bsviz walk``.
+into numbered construction steps, and places every label once at the end with
+:func:`bsviz.figures.layout.prepare_scene` (the exact data-to-pixel map of the 2-D renderer,
+equal scales), which also cuts the canvas to what is drawn. ``scene()`` returns the
+:class:`~bsviz.figures.description.Scene`, ``walk()`` the same scene as a
+:class:`~bsviz.figures.description.Walk` for ``bsviz walk``.
 """
 
 from __future__ import annotations
@@ -16,7 +15,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from bsviz.figures.description import Label, Markers, Polyline, Scene, View2D, Walk
-from bsviz.figures.layout import MARGIN, Frame2D
+from bsviz.figures.layout import Frame2D, prepare_scene, text_size
 from bsviz.figures.style import CONTROL, CURVE, TEXT  # constants only; no drawing code
 
 
@@ -24,6 +23,7 @@ def pixel_map(view: View2D, size, title: bool):
     """(to_px, scale, plot rectangle) of a plane view: the renderer's own :class:`Frame2D`."""
     frame = Frame2D.fit(view, size, title)
     W, H = size
+    left, right, bottom, top = Frame2D.margins(view, title)
 
     def to_px(p):
         p = np.asarray(p, dtype=float)[..., :2]
@@ -32,101 +32,19 @@ def pixel_map(view: View2D, size, title: bool):
     x0, y0 = to_px([view.xlim[0], view.ylim[0]])
     x1, y1 = to_px([view.xlim[1], view.ylim[1]])
     if not view.axes:
-        x0, y0, x1, y1 = 4, 4, W - 4, H - 4 - (30 if title else 0)
+        x0, y0, x1, y1 = 4, 4, W - 4, H - 4 - (top - bottom)
     return to_px, frame.scale, (float(x0), float(y0), float(x1), float(y1))
 
 
 def text_box(text: str, size: float) -> tuple[float, float]:
-    """Approximate pixel width and height of ``text`` at font ``size`` (DejaVu Sans)."""
-    return 1.0 * size * len(str(text)) + 6.0, 1.45 * size + 4.0
-
-
-def _box_clearance(center, half, obstacles: np.ndarray) -> float:
-    """Distance from a label box (centre, half sizes) to the nearest obstacle (x, y, radius)."""
-    if obstacles.size == 0:
-        return np.inf
-    dx = np.maximum(np.abs(obstacles[:, 0] - center[0]) - half[0], 0.0)
-    dy = np.maximum(np.abs(obstacles[:, 1] - center[1]) - half[1], 0.0)
-    return float(np.min(np.hypot(dx, dy) - obstacles[:, 2]))
-
-
-def _box_gap(c1, h1, c2, h2) -> float:
-    """Gap between two boxes (negative: they overlap)."""
-    dx = abs(c1[0] - c2[0]) - h1[0] - h2[0]
-    dy = abs(c1[1] - c2[1]) - h1[1] - h2[1]
-    if dx < 0 and dy < 0:
-        return float(max(dx, dy))
-    return float(np.hypot(max(dx, 0.0), max(dy, 0.0)))
-
-
-def place_labels(
-    anchors_px,
-    boxes,
-    obstacles_px,
-    preferred,
-    bounds=None,
-    distance=8.0,
-    clearance=5.0,
-    label_gap=10.0,
-) -> list[tuple[float, float]]:
-    """Pixel offsets for labels that overlap no obstacle, no other label and stay in ``bounds``.
-
-    ``anchors_px`` (k, 2): the labelled points in pixels; ``boxes``: (width, height) of each
-    label (:func:`text_box`); ``obstacles_px`` (m, 3): points to keep clear of, with a radius
-    (lines sampled densely); ``preferred`` (k, 2): a preferred direction per label (outward from
-    the polygon, as :func:`bsviz.figures.layout.outward_offsets` pushes). Greedy and deterministic:
-    each
-    label takes the candidate (24 directions, growing distances) nearest its preferred direction
-    whose box keeps ``clearance`` pixels from obstacles and from the labels already placed; if
-    none does, the candidate with the largest clearance.
-    """
-    A = np.asarray(anchors_px, dtype=float).reshape(-1, 2)
-    obs = np.asarray(obstacles_px, dtype=float).reshape(-1, 3)
-    placed: list[tuple[np.ndarray, np.ndarray]] = []
-    out = []
-    angles = np.linspace(0, 2 * np.pi, 24, endpoint=False)
-    dirs = np.column_stack([np.cos(angles), np.sin(angles)])
-    for k, a in enumerate(A):
-        half = np.asarray(boxes[k], dtype=float) / 2
-        p = np.asarray(preferred[k], dtype=float)
-        p = p / (np.linalg.norm(p) or 1.0)
-        best, best_score, fallback, fallback_c = None, np.inf, a, -np.inf
-        for step in range(14):
-            r = distance + 8.0 * step
-            for d in dirs:
-                reach = min(
-                    half[0] / abs(d[0]) if abs(d[0]) > 1e-9 else np.inf,
-                    half[1] / abs(d[1]) if abs(d[1]) > 1e-9 else np.inf,
-                )
-                c = a + d * (reach + r)
-                if bounds is not None:
-                    x0, y0, x1, y1 = bounds
-                    if c[0] - half[0] < x0 or c[0] + half[0] > x1:
-                        continue
-                    if c[1] - half[1] < y0 or c[1] + half[1] > y1:
-                        continue
-                cl = _box_clearance(c, half, obs)
-                for c2, h2 in placed:
-                    cl = min(cl, _box_gap(c, half, c2, h2) - label_gap)
-                score = (1.0 - float(d @ p)) * 30.0 + step * 10.0
-                if cl >= clearance and score < best_score:
-                    best, best_score = c, score
-                if cl > fallback_c:
-                    fallback, fallback_c = c, cl
-            if best is not None and step >= 2:
-                break
-        c = best if best is not None else fallback
-        placed.append((c, half))
-        out.append((float(c[0] - a[0]), float(c[1] - a[1])))
-    return out
+    """Pixel width and height of ``text`` at font ``size`` (:func:`layout.text_size`)."""
+    return text_size(text, size)
 
 
 def fit_height(view: View2D, width: int, title: bool) -> int:
     """The window height at which ``view`` fills a window ``width`` pixels wide."""
-    top = MARGIN["top"] + (30 if title else 0)
-    left = MARGIN["left"] if view.axes else 30
-    bottom = MARGIN["bottom"] if view.axes else 30
-    pw = width - left - MARGIN["right"]
+    left, right, bottom, top = Frame2D.margins(view, title)
+    pw = width - left - right
     ph = pw * (view.ylim[1] - view.ylim[0]) / (view.xlim[1] - view.xlim[0])
     return int(round(ph + top + bottom))
 
@@ -224,61 +142,31 @@ class Sketch:
             self.label(p, t, color, size, prefer=p - c, role=role)
 
     # -- output --------------------------------------------------------------------------------
-    def _obstacles(self, to_px, scale) -> np.ndarray:
-        out = []
-        for layer in self.layers:
-            if isinstance(layer, Polyline):
-                P = to_px(layer.points)
-                if layer.closed:
-                    P = np.vstack([P, P[:1]])
-                for a, b in zip(P[:-1], P[1:], strict=True):
-                    k = max(2, int(np.hypot(*(b - a)) / 3) + 1)
-                    s = np.linspace(0, 1, k)[:, None]
-                    seg = a + s * (b - a)
-                    out.append(np.column_stack([seg, np.full(k, layer.width / 2 + 1)]))
-            elif isinstance(layer, Markers):
-                P = to_px(layer.points)
-                out.append(np.column_stack([P, np.full(len(P), layer.size / 2 + 1)]))
-        return np.concatenate(out) if out else np.zeros((0, 3))
+    def _scene_and_steps(self) -> tuple[Scene, list[int]]:
+        """The finished scene with its pending labels placed (:func:`prepare_scene`), and the
+        step of every layer (leaders take their label's step)."""
+        layers, steps = list(self.layers), list(self.step_of)
+        for p in self.pending:
+            direction = (0.0, 1.0) if p.prefer is None or not np.any(p.prefer) else p.prefer
+            layers.append(
+                Label(
+                    p.position,
+                    p.text,
+                    p.color,
+                    p.size,
+                    role=p.role,
+                    direction=tuple(map(float, direction)),
+                    distance=p.distance,
+                )
+            )
+            steps.append(p.step)
+        scene = Scene(layers, self.view, self.size, self.title, self.legend)
+        return prepare_scene(scene, steps)
 
     def scene(self) -> Scene:
-        """The finished scene: every pending label placed and appended as a Label layer."""
-        if self.pending:
-            to_px, scale, bounds = pixel_map(self.view, self.size, bool(self.title))
-            obs = self._obstacles(to_px, scale)
-            anchors = to_px(np.array([p.position for p in self.pending]))
-            boxes = [text_box(p.text, p.size) for p in self.pending]
-            prefs = [
-                (np.array([0.0, 1.0]) if p.prefer is None or not np.any(p.prefer) else p.prefer)
-                for p in self.pending
-            ]
-            offsets = place_labels(anchors, boxes, obs, prefs, bounds, distance=8.0)
-            for p, off, box in zip(self.pending, offsets, boxes, strict=True):
-                self._leader(p, np.asarray(off), np.asarray(box) / 2, scale)
-            for p, off in zip(self.pending, offsets, strict=True):
-                self.layers.append(Label(p.position, p.text, p.color, p.size, off, role=p.role))
-                self.step_of.append(p.step)
-            self.pending = []
-        return Scene(list(self.layers), self.view, self.size, self.title, self.legend)
-
-    def _leader(self, p: _Pending, off: np.ndarray, half: np.ndarray, scale: float) -> None:
-        """A thin line from the anchor to a label that had to move far away from it."""
-        dist = np.linalg.norm(off)
-        if dist < 1e-9:
-            return
-        u = off / dist
-        reach = min(
-            half[0] / abs(u[0]) if abs(u[0]) > 1e-9 else np.inf,
-            half[1] / abs(u[1]) if abs(u[1]) > 1e-9 else np.inf,
-        )
-        gap = dist - reach
-        if gap < 40.0:
-            return
-        a = p.position + u * 6.0 * scale
-        b = p.position + u * (gap - 2.0) * scale
-        self.layers.append(Polyline(np.array([a, b]), p.color, 1.0, False, False, "leader"))
-        self.step_of.append(p.step)
+        """The finished scene: every pending label placed once, canvas fitted to the content."""
+        return self._scene_and_steps()[0]
 
     def walk(self) -> Walk:
-        scene = self.scene()
-        return Walk(scene, list(self.step_of), list(self.narration))
+        scene, steps = self._scene_and_steps()
+        return Walk(scene, steps, list(self.narration))

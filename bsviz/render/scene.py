@@ -20,7 +20,7 @@ import pyvista as pv  # noqa: E402
 
 from bsviz.figures import style  # noqa: E402
 from bsviz.figures.description import Label, Markers, Polyline, Scene, View2D  # noqa: E402
-from bsviz.figures.layout import MARGIN, Frame2D, ring_radius  # noqa: E402, F401
+from bsviz.figures.layout import MARGIN, Frame2D, prepare_scene, ring_radius  # noqa: E402, F401
 from bsviz.render.primitives import (  # noqa: E402
     add_stroke,
     lift,
@@ -61,8 +61,13 @@ def _draw_axes_2d(plotter, frame: Frame2D, view: View2D) -> None:
     for x in xs:
         px, py = frame.to_px(x, y0)
         screen_text(plotter, tick_text(x), px, py - 12, fs, "#202020", valign="top")
+    corner = bool(xs) and abs(xs[0] - x0) < 1e-9 * max(1.0, abs(x0))
     for y in ys:
         px, py = frame.to_px(x0, y)
+        if corner and abs(y - y0) < 1e-9 * max(1.0, abs(y0)):
+            # the corner's y label sits above the corner, clear of the x label below it
+            screen_text(plotter, tick_text(y), px - 12, py + 1, fs, "#202020", "right", "bottom")
+            continue
         screen_text(plotter, tick_text(y), px - 12, py, fs, "#202020", halign="right")
     cx, _ = frame.to_px(sum(view.xlim) / 2, y0)
     screen_text(plotter, view.xlabel, cx, frame.y0 - 45, 15, "#202020", valign="top")
@@ -93,6 +98,22 @@ def _draw_layer_2d(plotter, frame: Frame2D, layer, z: float) -> None:
         screen_text(plotter, layer.text, px, py, layer.size, layer.color)
 
 
+TITLE_SIZE = 18
+
+
+def draw_title(plotter, scene: Scene) -> None:
+    """The title (one line per ``\n``), centred, its top 10 px below the image's top edge."""
+    screen_text(
+        plotter,
+        scene.title,
+        scene.size[0] / 2,
+        scene.size[1] - 10,
+        TITLE_SIZE,
+        "#202020",
+        valign="top",
+    )
+
+
 def _set_camera_2d(plotter, frame: Frame2D) -> None:
     cam = plotter.camera
     plotter.camera_position = [(frame.cx, frame.cy, 50.0), (frame.cx, frame.cy, 0.0), (0, 1, 0)]
@@ -118,46 +139,21 @@ def _draw_legend(plotter, scene: Scene) -> None:
     )
 
 
-def _placed_labels(scene: Scene, frame: Frame2D) -> list:
-    """The scene's layers with every label moved apart from the others and into the plot box.
-
-    Labels never overlap each other (:func:`bsviz.figures.layout.spread_labels`) and never leave the
-    plot rectangle, whatever offsets the figure asked for.
-    """
-    import dataclasses
-
-    from bsviz.figures.layout import spread_labels
-
-    layers = list(scene.layers)
-    index = [k for k, layer in enumerate(layers) if isinstance(layer, Label)]
-    if not index:
-        return layers
-    anchors = np.array([frame.to_px(*map(float, layers[k].position[:2])) for k in index])
-    offsets = np.array([layers[k].offset for k in index], dtype=float)
-    gap = 1.7 * max(layers[k].size for k in index)
-    markers = [m for m in layers if isinstance(m, Markers) and len(m.points)]
-    obstacles = [frame.to_px(*map(float, p[:2])) for m in markers for p in m.points]
-    offsets = np.array(
-        spread_labels(anchors, offsets, min_gap=gap, obstacles=obstacles, clearance=0.9 * gap)
-    )
-    pos = anchors + offsets
-    pad = 0.9 * gap / 1.7
-    pos[:, 0] = np.clip(pos[:, 0], frame.x0 + pad, frame.x1 - pad)
-    pos[:, 1] = np.clip(pos[:, 1], frame.y0 + pad, frame.y1 - pad)
-    for k, (dx, dy) in zip(index, pos - anchors, strict=True):
-        layers[k] = dataclasses.replace(layers[k], offset=(float(dx), float(dy)))
-    return layers
-
-
 def render_scene_2d(scene: Scene, plotter: pv.Plotter) -> Frame2D:
+    """Draw a plane scene; its labels exactly where :func:`prepare_scene` put them.
+
+    A scene that was not prepared where it was described (e.g. built by hand in a test) is
+    prepared here by that same function; nothing else moves a label.
+    """
+    scene = prepare_scene(scene)
     view = scene.view
-    frame = Frame2D.fit(view, scene.size, bool(scene.title))
+    frame = Frame2D.fit(view, scene.size, scene.title)
     if view.axes:
         _draw_axes_2d(plotter, frame, view)
-    for k, layer in enumerate(_placed_labels(scene, frame)):
+    for k, layer in enumerate(scene.layers):
         _draw_layer_2d(plotter, frame, layer, z=1.0 + 0.05 * k)
     if scene.title:
-        screen_text(plotter, scene.title, scene.size[0] / 2, scene.size[1] - 30, 18, "#202020")
+        draw_title(plotter, scene)
     if scene.legend:
         _draw_legend(plotter, scene)
     _set_camera_2d(plotter, frame)
