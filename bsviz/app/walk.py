@@ -60,8 +60,26 @@ def frame(walk: Walk, s: int) -> Scene:
         layers.append(layer)
     scene = copy.copy(walk.scene)
     scene.layers = layers
-    scene.title = f"Step {s}/{walk.count}: {walk.narration[s - 1]}"
     scene.legend = False
+    return _titled(scene, f"Step {s}/{walk.count}: {walk.narration[s - 1]}")
+
+
+def _titled(scene: Scene, title: str) -> Scene:
+    """``scene`` with ``title`` wrapped to its width; the image grows by the title's extra lines
+    so the plot keeps its scale and its labels their places."""
+    from bsviz.figures.description import View2D
+    from bsviz.figures.layout import TITLE_SIZE, text_size, title_band, wrap_text
+
+    W, H = scene.size
+    text = wrap_text(title, W - 24, TITLE_SIZE)
+    if not isinstance(scene.view, View2D):
+        scene.title = text
+        return scene
+    if text_size(text, TITLE_SIZE)[0] > W - 24:  # one long word: widen the image
+        W = int(text_size(text, TITLE_SIZE)[0]) + 24
+    H = H + title_band(text) - title_band(scene.title)
+    scene.title = text
+    scene.size = (W, H)
     return scene
 
 

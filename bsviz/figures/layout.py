@@ -14,6 +14,19 @@ import numpy as np
 MARGIN = {"left": 90, "right": 30, "top": 60, "bottom": 80}
 #: Extra pixels above the plot for a title, and for each further line of a wrapped title.
 TITLE_BAND, TITLE_LINE = 40, 34
+TITLE_SIZE = 18  # font size of a scene's title
+
+
+def wrap_text(text: str, width: float, size: float = TITLE_SIZE) -> str:
+    """``text`` broken at spaces into lines no wider than ``width`` pixels at font ``size``
+    (a single word wider than that stays whole on its line)."""
+    lines: list[str] = []
+    for word in str(text).split():
+        if lines and text_size(f"{lines[-1]} {word}", size)[0] <= width:
+            lines[-1] = f"{lines[-1]} {word}"
+        else:
+            lines.append(word)
+    return "\n".join(lines)
 
 
 def title_band(title) -> int:

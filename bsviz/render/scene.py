@@ -20,7 +20,13 @@ import pyvista as pv  # noqa: E402
 
 from bsviz.figures import style  # noqa: E402
 from bsviz.figures.description import Label, Markers, Polyline, Scene, View2D  # noqa: E402
-from bsviz.figures.layout import MARGIN, Frame2D, prepare_scene, ring_radius  # noqa: E402, F401
+from bsviz.figures.layout import (  # noqa: E402, F401
+    MARGIN,
+    TITLE_SIZE,
+    Frame2D,
+    prepare_scene,
+    ring_radius,
+)
 from bsviz.render.primitives import (  # noqa: E402
     add_stroke,
     lift,
@@ -96,9 +102,6 @@ def _draw_layer_2d(plotter, frame: Frame2D, layer, z: float) -> None:
             ring = ring_mesh([center], r, r - 2 * s)
             plotter.add_mesh(ring, color=layer.color, lighting=False)
         screen_text(plotter, layer.text, px, py, layer.size, layer.color)
-
-
-TITLE_SIZE = 18
 
 
 def draw_title(plotter, scene: Scene) -> None:
