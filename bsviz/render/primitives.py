@@ -41,6 +41,8 @@ MIN_WIDTH = 2.0
 DASH_PATTERNS = {"dashed": (10.0, 6.0), "dashdot": (10.0, 4.5, 2.5, 4.5)}
 
 _SHARED: dict = {}
+#: Largest side of the shared window; a bigger figure gets a plotter of its own exact size.
+MAX_WINDOW = 2048
 
 
 def make_plotter(size, off_screen: bool = True) -> pv.Plotter:
@@ -61,25 +63,33 @@ def shared_plotter(size) -> pv.Plotter:
 
     Creating and closing a plotter per figure cost 12% of a cold build, and under SSAA the first
     render at a new window size costs ≈0.3 s more (resizing an SSAA window leaves stale buffers).
-    So one window, grown when a figure needs more, serves every figure: the renderer's viewport
-    is the figure's ``size`` in its lower-left corner and :func:`snapshot` crops it (images are
-    identical to those of a plotter of exactly that size). Actors, legend and camera state are
-    cleared; rendering is suppressed until :func:`snapshot`.
+    So one window (power-of-two sides, grown when a figure needs more) serves every figure: the
+    renderer's viewport is the figure's ``size`` in its lower-left corner and :func:`snapshot`
+    crops it (images identical to those of a plotter of exactly that size, in any order). A
+    figure with a side over :data:`MAX_WINDOW` gets a plotter of its exact size. Actors, legend
+    and camera state are cleared; rendering is suppressed until :func:`snapshot`.
     """
     w, h = int(size[0]), int(size[1])
     plotter = _SHARED.get("plotter")
-    if plotter is not None and not plotter._closed:
-        W, H = _SHARED["window"]
-        if w > W or h > H:
+    if _pow2(w) > MAX_WINDOW or _pow2(h) > MAX_WINDOW:  # a huge figure: its own exact window
+        if plotter is not None and not plotter._closed:
             plotter.close()
-            plotter = None
-    else:
-        plotter = None
-    if plotter is None:
-        old = _SHARED.get("window", (0, 0))
-        W, H = max(w, old[0]), max(h, old[1])
+        plotter = make_plotter((w, h))
+        _SHARED.update(plotter=plotter, window=(w, h), exact=True)
+    elif plotter is None or plotter._closed or _SHARED.get("exact"):
+        if plotter is not None and not plotter._closed:
+            plotter.close()
+        old = _SHARED.get("window", (0, 0)) if not _SHARED.get("exact") else (0, 0)
+        W, H = max(_pow2(w), old[0]), max(_pow2(h), old[1])
         plotter = make_plotter((W, H))
-        _SHARED.update(plotter=plotter, window=(W, H))
+        _SHARED.update(plotter=plotter, window=(W, H), exact=False)
+    else:
+        W, H = _SHARED["window"]
+        if _pow2(w) > W or _pow2(h) > H:
+            plotter.close()
+            W, H = max(_pow2(w), W), max(_pow2(h), H)
+            plotter = make_plotter((W, H))
+            _SHARED.update(plotter=plotter, window=(W, H), exact=False)
     W, H = _SHARED["window"]
     # once rendered, a plotter re-renders on every added actor: not while a figure is drawn
     plotter.suppress_rendering = True
@@ -91,6 +101,13 @@ def shared_plotter(size) -> pv.Plotter:
     plotter.renderer.viewport = (0.0, 0.0, w / W, h / H)
     _SHARED["size"] = (w, h)
     return plotter
+
+
+def _pow2(n: int) -> int:
+    """The power of two ≥ ``n``: with such a window every viewport fraction ``w / W`` is exact in
+    binary, so a figure renders the same pixels whatever the window's earlier figures made it
+    (with 727/779 one tick label moved a pixel)."""
+    return 1 << max(int(n) - 1, 1).bit_length()
 
 
 def snapshot(plotter) -> np.ndarray:
