@@ -168,7 +168,12 @@ class Diagram(ShowsInline):
 
 @dataclass
 class Polyline:
-    """A curve or polygon through ``points`` (k, 2) or (k, 3); ``dashed`` for control polygons."""
+    """A curve or polygon through ``points`` (k, 2) or (k, 3); ``dashed`` for control polygons.
+
+    ``linestyle`` is ``"solid"``, ``"dashed"`` or ``"dashdot"`` (dashes of a fixed pixel length,
+    the pattern running on through the joins); None (the default) means ``"dashed"`` if
+    ``dashed`` else ``"solid"``. ``width`` is in pixels of the final image.
+    """
 
     points: np.ndarray
     color: str = "navy"
@@ -178,6 +183,7 @@ class Polyline:
     role: str = "curve"
     label: str | None = None  # a legend entry
     opacity: float = 1.0
+    linestyle: str | None = None
 
 
 @dataclass
@@ -195,7 +201,13 @@ class Markers:
 
 @dataclass
 class Label:
-    """Text at a data point, moved ``offset`` pixels (dx, dy); ``circled`` rings it."""
+    """Text at a data point; ``circled`` rings it.
+
+    Where it goes is decided once, by :func:`bsviz.figures.layout.prepare_scene`: ``direction``
+    (dx, dy) is the side it prefers, ``distance`` the preferred pixels between the point and the
+    text (a legacy pixel ``offset`` still works as a preference). After placement ``offset`` is
+    the drawn pixel offset of the text's centre and ``placed`` is true.
+    """
 
     position: np.ndarray
     text: str
@@ -205,6 +217,9 @@ class Label:
     circled: bool = False
     boxed: bool = False
     role: str = "label"
+    direction: tuple[float, float] | None = None
+    distance: float | None = None
+    placed: bool = False
 
 
 @dataclass
@@ -309,6 +324,7 @@ class Scene(ShowsInline):
     title: str | None = None
     legend: bool = False
     editable: EditableCurve | None = None
+    prepared: bool = False  # labels placed and canvas fitted (bsviz.figures.layout.prepare_scene)
 
     def of_role(self, role: str) -> list:
         """The layers of one role (tests use it to find the curve, the knots, ...)."""

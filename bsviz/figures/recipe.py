@@ -7,12 +7,14 @@ A lesson is a file ``lessons/<name>.py``; each figure in it is a small function 
 
 from __future__ import annotations
 
+import functools
 import json
 from collections.abc import Callable
 from pathlib import Path
 
 from bsviz.errors import BsvizError
 from bsviz.figures.description import FigureSpec, Source, Walk
+from bsviz.figures.layout import prepare_content
 from bsviz.figures.reads import note
 
 __all__ = ["data_dir", "data_path", "figure", "lessons_dir", "load_json"]
@@ -60,8 +62,15 @@ def figure(title: str, caption: str, source: Source, steps: Callable[[], Walk] |
     """
 
     def mark(draw):
+        @functools.wraps(draw)
+        def described():
+            # labels are placed where the figure is described, once; the renderer draws them
+            result = draw()
+            is_sketch = hasattr(result, "walk") and hasattr(result, "scene")
+            return result if is_sketch else prepare_content(result)  # a sketch places its own
+
         draw.__bsviz_figure__ = FigureSpec(
-            title=title, caption=caption, source=source, draw=draw, walk=steps
+            title=title, caption=caption, source=source, draw=described, walk=steps
         )
         return draw
 

@@ -18,18 +18,27 @@ import pyvista as pv  # noqa: E402
 
 from bsviz.figures import style  # noqa: E402
 from bsviz.figures.description import Label, Markers, Polyline, Scene, View2D  # noqa: E402
-from bsviz.figures.layout import MARGIN, Frame2D  # noqa: E402, F401
+from bsviz.figures.layout import (  # noqa: E402, F401
+    MARGIN,
+    TITLE_SIZE,
+    Frame2D,
+    prepare_scene,
+    ring_radius,
+)
 from bsviz.render.primitives import (  # noqa: E402
-    add_polyline,
-    dashes,
+    add_stroke,
     lift,
-    lines_mesh,
     make_plotter,
-    ring,
+    ring_mesh,
     screen_text,
+    shared_plotter,
+    snapshot,
+    stroke_mesh,
     tick_text,
     ticks,
 )
+
+__all__ = ["draw_scene", "make_plotter", "render_panels", "render_scene", "scene_image"]
 
 
 def _draw_axes_2d(plotter, frame: Frame2D, view: View2D) -> None:
@@ -37,21 +46,32 @@ def _draw_axes_2d(plotter, frame: Frame2D, view: View2D) -> None:
     ys = [t for t in ticks(view.ylim, view.yticks) if view.ylim[0] <= t <= view.ylim[1]]
     x0, x1 = view.xlim
     y0, y1 = view.ylim
+    s = frame.scale
     grid = [np.array([[x, y0, -1], [x, y1, -1]]) for x in xs]
     grid += [np.array([[x0, y, -1], [x1, y, -1]]) for y in ys]
-    if grid:
-        plotter.add_mesh(lines_mesh(grid), color=style.GRID, line_width=1)
-    box = np.array([[x0, y0, 0.5], [x1, y0, 0.5], [x1, y1, 0.5], [x0, y1, 0.5], [x0, y0, 0.5]])
-    tick = 7 * frame.scale
+    if grid:  # the grid is background: 1.2 px, lighter than any content line
+        plotter.add_mesh(stroke_mesh(grid, 0.6 * s), color=style.GRID, lighting=False)
+    e = 1.0 * s  # half the frame's 2-px width: the corners close
+    box = np.array(
+        [[x0 - e, y0, 0.5], [x1 + e, y0, 0.5], [x1, y0, 0.5], [x1, y1 + e, 0.5], [x1, y1, 0.5]]
+    )
+    box = [box[:2], box[2:4], np.array([[x1 + e, y1, 0.5], [x0 - e, y1, 0.5]])]
+    box.append(np.array([[x0, y1 + e, 0.5], [x0, y0 - e, 0.5]]))
+    tick = 7 * s
     marks = [np.array([[x, y0, 0.5], [x, y0 - tick, 0.5]]) for x in xs]
     marks += [np.array([[x0, y, 0.5], [x0 - tick, y, 0.5]]) for y in ys]
-    plotter.add_mesh(lines_mesh([box, *marks]), color="#303030", line_width=1.5)
+    plotter.add_mesh(stroke_mesh([*box, *marks], 1.0 * s), color="#303030", lighting=False)
     fs = 13
     for x in xs:
         px, py = frame.to_px(x, y0)
         screen_text(plotter, tick_text(x), px, py - 12, fs, "#202020", valign="top")
+    corner = bool(xs) and abs(xs[0] - x0) < 1e-9 * max(1.0, abs(x0))
     for y in ys:
         px, py = frame.to_px(x0, y)
+        if corner and abs(y - y0) < 1e-9 * max(1.0, abs(y0)):
+            # the corner's y label sits above the corner, clear of the x label below it
+            screen_text(plotter, tick_text(y), px - 12, py + 1, fs, "#202020", "right", "bottom")
+            continue
         screen_text(plotter, tick_text(y), px - 12, py, fs, "#202020", halign="right")
     cx, _ = frame.to_px(sum(view.xlim) / 2, y0)
     screen_text(plotter, view.xlabel, cx, frame.y0 - 45, 15, "#202020", valign="top")
@@ -62,21 +82,37 @@ def _draw_axes_2d(plotter, frame: Frame2D, view: View2D) -> None:
 def _draw_layer_2d(plotter, frame: Frame2D, layer, z: float) -> None:
     s = frame.scale
     if isinstance(layer, Polyline):
-        add_polyline(plotter, layer, lift(layer.points, z), lambda p: dashes(p, 10 * s, 6 * s))
+        add_stroke(plotter, layer, lift(layer.points, z), s)
     elif isinstance(layer, Markers):
+        if not len(layer.points):
+            return
         r = layer.size / 2 * s
         inner = r - 2.2 * s if layer.hollow else 0.0
-        discs = [ring(tuple(p), r, inner) for p in lift(layer.points, z)]
-        plotter.add_mesh(pv.merge(discs), color=layer.color, lighting=False, opacity=layer.opacity)
+        mesh = ring_mesh(lift(layer.points, z), r, inner)
+        plotter.add_mesh(mesh, color=layer.color, lighting=False, opacity=layer.opacity)
     elif isinstance(layer, Label):
         px, py = frame.to_px(float(layer.position[0]), float(layer.position[1]))
         px, py = px + layer.offset[0], py + layer.offset[1]
         if layer.circled or layer.boxed:
             center = (*frame.to_data(px, py), z)
-            r = (layer.size * 0.95) * s
-            plotter.add_mesh(ring(center, r, 0.0), color="white", lighting=False)
-            plotter.add_mesh(ring(center, r, r - 2 * s), color=layer.color, lighting=False)
+            r = ring_radius(layer) * s
+            plotter.add_mesh(ring_mesh([center], r, 0.0), color="white", lighting=False)
+            ring = ring_mesh([center], r, r - 2 * s)
+            plotter.add_mesh(ring, color=layer.color, lighting=False)
         screen_text(plotter, layer.text, px, py, layer.size, layer.color)
+
+
+def draw_title(plotter, scene: Scene) -> None:
+    r"""The title (one line per ``\n``), centred, its top 10 px below the image's top edge."""
+    screen_text(
+        plotter,
+        scene.title,
+        scene.size[0] / 2,
+        scene.size[1] - 10,
+        TITLE_SIZE,
+        "#202020",
+        valign="top",
+    )
 
 
 def _set_camera_2d(plotter, frame: Frame2D) -> None:
@@ -104,46 +140,21 @@ def _draw_legend(plotter, scene: Scene) -> None:
     )
 
 
-def _placed_labels(scene: Scene, frame: Frame2D) -> list:
-    """The scene's layers with every label moved apart from the others and into the plot box.
-
-    Labels never overlap each other (:func:`bsviz.figures.layout.spread_labels`) and never leave the
-    plot rectangle, whatever offsets the figure asked for.
-    """
-    import dataclasses
-
-    from bsviz.figures.layout import spread_labels
-
-    layers = list(scene.layers)
-    index = [k for k, layer in enumerate(layers) if isinstance(layer, Label)]
-    if not index:
-        return layers
-    anchors = np.array([frame.to_px(*map(float, layers[k].position[:2])) for k in index])
-    offsets = np.array([layers[k].offset for k in index], dtype=float)
-    gap = 1.7 * max(layers[k].size for k in index)
-    markers = [m for m in layers if isinstance(m, Markers) and len(m.points)]
-    obstacles = [frame.to_px(*map(float, p[:2])) for m in markers for p in m.points]
-    offsets = np.array(
-        spread_labels(anchors, offsets, min_gap=gap, obstacles=obstacles, clearance=0.9 * gap)
-    )
-    pos = anchors + offsets
-    pad = 0.9 * gap / 1.7
-    pos[:, 0] = np.clip(pos[:, 0], frame.x0 + pad, frame.x1 - pad)
-    pos[:, 1] = np.clip(pos[:, 1], frame.y0 + pad, frame.y1 - pad)
-    for k, (dx, dy) in zip(index, pos - anchors, strict=True):
-        layers[k] = dataclasses.replace(layers[k], offset=(float(dx), float(dy)))
-    return layers
-
-
 def render_scene_2d(scene: Scene, plotter: pv.Plotter) -> Frame2D:
+    """Draw a plane scene; its labels exactly where :func:`prepare_scene` put them.
+
+    A scene that was not prepared where it was described (e.g. built by hand in a test) is
+    prepared here by that same function; nothing else moves a label.
+    """
+    scene = prepare_scene(scene)
     view = scene.view
-    frame = Frame2D.fit(view, scene.size, bool(scene.title))
+    frame = Frame2D.fit(view, scene.size, scene.title)
     if view.axes:
         _draw_axes_2d(plotter, frame, view)
-    for k, layer in enumerate(_placed_labels(scene, frame)):
+    for k, layer in enumerate(scene.layers):
         _draw_layer_2d(plotter, frame, layer, z=1.0 + 0.05 * k)
     if scene.title:
-        screen_text(plotter, scene.title, scene.size[0] / 2, scene.size[1] - 30, 18, "#202020")
+        draw_title(plotter, scene)
     if scene.legend:
         _draw_legend(plotter, scene)
     _set_camera_2d(plotter, frame)
@@ -160,13 +171,13 @@ def draw_scene(scene: Scene, plotter: pv.Plotter):
 
 
 def scene_image(scene: Scene) -> np.ndarray:
-    """Render ``scene`` offscreen and return the RGB image (height, width, 3)."""
-    plotter = make_plotter(scene.size)
-    try:
-        draw_scene(scene, plotter)
-        return plotter.screenshot(return_img=True)
-    finally:
-        plotter.close()
+    """Render ``scene`` offscreen and return the RGB image (height, width, 3).
+
+    The process's one plotter is reused (:func:`bsviz.render.primitives.shared_plotter`).
+    """
+    plotter = shared_plotter(scene.size)
+    draw_scene(scene, plotter)
+    return snapshot(plotter)
 
 
 def render_scene(scene: Scene, path) -> None:
