@@ -28,6 +28,16 @@ class _NoDrawing:
         return None
 
 
+def pytest_ignore_collect(collection_path, config):
+    """Under ``BSVIZ_NO_RENDER=1``, a test module marked ``render`` as a whole
+    (``pytestmark = pytest.mark.render``) is not even imported: it imports drawing libraries."""
+    if os.environ.get("BSVIZ_NO_RENDER") and collection_path.suffix == ".py":
+        text = collection_path.read_text(encoding="utf-8", errors="replace")
+        if "\npytestmark = pytest.mark.render" in text:
+            return True
+    return None
+
+
 def pytest_configure(config):
     if os.environ.get("BSVIZ_NO_RENDER"):
         import sys

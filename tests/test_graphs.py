@@ -2,6 +2,7 @@
 shared x axes, the fixed legend column, tick text."""
 
 import numpy as np
+import pytest
 from matplotlib import rc_context
 from matplotlib.ticker import MultipleLocator
 
@@ -16,6 +17,8 @@ from bsviz.render.graphs import (
     support_only,
     tick_label,
 )
+
+pytestmark = pytest.mark.render  # the whole module draws (not imported by make test-fast)
 
 
 def test_support_only_keeps_the_support_and_its_end_zeros():

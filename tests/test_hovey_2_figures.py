@@ -123,6 +123,7 @@ def test_drag_update_moves_the_curve():
     assert np.allclose(moved.of_role("polygon")[0].points[3], (15, 20))
 
 
+@pytest.mark.render
 def test_the_live_window_edits_an_explicit_curve_object():
     from bsviz.figures.description import EditableCurve
     from bsviz.render.live import LiveScene

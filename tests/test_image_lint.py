@@ -24,6 +24,8 @@ import pytest
 
 from bsviz.app.lessons import all_figures
 
+pytestmark = pytest.mark.render
+
 SOFTNESS = 0.6
 FILL = 0.75
 

@@ -4,9 +4,12 @@ the shared plotter rendering the same pixels whatever it drew before."""
 from __future__ import annotations
 
 import numpy as np
+import pytest
 
 from bsviz.figures.description import Label, Markers, Polyline, Scene, View2D
 from bsviz.render import primitives as P
+
+pytestmark = pytest.mark.render  # the whole module draws (not imported by make test-fast)
 
 
 def test_rings_of_a_layer_are_one_mesh():

@@ -22,6 +22,8 @@ from bsviz.render.scene3d import (
     unpiled,
 )
 
+pytestmark = pytest.mark.render  # the whole module draws (not imported by make test-fast)
+
 
 def test_covering_view_widens_only_the_limits_the_data_pass():
     """Hovey Table 5.2: P_02 and P_31 at z = −3 under the file's zlim [−2, 6]."""

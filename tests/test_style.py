@@ -4,9 +4,12 @@ import math
 from itertools import combinations
 
 import numpy as np
+import pytest
 from matplotlib.colors import to_rgb
 
 from bsviz.figures import style
+
+pytestmark = pytest.mark.render  # the whole module draws (not imported by make test-fast)
 
 
 def lab(color) -> np.ndarray:
