@@ -7,17 +7,20 @@ stop the others.
 
 from __future__ import annotations
 
+import contextlib
+import multiprocessing as mp
 import os
+import queue
+import signal
 import sys
 import time
 import traceback
-from concurrent.futures import ProcessPoolExecutor, as_completed
 from dataclasses import dataclass
 from pathlib import Path
 
 from bsviz.errors import BsvizError
 from bsviz.figures.description import FigureSpec
-from bsviz.files import prepare_out_dir, write_atomically
+from bsviz.files import prepare_out_dir, printable, remove_temporary_files, write_atomically
 
 
 @dataclass
@@ -54,17 +57,169 @@ def build_one(spec: FigureSpec, out: Path, extras=()) -> Result:
     return Result(spec.id, True, time.perf_counter() - start, path=str(path))
 
 
-def _build_in_worker(lesson_path: str, figure_id: str, out: str, extras=()) -> Result:
+class BuildInterrupted(KeyboardInterrupt):
+    """Ctrl-C during :func:`build`: ``results`` holds the figures finished before it."""
+
+    def __init__(self, results: list[Result], total: int):
+        super().__init__()
+        self.results, self.total = results, total
+
+    @property
+    def line(self) -> str:
+        done = sum(r.ok for r in self.results)
+        return f"interrupted: {done} of {self.total} figures built"
+
+
+#: Seconds to wait for stopped workers before killing them (Ctrl-C must end within 2 s).
+STOP_GRACE = 0.8
+#: A first-build guess of a figure's seconds (3-D scenes and animations are the slow ones).
+GUESS_SLOW, GUESS_FAST = 10.0, 1.0
+
+
+def _find_spec(lesson_path: str, figure_id: str) -> FigureSpec:
     from bsviz.app.lessons import load_lesson
 
-    spec = next(s for s in load_lesson(Path(lesson_path)) if s.id == figure_id)
-    return build_one(spec, Path(out), extras)
+    return next(s for s in load_lesson(Path(lesson_path)) if s.id == figure_id)
+
+
+class _Stop(BaseException):
+    """Raised in a worker by SIGTERM: unwinds (removing temporary files) and ends it."""
+
+
+def _stop(signum, frame):
+    raise _Stop
+
+
+def _worker(tasks, results, out: str, extras) -> None:
+    """A build worker: takes (lesson, id) from ``tasks`` until None, reports into ``results``.
+
+    Ctrl-C is the parent's to handle (ignored here); SIGTERM from the parent unwinds the figure
+    in progress, so :func:`write_atomically` removes its temporary file, and ends the worker.
+    """
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    signal.signal(signal.SIGTERM, _stop)
+    signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGINT, signal.SIGTERM})
+    try:
+        while (task := tasks.get()) is not None:
+            lesson_path, figure_id = task
+            results.put(("start", figure_id, os.getpid()))
+            try:
+                spec = _find_spec(lesson_path, figure_id)
+            except Exception as exc:  # the lesson cannot be loaded here
+                results.put(("done", Result(figure_id, False, 0.0, error=f"{exc}")))
+                continue
+            results.put(("done", build_one(spec, Path(out), extras)))
+    except _Stop:
+        pass
+    finally:
+        results.close()
+        results.join_thread()
+        os._exit(0)
 
 
 def _outputs(out: Path, figure_id: str) -> list[str]:
     names = [f"{figure_id}.png", f"{figure_id}.gif", f"{figure_id}.mp4", f"{figure_id}.html"]
     steps = sorted(p.relative_to(out).as_posix() for p in (out / figure_id).glob("step-*.png"))
     return [n for n in names if (out / n).exists()] + steps
+
+
+def _remove_outputs(out: Path, figure_id: str) -> None:
+    """Remove a failed figure's old files, so nothing stale looks current."""
+    for name in _outputs(out, figure_id):
+        with contextlib.suppress(OSError):
+            (out / name).unlink()
+
+
+def _expected_seconds(spec: FigureSpec, entry) -> float:
+    if isinstance(entry, dict) and isinstance(entry.get("seconds"), int | float):
+        return float(entry["seconds"])
+    return GUESS_SLOW if spec.lesson.startswith("hovey_5") else GUESS_FAST
+
+
+def _run_parallel(todo: list[FigureSpec], out: Path, jobs: int, extras, finished) -> None:
+    """Build ``todo`` (already ordered) in ``jobs`` worker processes that start once."""
+    ctx = mp.get_context("fork" if "fork" in mp.get_all_start_methods() else "spawn")
+    tasks, results = ctx.Queue(), ctx.Queue()
+    for spec in todo:
+        tasks.put((spec.lesson_path, spec.id))
+    workers: list = []
+
+    def start_worker() -> None:
+        # the child must not take a Ctrl-C before it has chosen to ignore it
+        old = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT, signal.SIGTERM})
+        try:
+            w = ctx.Process(target=_worker, args=(tasks, results, str(out), extras), daemon=True)
+            w.start()
+        finally:
+            signal.pthread_sigmask(signal.SIG_SETMASK, old)
+        workers.append(w)
+
+    for _ in range(min(jobs, len(todo))):
+        start_worker()
+    for _ in workers:
+        tasks.put(None)
+    running: dict[int, str] = {}  # worker pid -> figure id in progress
+    remaining = {s.id for s in todo}
+
+    def take(message) -> None:
+        kind, *rest = message
+        if kind == "start":
+            figure_id, pid = rest
+            running[pid] = figure_id
+        else:
+            (result,) = rest
+            for pid in [p for p, f in running.items() if f == result.id]:
+                del running[pid]
+            if result.id in remaining:
+                remaining.discard(result.id)
+                finished(result)
+
+    try:
+        while remaining:
+            try:
+                take(results.get(timeout=0.2))
+                continue
+            except queue.Empty:
+                pass
+            dead = [w for w in workers if w.exitcode is not None]
+            if not dead:
+                continue
+            with contextlib.suppress(queue.Empty):  # what they said before they ended
+                while True:
+                    take(results.get_nowait())
+            for w in dead:
+                workers.remove(w)
+                figure_id = running.pop(w.pid, None)
+                if figure_id in remaining:  # it died building this figure (a crash in C)
+                    remaining.discard(figure_id)
+                    error = f"the worker process died (exit code {w.exitcode})"
+                    finished(Result(figure_id, False, 0.0, error=error))
+                if w.exitcode != 0 and remaining:
+                    start_worker()
+                    tasks.put(None)
+            if not workers and remaining:
+                for figure_id in sorted(remaining):
+                    finished(Result(figure_id, False, 0.0, error="no worker was left to build it"))
+                remaining.clear()
+    finally:
+        alive = [w for w in workers if w.is_alive()]
+        if remaining:  # interrupted or failed: stop the workers now
+            for w in alive:
+                with contextlib.suppress(OSError):
+                    os.kill(w.pid, signal.SIGTERM)
+        deadline = time.monotonic() + STOP_GRACE
+        if not remaining:  # all done: the workers are ending on their own
+            deadline += 10.0
+        for w in alive:
+            w.join(max(0.0, deadline - time.monotonic()))
+        for w in alive:
+            if w.is_alive():
+                w.kill()
+                w.join(1.0)
+        remove_temporary_files(out, [w.pid for w in workers if w.pid])
+        for q in (tasks, results):
+            q.cancel_join_thread()
+            q.close()
 
 
 def build(
@@ -74,38 +229,56 @@ def build(
     on_done=None,
     extras=(),
     force: bool = False,
+    warn=None,
 ) -> list[Result]:
     """Build ``specs`` into ``out`` with ``jobs`` processes; ``on_done(result)`` after each.
 
     Figures whose inputs are unchanged since the last build into ``out`` are skipped (see
-    :mod:`bsviz.app.cache`) unless ``force``.
+    :mod:`bsviz.app.cache`) unless ``force``; the rest are built slowest first (the durations
+    of the last build), by workers that start once and take figures from a queue. The cache is
+    updated after every figure, so Ctrl-C (raised as :class:`BuildInterrupted`) keeps all the
+    finished ones. A failed figure's old files are removed and it is marked failed.
+    ``warn(message)`` receives cache problems.
     """
     from bsviz.app import cache
 
     out = prepare_out_dir(out)
-    entries = {} if force else cache.load(out)
+    said: set[str] = set()
+
+    def warn_once(message: str) -> None:
+        if warn and message not in said:
+            said.add(message)
+            warn(message)
+
+    entries = cache.load(out, warn_once)
     keys = {s.id: cache.figure_key(s) for s in specs}
     results: list[Result] = []
     todo = []
     for spec in specs:
-        if cache.is_fresh(entries.get(spec.id), keys[spec.id], out, extras):
+        if not force and cache.is_fresh(entries.get(spec.id), keys[spec.id], out, extras):
             result = Result(spec.id, True, 0.0, path=str(out / f"{spec.id}.png"), cached=True)
             results.append(result)
             if on_done:
                 on_done(result)
         else:
             todo.append(spec)
+    todo.sort(key=lambda s: -_expected_seconds(s, entries.get(s.id)))
 
     def finished(result: Result) -> None:
         results.append(result)
         if result.ok:
-            entries[result.id] = {
+            entry = {
                 "key": keys[result.id],
-                "files": _outputs(out, result.id),
+                "files": cache.outputs_record(out, _outputs(out, result.id)),
                 "extras": sorted(extras),
+                "seconds": round(result.seconds, 3),
             }
+            if not entry["files"]:  # the PNG vanished at once: nothing to trust
+                entry = None
         else:
-            entries.pop(result.id, None)
+            _remove_outputs(out, result.id)
+            entry = {"failed": (result.error or "failed").splitlines()[0][:500]}
+        cache.update(out, {result.id: entry}, warn_once)
         if on_done:
             on_done(result)
 
@@ -114,19 +287,9 @@ def build(
             for spec in todo:
                 finished(build_one(spec, out, extras))
         else:
-            with ProcessPoolExecutor(max_workers=min(jobs, len(todo))) as pool:
-                futures = {
-                    pool.submit(_build_in_worker, s.lesson_path, s.id, str(out), extras): s.id
-                    for s in todo
-                }
-                for future in as_completed(futures):
-                    try:
-                        result = future.result()
-                    except Exception as exc:  # the worker itself died
-                        result = Result(futures[future], False, 0.0, error=f"worker failed: {exc}")
-                    finished(result)
-    finally:
-        cache.save(out, entries)
+            _run_parallel(todo, out, jobs, extras, finished)
+    except KeyboardInterrupt:
+        raise BuildInterrupted(results, len(specs)) from None
     order = {s.id: k for k, s in enumerate(specs)}
     return sorted(results, key=lambda r: order[r.id])
 
@@ -143,7 +306,7 @@ def build_cli(
     html: bool = False,
     walks: bool = False,
 ) -> int:
-    """The ``build`` command: progress bar, closing summary, exit status (0, 1 or 2)."""
+    """The ``build`` command: progress, closing summary, exit status (0, 1, 2; Ctrl-C 130)."""
     from rich.console import Console
     from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn
 
@@ -179,15 +342,22 @@ def build_cli(
             def done(r: Result) -> None:
                 progress.update(task, advance=1, description=r.id)
 
-            results = build(specs, out, jobs, on_done=done, extras=extras, force=force)
+            def warn(message: str) -> None:
+                print(f"bsviz: warning: {printable(message, 300)}", file=sys.stderr)
+
+            results = build(specs, out, jobs, on_done=done, extras=extras, force=force, warn=warn)
         if gallery and figures is None:
+            from bsviz.app.cache import failures
             from bsviz.app.gallery import write_gallery
             from bsviz.app.lessons import all_figures
 
-            write_gallery(list(all_figures()), out)
+            write_gallery(list(all_figures()), out, failed=failures(out))
     except BsvizError as exc:
         print(f"bsviz: error: {exc}", file=sys.stderr)
         return 2
+    except BuildInterrupted as stop:
+        print(f"bsviz: {stop.line}", file=sys.stderr)
+        return 130
     failed = [r for r in results if not r.ok]
     cached = sum(r.cached for r in results)
     total = sum(r.seconds for r in results)

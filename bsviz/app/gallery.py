@@ -37,6 +37,7 @@ h3{font-size:1.35rem;margin-top:1.6rem}
   grid-template-columns:repeat(auto-fill,minmax(min(360px,100%),1fr))}
 figure{margin:0;min-width:0;border:2px solid #333;border-radius:6px;padding:.6rem;
   background:#fafafa}
+figure.failed{border-color:#b00020;background:#fff0f0}
 figure img{width:100%;height:auto;background:#fff;border:1px solid #bbb}
 figcaption{margin-top:.4rem;overflow-wrap:anywhere}
 .id{font-family:"DejaVu Sans Mono",monospace;font-weight:bold}
@@ -90,10 +91,21 @@ def _card(spec: FigureSpec, out: Path) -> str:
     )
 
 
-def gallery_html(figures: list[FigureSpec], out: Path) -> str:
-    """The page for the figures whose PNG exists in ``out``."""
+def _failed_card(spec: FigureSpec, error: str) -> str:
+    e = html.escape
+    return (
+        f'<figure id="{e(spec.id)}" class="failed"><figcaption><span class="id">{e(spec.id)}'
+        f"</span> — <b>{e(spec.title)}</b><br><b>not built: the last build of this figure "
+        f"failed</b> ({e(error)})</figcaption></figure>"
+    )
+
+
+def gallery_html(figures: list[FigureSpec], out: Path, failed: dict | None = None) -> str:
+    """The page for the figures whose PNG exists in ``out``; those in ``failed`` ({id: error})
+    are shown as failed, without their (removed) image."""
     out = Path(out)
-    present = [f for f in figures if (out / f"{f.id}.png").exists()]
+    failed = failed or {}
+    present = [f for f in figures if f.id in failed or (out / f"{f.id}.png").exists()]
     parts = []
     for doc, title in DOCUMENTS.items():
         mine = [f for f in present if f.source.document == doc]
@@ -105,7 +117,9 @@ def gallery_html(figures: list[FigureSpec], out: Path) -> str:
             chapters.setdefault(_chapter(f)[1], []).append(f)
         for chapter, specs in chapters.items():
             parts.append(f"<h3>{html.escape(chapter)}</h3><div class='grid'>")
-            parts.extend(_card(s, out) for s in specs)
+            parts.extend(
+                _failed_card(s, failed[s.id]) if s.id in failed else _card(s, out) for s in specs
+            )
             parts.append("</div>")
         parts.append("</section>")
     return (
@@ -118,11 +132,11 @@ def gallery_html(figures: list[FigureSpec], out: Path) -> str:
     )
 
 
-def write_gallery(figures: list[FigureSpec], out) -> Path:
+def write_gallery(figures: list[FigureSpec], out, failed: dict | None = None) -> Path:
     """Write ``out/index.html`` atomically and return its path."""
     from bsviz.files import write_atomically
 
     path = Path(out) / "index.html"
-    text = gallery_html(figures, Path(out))
+    text = gallery_html(figures, Path(out), failed)
     write_atomically(path, lambda tmp: Path(tmp).write_text(text, encoding="utf-8"))
     return path

@@ -1,0 +1,246 @@
+"""Builds that are interrupted, run twice at once, fail, or find damaged files and caches."""
+
+import json
+import os
+import re
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+from bsviz.app import build as build_mod
+from bsviz.app import cache
+from bsviz.app.gallery import gallery_html
+from bsviz.app.lessons import select
+
+CACHE = ".bsviz-cache.json"
+
+
+def bsviz_args(*args):
+    return [sys.executable, "-m", "bsviz.app.cli", *args]
+
+
+def cache_entries(out: Path) -> dict:
+    return json.loads((out / CACHE).read_text())
+
+
+def temporary_files(out: Path) -> list[str]:
+    return sorted(str(p) for p in out.rglob("*") if ".tmp" in p.name)
+
+
+def test_ctrl_c_stops_a_parallel_build_and_keeps_what_was_finished(tmp_path):
+    out = tmp_path / "o"
+    proc = subprocess.Popen(
+        bsviz_args("build", "hovey-1.*", "--out", str(out), "--jobs", "2"),
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
+    try:
+        deadline = time.monotonic() + 240
+        while not (out / CACHE).exists():  # the first figure is finished
+            assert proc.poll() is None, proc.communicate()
+            assert time.monotonic() < deadline, "no figure finished"
+            time.sleep(0.05)
+        proc.send_signal(signal.SIGINT)
+        stdout, stderr = proc.communicate(timeout=20)
+    finally:
+        proc.kill()
+    assert proc.returncode == 130, stderr
+    lines = stderr.strip().splitlines()
+    assert len(lines) == 1, stderr
+    match = re.fullmatch(r"bsviz: interrupted: (\d+) of 23 figures built", lines[0])
+    assert match, lines
+    done = int(match.group(1))
+    assert 1 <= done < 23
+    assert temporary_files(out) == []
+    assert len(cache_entries(out)) == done
+    # the next build does only the rest
+    again = subprocess.run(
+        bsviz_args("build", "hovey-1.*", "--out", str(out), "--jobs", "2"),
+        capture_output=True,
+        text=True,
+        timeout=600,
+    )
+    assert again.returncode == 0, again.stderr
+    assert f"built {23 - done} of 23 figures" in again.stdout
+    assert f"{done} unchanged" in again.stdout
+
+
+def test_ctrl_c_in_a_single_process_build(tmp_path):
+    out = tmp_path / "o"
+    proc = subprocess.Popen(
+        bsviz_args("build", "hovey-1.*", "--out", str(out), "--jobs", "1"),
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
+    try:
+        deadline = time.monotonic() + 240
+        while not (out / CACHE).exists():
+            assert proc.poll() is None, proc.communicate()
+            assert time.monotonic() < deadline
+            time.sleep(0.05)
+        proc.send_signal(signal.SIGINT)
+        _, stderr = proc.communicate(timeout=20)
+    finally:
+        proc.kill()
+    assert proc.returncode == 130
+    assert re.fullmatch(r"bsviz: interrupted: \d+ of 23 figures built", stderr.strip())
+    assert temporary_files(out) == []
+
+
+def test_two_builds_into_one_folder_keep_each_others_entries(tmp_path):
+    out = tmp_path / "o"
+    out.mkdir()
+    first = ["hovey-1.1", "hovey-1.2", "hovey-1.3", "hovey-1.4"]
+    second = ["hovey-1.11", "hovey-1.12", "hovey-1.15", "hovey-1.16"]
+    procs = [
+        subprocess.Popen(
+            bsviz_args("build", *ids, "--out", str(out), "--jobs", "1"),
+            stdout=subprocess.PIPE,
+            stderr=subprocess.PIPE,
+            text=True,
+        )
+        for ids in (first, second)
+    ]
+    for p in procs:
+        _, err = p.communicate(timeout=600)
+        assert p.returncode == 0, err
+    assert sorted(cache_entries(out)) == sorted(first + second)
+    # --force on a few figures keeps the others
+    forced = subprocess.run(
+        bsviz_args("build", "hovey-1.1", "--out", str(out), "--force"),
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
+    assert forced.returncode == 0, forced.stderr
+    assert sorted(cache_entries(out)) == sorted(first + second)
+
+
+def test_concurrent_cache_updates_merge(tmp_path):
+    """Many processes updating the cache at once: every entry survives (the flock + merge)."""
+    code = (
+        "import sys; from bsviz.app import cache\n"
+        "for k in range(20):\n"
+        "    cache.update(sys.argv[1], {f'{sys.argv[2]}-{k}': {'failed': 'x'}})\n"
+    )
+    procs = [
+        subprocess.Popen([sys.executable, "-c", code, str(tmp_path), f"w{w}"]) for w in range(4)
+    ]
+    for p in procs:
+        assert p.wait(timeout=120) == 0
+    assert len(cache_entries(tmp_path)) == 80
+
+
+def broken(spec):
+    def make():
+        raise RuntimeError("boom")
+
+    return type(spec)(**{**spec.__dict__, "make": make})
+
+
+def test_a_failed_figure_loses_its_old_png_and_is_marked_failed(tmp_path):
+    (spec,) = select(["hovey-1.1"])
+    assert build_mod.build([spec], tmp_path)[0].ok
+    assert (tmp_path / "hovey-1.1.png").exists()
+    (result,) = build_mod.build([broken(spec)], tmp_path, force=True)
+    assert not result.ok
+    assert not (tmp_path / "hovey-1.1.png").exists()
+    failed = cache.failures(tmp_path)
+    assert "boom" in failed["hovey-1.1"]
+    page = gallery_html([spec], tmp_path, failed)
+    assert 'class="failed"' in page and "boom" in page
+    # fixed again: built, no longer failed
+    assert not build_mod.build([spec], tmp_path)[0].cached
+    assert cache.failures(tmp_path) == {}
+
+
+@pytest.mark.parametrize("damage", ["truncate", "flip", "symlink"])
+def test_a_damaged_output_is_rebuilt(tmp_path, damage):
+    (spec,) = select(["hovey-1.17"])
+    build_mod.build([spec], tmp_path)
+    png = tmp_path / "hovey-1.17.png"
+    good = png.read_bytes()
+    if damage == "truncate":
+        png.write_bytes(good[: len(good) // 2])
+    elif damage == "flip":
+        png.write_bytes(good[:-20] + bytes([good[-20] ^ 0xFF]) + good[-19:])
+    else:
+        other = tmp_path / "elsewhere.png"
+        other.write_bytes(good)
+        png.unlink()
+        png.symlink_to(other)
+    (again,) = build_mod.build([spec], tmp_path)
+    assert again.ok and not again.cached
+    assert png.read_bytes() == good and not png.is_symlink()
+    assert build_mod.build([spec], tmp_path)[0].cached
+
+
+def test_slowest_figures_first(tmp_path):
+    specs = select(["hovey-1.1", "hovey-1.2", "hovey-1.3"])
+    build_mod.build(specs, tmp_path)
+    entries = cache_entries(tmp_path)
+    for figure_id, seconds in [("hovey-1.1", 0.1), ("hovey-1.2", 9.0), ("hovey-1.3", 3.0)]:
+        entries[figure_id].update(key="stale", seconds=seconds)
+    (tmp_path / CACHE).write_text(json.dumps(entries))
+    order = []
+    build_mod.build(specs, tmp_path, on_done=lambda r: order.append(r.id))
+    assert order == ["hovey-1.2", "hovey-1.3", "hovey-1.1"]
+
+
+@pytest.mark.parametrize(
+    "damage",
+    ["folder", "junk", "list", "wrong entries", "deep"],
+)
+def test_a_bad_cache_file_is_ignored_with_a_warning(tmp_path, damage):
+    out = tmp_path / "o"
+    out.mkdir()
+    target = out / CACHE
+    if damage == "folder":
+        target.mkdir()
+    elif damage == "junk":
+        target.write_bytes(b"\x00\xffnot json")
+    elif damage == "list":
+        target.write_text("[1, 2, 3]")
+    elif damage == "wrong entries":
+        target.write_text(
+            json.dumps(
+                {
+                    "hovey-1.17": {"key": 3, "files": "x"},
+                    "hovey-1.18": ["a"],
+                    "hovey-1.19": {"key": "k", "files": {"../../etc/passwd": [1, "h"]}},
+                }
+            )
+        )
+    else:
+        target.write_text("[" * 100_000 + "]" * 100_000)
+    proc = subprocess.run(
+        bsviz_args("build", "hovey-1.17", "--out", str(out)),
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
+    assert proc.returncode == 0, proc.stderr
+    assert "Traceback" not in proc.stderr
+    warnings = [line for line in proc.stderr.splitlines() if line.startswith("bsviz: warning")]
+    assert len(warnings) == len(proc.stderr.strip().splitlines()) >= 1, proc.stderr
+    assert "built 1 of 1" in proc.stdout
+    if damage != "folder":  # a fresh, valid cache replaces the bad one
+        assert list(cache_entries(out)) == ["hovey-1.17"]
+        assert cache.load(out)["hovey-1.17"]["files"]
+
+
+def test_worker_temporary_files_of_other_processes_are_left_alone(tmp_path):
+    from bsviz.files import remove_temporary_files
+
+    mine = tmp_path / f".a.png.{os.getpid()}.xyz.tmp.png"
+    theirs = tmp_path / f".a.png.{os.getpid() + 1}.xyz.tmp.png"
+    mine.write_text("x")
+    theirs.write_text("x")
+    assert remove_temporary_files(tmp_path, [os.getpid()]) == [mine]
+    assert theirs.exists()
