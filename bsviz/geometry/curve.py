@@ -21,6 +21,7 @@ import numpy as np
 from bsviz.errors import BsvizError
 from bsviz.geometry.banded import solve_banded
 from bsviz.geometry.basis import basis_nonzero
+from bsviz.geometry.checks import point_rows, weight_array
 from bsviz.geometry.knots import (
     check_degree,
     greville_abscissae,
@@ -37,42 +38,12 @@ def _fmt(x: float) -> str:
 
 
 def as_control_points(control_points) -> np.ndarray:
-    try:
-        P = np.array(control_points, dtype=float)
-    except (TypeError, ValueError):
-        raise BsvizError(
-            f"control points must be an (n, 2) or (n, 3) array of numbers, got {control_points!r}"
-        ) from None
-    if P.ndim != 2 or P.shape[1] not in (2, 3) or P.shape[0] < 1:
-        raise BsvizError(
-            f"control points must be an (n, 2) or (n, 3) array of coordinates, got shape {P.shape}"
-        )
-    bad = np.flatnonzero(~np.all(np.isfinite(P), axis=1))
-    if bad.size:
-        i = int(bad[0])
-        coords = ", ".join(_fmt(v) for v in P[i])
-        raise BsvizError(f"control point {i} is ({coords}): every coordinate must be finite")
-    return P
+    """(n, 2) or (n, 3) real, finite, bounded points: :func:`bsviz.geometry.checks.point_rows`."""
+    return point_rows(control_points)
 
 
 def _as_weights(weights, n: int) -> np.ndarray | None:
-    if weights is None:
-        return None
-    try:
-        w = np.array(weights, dtype=float)
-    except (TypeError, ValueError):
-        raise BsvizError(f"NURBS weights must be a list of numbers, got {weights!r}") from None
-    if w.shape != (n,):
-        raise BsvizError(
-            f"NURBS weights need one weight per control point ({n}), got shape {w.shape}"
-        )
-    bad = np.flatnonzero(~np.isfinite(w) | (w <= 0))
-    if bad.size:
-        i = int(bad[0])
-        raise BsvizError(
-            f"NURBS weights must be positive (Hovey eq. 4.2): weight {i} is {_fmt(w[i])}"
-        )
-    return w
+    return None if weights is None else weight_array(weights, (n,))
 
 
 _CHUNK = 8192  # points per block in evaluation: keeps the temporaries in cache

@@ -15,6 +15,7 @@ import numpy as np
 from bsviz.errors import BsvizError
 from bsviz.geometry.banded import solve_banded
 from bsviz.geometry.basis import basis_nonzero
+from bsviz.geometry.checks import point_rows
 from bsviz.geometry.curve import BSplineCurve
 from bsviz.geometry.knots import (
     check_degree,
@@ -37,16 +38,7 @@ _KNOT_METHODS = ("equal", "average")
 
 
 def _as_samples(points) -> np.ndarray:
-    try:
-        Q = np.asarray(points, dtype=float)
-    except (TypeError, ValueError):
-        raise BsvizError("sample points must be an (s + 1, 2) or (s + 1, 3) array") from None
-    if Q.ndim != 2 or Q.shape[0] < 2:
-        raise BsvizError(f"sample points must be an (s + 1, d) array of 2 or more, got {Q.shape}")
-    bad = np.flatnonzero(~np.all(np.isfinite(Q), axis=1))
-    if bad.size:
-        raise BsvizError(f"sample point {bad[0]} is {tuple(Q[bad[0]])}: coordinates must be finite")
-    return Q
+    return point_rows(points, "sample points", "sample point", min_rows=2)
 
 
 def sample_parameters(points, method: str = "chord") -> np.ndarray:

@@ -30,6 +30,7 @@ import numpy as np
 
 from bsviz.errors import BsvizError
 from bsviz.geometry.basis import basis_functions
+from bsviz.geometry.checks import MAX_COORDINATE, point_grid, real_array, weight_array
 from bsviz.geometry.knots import check_degree, nonempty_spans, validate_knots
 
 __all__ = ["BSplineSurface", "BSplineVolume", "refined_parameters", "morph", "morph_frames"]
@@ -86,45 +87,12 @@ def _direction(name: str, knots, degree, n_control: int) -> tuple[np.ndarray, in
 
 def _control_array(name: str, values, n_dirs: int) -> np.ndarray:
     """The net (or lattice) as a float array of shape (n_1, ..., n_dirs, dim), all finite."""
-    try:
-        P = np.array(values, dtype=float)
-    except (TypeError, ValueError):
-        raise BsvizError(
-            f"the {name} must be an array of numbers of shape "
-            f"({', '.join(['n'] * n_dirs)}, 3), got {type(values).__name__}"
-        ) from None
-    if P.ndim != n_dirs + 1 or P.shape[-1] < 1 or min(P.shape) < 1:
-        shape = ", ".join(f"n_{d}" for d in "tuv"[:n_dirs])
-        raise BsvizError(f"the {name} must have shape ({shape}, 3), got shape {P.shape}")
-    bad = np.argwhere(~np.isfinite(P))
-    if bad.size:
-        idx = tuple(int(k) for k in bad[0][:-1])
-        raise BsvizError(
-            f"control point {idx} of the {name} is not finite; every coordinate must be a number"
-        )
-    return P
+    return point_grid(values, name, n_dirs)
 
 
 def _weight_array(weights, shape: tuple[int, ...], name: str) -> np.ndarray | None:
     """Positive finite weights w > 0 (Hovey eq. 4.2) of the given shape, or None."""
-    if weights is None:
-        return None
-    try:
-        w = np.array(weights, dtype=float)
-    except (TypeError, ValueError):
-        raise BsvizError(f"weights must be an array of numbers of shape {shape}") from None
-    if w.shape != shape:
-        raise BsvizError(
-            f"weights must have one weight per control point of the {name}, shape {shape}, "
-            f"got shape {w.shape}"
-        )
-    bad = np.argwhere(~np.isfinite(w) | ~(w > 0))
-    if bad.size:
-        idx = tuple(int(k) for k in bad[0])
-        raise BsvizError(
-            f"weight {idx} is {w[idx]!r}: NURBS weights must be positive numbers (Hovey eq. 4.2)"
-        )
-    return w
+    return None if weights is None else weight_array(weights, shape, f"control point of the {name}")
 
 
 def _parameters(name: str, values, T: np.ndarray, p: int, n: int) -> np.ndarray:
@@ -598,10 +566,11 @@ def morph_frames(net_start, net_end, n: int = 20) -> np.ndarray:
 
 
 def _control_array_any(name: str, values) -> np.ndarray:
-    try:
-        P = np.asarray(values, dtype=float)
-    except (TypeError, ValueError):
-        raise BsvizError(f"the {name} must be an array of numbers") from None
-    if not np.all(np.isfinite(P)):
-        raise BsvizError(f"the {name} has a coordinate that is not finite")
+    P = real_array(values, f"the {name}", "an array")
+    if P.ndim < 1 or P.size == 0:
+        raise BsvizError(f"the {name} must be a non-empty array of points")
+    if not np.all(np.isfinite(P)) or np.abs(P).max() > MAX_COORDINATE:
+        raise BsvizError(
+            f"the {name} has a coordinate that is not finite or beyond ±{MAX_COORDINATE:g}"
+        )
     return P
