@@ -9,9 +9,9 @@ from __future__ import annotations
 import numpy as np
 
 from bsviz.figures import Diagram, Graph, Link, Node, Panel, Series, Source, figure, load_json
+from bsviz.figures.config import parse_config
 from bsviz.geometry.basis import basis_functions, basis_table
 from bsviz.geometry.bezier import bernstein
-from bsviz.geometry.knots import validate_knots
 
 UNIFORM = [0, 1, 2, 3, 4, 5, 6]  # Hovey eq. 1.7
 PER_SPAN = 32  # evaluation points per knot span, as in Hovey's plots
@@ -27,10 +27,13 @@ def parameters(knots, per_span: int = PER_SPAN) -> np.ndarray:
 
 
 def json_basis(name: str) -> tuple[np.ndarray, int]:
-    """Degree and knot vector of one of Hovey's ``view_bspline`` JSON files (``data/``)."""
-    config = load_json(f"{name}.json")
-    p = int(config["degree_t"])
-    return validate_knots(config["knot_vector_t"], degree=p), p
+    """Knot vector and degree of one of Hovey's ``view_bspline`` JSON files (``data/``).
+
+    His files give either ``knot_vector_t`` or only ``ncp``, the number of basis functions: then
+    the knots are the open uniform vector (eq. 1.18), as his tool and ``bsviz view`` make it.
+    """
+    config = parse_config(load_json(f"{name}.json"), f"data/{name}.json")
+    return config.knots, config.degree
 
 
 def n_label(i: int, p: int, hat: str = "") -> str:

@@ -18,9 +18,41 @@ from bsviz.geometry.periodic import periodic_modified_bezier_elements
 SRC = "hovey"
 
 
+#: bsviz's view of Hovey's unchanged files, which give no axis limits: the frame, the ticks and
+#: nbi = 5 (32 samples per span, smooth at this size) chosen to match his figures.
+VIEWS = {
+    "Piegl_Fig3p1": {"nbi": 5, "xlim": [-0.3, 3.3], "ylim": [-0.35, 2.1]},
+    "Piegl_Fig3p2": {
+        "nbi": 5,
+        "xlim": [-18, 22],
+        "ylim": [-12, 15],
+        "xticks": [-15, -10, -5, 0, 5, 10, 15, 20],
+        "yticks": [-10, -5, 0, 5, 10],
+    },
+    "Cottrell_Fig2p20": {"nbi": 5, "xlim": [-0.3, 5.3], "ylim": [-0.3, 5.3]},
+    "Bingol_2D_curve": {
+        "nbi": 5,
+        "xlim": [2, 73],
+        "ylim": [2, 63],
+        "xticks": [10, 20, 30, 40, 50, 60, 70],
+        "yticks": [10, 20, 30, 40, 50, 60],
+    },
+    "circle_curve_9_points": {"xlim": [-1.5, 1.5], "ylim": [-1.5, 1.5]},
+    "Piegl_Ex9p1": {
+        "nbi": 5,
+        "xlim": [-5.5, 8],
+        "ylim": [-3.8, 7.2],
+        "xticks": [-4, -2, 0, 2, 4, 6],
+        "yticks": [-2, 0, 2, 4, 6],
+    },
+}
+
+
 def from_json(name: str):
-    """The figure of one of Hovey's JSON files, exactly as ``bsviz view`` draws it."""
-    return config_content(parse_config(load_json(f"{name}.json"), f"data/{name}.json"))
+    """The figure of one of Hovey's JSON files (unchanged in ``data/``), drawn as ``bsviz view``
+    draws it with the view settings of :data:`VIEWS`."""
+    raw = {**load_json(f"{name}.json"), **VIEWS.get(name, {})}
+    return config_content(parse_config(raw, f"data/{name}.json"))
 
 
 @figure(

@@ -35,12 +35,105 @@ GOOD = {
 }
 
 
-@pytest.mark.parametrize("name", ["Piegl_Fig3p2.json", "Cottrell_Fig2p5.json", "Piegl_Ex9p1.json"])
-def test_hovey_files_render(tmp_path, name):
-    proc = run("view", str(ROOT / "data" / name), cwd=tmp_path)
-    assert proc.returncode == 0, proc.stderr
-    stem = json.loads((ROOT / "data" / name).read_text())["name"]
-    assert [p.name for p in tmp_path.iterdir()] == [f"{stem}.png"]
+SEEDS = Path("/work/shared/seeds/hovey-json")
+HOVEY = sorted(
+    p.name
+    for p in (ROOT / "data").glob("*.json")
+    if not p.name.startswith(("cao_", "sederberg_", "hovey_5_"))
+)
+HOVEY_BAD = {
+    "schema_incomplete.json": "required key 'degree_t' is missing",
+    "class_request_not_exist.json": "unknown class",
+}
+
+
+def test_hoveys_files_are_his_byte_for_byte():
+    assert len(HOVEY) == 27
+    if not SEEDS.is_dir():
+        pytest.skip("Hovey's published files are not on this machine")
+    for name in HOVEY:
+        assert (ROOT / "data" / name).read_bytes() == (SEEDS / name).read_bytes(), name
+    assert {p.name for p in SEEDS.glob("*.json")} == set(HOVEY)
+
+
+@pytest.mark.parametrize("name", HOVEY)
+def test_each_of_hoveys_files_through_view(tmp_path, name):
+    target = tmp_path / "o.png"
+    proc = run("view", str(ROOT / "data" / name), "--out", str(target), cwd=tmp_path)
+    assert "Traceback" not in proc.stderr
+    if name in HOVEY_BAD:
+        assert proc.returncode == 2 and len(proc.stderr.strip().splitlines()) == 1
+        assert HOVEY_BAD[name] in proc.stderr
+        assert not target.exists()
+    else:
+        assert proc.returncode == 0, proc.stderr
+        assert target.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+        assert all(line.startswith("bsviz: warning") for line in proc.stderr.splitlines())
+
+
+@pytest.mark.parametrize(
+    "name",
+    ["cao_polygon10.json", "cao_spline4.json", "sederberg_cubic.json", "sederberg_bezier.json"],
+)
+def test_the_projects_own_inputs_are_refused_naming_the_schema(tmp_path, name):
+    proc = run("view", str(ROOT / "data" / name), "--out", str(tmp_path / "o.png"), cwd=tmp_path)
+    assert proc.returncode == 2
+    (line,) = proc.stderr.strip().splitlines()
+    assert "view_bspline" in line and "lesson input" in line
+    assert not (tmp_path / "o.png").exists()
+
+
+def test_hoveys_surface_files_read_ncp_as_the_whole_net():
+    from bsviz.figures.config import read_config
+    from bsviz.figures.curves import config_content
+    from bsviz.figures.surfaces import surfaces_from_config
+
+    for name, shape in [
+        ("Bingol_3D_surface.json", (4, 3)),
+        ("recover_bezier_bilinear_B00_p1.json", (2, 2)),
+    ]:
+        cfg = read_config(ROOT / "data" / name)
+        assert cfg.raw["ncp"] == shape[0] * shape[1]
+        (patch,) = surfaces_from_config(cfg.raw)
+        assert patch.net.shape == (*shape, 3)
+        scene = config_content(cfg)
+        assert scene.view.elevation == cfg.raw["camera-elevation"]
+        assert scene.view.zticks == cfg.raw["zticks"]
+        (surface,) = [layer for layer in scene.layers if layer.role == "surface"]
+        assert surface.opacity == cfg.raw["surface_triangulation_alpha"]
+
+
+def test_weights_are_honoured():
+    from bsviz.figures.config import parse_config
+    from bsviz.figures.curves import config_content
+
+    cfg = parse_config({**GOOD, "weights": [1, 2**-0.5, 1]})
+    scene = config_content(cfg)
+    curve = scene.model["curve"]
+    assert curve.is_rational
+    # the rational quadratic on a right-angle polygon is a quarter circle (Hovey ch. 4)
+    circle = parse_config(
+        {**GOOD, "coefficients": [[1, 0], [1, 1], [0, 1]], "weights": [1, 2**-0.5, 1]}
+    )
+    points = config_content(circle).model["curve"]([0.1, 0.5, 0.9])
+    assert abs((points**2).sum(axis=1) - 1).max() < 1e-12
+
+
+def test_a_wrong_ncp_for_a_surface_is_named(tmp_path):
+    data = json.loads((ROOT / "data" / "Bingol_3D_surface.json").read_text())
+    data["ncp"] = 3
+    proc = run("view", str(write(tmp_path, data)), "--out", str(tmp_path / "o.png"), cwd=tmp_path)
+    assert proc.returncode == 2
+    assert "key 'ncp' is 3 but the net has 4 × 3 = 12 control points" in proc.stderr
+
+
+def test_readme_documents_every_key():
+    from bsviz.figures.config import SCHEMA
+
+    readme = (ROOT / "README.md").read_text()
+    section = readme[readme.index("## bsviz view") :]
+    for key in SCHEMA:
+        assert f"`{key.name}`" in section, key.name
 
 
 def test_out_option_and_warnings(tmp_path):
@@ -83,11 +176,14 @@ BAD = [
         "nan knot",
         '{"class": "curve", "name": "x", "degree_t": 1, "knot_vector_t": [0, NaN, 1, 1],'
         ' "coefficients": [[0,0],[1,1]]}',
-        "knot_vector_t' has a non-finite value at index 1",
+        "key 'knot_vector_t': knot 1 is nan",
     ),
     ("nan point", {**GOOD, "coefficients": [[0, 0], [1, float("nan")], [2, 0]]}, "coefficients"),
     ("bad degree", {**GOOD, "degree_t": -1}, "degree_t"),
     ("list at top", "[1, 2]", "top level must be a JSON object"),
+    ("dpi", {**GOOD, "dpi": 300}, "key 'dpi' is not supported"),
+    ("weights", {**GOOD, "weights": [1, -1, 1]}, "weight 1 is -1"),
+    ("3-D curve", {**GOOD, "coefficients": [[0, 0, 0], [1, 1, 1], [2, 0, 0]]}, "(n, 2)"),
 ]
 
 

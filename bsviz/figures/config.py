@@ -1,32 +1,332 @@
-"""Reading figure inputs: JSON files in the schema of Hovey's ``view_bspline`` tool.
+"""Reading figure inputs: JSON files in the schema of Hovey's ``view_bspline`` tool, CSV points.
 
-His users' files work unchanged. Every problem is a :class:`BsvizError` whose one-line message
-names the file and the key or index at fault, and the fix.
+His users' files work unchanged, surfaces included (``ncp`` there counts the control points of
+the whole net). Every key of every class is checked against :data:`SCHEMA`: its type, its range
+and the work it asks for (samples × basis functions, evaluation grid points), before anything is
+allocated. Keys that bsviz accepts but does not draw (``display``, ``latex``, line widths, ...)
+are checked and ignored; unknown keys are ignored with a warning. Every problem is a
+:class:`BsvizError` whose one-line message names the file, the key at fault and the fix.
+The README section "bsviz view" lists the schema; a test keeps the two in step.
 """
 
 from __future__ import annotations
 
 import json
 import math
+import re
+from collections.abc import Callable
 from dataclasses import dataclass, field
-from pathlib import Path
 
 import numpy as np
 
 from bsviz.errors import BsvizError
-from bsviz.geometry.knots import check_degree, open_uniform_knots, validate_knots
+from bsviz.files import MAX_INPUT_BYTES, printable, read_input
+from bsviz.geometry.checks import MAX_COORDINATE, point_grid, point_rows, weight_array
+from bsviz.geometry.knots import check_degree, nonempty_spans, open_uniform_knots, validate_knots
 
 CLASSES = ("basis", "curve", "curvefit", "surface")
-KNOWN_KEYS = {
-    "class", "name", "degree_t", "degree_u", "ncp", "knot_vector_t", "knot_vector_u",
-    "knot_offset", "coefficients", "samples", "sample_time_method", "nbi", "knots_shown",
-    "control_points_shown", "control_net_shown", "evaluation_points_shown",
-    "surface_triangulation", "camera-elevation", "camera-azimuth", "xticks", "yticks", "zticks",
-    "xlim", "ylim", "zlim", "serialize", "display", "dpi", "latex", "xlabel", "ylabel", "zlabel",
-    "ncp_t", "ncp_u", "colors", "linewidth", "title",
-}  # fmt: skip
-REQUIRED = ("class", "name", "degree_t")
 TIME_METHODS = ("chord", "centripetal", "uniform")
+
+# -- the limits: each checked before the work is allocated -------------------------------------
+MAX_DEGREE = 10  #: degree_t, degree_u
+MAX_KNOTS = 1000  #: knots per knot vector
+MAX_POINTS = 1000  #: control points of a curve, samples of a curvefit
+MAX_NET_POINTS = 2500  #: control points of all patches of a surface (50 × 50)
+MAX_PATCHES = 64  #: patches of a multi-patch surface
+MAX_BASIS_VALUES = 2_000_000  #: basis: evaluation samples × basis functions
+MAX_CURVE_SAMPLES = 200_000  #: curve, curvefit: evaluation samples
+MAX_GRID_POINTS = 20_000  #: surface: evaluation points of all patches
+MAX_TICKS = 50  #: entries of xticks, yticks, zticks
+MAX_TEXT = 200  #: characters of title and axis labels
+MAX_NAME = 100  #: characters of name (it becomes a file name)
+MAX_NESTING = 8  #: levels of JSON lists and objects (a surface needs 5)
+MAX_NBI = {"surface": 8}  #: nbi: 2^nbi intervals per knot span; 10 for the other classes
+CURVE_NBI = 10
+
+COLOR_NAMES = frozenset(
+    """
+    aliceblue alizarincrimson antiquewhite aquamarine aureolineyellow azure banana beige
+    bisque black blanchedalmond blue blueviolet brick brown brownmadder brownochre burlywood
+    burntsienna burntumber cadetblue cadmiumlemon cadmiumorange cadmiumyellow carrot
+    cerulean chartreuse chocolate chromeoxidegreen cinnabargreen cobalt cobaltgreen coldgrey
+    coral cornflowerblue cornsilk crimson cyan darkblue darkcyan darkgoldenrod darkgray
+    darkgreen darkkhaki darkmagenta darkolivegreen darkorange darkorchid darkred darksalmon
+    darkseagreen darkslateblue darkslategray darkturquoise darkviolet deepcadmiumred
+    deepcobaltviolet deepnaplesyellow deepochre deeppink deepskyblue dimgray dodgerblue
+    eggshell emeraldgreen englishred firebrick flesh fleshochre floralwhite forestgreen
+    gainsboro geraniumlake ghostwhite gold goldenrod goldochre gray green greenishumber
+    greenyellow honeydew hotpink indianred indigo ivory ivoryblack khaki lampblack lavender
+    lavenderblush lawngreen lemonchiffon lightblue lightcadmiumred lightcadmiumyellow
+    lightcoral lightcyan lightgoldenrodyellow lightgray lightgreen lightpink lightsalmon
+    lightseagreen lightskyblue lightslateblue lightslategray lightsteelblue lightviridian
+    lightyellow lime limegreen linen madderlakedeep magenta manganeseblue maroon marsorange
+    marsyellow mediumaquamarine mediumblue mediumorchid mediumpurple mediumseagreen
+    mediumslateblue mediumspringgreen mediumturquoise mediumvioletred melon midnightblue
+    mint mintcream mistyrose moccasin navajowhite navy oldlace olive olivedrab orange
+    orangered orchid palegoldenrod palegreen paleturquoise palevioletred papayawhip
+    paraviewbackground paraviewbackgroundwarm peachpuff peacock permanentgreen
+    permanentredviolet peru pink plum powderblue purple raspberry rawsienna rawumber
+    rebeccapurple red rosemadder rosybrown royalblue saddlebrown salmon sandybrown sapgreen
+    seagreen seashell sepia sienna silver skyblue slateblue slategray snow springgreen
+    steelblue tab:blue tab:brown tab:cyan tab:gray tab:green tab:olive tab:orange tab:pink
+    tab:purple tab:red tan teal terreverte thistle titaniumwhite tomato turquoise
+    turquoiseblue ultramarine ultramarineviolet vandykebrown venetianred violet violetred
+    warmgrey wheat white whitesmoke yellow yellowgreen yellowochre zincwhite
+    """.split()
+)
+_HEX = re.compile(r"#[0-9a-fA-F]{6}")
+
+
+def _number(value, key: str, low=-MAX_COORDINATE, high=MAX_COORDINATE) -> float:
+    if isinstance(value, bool) or not isinstance(value, int | float):
+        raise BsvizError(f"key '{key}' must be a number, got {_show(value)}")
+    try:
+        x = float(value)
+    except OverflowError:
+        x = math.inf
+    if not math.isfinite(x) or not low <= x <= high:
+        raise BsvizError(
+            f"key '{key}' must be a finite number from {low:g} to {high:g}, got {value!r}"
+        )
+    return x
+
+
+def _whole(value, key: str, low: int, high: int) -> int:
+    if isinstance(value, bool) or not isinstance(value, int) or not low <= value <= high:
+        raise BsvizError(
+            f"key '{key}' must be a whole number from {low} to {high}, got {_show(value)}"
+        )
+    return value
+
+
+def _show(value) -> str:
+    text = (
+        json.dumps(value)
+        if isinstance(value, str | int | float | bool | None)
+        else type(value).__name__
+    )
+    return printable(text, 40)
+
+
+def _flag(value, key: str) -> bool:
+    if value in (0, 1) and not isinstance(value, float) or isinstance(value, bool):
+        return bool(value)
+    raise BsvizError(f"key '{key}' must be true or false (or 1 or 0), got {_show(value)}")
+
+
+def _text(value, key: str, limit: int = MAX_TEXT) -> str:
+    if not isinstance(value, str) or len(value) > limit or not value.isprintable():
+        raise BsvizError(
+            f"key '{key}' must be text of at most {limit} printable characters, got {_show(value)}"
+        )
+    return value
+
+
+def _name(value, key: str) -> str:
+    if (
+        not isinstance(value, str)
+        or not value.strip()
+        or len(value) > MAX_NAME
+        or not value.isprintable()
+        or any(c in value for c in '/\\:*?"<>|')
+        or value.startswith((".", "-"))
+    ):
+        raise BsvizError(
+            f"key 'name' must be a file name of 1 to {MAX_NAME} printable characters without "
+            f"/ \\ : * ? \" < > | and not starting with '.' or '-', got {_show(value)}"
+        )
+    return value
+
+
+def _flat_numbers(value, key: str, limit: int) -> list[float]:
+    if not isinstance(value, list):
+        raise BsvizError(f"key '{key}' must be a list of numbers, got {_show(value)}")
+    if len(value) > limit:
+        raise BsvizError(f"key '{key}' has {len(value)} entries; the limit is {limit}")
+    return [_number(v, f"{key}[{i}]") for i, v in enumerate(value)]
+
+
+def _numbers_tree(value, key: str):
+    """Nested lists of numbers (no booleans, text or null), as they are (checked lazily)."""
+    stack = [value]
+    while stack:
+        v = stack.pop()
+        if isinstance(v, list):
+            stack.extend(v)
+        elif isinstance(v, bool) or not isinstance(v, int | float):
+            if isinstance(v, dict):
+                raise BsvizError(f"key '{key}' must hold only lists and numbers, got an object")
+            raise BsvizError(f"key '{key}' must hold only numbers, got {_show(v)}")
+    return value
+
+
+def _knots(value, key: str) -> list[float]:
+    if not isinstance(value, list):
+        raise BsvizError(f"key '{key}' must be a list of numbers, got {_show(value)}")
+    if len(value) > MAX_KNOTS:
+        raise BsvizError(
+            f"key '{key}' has {len(value)} knots; bsviz view draws at most {MAX_KNOTS}: use fewer "
+            "knots (a coarser knot vector)"
+        )
+    _numbers_tree(value, key)
+    return value  # checked with the degree by validate_knots
+
+
+def _pair(value, key: str):
+    values = _flat_numbers(value, key, 2)
+    if len(values) != 2 or not values[0] < values[1]:
+        raise BsvizError(f"key '{key}' must be [low, high], finite numbers with low < high")
+    return (values[0], values[1])
+
+
+def _ticks(value, key: str):
+    return _flat_numbers(value, key, MAX_TICKS)
+
+
+def _label(value, key: str) -> str:
+    text = _text(value, key)
+    inner = re.fullmatch(r"\$(.*)\$", text)  # Hovey's LaTeX labels, "$x$": drawn as x
+    return inner.group(1) if inner else text
+
+
+def _colors(value, key: str) -> list[str]:
+    if not isinstance(value, list) or not value or len(value) > MAX_PATCHES:
+        raise BsvizError(f"key '{key}' must be a list of 1 to {MAX_PATCHES} colours")
+    for i, c in enumerate(value):
+        if not isinstance(c, str) or not (_HEX.fullmatch(c) or c.lower() in COLOR_NAMES):
+            raise BsvizError(
+                f"key '{key}[{i}]' is {_show(c)}: give '#rrggbb' or a colour name such as "
+                "'navy', 'darkcyan', 'tab:blue'"
+            )
+    return [c.lower() if c.lower() in COLOR_NAMES else c for c in value]
+
+
+def _choice(options):
+    def check(value, key):
+        if value not in options:
+            raise BsvizError(f"key '{key}' is {_show(value)}; use one of {', '.join(options)}")
+        return value
+
+    return check
+
+
+def _reject(why: str):
+    def check(value, key):
+        raise BsvizError(f"key '{key}' is not supported: {why}; remove it")
+
+    return check
+
+
+@dataclass(frozen=True)
+class Key:
+    """One key of the schema: which classes read it, its type, default and meaning."""
+
+    name: str
+    classes: tuple[str, ...]
+    type: str
+    default: str
+    doc: str
+    check: Callable
+    used: bool = True  # False: accepted, checked and ignored
+
+
+ALL = CLASSES
+CURVES = ("curve", "curvefit")
+PLANE = ("basis", "curve", "curvefit")
+
+
+def _flagkey(name, classes, default, doc, used=True):
+    return Key(name, classes, "true/false or 1/0", default, doc, _flag, used)
+
+
+SCHEMA: tuple[Key, ...] = (
+    Key("class", ALL, "text", "required", "basis, curve, curvefit or surface", _choice(CLASSES)),
+    Key("name", ALL, "text", "required", "names the PNG (<name>.png): a file name", _name),
+    Key("degree_t", ALL, "whole number", "required", f"degree p in t, 0 to {MAX_DEGREE}",
+        lambda v, k: _whole(v, k, 0, MAX_DEGREE)),
+    Key("degree_u", ("surface",), "whole number", "required", f"degree q in u, 0 to {MAX_DEGREE}",
+        lambda v, k: _whole(v, k, 0, MAX_DEGREE)),
+    Key("ncp", ("basis", "curve", "surface"), "whole number", "from the other keys",
+        "number of control points: of the curve (basis, curve), of the whole net (surface); "
+        "must agree with coefficients",
+        lambda v, k: _whole(v, k, 1, MAX_NET_POINTS)),
+    Key("knot_vector_t", ALL, "list of numbers",
+        "basis, curve: open uniform from ncp; surface: required",
+        f"knots T_0..T_I in t, non-decreasing, at most {MAX_KNOTS}; curvefit: ignored, the "
+        "knots are averaged (Hovey eq. 3.13)", _knots),
+    Key("knot_vector_u", ("surface",), "list of numbers", "required", "knots in u", _knots),
+    Key("coefficients", ("curve", "surface"), "list of points", "required",
+        "curve: control points [x, y]; surface: the net [t-rows][u-columns][x, y, z], or a list "
+        "of such nets (patches sharing knots and degrees)", _numbers_tree),
+    Key("weights", ("curve", "surface"), "list of numbers", "none (B-spline)",
+        "NURBS weights, one per control point, positive (Hovey eq. 4.2): a list (curve), "
+        "a [t][u] grid (surface) or a list of grids (patches)", _numbers_tree),
+    Key("samples", ("curvefit",), "list of points", "required",
+        f"points [x, y] to interpolate, 2 to {MAX_POINTS}", _numbers_tree),
+    Key("sample_time_method", ("curvefit",), "text", "chord",
+        "parameters of the samples: chord, centripetal or uniform", _choice(TIME_METHODS)),
+    Key("nbi", ALL, "whole number", "5 (surface: 2)",
+        "number of bisections: 2^nbi evaluation intervals per knot span; 0 to 10 (surface 0 to 8)",
+        lambda v, k: _whole(v, k, 0, CURVE_NBI)),
+    _flagkey("knots_shown", ("curve", "curvefit", "surface"), "true",
+             "knot markers and T_i labels on the curve (surface: accepted, not drawn)"),
+    _flagkey("control_points_shown", ("curve", "curvefit", "surface"), "true",
+             "control points (and the control polygon of a curve)"),
+    _flagkey("samples_shown", ("curvefit",), "true", "the sample points"),
+    _flagkey("control_net_shown", ("surface",), "false", "the control net as dashed lines"),
+    _flagkey("evaluation_points_shown", ("surface",), "true", "the evaluation points as dots"),
+    _flagkey("surface_triangulation", ("surface",), "true", "the surface itself"),
+    Key("surface_triangulation_alpha", ("surface",), "number", "0.6",
+        "opacity of the surface, 0 to 1", lambda v, k: _number(v, k, 0.0, 1.0)),
+    Key("camera-elevation", ("surface",), "number", "30", "degrees, -90 to 90",
+        lambda v, k: _number(v, k, -90.0, 90.0)),
+    Key("camera-azimuth", ("surface",), "number", "-60", "degrees, -360 to 360",
+        lambda v, k: _number(v, k, -360.0, 360.0)),
+    Key("xlim", ALL, "[low, high]", "the data's range", "axis limits", _pair),
+    Key("ylim", ("curve", "curvefit", "surface"), "[low, high]", "the data's range",
+        "axis limits", _pair),
+    Key("zlim", ("surface",), "[low, high]", "the net's range", "axis limits", _pair),
+    Key("xticks", ALL, "list of numbers", "automatic (basis: the knots)",
+        f"tick positions, at most {MAX_TICKS}", _ticks),
+    Key("yticks", ("curve", "curvefit", "surface"), "list of numbers", "automatic",
+        f"tick positions, at most {MAX_TICKS}", _ticks),
+    Key("zticks", ("surface",), "list of numbers", "automatic",
+        f"tick positions, at most {MAX_TICKS}", _ticks),
+    Key("xlabel", ("curve", "curvefit", "surface"), "text", "x",
+        "axis title; Hovey's $x$ is drawn as x", _label),
+    Key("ylabel", ("curve", "curvefit", "surface"), "text", "y", "axis title", _label),
+    Key("zlabel", ("surface",), "text", "z", "axis title", _label),
+    Key("title", ALL, "text", "none", f"a title above the figure, at most {MAX_TEXT} characters",
+        _text),
+    Key("colors", ("surface",), "list of colours", "Hovey's blue, orange, green, ...",
+        "one colour per patch: '#rrggbb' or a name ('navy', 'tab:blue')", _colors),
+    Key("dpi", ALL, "-", "-",
+        "refused with a message: bsviz draws each figure at a fixed size in pixels",
+        _reject("bsviz draws every figure at a fixed size in pixels")),
+    _flagkey("display", ALL, "-", "Hovey's: show a window (ignored: bsviz view writes a PNG)",
+             used=False),
+    _flagkey("serialize", ALL, "-", "Hovey's: also save the figure (ignored)", used=False),
+    _flagkey("latex", ALL, "-", "Hovey's: LaTeX fonts (ignored)", used=False),
+    _flagkey("verbosity", ALL, "-", "Hovey's: print more (ignored)", used=False),
+    Key("knot_offset", PLANE, "number", "-", "Hovey's knot label offset (ignored)",
+        lambda v, k: _number(v, k), used=False),
+    Key("linewidth", ALL, "number", "-", "Hovey's line width (ignored)",
+        lambda v, k: _number(v, k, 0.0, 100.0), used=False),
+    Key("control_points_linewidth", ("surface",), "number", "-",
+        "Hovey's marker edge width (ignored)", lambda v, k: _number(v, k, 0.0, 100.0), used=False),
+    Key("evaluation_points_linewidth", ("surface",), "number", "-",
+        "Hovey's marker edge width (ignored)", lambda v, k: _number(v, k, 0.0, 100.0), used=False),
+)  # fmt: skip
+KEYS = {k.name: k for k in SCHEMA}
+REQUIRED = {
+    "basis": ("class", "name", "degree_t"),
+    "curve": ("class", "name", "degree_t", "coefficients"),
+    "curvefit": ("class", "name", "degree_t", "samples"),
+    "surface": ("class", "name", "degree_t", "degree_u", "knot_vector_t", "knot_vector_u",
+                "coefficients"),
+}  # fmt: skip
+#: The keys of bsviz's own lesson inputs (data/cao_*.json, data/sederberg_*.json).
+LESSON_KEYS = ("control_points", "figures", "note", "comment", "knots", "degree")
 
 
 @dataclass
@@ -51,167 +351,287 @@ class ViewConfig:
     raw: dict
     source: str
     warnings: list[str] = field(default_factory=list)
+    weights: np.ndarray | None = None
+    title: str | None = None
+    samples_shown: bool = True
+    xlabel: str = "x"
+    ylabel: str = "y"
+    options: dict = field(default_factory=dict)  # every checked key (surfaces read these)
+
+
+def _depth_ok(data, src: str) -> None:
+    stack = [(data, 1)]
+    while stack:
+        value, depth = stack.pop()
+        if depth > MAX_NESTING:
+            raise BsvizError(
+                f"{src}: lists or objects nested more than {MAX_NESTING} levels deep; a "
+                "view_bspline file needs at most 5"
+            )
+        if isinstance(value, list):
+            stack.extend((v, depth + 1) for v in value)
+        elif isinstance(value, dict):
+            stack.extend((v, depth + 1) for v in value.values())
 
 
 def read_json(path) -> dict:
-    """Load a JSON object from ``path`` with one-line errors (line and column for bad JSON)."""
-    path = Path(path)
+    """Load a JSON object from ``path`` with one-line errors (line and column for bad JSON).
+
+    A regular file of at most 4 MB (:func:`bsviz.files.read_input`), nested at most
+    :data:`MAX_NESTING` levels.
+    """
+    shown = printable(path)
+    data_bytes = read_input(path, MAX_INPUT_BYTES, "JSON file")
     try:
-        text = path.read_text(encoding="utf-8")
-    except FileNotFoundError:
-        raise BsvizError(f"{path}: no such file; check the path") from None
-    except IsADirectoryError:
-        raise BsvizError(f"{path} is a folder, not a JSON file") from None
-    except (OSError, UnicodeDecodeError) as exc:
+        text = data_bytes.decode("utf-8-sig")
+    except UnicodeDecodeError as exc:
         raise BsvizError(
-            f"{path}: cannot read it ({exc}); give a readable UTF-8 JSON file"
+            f"{shown}: not UTF-8 text (byte {exc.start}); give a UTF-8 JSON file"
         ) from None
     try:
         data = json.loads(text)
     except json.JSONDecodeError as exc:
         raise BsvizError(
-            f"{path} is not valid JSON: {exc.msg} at line {exc.lineno}, column {exc.colno}"
+            f"{shown} is not valid JSON: {exc.msg} at line {exc.lineno}, column {exc.colno}"
         ) from None
+    except RecursionError:
+        raise BsvizError(
+            f"{shown}: lists or objects nested too deeply; a view_bspline file needs at most 5 "
+            "levels"
+        ) from None
+    except ValueError as exc:  # e.g. an integer literal of more than 4300 digits
+        raise BsvizError(f"{shown} is not valid JSON: {printable(exc, 80)}") from None
     if not isinstance(data, dict):
         raise BsvizError(
-            f"{path}: the top level must be a JSON object {{...}}, got {type(data).__name__}"
+            f"{shown}: the top level must be a JSON object {{...}}, got {type(data).__name__}"
         )
+    _depth_ok(data, shown)
     return data
 
 
-def _numbers(value, key: str, src: str, shape_hint: str) -> np.ndarray:
-    try:
-        arr = np.asarray(value, dtype=float)
-    except (TypeError, ValueError):
-        raise BsvizError(f"{src}: key '{key}' must be {shape_hint} of numbers") from None
-    if arr.size and not np.all(np.isfinite(arr)):
-        idx = tuple(int(i) for i in np.argwhere(~np.isfinite(arr))[0])
-        where = idx[0] if len(idx) == 1 else list(idx)
-        raise BsvizError(f"{src}: key '{key}' has a non-finite value at index {where}")
-    return arr
+def check_keys(raw: dict, kind: str) -> tuple[dict, list[str]]:
+    """Every key of ``raw`` checked for class ``kind``: (checked values, warnings).
+
+    Unknown keys and keys of another class are ignored with a warning; a bad value raises.
+    """
+    clean, warnings = {}, []
+    for key, value in raw.items():
+        spec = KEYS.get(key)
+        if spec is None:
+            warnings.append(f"unknown key '{printable(key, 60)}' ignored")
+            continue
+        if kind not in spec.classes:
+            warnings.append(f"key '{key}' is not used by class '{kind}'; ignored")
+            continue
+        checked = spec.check(value, key)
+        if spec.used:
+            clean[key] = checked
+    for key in REQUIRED[kind]:
+        if key not in raw:
+            raise BsvizError(f"class '{kind}' needs key '{key}' ({KEYS[key].doc})")
+    return clean, warnings
 
 
-def _points(value, key: str, src: str) -> np.ndarray:
-    arr = _numbers(value, key, src, "a list of [x, y] points")
-    if arr.ndim != 2 or arr.shape[1] not in (2, 3) or arr.shape[0] == 0:
+def _control_count(clean: dict, kind: str, n_points: int | None) -> int | None:
+    ncp = clean.get("ncp")
+    if ncp is not None and n_points is not None and ncp != n_points:
+        what = "the net" if kind == "surface" else "'coefficients'"
         raise BsvizError(
-            f"{src}: key '{key}' must be a non-empty list of [x, y] or [x, y, z] points, "
-            f"got shape {arr.shape}"
+            f"key 'ncp' is {ncp} but {what} has {n_points} control points; fix 'ncp' or drop it"
         )
-    return arr
+    return n_points if n_points is not None else ncp
 
 
-def _pair(value, key: str, src: str):
-    if value is None:
-        return None
-    arr = _numbers(value, key, src, "a pair [low, high]")
-    if arr.shape != (2,) or not arr[0] < arr[1]:
-        raise BsvizError(f"{src}: key '{key}' must be [low, high] with low < high")
-    return (float(arr[0]), float(arr[1]))
+def samples_per_vector(knots, nbi: int) -> int:
+    """Evaluation samples over a knot vector: 2^nbi per non-empty span, plus the end."""
+    return len(nonempty_spans(np.asarray(knots, dtype=float))) * 2**nbi + 1
 
 
-def _ticks(value, key: str, src: str):
-    if value is None:
-        return None
-    arr = _numbers(value, key, src, "a list")
-    if arr.ndim != 1:
-        raise BsvizError(f"{src}: key '{key}' must be a flat list of numbers")
-    return [float(v) for v in arr]
-
-
-def _flag(raw: dict, key: str, default: bool) -> bool:
-    value = raw.get(key, default)
-    return bool(value)
+def _check_work(kind: str, knots, degree: int, nbi: int) -> None:
+    samples = samples_per_vector(knots, nbi)
+    if kind == "basis":
+        functions = len(knots) - degree - 1
+        values = samples * functions
+        if values > MAX_BASIS_VALUES:
+            raise BsvizError(
+                f"the basis asks for {samples:,} samples × {functions:,} functions = {values:,} "
+                f"values; the limit is {MAX_BASIS_VALUES:,}: lower 'nbi' (now {nbi}) or use "
+                "fewer knots"
+            )
+    elif samples > MAX_CURVE_SAMPLES:
+        raise BsvizError(
+            f"the curve asks for {samples:,} evaluation samples; the limit is "
+            f"{MAX_CURVE_SAMPLES:,}: lower 'nbi' (now {nbi}) or use fewer knots"
+        )
 
 
 def parse_config(raw: dict, source: str = "<config>") -> ViewConfig:
     """Validate one ``view_bspline`` dictionary; ``source`` names it in messages."""
-    src = source
-    for key in REQUIRED:
-        if key not in raw:
-            raise BsvizError(f"{src}: required key '{key}' is missing")
-    kind = raw["class"]
-    if kind not in CLASSES:
-        raise BsvizError(f"{src}: unknown class {kind!r}; known classes: {', '.join(CLASSES)}")
-    warnings = [f"{src}: unknown key '{k}' ignored" for k in raw if k not in KNOWN_KEYS]
-    name = raw["name"]
-    if not isinstance(name, str) or not name.strip() or "/" in name:
-        raise BsvizError(f"{src}: key 'name' must be a non-empty file name without '/'")
-    try:
-        degree = check_degree(raw["degree_t"])
-    except BsvizError as exc:
-        raise BsvizError(f"{src}: key 'degree_t': {exc}") from None
-    nbi = raw.get("nbi", 2)
-    if isinstance(nbi, bool) or not isinstance(nbi, int) or not 0 <= nbi <= 10:
-        raise BsvizError(f"{src}: key 'nbi' must be a whole number from 0 to 10, got {nbi!r}")
-
-    coefficients = samples = None
-    if kind == "curve":
-        if "coefficients" not in raw:
-            raise BsvizError(f"{src}: class 'curve' needs key 'coefficients' (control points)")
-        coefficients = _points(raw["coefficients"], "coefficients", src)
-    if kind == "curvefit":
-        if "samples" not in raw:
-            raise BsvizError(f"{src}: class 'curvefit' needs key 'samples' (points to fit)")
-        samples = _points(raw["samples"], "samples", src)
-    method = raw.get("sample_time_method", "chord")
-    if method not in TIME_METHODS:
-        raise BsvizError(
-            f"{src}: key 'sample_time_method' is {method!r}; use one of {', '.join(TIME_METHODS)}"
+    src = printable(source)
+    if not isinstance(raw, dict):
+        raise BsvizError(f"{src}: the top level must be a JSON object {{...}}")
+    kind = raw.get("class")
+    if kind is None:
+        lesson = [k for k in LESSON_KEYS if k in raw]
+        why = (
+            f"its keys ({', '.join(lesson)}) are those of a bsviz lesson input, " if lesson else ""
         )
+        raise BsvizError(
+            f"{src}: required key 'class' is missing: {why}not Hovey's view_bspline schema, "
+            "which bsviz view reads (class basis, curve, curvefit or surface; see the README)"
+        )
+    if kind not in CLASSES:
+        raise BsvizError(f"{src}: unknown class {_show(kind)}; known classes: {', '.join(CLASSES)}")
+    if "control_points" in raw and "coefficients" not in raw:
+        raise BsvizError(
+            f"{src}: key 'control_points' belongs to bsviz's lesson inputs (data/cao_*.json), "
+            "not to the view_bspline schema; bsviz view needs 'coefficients' and 'degree_t'"
+        )
+    try:
+        return _parse(raw, kind, src)
+    except BsvizError as exc:
+        raise BsvizError(f"{src}: {exc}") from None
 
-    n_control = None
-    if coefficients is not None:
-        n_control = len(coefficients)
-    elif kind == "curvefit":
+
+def _parse(raw: dict, kind: str, src: str) -> ViewConfig:
+    for key in ("class", "name", "degree_t"):
+        if key not in raw:
+            raise BsvizError(f"required key '{key}' is missing")
+    clean, warnings = check_keys(raw, kind)
+    warnings = [f"{src}: {w}" for w in warnings]
+    degree = check_degree(clean["degree_t"])
+    nbi = clean.get("nbi", 2 if kind == "surface" else 5)
+    if kind == "surface":
+        if nbi > MAX_NBI["surface"]:
+            raise BsvizError(f"key 'nbi' must be a whole number from 0 to 8, got {nbi}")
+        return ViewConfig(
+            kind=kind, name=clean["name"], degree=degree, knots=None, coefficients=None,
+            samples=None, time_method="chord", nbi=nbi, knots_shown=False,
+            control_points_shown=clean.get("control_points_shown", True), knot_offset=None,
+            xticks=clean.get("xticks"), yticks=clean.get("yticks"), xlim=clean.get("xlim"),
+            ylim=clean.get("ylim"), raw=raw, source=src, warnings=warnings,
+            title=clean.get("title"), options=clean,
+        )  # fmt: skip
+    coefficients = samples = weights = None
+    if kind == "curve":
+        coefficients = point_rows(
+            clean["coefficients"],
+            "key 'coefficients'",
+            "key 'coefficients': control point",
+            dims=(2,),
+        )
+        if len(coefficients) > MAX_POINTS:
+            raise BsvizError(
+                f"key 'coefficients' has {len(coefficients)} control points; the limit is "
+                f"{MAX_POINTS}"
+            )
+        if "weights" in clean:
+            weights = weight_array(clean["weights"], (len(coefficients),))
+    if kind == "curvefit":
+        samples = point_rows(
+            clean["samples"], "key 'samples'", "key 'samples': sample", dims=(2,), min_rows=2
+        )
+        if len(samples) > MAX_POINTS:
+            raise BsvizError(f"key 'samples' has {len(samples)} points; the limit is {MAX_POINTS}")
+    n_control = _control_count(clean, kind, None if coefficients is None else len(coefficients))
+    if kind == "curvefit":
         n_control = len(samples)
-    elif "ncp" in raw:
-        n_control = raw["ncp"]
-        if isinstance(n_control, bool) or not isinstance(n_control, int) or n_control < 1:
-            raise BsvizError(f"{src}: key 'ncp' must be a whole number >= 1, got {n_control!r}")
+        if "knot_vector_t" in clean:
+            warnings.append(
+                f"{src}: key 'knot_vector_t' ignored for class curvefit: the knots are averaged "
+                "from the samples (Hovey eq. 3.13)"
+            )
     knots = None
-    if "knot_vector_t" in raw:
-        values = _numbers(raw["knot_vector_t"], "knot_vector_t", src, "a list")
+    if "knot_vector_t" in clean and kind != "curvefit":
         try:
-            knots = validate_knots(values, degree=degree, n_control=n_control)
+            knots = validate_knots(clean["knot_vector_t"], degree=degree, n_control=n_control)
         except BsvizError as exc:
-            raise BsvizError(f"{src}: key 'knot_vector_t': {exc}") from None
+            raise BsvizError(f"key 'knot_vector_t': {exc}") from None
     elif kind != "curvefit":
         if n_control is None:
-            raise BsvizError(f"{src}: key 'knot_vector_t' is missing and so is 'ncp'; give either")
-        try:
-            knots = open_uniform_knots(degree, n_control)
-        except BsvizError as exc:
-            raise BsvizError(f"{src}: {exc}") from None
+            raise BsvizError("key 'knot_vector_t' is missing and so is 'ncp'; give either")
+        if n_control > MAX_KNOTS:
+            raise BsvizError(f"key 'ncp' is {n_control}; the limit is {MAX_KNOTS} here")
+        knots = open_uniform_knots(degree, n_control)
         warnings.append(
             f"{src}: no 'knot_vector_t'; using the open uniform vector "
             f"{[float(k) if k % 1 else int(k) for k in knots]}"
         )
-    offset = raw.get("knot_offset")
-    if offset is not None and (
-        isinstance(offset, bool) or not isinstance(offset, int | float) or not math.isfinite(offset)
-    ):
-        raise BsvizError(f"{src}: key 'knot_offset' must be a number")
+    if knots is not None:
+        _check_work(kind, knots, degree, nbi)
+    elif kind == "curvefit":
+        _check_work(kind, np.arange(n_control + degree + 1, dtype=float), degree, nbi)
     return ViewConfig(
         kind=kind,
-        name=name,
+        name=clean["name"],
         degree=degree,
         knots=knots,
         coefficients=coefficients,
         samples=samples,
-        time_method=method,
+        time_method=clean.get("sample_time_method", "chord"),
         nbi=nbi,
-        knots_shown=_flag(raw, "knots_shown", True),
-        control_points_shown=_flag(raw, "control_points_shown", True),
-        knot_offset=None if offset is None else float(offset),
-        xticks=_ticks(raw.get("xticks"), "xticks", src),
-        yticks=_ticks(raw.get("yticks"), "yticks", src),
-        xlim=_pair(raw.get("xlim"), "xlim", src),
-        ylim=_pair(raw.get("ylim"), "ylim", src),
+        knots_shown=clean.get("knots_shown", True),
+        control_points_shown=clean.get("control_points_shown", True),
+        knot_offset=None,
+        xticks=clean.get("xticks"),
+        yticks=clean.get("yticks"),
+        xlim=clean.get("xlim"),
+        ylim=clean.get("ylim"),
         raw=raw,
         source=src,
         warnings=warnings,
+        weights=weights,
+        title=clean.get("title"),
+        samples_shown=clean.get("samples_shown", True),
+        xlabel=clean.get("xlabel", "x"),
+        ylabel=clean.get("ylabel", "y"),
+        options=clean,
     )
+
+
+def surface_options(config: dict) -> dict:
+    """The checked keys of a class ``surface`` dictionary (for :mod:`bsviz.figures.surfaces`)."""
+    if not isinstance(config, dict):
+        raise BsvizError("a surface configuration must be a JSON object {...}")
+    if config.get("class") != "surface":
+        raise BsvizError(f"class must be 'surface', got {_show(config.get('class'))}")
+    clean, _ = check_keys(config, "surface")
+    nbi = clean.get("nbi", 2)
+    if nbi > MAX_NBI["surface"]:
+        raise BsvizError(f"key 'nbi' must be a whole number from 0 to 8, got {nbi}")
+    return clean
+
+
+def net_array(value, key: str = "coefficients") -> list[np.ndarray]:
+    """The patches' nets of a surface's ``coefficients`` (one net or a list of nets)."""
+    depth, v = 0, value
+    while isinstance(v, list) and v:
+        v, depth = v[0], depth + 1
+    if depth == 3:
+        nets = [value]
+    elif depth == 4:
+        nets = list(value)
+    else:
+        raise BsvizError(
+            f"key '{key}' must be a net [t-rows][u-columns][x, y, z] (or a list of nets), got "
+            f"{depth} levels of lists"
+        )
+    if len(nets) > MAX_PATCHES:
+        raise BsvizError(f"key '{key}' has {len(nets)} patches; the limit is {MAX_PATCHES}")
+    arrays = [point_grid(net, f"net of key '{key}'", 2) for net in nets]
+    for P in arrays:
+        if P.shape[-1] != 3:
+            raise BsvizError(
+                f"key '{key}': a surface's control points need 3 coordinates [x, y, z], got "
+                f"{P.shape[-1]} (net of shape {P.shape})"
+            )
+    total = sum(P.shape[0] * P.shape[1] for P in arrays)
+    if total > MAX_NET_POINTS:
+        raise BsvizError(
+            f"key '{key}' has {total:,} control points; the limit is {MAX_NET_POINTS:,} "
+            "(a 50 × 50 net): use a smaller net"
+        )
+    return arrays
 
 
 def read_config(path) -> ViewConfig:
@@ -220,14 +640,17 @@ def read_config(path) -> ViewConfig:
 
 
 def read_points_csv(path) -> np.ndarray:
-    """Points from a CSV file: one ``x,y`` (or ``x,y,z``) row each, an optional header row."""
-    path = Path(path)
+    """Points from a CSV file: one ``x,y`` (or ``x,y,z``) row each, an optional header row.
+
+    A regular file of at most 4 MB and :data:`MAX_CSV_POINTS` rows, values as in
+    :func:`bsviz.geometry.checks.point_rows`.
+    """
+    shown = printable(path)
+    data = read_input(path, MAX_INPUT_BYTES, "CSV file")
     try:
-        lines = path.read_text(encoding="utf-8").splitlines()
-    except FileNotFoundError:
-        raise BsvizError(f"{path}: no such file; check the path") from None
-    except (OSError, UnicodeDecodeError) as exc:
-        raise BsvizError(f"{path}: cannot read it ({exc})") from None
+        lines = data.decode("utf-8-sig").splitlines()
+    except UnicodeDecodeError as exc:
+        raise BsvizError(f"{shown}: not UTF-8 text (byte {exc.start})") from None
     rows = []
     for number, line in enumerate(lines, start=1):
         cells = [c.strip() for c in line.split(",")]
@@ -239,18 +662,26 @@ def read_points_csv(path) -> np.ndarray:
             if not rows and number == 1:  # a header row
                 continue
             raise BsvizError(
-                f"{path}, line {number}: {line.strip()!r} is not a row of numbers"
+                f"{shown}, line {number}: {printable(line.strip(), 60)!r} is not a row of numbers"
             ) from None
-        if not all(math.isfinite(v) for v in values):
-            raise BsvizError(f"{path}, line {number}: values must be finite numbers")
+        if not all(math.isfinite(v) and abs(v) <= MAX_COORDINATE for v in values):
+            raise BsvizError(
+                f"{shown}, line {number}: values must be finite numbers within ±{MAX_COORDINATE:g}"
+            )
         if rows and len(values) != len(rows[0]):
             raise BsvizError(
-                f"{path}, line {number}: {len(values)} values, but earlier rows have {len(rows[0])}"
+                f"{shown}, line {number}: {len(values)} values, but earlier rows have "
+                f"{len(rows[0])}"
             )
         rows.append(values)
+        if len(rows) > MAX_CSV_POINTS:
+            raise BsvizError(f"{shown}: more than {MAX_CSV_POINTS:,} points; give fewer rows")
     if not rows:
-        raise BsvizError(f"{path}: no points found; write one 'x,y' row per point")
+        raise BsvizError(f"{shown}: no points found; write one 'x,y' row per point")
     arr = np.array(rows)
     if arr.shape[1] not in (2, 3):
-        raise BsvizError(f"{path}: each row needs 2 or 3 numbers (x,y[,z]), got {arr.shape[1]}")
+        raise BsvizError(f"{shown}: each row needs 2 or 3 numbers (x,y[,z]), got {arr.shape[1]}")
     return arr
+
+
+MAX_CSV_POINTS = 100_000  #: rows of a CSV file of points

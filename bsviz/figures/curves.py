@@ -23,6 +23,7 @@ CURVE = "navy"
 CONTROL = "red"
 KNOT = "darkcyan"
 SAMPLE = "orange"
+SAMPLE_ROLES = ("samples", "sample_centres")
 
 
 def evaluation_parameters(knots, nbi: int = 5) -> np.ndarray:
@@ -155,7 +156,7 @@ def curvefit_scene(samples, degree: int, method: str = "chord", **view) -> Scene
 
 
 def config_content(cfg: ViewConfig):
-    """The figure of one ``view_bspline`` file (classes basis, curve, curvefit)."""
+    """The figure of one ``view_bspline`` file (classes basis, curve, curvefit, surface)."""
     view = {
         "nbi": cfg.nbi,
         "xlim": cfg.xlim,
@@ -164,18 +165,35 @@ def config_content(cfg: ViewConfig):
         "yticks": cfg.yticks,
         "knots_shown": cfg.knots_shown,
         "control_points_shown": cfg.control_points_shown,
+        "title": cfg.title,
     }
     if cfg.kind == "basis":
-        return basis_graph(cfg.knots, cfg.degree, cfg.nbi)
+        graph = basis_graph(cfg.knots, cfg.degree, cfg.nbi)
+        panel = graph.panels[0]
+        if cfg.xticks is not None:
+            panel.xticks = cfg.xticks
+        if cfg.xlim is not None:
+            panel.xlim = cfg.xlim
+        if cfg.title:
+            panel.title = cfg.title
+        return graph
     if cfg.kind == "curve":
-        return curve_scene(BSplineCurve(cfg.knots, cfg.degree, cfg.coefficients), **view)
-    if cfg.kind == "curvefit":
-        return curvefit_scene(cfg.samples, cfg.degree, cfg.time_method, **view)
-    if cfg.kind == "surface":
+        curve = BSplineCurve(cfg.knots, cfg.degree, cfg.coefficients, cfg.weights)
+        scene = curve_scene(curve, **view)
+    elif cfg.kind == "curvefit":
+        scene = curvefit_scene(cfg.samples, cfg.degree, cfg.time_method, **view)
+        if not cfg.samples_shown:
+            scene.layers = [
+                la for la in scene.layers if getattr(la, "role", "") not in SAMPLE_ROLES
+            ]
+    elif cfg.kind == "surface":
         from bsviz.figures.surfaces import surface_scene_from_config
 
         try:
             return surface_scene_from_config(cfg.raw)
         except BsvizError as exc:
             raise BsvizError(f"{cfg.source}: {exc}") from None
-    raise BsvizError(f"{cfg.source}: class {cfg.kind!r} is not supported by 'bsviz view'")
+    else:
+        raise BsvizError(f"{cfg.source}: class {cfg.kind!r} is not supported by 'bsviz view'")
+    scene.view.xlabel, scene.view.ylabel = cfg.xlabel, cfg.ylabel
+    return scene

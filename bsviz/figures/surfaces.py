@@ -16,11 +16,18 @@ from collections.abc import Sequence
 import numpy as np
 
 from bsviz.errors import BsvizError
+from bsviz.figures.config import (
+    MAX_GRID_POINTS,
+    net_array,
+    samples_per_vector,
+    surface_options,
+)
 from bsviz.figures.description import Markers, Polyline, Scene, Surface, View3D
 from bsviz.geometry.surface import BSplineSurface, DirectionError
 
 __all__ = [
     "PATCH_COLORS",
+    "grid_points",
     "net_polylines",
     "patch_layers",
     "surface_scene",
@@ -93,69 +100,74 @@ def surface_scene(layers: list, view: View3D, size=(900, 900), title=None) -> Sc
 # -- Hovey's view_bspline files, class "surface" ------------------------------------------------
 
 
-def _depth(value) -> int:
-    d = 0
-    while isinstance(value, list | tuple) and value:
-        value = value[0]
-        d += 1
-    return d
-
-
-def _limits(config: dict, key: str, points: np.ndarray, axis: int):
-    if key in config:
-        lo, hi = (float(v) for v in config[key])
-        if not lo < hi:
-            raise BsvizError(f"key '{key}' must be [low, high] with low < high, got {config[key]}")
-        return lo, hi
+def _limits(options: dict, key: str, points: np.ndarray, axis: int):
+    if key in options:
+        return options[key]
     lo, hi = float(points[..., axis].min()), float(points[..., axis].max())
     if hi - lo < 1e-12:
         lo, hi = lo - 0.5, hi + 0.5
     return lo, hi
 
 
+def _patch_weights(options: dict, nets: list[np.ndarray]) -> list:
+    if "weights" not in options:
+        return [None] * len(nets)
+    w = options["weights"]
+    if len(nets) == 1:
+        return [w]
+    if not isinstance(w, list) or len(w) != len(nets):
+        raise BsvizError(f"key 'weights' needs one [t][u] grid per patch ({len(nets)})")
+    return list(w)
+
+
 def surfaces_from_config(config: dict) -> list[BSplineSurface]:
     """The patches of a ``view_bspline`` dictionary of class ``surface``.
 
     ``coefficients`` is the net as [t-rows][u-columns][x, y, z] (Table 5.2 layout), or a list
-    of such nets sharing the knot vectors and degrees (a multi-patch shape, bsviz extension).
-    Knot counts follow Hovey eq. 5.4–5.5.
+    of such nets sharing the knot vectors and degrees (a multi-patch shape, bsviz extension);
+    ``weights`` (optional) one positive weight per control point (Hovey eq. 4.2). Knot counts
+    follow Hovey eq. 5.4–5.5; ``ncp``, if given, must be the number of control points of the
+    whole net (Hovey's files: 12 for a 4 × 3 net). Every key is checked first
+    (:func:`bsviz.figures.config.surface_options`).
     """
-    if config.get("class") != "surface":
-        raise BsvizError(f"class must be 'surface', got {config.get('class')!r}")
-    for key in ("coefficients", "degree_t", "degree_u", "knot_vector_t", "knot_vector_u"):
-        if key not in config:
-            raise BsvizError(f"class 'surface' needs key '{key}'")
-    coefficients = config["coefficients"]
-    depth = _depth(coefficients)
-    if depth == 3:
-        nets = [coefficients]
-    elif depth == 4:
-        nets = list(coefficients)
-    else:
+    options = surface_options(config)
+    nets = net_array(options["coefficients"])
+    ncp = options.get("ncp")
+    total = sum(P.shape[0] * P.shape[1] for P in nets)
+    if ncp is not None and ncp != total:
+        shapes = " + ".join(f"{P.shape[0]} × {P.shape[1]}" for P in nets)
         raise BsvizError(
-            "key 'coefficients' must be a net [t-rows][u-columns][x, y, z] "
-            f"(or a list of nets), got {depth} levels of lists"
+            f"key 'ncp' is {ncp} but the net has {shapes} = {total} control points; "
+            "fix 'ncp' or drop it"
         )
     patches = []
-    for k, net in enumerate(nets):
+    for k, (net, weights) in enumerate(zip(nets, _patch_weights(options, nets), strict=True)):
         try:
             patches.append(
                 BSplineSurface(
-                    config["knot_vector_t"],
-                    config["knot_vector_u"],
-                    config["degree_t"],
-                    config["degree_u"],
+                    options["knot_vector_t"],
+                    options["knot_vector_u"],
+                    options["degree_t"],
+                    options["degree_u"],
                     net,
+                    weights,
                 )
             )
         except BsvizError as exc:
             where = f"patch {k}: " if len(nets) > 1 else ""
-            key = "coefficients"
+            key = "weights" if "weight" in str(exc) else "coefficients"
             if isinstance(exc, DirectionError):
                 prefix = "knot_vector" if exc.part == "knots" else "degree"
                 key = f"{prefix}_{exc.direction}"
             raise BsvizError(f"key '{key}': {where}{exc}") from None
     return patches
+
+
+def grid_points(patches: Sequence[BSplineSurface], nbi: int) -> int:
+    """How many evaluation points :meth:`BSplineSurface.grid` makes for ``patches`` at ``nbi``."""
+    return sum(
+        samples_per_vector(p.knots_t, nbi) * samples_per_vector(p.knots_u, nbi) for p in patches
+    )
 
 
 def surface_scene_from_config(
@@ -167,41 +179,49 @@ def surface_scene_from_config(
 ) -> Scene:
     """The scene of a ``view_bspline`` dictionary of class ``surface`` (Hovey's schema).
 
-    Keys used: coefficients, knot_vector_t, knot_vector_u, degree_t, degree_u, nbi (default 2),
-    control_points_shown (default true), control_net_shown (false), evaluation_points_shown
-    (true), surface_triangulation (true: draw the surface; false: points and net only),
-    camera-elevation (30), camera-azimuth (−60), xlim/ylim/zlim (default: the net's range),
-    xticks/yticks/zticks, colors (patch colours), title. Raises
+    Keys used: coefficients, weights, knot_vector_t, knot_vector_u, degree_t, degree_u, ncp,
+    nbi (default 2), control_points_shown (default true), control_net_shown (false),
+    evaluation_points_shown (true), surface_triangulation (true: draw the surface; false:
+    points and net only), surface_triangulation_alpha (opacity, 0.6), camera-elevation (30),
+    camera-azimuth (−60), xlim/ylim/zlim (default: the net's range), xticks/yticks/zticks,
+    xlabel/ylabel/zlabel, colors (patch colours), title; the rest as in
+    :data:`bsviz.figures.config.SCHEMA`. The evaluation grid is counted before it is made (at
+    most :data:`~bsviz.figures.config.MAX_GRID_POINTS` points). Raises
     :class:`~bsviz.errors.BsvizError` with a one-line message on a bad value.
     """
+    options = surface_options(config)
     patches = surfaces_from_config(config)
-    nbi = config.get("nbi", 2)
-    if isinstance(nbi, bool) or not isinstance(nbi, int) or not 0 <= nbi <= 8:
-        raise BsvizError(f"key 'nbi' must be a whole number from 0 to 8, got {nbi!r}")
+    nbi = options.get("nbi", 2)
+    points = grid_points(patches, nbi)
+    if points > MAX_GRID_POINTS:
+        raise BsvizError(
+            f"the surface asks for {points:,} evaluation points; the limit is "
+            f"{MAX_GRID_POINTS:,}: lower 'nbi' (now {nbi}) or use fewer knots or patches"
+        )
     layers = patch_layers(
         patches,
         nbi,
-        config.get("colors"),
-        surface=bool(config.get("surface_triangulation", True)),
-        control_points=bool(config.get("control_points_shown", True)),
-        control_net=bool(config.get("control_net_shown", False)),
-        evaluation_points=bool(config.get("evaluation_points_shown", True)),
+        options.get("colors"),
+        surface=options.get("surface_triangulation", True),
+        control_points=options.get("control_points_shown", True),
+        control_net=options.get("control_net_shown", False),
+        evaluation_points=options.get("evaluation_points_shown", True),
+        opacity=options.get("surface_triangulation_alpha", 0.6),
     )
     P = np.concatenate([p.net.reshape(-1, 3) for p in patches])
-
-    def ticks(key):
-        return [float(v) for v in config[key]] if key in config else None
-
     view = View3D(
-        xlim=_limits(config, "xlim", P, 0),
-        ylim=_limits(config, "ylim", P, 1),
-        zlim=_limits(config, "zlim", P, 2),
-        elevation=float(config.get("camera-elevation", 30.0)),
-        azimuth=float(config.get("camera-azimuth", -60.0)),
-        xticks=ticks("xticks"),
-        yticks=ticks("yticks"),
-        zticks=ticks("zticks"),
+        xlim=_limits(options, "xlim", P, 0),
+        ylim=_limits(options, "ylim", P, 1),
+        zlim=_limits(options, "zlim", P, 2),
+        elevation=options.get("camera-elevation", 30.0),
+        azimuth=options.get("camera-azimuth", -60.0),
+        xticks=options.get("xticks"),
+        yticks=options.get("yticks"),
+        zticks=options.get("zticks"),
         zoom=zoom,
         box_aspect=tuple(box_aspect),
+        xlabel=options.get("xlabel", "x"),
+        ylabel=options.get("ylabel", "y"),
+        zlabel=options.get("zlabel", "z"),
     )
-    return Scene(layers=layers, view=view, size=size, title=config.get("title"))
+    return Scene(layers=layers, view=view, size=size, title=options.get("title"))
