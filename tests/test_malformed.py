@@ -218,3 +218,235 @@ def test_parse_config_never_crashes_on_junk():
         {"class": "basis", "name": "b", "degree_t": 1, "knot_vector_t": "abc"},
     ]:
         only_user_errors(parse_config, raw, "x.json")
+
+
+# -- hostile files and arguments, each through the real command line (a subprocess) -------------
+
+import os  # noqa: E402
+import resource  # noqa: E402
+import subprocess  # noqa: E402
+import sys  # noqa: E402
+
+MEMORY_LIMIT = 1536 * 2**20  # 1.5 GB of address space: enough to render, far below the requests
+
+
+def limited_memory():
+    resource.setrlimit(resource.RLIMIT_AS, (MEMORY_LIMIT, MEMORY_LIMIT))
+
+
+def bsviz(*args, cwd=None, timeout=120, memory=False):
+    return subprocess.run(
+        [sys.executable, "-m", "bsviz.app.cli", *map(str, args)],
+        capture_output=True,
+        text=True,
+        cwd=cwd,
+        timeout=timeout,
+        preexec_fn=limited_memory if memory else None,
+    )
+
+
+def one_line(proc, words=""):
+    assert proc.returncode == 2, (proc.returncode, proc.stderr)
+    lines = proc.stderr.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith("bsviz: error: "), proc.stderr
+    assert "Traceback" not in proc.stderr
+    assert words in lines[0], lines[0]
+    assert all(ch.isprintable() for ch in lines[0]), repr(lines[0])
+    return lines[0]
+
+
+CURVE = {
+    "class": "curve",
+    "name": "c",
+    "degree_t": 2,
+    "knot_vector_t": [0, 0, 0, 1, 1, 1],
+    "coefficients": [[0, 0], [1, 1], [2, 0]],
+}
+SURFACE = {
+    "class": "surface",
+    "name": "s",
+    "degree_t": 1,
+    "degree_u": 1,
+    "knot_vector_t": [0, 0, 1, 1],
+    "knot_vector_u": [0, 0, 1, 1],
+    "coefficients": [[[0, 0, 0], [0, 1, 0]], [[1, 0, 0], [1, 1, 1]]],
+}
+
+
+def with_text(data, extra):
+    """``data`` as JSON text with ``extra`` (text JSON cannot write, such as NaN) added."""
+    return json.dumps(data)[:-1] + ", " + extra + "}"
+
+
+def big_net(n, nbi=2):
+    knots = [0, 0, 0, *range(1, n - 2), n - 2, n - 2, n - 2]
+    net = [[[i, j, (i * j) % 3] for j in range(n)] for i in range(n)]
+    return {**SURFACE, "degree_t": 2, "degree_u": 2, "knot_vector_t": knots,
+            "knot_vector_u": knots, "coefficients": net, "nbi": nbi}  # fmt: skip
+
+
+def dense_basis(n_knots, nbi=5):
+    return {"class": "basis", "name": "b", "degree_t": 3, "nbi": nbi,
+            "knot_vector_t": [0] * 3 + list(range(n_knots - 6)) + [n_knots - 7] * 3}  # fmt: skip
+
+
+HOSTILE = [
+    # (label, file content (dict, or raw text), words in the one error line)
+    ("zlim nan", with_text(SURFACE, '"zlim": [NaN, 1]'), "zlim[0]"),
+    ("zlim reversed", {**SURFACE, "zlim": [1, 0]}, "low < high"),
+    ("zlim text", {**SURFACE, "zlim": "0,1"}, "key 'zlim' must be a list of numbers"),
+    ("zticks inf", with_text(SURFACE, '"zticks": [0, Infinity]'), "zticks[1]"),
+    ("zticks junk", {**SURFACE, "zticks": [0, "a"]}, "zticks[1]"),
+    ("too many ticks", {**CURVE, "xticks": list(range(51))}, "the limit is 50"),
+    ("xlim nan", with_text(CURVE, '"xlim": [0, NaN]'), "xlim[1]"),
+    ("xticks 1e308", {**CURVE, "xticks": [0, 1e308]}, "xticks[1]"),
+    ("elevation text", {**SURFACE, "camera-elevation": "high"}, "camera-elevation"),
+    ("elevation 1e308", {**SURFACE, "camera-elevation": 1e308}, "-90 to 90"),
+    ("azimuth nan", with_text(SURFACE, '"camera-azimuth": -Infinity'), "camera-azimuth"),
+    ("colors number", {**SURFACE, "colors": [1]}, "colors[0]"),
+    ("colors unknown", {**SURFACE, "colors": ["notacolour"]}, "colors[0]"),
+    ("title number", {**SURFACE, "title": 5}, "key 'title'"),
+    ("title control", {**CURVE, "title": "a\u001b[2Jb"}, "key 'title'"),
+    ("alpha 2", {**SURFACE, "surface_triangulation_alpha": 2}, "0 to 1"),
+    ("flag text", {**SURFACE, "control_net_shown": "no"}, "true or false"),
+    ("nbi huge", {**CURVE, "nbi": 10**6}, "key 'nbi'"),
+    ("ncp wrong", {**CURVE, "ncp": 4}, "key 'ncp' is 4"),
+    ("dpi", {**CURVE, "dpi": 300}, "key 'dpi' is not supported"),
+    ("coefficient 1e308", {**CURVE, "coefficients": [[0, 0], [1e308, 1], [2, 0]]}, "±1e+12"),
+    (
+        "net 1e308",
+        {**SURFACE, "coefficients": [[[0, 0, 0], [0, 1, 0]], [[1, 0, 0], [1, 1, -1e308]]]},
+        "±1e+12",
+    ),  # fmt: skip
+    (
+        "integer beyond float",
+        '{"class": "curve", "name": "c", "degree_t": 1, '
+        '"coefficients": [[0, 0], [1' + "0" * 400 + ", 1]]}",
+        "too large",
+    ),  # fmt: skip
+    ("bool coordinate", {**CURVE, "coefficients": [[0, 0], [True, 1], [2, 0]]}, "only numbers"),
+    ("null coordinate", {**CURVE, "coefficients": [[0, 0], [None, 1], [2, 0]]}, "only numbers"),
+    (
+        "2-D net for a surface",
+        {**SURFACE, "coefficients": [[[0, 0], [0, 1]], [[1, 0], [1, 1]]]},
+        "3 coordinates",
+    ),  # fmt: skip
+    ("grid of numbers", {**SURFACE, "coefficients": [[0, 1], [2, 3]]}, "2 levels of lists"),
+    ("surface weights", {**SURFACE, "weights": [[1, 1], [1, 0]]}, "weight (1, 1) is 0"),
+    ("name with NUL", {**CURVE, "name": "a\u0000b"}, "key 'name'"),
+    ("name 300 long", {**CURVE, "name": "n" * 300}, "key 'name'"),
+    ("name with slash", {**CURVE, "name": "../../etc/x"}, "key 'name'"),
+    ("name dot", {**CURVE, "name": ".hidden"}, "key 'name'"),
+    (
+        "deep nesting",
+        '{"class": "curve", "x": ' + "[" * 100_000 + "]" * 100_000 + "}",
+        "nested too deeply",
+    ),  # fmt: skip
+    ("nesting 20", {**CURVE, "coefficients": [[[[[[[[[[[0]]]]]]]]]]]}, "nested more than 8"),
+    ("not utf-8", b'{"class": "curve", "name": "\xff"}', "not UTF-8"),
+    ("3001 knots", dense_basis(3001), "at most 1000"),
+    ("dense basis", dense_basis(999), "lower 'nbi' (now 5)"),
+    ("60 x 60 net", big_net(60), "the limit is 2,500"),
+    ("fine grid", big_net(30, nbi=4), "lower 'nbi' (now 4)"),
+    ("degree 50", {**CURVE, "degree_t": 50}, "0 to 10"),
+    (
+        "cao lesson file",
+        {"class": "curve", "name": "c", "control_points": [[0, 0]]},
+        "lesson inputs",
+    ),  # fmt: skip
+    ("sederberg lesson file", {"comment": "x", "degree": 3, "knots": [1, 2]}, "view_bspline"),
+]
+
+
+@pytest.mark.parametrize("label, content, words", HOSTILE, ids=[h[0] for h in HOSTILE])
+def test_hostile_files_through_view(tmp_path, label, content, words):
+    src = tmp_path / "in.json"
+    if isinstance(content, bytes):
+        src.write_bytes(content)
+    else:
+        src.write_text(content if isinstance(content, str) else json.dumps(content))
+    out = tmp_path / "o.png"
+    proc = bsviz("view", src, "--out", out, cwd=tmp_path, memory=True, timeout=60)
+    one_line(proc, words)
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["in.json"]  # no partial file
+
+
+def test_a_fifo_is_refused_without_hanging(tmp_path):
+    fifo = tmp_path / "in.json"
+    os.mkfifo(fifo)
+    one_line(bsviz("view", fifo, "--out", tmp_path / "o.png", timeout=30), "FIFO")
+
+
+@pytest.mark.parametrize("path, words", [("/dev/zero", "a device"), ("/", "a folder")])
+def test_devices_and_folders_are_refused(tmp_path, path, words):
+    one_line(bsviz("view", path, "--out", tmp_path / "o.png", memory=True, timeout=30), words)
+
+
+def test_a_huge_file_is_refused_unread(tmp_path):
+    src = tmp_path / "in.json"
+    with open(src, "wb") as f:
+        f.truncate(50 * 2**20)  # 50 MB (sparse)
+    one_line(bsviz("view", src, "--out", tmp_path / "o.png", memory=True), "4 MB limit")
+
+
+def test_csv_entry_point(tmp_path):
+    from bsviz.errors import BsvizError
+
+    fifo = tmp_path / "p.csv"
+    os.mkfifo(fifo)
+    with pytest.raises(BsvizError, match="FIFO"):
+        read_points_csv(fifo)
+    big = tmp_path / "big.csv"
+    big.write_text("0,0\n1e308,1\n")
+    with pytest.raises(BsvizError, match="line 2"):
+        read_points_csv(big)
+    with pytest.raises(BsvizError, match="not a row of numbers"):
+        big.write_text("0,0\n1+2j,1\n")
+        read_points_csv(big)
+
+
+@pytest.mark.parametrize(
+    "args, words",
+    [
+        (["build", "hovey-1.1", "--out", "/proc/bsviz-out"], "cannot create output folder"),
+        (["build", "hovey-1.1", "--out", "FILE"], "is a file, not a folder"),
+        (["view", "CURVE", "--out", "/proc/x.png"], "cannot write there"),
+        (["view", "CURVE", "--out", "/proc/self/x.png"], "cannot write there"),
+        (["view", "CURVE", "--out", "."], "is a folder"),
+        (["view", "CURVE", "--out", "x.jpg"], ".png"),
+        (["view", "CURVE", "--out", "nowhere/x.png"], "does not exist"),
+        (["view", "\u001b[31mred.json"], "no such file"),
+        (["build", "zz\u001b[31m"], "unknown figure id 'zz\\x1b[31m'"),
+        (["build", "n" * 300], "unknown figure id"),
+        (["list", "\u0007"], "unknown figure id"),
+    ],
+)
+def test_hostile_arguments(tmp_path, args, words):
+    (tmp_path / "FILE").write_text("x")
+    (tmp_path / "CURVE").write_text(json.dumps(CURVE))
+    before = sorted(p.name for p in tmp_path.iterdir())
+    one_line(bsviz(*args, cwd=tmp_path, timeout=120), words)
+    assert sorted(p.name for p in tmp_path.iterdir()) == before
+
+
+def test_library_entry_points_answer_with_bsviz_errors():
+    from bsviz.errors import BsvizError
+    from bsviz.figures.config import parse_config
+    from bsviz.figures.surfaces import surface_scene_from_config
+    from bsviz.files import prepare_out_dir
+
+    for call in (
+        lambda: prepare_out_dir("a\u0000b"),
+        lambda: basis_functions([0, 0, 1, 1], 1, [0.5j]),
+        lambda: basis_functions([0, 0, 1 + 1j, 1], 1, [0.5]),
+        lambda: basis_functions([0, 0, 1, 1], 1, ["x"]),
+        lambda: BSplineCurve([0, 0, 1, 1], 1, [[0, 0], [1, 1]])(["a"]),
+        lambda: BSplineCurve([0, 0, 1, 1], 1, [[0, 0], [1, 1]])(np.array([0.5 + 1j])),
+        lambda: BSplineSurface([0, 0, 1, 1], [0, 0, 1, 1], 1, 1, np.zeros((2, 2, 3)))([0.5j], [0]),
+        lambda: parse_config([1, 2]),
+        lambda: surface_scene_from_config({**SURFACE, "zlim": [0, float("nan")]}),
+        lambda: surface_scene_from_config("not a dict"),
+    ):
+        with pytest.raises(BsvizError) as err:
+            call()
+        assert "\n" not in str(err.value)

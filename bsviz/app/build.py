@@ -353,7 +353,7 @@ def build_cli(
 
             write_gallery(list(all_figures()), out, failed=failures(out))
     except BsvizError as exc:
-        print(f"bsviz: error: {exc}", file=sys.stderr)
+        print(f"bsviz: error: {printable(exc, 500)}", file=sys.stderr)
         return 2
     except BuildInterrupted as stop:
         print(f"bsviz: {stop.line}", file=sys.stderr)
@@ -367,7 +367,7 @@ def build_cli(
             f"{cached} unchanged ({total:.1f} s of figure time, jobs={jobs})"
         )
     for r in failed:
-        print(f"bsviz: figure {r.id} failed: {r.error}", file=sys.stderr)
+        print(f"bsviz: figure {r.id} failed: {printable(r.error, 500)}", file=sys.stderr)
     if failed:
         print(
             f"bsviz: {len(failed)} figure(s) failed: {', '.join(r.id for r in failed)}",

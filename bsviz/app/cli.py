@@ -139,30 +139,68 @@ def walk(
 @app.command()
 def view(
     file: str = typer.Argument(..., help="A JSON file in the schema of Hovey's view_bspline."),
-    out: str = typer.Option(None, "--out", "-o", help="Output PNG (default: <name>.png)."),
+    out: str = typer.Option(
+        None, "--out", "-o", help="Output PNG (default: out/<name>.png, name from the file)."
+    ),
 ) -> None:
-    """Render a figure from a JSON file of Hovey's view_bspline tool."""
-    from pathlib import Path
-
+    """Render a figure from a JSON file of Hovey's view_bspline tool (schema: README)."""
     from bsviz.figures.config import read_config
     from bsviz.figures.curves import config_content
-    from bsviz.files import write_atomically
-    from bsviz.render import render_png
+    from bsviz.files import prepare_out_dir, printable
 
     cfg = read_config(file)
     for warning in cfg.warnings:
-        print(f"bsviz: warning: {warning}", file=sys.stderr)
+        print(f"bsviz: warning: {printable(warning, 300)}", file=sys.stderr)
     content = config_content(cfg)
-    path = Path(out) if out else Path(f"{cfg.name}.png")
-    if path.suffix.lower() != ".png":
-        raise BsvizError(f"--out {path}: the output must be a .png file")
-    if not path.parent.is_dir():
-        raise BsvizError(f"--out {path}: folder {path.parent} does not exist; create it first")
+    path = _view_target(out, cfg.name, prepare_out_dir)
+    _write_view(content, path)
+    print(f"wrote {printable(path, 300)}")
+
+
+DEFAULT_OUT = "out"
+
+
+def _view_target(out, name: str, prepare_out_dir):
+    """Where ``view`` writes: ``--out`` (a .png path in an existing folder) or out/<name>.png.
+
+    Without ``--out`` the picture goes into the default output folder, never the current
+    directory under a name chosen by the file.
+    """
+    from pathlib import Path
+
+    from bsviz.files import printable
+
+    if out is None:
+        return prepare_out_dir(DEFAULT_OUT) / f"{name}.png"
+    path = Path(out)
+    shown = printable(path)
+    try:
+        if path.is_dir():
+            raise BsvizError(f"--out {shown} is a folder; give a file path such as {shown}/x.png")
+        if path.suffix.lower() != ".png":
+            raise BsvizError(f"--out {shown}: the output must be a .png file")
+        if not path.parent.is_dir():
+            raise BsvizError(
+                f"--out {shown}: folder {printable(path.parent)} does not exist; create it first"
+            )
+    except (OSError, ValueError) as exc:  # a NUL byte, a name too long
+        if isinstance(exc, BsvizError):
+            raise
+        raise BsvizError(f"--out {shown}: not a usable path ({exc}); choose another") from None
+    return path
+
+
+def _write_view(content, path) -> None:
+    from bsviz.files import printable, write_atomically
+    from bsviz.render import render_png
+
     try:
         write_atomically(path, lambda tmp: render_png(content, tmp))
-    except PermissionError:
-        raise BsvizError(f"--out {path}: cannot write there; choose another path") from None
-    print(f"wrote {path}")
+    except OSError as exc:
+        raise BsvizError(
+            f"--out {printable(path)}: cannot write there ({exc.strerror or exc}); "
+            "choose another path"
+        ) from None
 
 
 @app.command()
@@ -201,7 +239,9 @@ def main(argv: list[str] | None = None) -> None:
     try:
         code = app(args or ["--help"], prog_name="bsviz", standalone_mode=False)
     except BsvizError as exc:
-        print(f"bsviz: error: {exc}", file=sys.stderr)
+        from bsviz.files import printable
+
+        print(f"bsviz: error: {printable(exc, 500)}", file=sys.stderr)
         sys.exit(2)
     except typer.Exit as exc:
         sys.exit(exc.exit_code)
@@ -211,7 +251,10 @@ def main(argv: list[str] | None = None) -> None:
     except typer.TyperException as exc:  # usage errors: unknown option, bad number, ...
         ctx = getattr(exc, "ctx", None)
         where = ctx.command_path if ctx is not None else "bsviz"
-        print(f"bsviz: error: {exc.format_message()} (see '{where} --help')", file=sys.stderr)
+        from bsviz.files import printable
+
+        message = printable(exc.format_message(), 500)
+        print(f"bsviz: error: {message} (see '{where} --help')", file=sys.stderr)
         sys.exit(2)
     sys.exit(code if isinstance(code, int) else 0)
 

@@ -17,13 +17,14 @@ from __future__ import annotations
 import numpy as np
 
 from bsviz.errors import BsvizError
+from bsviz.geometry.checks import real_array
 from bsviz.geometry.knots import check_degree, validate_knots
 
 __all__ = ["basis_functions", "basis_nonzero", "basis_table", "find_spans"]
 
 
 def _as_parameters(t) -> np.ndarray:
-    x = np.atleast_1d(np.asarray(t, dtype=float))
+    x = np.atleast_1d(real_array(t, "parameter values t", "a flat list"))
     if x.ndim != 1:
         raise BsvizError(f"parameter values t must be a flat list, got shape {x.shape}")
     if not np.all(np.isfinite(x)):

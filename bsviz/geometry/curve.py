@@ -21,7 +21,7 @@ import numpy as np
 from bsviz.errors import BsvizError
 from bsviz.geometry.banded import solve_banded
 from bsviz.geometry.basis import basis_nonzero
-from bsviz.geometry.checks import point_rows, weight_array
+from bsviz.geometry.checks import point_rows, real_array, weight_array
 from bsviz.geometry.knots import (
     check_degree,
     greville_abscissae,
@@ -279,7 +279,7 @@ class BSplineCurve:
 
     # -- evaluation ------------------------------------------------------------------------
     def _parameters(self, t, lo: float, hi: float, where: str) -> np.ndarray:
-        x = np.atleast_1d(np.asarray(t, dtype=float))
+        x = np.atleast_1d(real_array(t, "parameter values t", "a flat list"))
         if x.ndim != 1:
             raise BsvizError(f"parameter values t must be a flat list, got shape {x.shape}")
         if x.size == 0:

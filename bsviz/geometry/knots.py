@@ -12,6 +12,7 @@ import numbers
 import numpy as np
 
 from bsviz.errors import BsvizError
+from bsviz.geometry.checks import real_array
 
 __all__ = [
     "check_degree",
@@ -51,10 +52,7 @@ def validate_knots(knots, degree=None, n_control: int | None = None) -> np.ndarr
     it must hold exactly (p + 1) + n_control knots (Hovey eq. 2.2). Each message names the offending
     index and value and says how to fix it.
     """
-    try:
-        T = np.asarray(knots, dtype=float)
-    except (TypeError, ValueError):
-        raise BsvizError(f"knot vector must be a list of numbers, got {knots!r}") from None
+    T = real_array(knots, "knot vector", "a flat list")
     if T.ndim != 1:
         raise BsvizError(f"knot vector must be a flat list of numbers, got shape {T.shape}")
     if T.size < 2:

@@ -101,10 +101,7 @@ def _parameters(name: str, values, T: np.ndarray, p: int, n: int) -> np.ndarray:
     When the domain ends before the last knot (a knot vector that is not open), the right end
     is nudged one ulp to the left so the basis there is the left limit and still sums to one.
     """
-    try:
-        x = np.atleast_1d(np.asarray(values, dtype=float))
-    except (TypeError, ValueError):
-        raise BsvizError(f"parameter values {name} must be a list of numbers") from None
+    x = np.atleast_1d(real_array(values, f"parameter values {name}", "a flat list"))
     if x.ndim != 1:
         raise BsvizError(f"parameter values {name} must be a flat list, got shape {x.shape}")
     if not np.all(np.isfinite(x)):
