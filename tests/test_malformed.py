@@ -450,3 +450,27 @@ def test_library_entry_points_answer_with_bsviz_errors():
         with pytest.raises(BsvizError) as err:
             call()
         assert "\n" not in str(err.value)
+
+
+JUNK_VALUES = [None, True, False, -1, 0, 2, 0.5, 1e308, -1e308, math.nan, math.inf, "x", "",
+               "\u0000", [], [1], [[1]], [[[1]]], {}, {"a": 1}, [0, 1], [1, 0], [0, math.nan],
+               ["a", "b"], [True, False], 10**30]  # fmt: skip
+BASES = {
+    "curve": CURVE,
+    "surface": SURFACE,
+    "basis": {"class": "basis", "name": "b", "degree_t": 1, "ncp": 3},
+    "curvefit": {"class": "curvefit", "name": "f", "degree_t": 2,
+                 "samples": [[0, 0], [1, 2], [3, 1], [4, 4]]},
+}  # fmt: skip
+
+
+@pytest.mark.parametrize("kind", sorted(BASES))
+def test_every_key_of_every_class_with_junk(kind):
+    """Each schema key set to each junk value: a figure description or one BsvizError line."""
+    from bsviz.figures.config import SCHEMA
+    from bsviz.figures.curves import config_content
+
+    for key in SCHEMA:
+        for value in JUNK_VALUES:
+            raw = {**BASES[kind], key.name: value}
+            only_user_errors(lambda raw=raw: config_content(parse_config(raw, "x.json")))
