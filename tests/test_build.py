@@ -244,3 +244,25 @@ def test_worker_temporary_files_of_other_processes_are_left_alone(tmp_path):
     theirs.write_text("x")
     assert remove_temporary_files(tmp_path, [os.getpid()]) == [mine]
     assert theirs.exists()
+
+
+def test_a_worker_that_dies_fails_its_figure_only(tmp_path):
+    from bsviz.app.lessons import load_lesson
+
+    lesson = tmp_path / "crash_lesson.py"
+    lesson.write_text(
+        "import os\n"
+        "from bsviz.figures import Source, figure\n\n\n"
+        '@figure("extra-crash", "Crash", "A figure whose process dies.", Source("extra", "1", 1))\n'
+        "def crash():\n"
+        "    os._exit(3)\n"
+    )
+    (crash,) = load_lesson(lesson)
+    specs = [crash, *select(["hovey-1.1", "hovey-1.2"])]
+    out = tmp_path / "o"
+    results = build_mod.build(specs, out, jobs=2)
+    by_id = {r.id: r for r in results}
+    assert not by_id["extra-crash"].ok and "exit code 3" in by_id["extra-crash"].error
+    assert by_id["hovey-1.1"].ok and by_id["hovey-1.2"].ok
+    assert cache.failures(out) == {"extra-crash": by_id["extra-crash"].error}
+    assert temporary_files(out) == []
