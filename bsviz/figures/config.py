@@ -34,6 +34,7 @@ MAX_POINTS = 1000  #: control points of a curve, samples of a curvefit
 MAX_NET_POINTS = 2500  #: control points of all patches of a surface (50 × 50)
 MAX_PATCHES = 64  #: patches of a multi-patch surface
 MAX_BASIS_VALUES = 2_000_000  #: basis: evaluation samples × basis functions
+MAX_BASIS_FUNCTIONS = 200  #: basis: functions on one graph (each a line and a legend entry)
 MAX_CURVE_SAMPLES = 200_000  #: curve, curvefit: evaluation samples
 MAX_GRID_POINTS = 20_000  #: surface: evaluation points of all patches
 MAX_TICKS = 50  #: entries of xticks, yticks, zticks
@@ -451,6 +452,11 @@ def _check_work(kind: str, knots, degree: int, nbi: int) -> None:
     samples = samples_per_vector(knots, nbi)
     if kind == "basis":
         functions = len(knots) - degree - 1
+        if functions > MAX_BASIS_FUNCTIONS:
+            raise BsvizError(
+                f"the basis has {functions:,} functions; one graph shows at most "
+                f"{MAX_BASIS_FUNCTIONS}: use fewer knots (or a lower 'ncp')"
+            )
         values = samples * functions
         if values > MAX_BASIS_VALUES:
             raise BsvizError(
