@@ -475,3 +475,12 @@ def test_every_key_of_every_class_with_junk(kind):
         for value in JUNK_VALUES:
             raw = {**BASES[kind], key.name: value}
             only_user_errors(lambda raw=raw: config_content(parse_config(raw, "x.json")))
+
+
+def test_many_unknown_keys_make_one_warning_line(tmp_path):
+    src = tmp_path / "in.json"
+    src.write_text(json.dumps({**CURVE, **{f"k{i}": i for i in range(50_000)}}))
+    proc = bsviz("view", src, "--out", tmp_path / "o.png", cwd=tmp_path)
+    assert proc.returncode == 0, proc.stderr
+    (line,) = proc.stderr.strip().splitlines()
+    assert "unknown keys 'k0', 'k1', 'k2', 'k3', 'k4', 49,995 more ignored" in line

@@ -9,8 +9,8 @@ from __future__ import annotations
 
 import contextlib
 import multiprocessing as mp
+import multiprocessing.connection
 import os
-import queue
 import signal
 import sys
 import time
@@ -90,8 +90,8 @@ def _stop(signum, frame):
     raise _Stop
 
 
-def _worker(tasks, results, out: str, extras) -> None:
-    """A build worker: takes (lesson, id) from ``tasks`` until None, reports into ``results``.
+def _worker(conn, out: str, extras) -> None:
+    """A build worker: receives (lesson, id) tasks on ``conn`` until None, sends back Results.
 
     Ctrl-C is the parent's to handle (ignored here); SIGTERM from the parent unwinds the figure
     in progress, so :func:`write_atomically` removes its temporary file, and ends the worker.
@@ -100,20 +100,17 @@ def _worker(tasks, results, out: str, extras) -> None:
     signal.signal(signal.SIGTERM, _stop)
     signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGINT, signal.SIGTERM})
     try:
-        while (task := tasks.get()) is not None:
+        while (task := conn.recv()) is not None:
             lesson_path, figure_id = task
-            results.put(("start", figure_id, os.getpid()))
             try:
                 spec = _find_spec(lesson_path, figure_id)
             except Exception as exc:  # the lesson cannot be loaded here
-                results.put(("done", Result(figure_id, False, 0.0, error=f"{exc}")))
+                conn.send(Result(figure_id, False, 0.0, error=f"{exc}"))
                 continue
-            results.put(("done", build_one(spec, Path(out), extras)))
-    except _Stop:
+            conn.send(build_one(spec, Path(out), extras))
+    except (_Stop, EOFError, OSError):
         pass
     finally:
-        results.close()
-        results.join_thread()
         os._exit(0)
 
 
@@ -136,90 +133,99 @@ def _expected_seconds(spec: FigureSpec, entry) -> float:
     return GUESS_SLOW if spec.lesson.startswith("hovey_5") else GUESS_FAST
 
 
-def _run_parallel(todo: list[FigureSpec], out: Path, jobs: int, extras, finished) -> None:
-    """Build ``todo`` (already ordered) in ``jobs`` worker processes that start once."""
-    ctx = mp.get_context("fork" if "fork" in mp.get_all_start_methods() else "spawn")
-    tasks, results = ctx.Queue(), ctx.Queue()
-    for spec in todo:
-        tasks.put((spec.lesson_path, spec.id))
-    workers: list = []
+@dataclass
+class _Worker:
+    process: object
+    conn: object
+    figure: str | None = None  # the figure it is building
 
-    def start_worker() -> None:
+
+def _run_parallel(todo: list[FigureSpec], out: Path, jobs: int, extras, finished) -> None:
+    """Build ``todo`` (already ordered) in ``jobs`` worker processes that start once.
+
+    The parent hands each worker its next figure over the worker's own pipe as soon as it
+    reports the last one, so the order of ``todo`` is kept, and a worker that dies (a crash in
+    C) is seen at once through its process sentinel: its figure fails, a new worker goes on.
+    """
+    ctx = mp.get_context("fork" if "fork" in mp.get_all_start_methods() else "spawn")
+    pending = list(reversed(todo))  # pop() gives the next figure
+    workers: list[_Worker] = []
+    started: list[int] = []
+
+    def start_worker() -> _Worker:
+        parent_end, child_end = ctx.Pipe()
         # the child must not take a Ctrl-C before it has chosen to ignore it
         old = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT, signal.SIGTERM})
         try:
-            w = ctx.Process(target=_worker, args=(tasks, results, str(out), extras), daemon=True)
-            w.start()
+            process = ctx.Process(target=_worker, args=(child_end, str(out), extras), daemon=True)
+            process.start()
         finally:
             signal.pthread_sigmask(signal.SIG_SETMASK, old)
-        workers.append(w)
+        child_end.close()
+        worker = _Worker(process, parent_end)
+        workers.append(worker)
+        started.append(process.pid)
+        return worker
 
-    for _ in range(min(jobs, len(todo))):
-        start_worker()
-    for _ in workers:
-        tasks.put(None)
-    running: dict[int, str] = {}  # worker pid -> figure id in progress
-    remaining = {s.id for s in todo}
+    def dispatch(worker: _Worker) -> None:
+        spec = pending.pop() if pending else None
+        worker.figure = spec.id if spec else None
+        try:
+            worker.conn.send(None if spec is None else (spec.lesson_path, spec.id))
+        except OSError:  # it has died; its sentinel says so next
+            pass
 
-    def take(message) -> None:
-        kind, *rest = message
-        if kind == "start":
-            figure_id, pid = rest
-            running[pid] = figure_id
-        else:
-            (result,) = rest
-            for pid in [p for p, f in running.items() if f == result.id]:
-                del running[pid]
-            if result.id in remaining:
-                remaining.discard(result.id)
-                finished(result)
+    def receive(worker: _Worker) -> bool:
+        """Take the worker's result if it sent one; False when its pipe is closed."""
+        try:
+            result = worker.conn.recv()
+        except (EOFError, OSError):
+            return False
+        worker.figure = None
+        finished(result)
+        dispatch(worker)
+        return True
 
     try:
-        while remaining:
-            try:
-                take(results.get(timeout=0.2))
-                continue
-            except queue.Empty:
-                pass
-            dead = [w for w in workers if w.exitcode is not None]
-            if not dead:
-                continue
-            with contextlib.suppress(queue.Empty):  # what they said before they ended
-                while True:
-                    take(results.get_nowait())
-            for w in dead:
+        for _ in range(min(jobs, len(todo))):
+            dispatch(start_worker())
+        while any(w.figure for w in workers):
+            busy = [w for w in workers if w.figure]
+            by_handle = {}
+            for w in busy:
+                by_handle[w.conn] = w
+                by_handle[w.process.sentinel] = w
+            for handle in mp.connection.wait(list(by_handle), timeout=0.5):
+                w = by_handle[handle]
+                if w.figure is None or w not in workers:
+                    continue
+                if handle is w.conn and receive(w):
+                    continue
+                if w.conn.poll() and receive(w):  # what it said before it ended
+                    continue
+                w.process.join(1.0)
                 workers.remove(w)
-                figure_id = running.pop(w.pid, None)
-                if figure_id in remaining:  # it died building this figure (a crash in C)
-                    remaining.discard(figure_id)
-                    error = f"the worker process died (exit code {w.exitcode})"
-                    finished(Result(figure_id, False, 0.0, error=error))
-                if w.exitcode != 0 and remaining:
-                    start_worker()
-                    tasks.put(None)
-            if not workers and remaining:
-                for figure_id in sorted(remaining):
-                    finished(Result(figure_id, False, 0.0, error="no worker was left to build it"))
-                remaining.clear()
+                error = f"the worker process died (exit code {w.process.exitcode})"
+                finished(Result(w.figure, False, 0.0, error=error))
+                if pending:
+                    dispatch(start_worker())
     finally:
-        alive = [w for w in workers if w.is_alive()]
-        if remaining:  # interrupted or failed: stop the workers now
+        remaining = any(w.figure for w in workers)
+        alive = [w for w in workers if w.process.is_alive()]
+        if remaining:  # interrupted: stop the workers now
             for w in alive:
                 with contextlib.suppress(OSError):
-                    os.kill(w.pid, signal.SIGTERM)
-        deadline = time.monotonic() + STOP_GRACE
-        if not remaining:  # all done: the workers are ending on their own
-            deadline += 10.0
+                    os.kill(w.process.pid, signal.SIGTERM)
+        deadline = time.monotonic() + (STOP_GRACE if remaining else 10.0)
         for w in alive:
-            w.join(max(0.0, deadline - time.monotonic()))
+            w.process.join(max(0.0, deadline - time.monotonic()))
         for w in alive:
-            if w.is_alive():
-                w.kill()
-                w.join(1.0)
-        remove_temporary_files(out, [w.pid for w in workers if w.pid])
-        for q in (tasks, results):
-            q.cancel_join_thread()
-            q.close()
+            if w.process.is_alive():
+                w.process.kill()
+                w.process.join(1.0)
+        for w in workers:
+            w.conn.close()
+        remove_temporary_files(out, started)
 
 
 def build(

@@ -41,6 +41,7 @@ MAX_TICKS = 50  #: entries of xticks, yticks, zticks
 MAX_TEXT = 200  #: characters of title and axis labels
 MAX_NAME = 100  #: characters of name (it becomes a file name)
 MAX_NESTING = 8  #: levels of JSON lists and objects (a surface needs 5)
+MAX_UNKNOWN_SHOWN = 5  #: unknown keys named in the one warning line about them
 MAX_NBI = {"surface": 8}  #: nbi: 2^nbi intervals per knot span; 10 for the other classes
 CURVE_NBI = 10
 
@@ -87,7 +88,7 @@ def _number(value, key: str, low=-MAX_COORDINATE, high=MAX_COORDINATE) -> float:
         x = math.inf
     if not math.isfinite(x) or not low <= x <= high:
         raise BsvizError(
-            f"key '{key}' must be a finite number from {low:g} to {high:g}, got {value!r}"
+            f"key '{key}' must be a finite number from {low:g} to {high:g}, got {_show(value)}"
         )
     return x
 
@@ -415,11 +416,11 @@ def check_keys(raw: dict, kind: str) -> tuple[dict, list[str]]:
 
     Unknown keys and keys of another class are ignored with a warning; a bad value raises.
     """
-    clean, warnings = {}, []
+    clean, warnings, unknown = {}, [], []
     for key, value in raw.items():
         spec = KEYS.get(key)
         if spec is None:
-            warnings.append(f"unknown key '{printable(key, 60)}' ignored")
+            unknown.append(key)
             continue
         if kind not in spec.classes:
             warnings.append(f"key '{key}' is not used by class '{kind}'; ignored")
@@ -427,6 +428,12 @@ def check_keys(raw: dict, kind: str) -> tuple[dict, list[str]]:
         checked = spec.check(value, key)
         if spec.used:
             clean[key] = checked
+    shown = [f"'{printable(k, 40)}'" for k in unknown[:MAX_UNKNOWN_SHOWN]]
+    if len(unknown) > MAX_UNKNOWN_SHOWN:
+        shown.append(f"{len(unknown) - MAX_UNKNOWN_SHOWN:,} more")
+    if unknown:
+        what = "unknown key" if len(unknown) == 1 else "unknown keys"
+        warnings.insert(0, f"{what} {', '.join(shown)} ignored")
     for key in REQUIRED[kind]:
         if key not in raw:
             raise BsvizError(f"class '{kind}' needs key '{key}' ({KEYS[key].doc})")
