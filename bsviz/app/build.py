@@ -2,7 +2,13 @@
 
 A figure is written to ``<out>/<id>.png`` through a temporary file in the same folder and an
 atomic rename, so an error or Ctrl-C never leaves a half-written image. A failing figure does not
-stop the others.
+stop the others; its old files are removed and the cache marks it failed (the gallery says so).
+With ``jobs`` > 1, worker processes start once and the parent hands them the figures, slowest
+first (the durations the cache kept), one at a time over each worker's pipe. Ctrl-C (SIGINT to
+the parent or to the whole process group) stops them within a second: SIGTERM, which unwinds
+the figure in progress and removes its temporary file, then SIGKILL after :data:`STOP_GRACE`;
+their leftover temporary files are removed by process id. The cache is updated after every
+figure, so everything finished before Ctrl-C is kept.
 """
 
 from __future__ import annotations
@@ -102,6 +108,7 @@ def _worker(conn, out: str, extras) -> None:
     try:
         while (task := conn.recv()) is not None:
             lesson_path, figure_id = task
+            conn.send("start")  # synchronous: the parent knows this figure was taken
             try:
                 spec = _find_spec(lesson_path, figure_id)
             except Exception as exc:  # the lesson cannot be loaded here
@@ -137,7 +144,8 @@ def _expected_seconds(spec: FigureSpec, entry) -> float:
 class _Worker:
     process: object
     conn: object
-    figure: str | None = None  # the figure it is building
+    figure: str | None = None  # the figure handed to it
+    started: bool = False  # it said it took that figure
 
 
 def _run_parallel(todo: list[FigureSpec], out: Path, jobs: int, extras, finished) -> None:
@@ -151,6 +159,7 @@ def _run_parallel(todo: list[FigureSpec], out: Path, jobs: int, extras, finished
     pending = list(reversed(todo))  # pop() gives the next figure
     workers: list[_Worker] = []
     started: list[int] = []
+    lost: dict[str, int] = {}  # figure id -> workers that died holding it
 
     def start_worker() -> _Worker:
         parent_end, child_end = ctx.Pipe()
@@ -169,7 +178,7 @@ def _run_parallel(todo: list[FigureSpec], out: Path, jobs: int, extras, finished
 
     def dispatch(worker: _Worker) -> None:
         spec = pending.pop() if pending else None
-        worker.figure = spec.id if spec else None
+        worker.figure, worker.started = (spec.id if spec else None), False
         try:
             worker.conn.send(None if spec is None else (spec.lesson_path, spec.id))
         except OSError:  # it has died; its sentinel says so next
@@ -181,6 +190,9 @@ def _run_parallel(todo: list[FigureSpec], out: Path, jobs: int, extras, finished
             result = worker.conn.recv()
         except (EOFError, OSError):
             return False
+        if result == "start":
+            worker.started = True
+            return True
         worker.figure = None
         finished(result)
         dispatch(worker)
@@ -205,8 +217,12 @@ def _run_parallel(todo: list[FigureSpec], out: Path, jobs: int, extras, finished
                     continue
                 w.process.join(1.0)
                 workers.remove(w)
-                error = f"the worker process died (exit code {w.process.exitcode})"
-                finished(Result(w.figure, False, 0.0, error=error))
+                lost[w.figure] = lost.get(w.figure, 0) + 1
+                if w.started or lost[w.figure] > 2:  # it died building this figure
+                    error = f"the worker process died (exit code {w.process.exitcode})"
+                    finished(Result(w.figure, False, 0.0, error=error))
+                else:  # it died before taking it: another worker builds it
+                    pending.append(next(s for s in todo if s.id == w.figure))
                 if pending:
                     dispatch(start_worker())
     finally:
