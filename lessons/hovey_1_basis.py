@@ -25,18 +25,21 @@ from bsviz.figures.basis_graphs import (
     n_label,
     stacked_panels,
 )
+from bsviz.figures.config import parse_config
 from bsviz.figures.recursion import recursion_grid, recursion_triangle
 from bsviz.geometry.basis import basis_functions
-from bsviz.geometry.knots import validate_knots
 
 UNIFORM = [0, 1, 2, 3, 4, 5, 6]  # Hovey eq. 1.7
 
 
 def json_basis(name: str) -> tuple[np.ndarray, int]:
-    """Degree and knot vector of one of Hovey's ``view_bspline`` JSON files (``data/``)."""
-    config = load_json(f"{name}.json")
-    p = int(config["degree_t"])
-    return validate_knots(config["knot_vector_t"], degree=p), p
+    """Knot vector and degree of one of Hovey's ``view_bspline`` JSON files (``data/``).
+
+    His files give either ``knot_vector_t`` or only ``ncp``, the number of basis functions: then
+    the knots are the open uniform vector (eq. 1.18), as his tool and ``bsviz view`` make it.
+    """
+    config = parse_config(load_json(f"{name}.json"), f"data/{name}.json")
+    return config.knots, config.degree
 
 
 SRC = "hovey"

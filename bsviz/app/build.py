@@ -2,22 +2,31 @@
 
 A figure is written to ``<out>/<id>.png`` through a temporary file in the same folder and an
 atomic rename, so an error or Ctrl-C never leaves a half-written image. A failing figure does not
-stop the others.
+stop the others; its old files are removed and the cache marks it failed (the gallery says so).
+With ``jobs`` > 1, worker processes start once and the parent hands them the figures, slowest
+first (the durations the cache kept), one at a time over each worker's pipe. Ctrl-C (SIGINT to
+the parent or to the whole process group) stops them within a second: SIGTERM, which unwinds
+the figure in progress and removes its temporary file, then SIGKILL after :data:`STOP_GRACE`;
+their leftover temporary files are removed by process id. The cache is updated after every
+figure, so everything finished before Ctrl-C is kept.
 """
 
 from __future__ import annotations
 
+import contextlib
+import multiprocessing as mp
+import multiprocessing.connection
 import os
+import signal
 import sys
 import time
 import traceback
-from concurrent.futures import ProcessPoolExecutor, as_completed
 from dataclasses import dataclass
 from pathlib import Path
 
 from bsviz.errors import BsvizError
 from bsviz.figures.description import FigureSpec
-from bsviz.files import prepare_out_dir, write_atomically
+from bsviz.files import prepare_out_dir, printable, remove_temporary_files, write_atomically
 
 
 @dataclass
@@ -54,17 +63,185 @@ def build_one(spec: FigureSpec, out: Path, extras=()) -> Result:
     return Result(spec.id, True, time.perf_counter() - start, path=str(path))
 
 
-def _build_in_worker(lesson_path: str, figure_id: str, out: str, extras=()) -> Result:
+class BuildInterrupted(KeyboardInterrupt):
+    """Ctrl-C during :func:`build`: ``results`` holds the figures finished before it."""
+
+    def __init__(self, results: list[Result], total: int):
+        super().__init__()
+        self.results, self.total = results, total
+
+    @property
+    def line(self) -> str:
+        done = sum(r.ok for r in self.results)
+        return f"interrupted: {done} of {self.total} figures built"
+
+
+#: Seconds to wait for stopped workers before killing them (Ctrl-C must end within 2 s).
+STOP_GRACE = 0.8
+#: A first-build guess of a figure's seconds (3-D scenes and animations are the slow ones).
+GUESS_SLOW, GUESS_FAST = 10.0, 1.0
+
+
+def _find_spec(lesson_path: str, figure_id: str) -> FigureSpec:
     from bsviz.app.lessons import load_lesson
 
-    spec = next(s for s in load_lesson(Path(lesson_path)) if s.id == figure_id)
-    return build_one(spec, Path(out), extras)
+    return next(s for s in load_lesson(Path(lesson_path)) if s.id == figure_id)
+
+
+class _Stop(BaseException):
+    """Raised in a worker by SIGTERM: unwinds (removing temporary files) and ends it."""
+
+
+def _stop(signum, frame):
+    raise _Stop
+
+
+def _worker(conn, out: str, extras) -> None:
+    """A build worker: receives (lesson, id) tasks on ``conn`` until None, sends back Results.
+
+    Ctrl-C is the parent's to handle (ignored here); SIGTERM from the parent unwinds the figure
+    in progress, so :func:`write_atomically` removes its temporary file, and ends the worker.
+    """
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+    signal.signal(signal.SIGTERM, _stop)
+    signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGINT, signal.SIGTERM})
+    try:
+        while (task := conn.recv()) is not None:
+            lesson_path, figure_id = task
+            conn.send("start")  # synchronous: the parent knows this figure was taken
+            try:
+                spec = _find_spec(lesson_path, figure_id)
+            except Exception as exc:  # the lesson cannot be loaded here
+                conn.send(Result(figure_id, False, 0.0, error=f"{exc}"))
+                continue
+            conn.send(build_one(spec, Path(out), extras))
+    except (_Stop, EOFError, OSError):
+        pass
+    finally:
+        os._exit(0)
 
 
 def _outputs(out: Path, figure_id: str) -> list[str]:
     names = [f"{figure_id}.{ext}" for ext in ("png", "gif", "mp4", "html", "svg", "pdf")]
     steps = sorted(p.relative_to(out).as_posix() for p in (out / figure_id).glob("step-*.png"))
     return [n for n in names if (out / n).exists()] + steps
+
+
+def _remove_outputs(out: Path, figure_id: str) -> None:
+    """Remove a failed figure's old files, so nothing stale looks current."""
+    for name in _outputs(out, figure_id):
+        with contextlib.suppress(OSError):
+            (out / name).unlink()
+
+
+def _expected_seconds(spec: FigureSpec, entry) -> float:
+    if isinstance(entry, dict) and isinstance(entry.get("seconds"), int | float):
+        return float(entry["seconds"])
+    return GUESS_SLOW if spec.lesson.startswith("hovey_5") else GUESS_FAST
+
+
+@dataclass
+class _Worker:
+    process: object
+    conn: object
+    figure: str | None = None  # the figure handed to it
+    started: bool = False  # it said it took that figure
+
+
+def _run_parallel(todo: list[FigureSpec], out: Path, jobs: int, extras, finished) -> None:
+    """Build ``todo`` (already ordered) in ``jobs`` worker processes that start once.
+
+    The parent hands each worker its next figure over the worker's own pipe as soon as it
+    reports the last one, so the order of ``todo`` is kept, and a worker that dies (a crash in
+    C) is seen at once through its process sentinel: its figure fails, a new worker goes on.
+    """
+    ctx = mp.get_context("fork" if "fork" in mp.get_all_start_methods() else "spawn")
+    pending = list(reversed(todo))  # pop() gives the next figure
+    workers: list[_Worker] = []
+    started: list[int] = []
+    lost: dict[str, int] = {}  # figure id -> workers that died holding it
+
+    def start_worker() -> _Worker:
+        parent_end, child_end = ctx.Pipe()
+        # the child must not take a Ctrl-C before it has chosen to ignore it
+        old = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT, signal.SIGTERM})
+        try:
+            process = ctx.Process(target=_worker, args=(child_end, str(out), extras), daemon=True)
+            process.start()
+        finally:
+            signal.pthread_sigmask(signal.SIG_SETMASK, old)
+        child_end.close()
+        worker = _Worker(process, parent_end)
+        workers.append(worker)
+        started.append(process.pid)
+        return worker
+
+    def dispatch(worker: _Worker) -> None:
+        spec = pending.pop() if pending else None
+        worker.figure, worker.started = (spec.id if spec else None), False
+        try:
+            worker.conn.send(None if spec is None else (spec.lesson_path, spec.id))
+        except OSError:  # it has died; its sentinel says so next
+            pass
+
+    def receive(worker: _Worker) -> bool:
+        """Take the worker's result if it sent one; False when its pipe is closed."""
+        try:
+            result = worker.conn.recv()
+        except (EOFError, OSError):
+            return False
+        if result == "start":
+            worker.started = True
+            return True
+        worker.figure = None
+        finished(result)
+        dispatch(worker)
+        return True
+
+    try:
+        for _ in range(min(jobs, len(todo))):
+            dispatch(start_worker())
+        while any(w.figure for w in workers):
+            busy = [w for w in workers if w.figure]
+            by_handle = {}
+            for w in busy:
+                by_handle[w.conn] = w
+                by_handle[w.process.sentinel] = w
+            for handle in mp.connection.wait(list(by_handle), timeout=0.5):
+                w = by_handle[handle]
+                if w.figure is None or w not in workers:
+                    continue
+                if handle is w.conn and receive(w):
+                    continue
+                if w.conn.poll() and receive(w):  # what it said before it ended
+                    continue
+                w.process.join(1.0)
+                workers.remove(w)
+                lost[w.figure] = lost.get(w.figure, 0) + 1
+                if w.started or lost[w.figure] > 2:  # it died building this figure
+                    error = f"the worker process died (exit code {w.process.exitcode})"
+                    finished(Result(w.figure, False, 0.0, error=error))
+                else:  # it died before taking it: another worker builds it
+                    pending.append(next(s for s in todo if s.id == w.figure))
+                if pending:
+                    dispatch(start_worker())
+    finally:
+        remaining = any(w.figure for w in workers)
+        alive = [w for w in workers if w.process.is_alive()]
+        if remaining:  # interrupted: stop the workers now
+            for w in alive:
+                with contextlib.suppress(OSError):
+                    os.kill(w.process.pid, signal.SIGTERM)
+        deadline = time.monotonic() + (STOP_GRACE if remaining else 10.0)
+        for w in alive:
+            w.process.join(max(0.0, deadline - time.monotonic()))
+        for w in alive:
+            if w.process.is_alive():
+                w.process.kill()
+                w.process.join(1.0)
+        for w in workers:
+            w.conn.close()
+        remove_temporary_files(out, started)
 
 
 def build(
@@ -74,38 +251,56 @@ def build(
     on_done=None,
     extras=(),
     force: bool = False,
+    warn=None,
 ) -> list[Result]:
     """Build ``specs`` into ``out`` with ``jobs`` processes; ``on_done(result)`` after each.
 
     Figures whose inputs are unchanged since the last build into ``out`` are skipped (see
-    :mod:`bsviz.app.cache`) unless ``force``.
+    :mod:`bsviz.app.cache`) unless ``force``; the rest are built slowest first (the durations
+    of the last build), by workers that start once and take figures from a queue. The cache is
+    updated after every figure, so Ctrl-C (raised as :class:`BuildInterrupted`) keeps all the
+    finished ones. A failed figure's old files are removed and it is marked failed.
+    ``warn(message)`` receives cache problems.
     """
     from bsviz.app import cache
 
     out = prepare_out_dir(out)
-    entries = {} if force else cache.load(out)
+    said: set[str] = set()
+
+    def warn_once(message: str) -> None:
+        if warn and message not in said:
+            said.add(message)
+            warn(message)
+
+    entries = cache.load(out, warn_once)
     keys = {s.id: cache.figure_key(s) for s in specs}
     results: list[Result] = []
     todo = []
     for spec in specs:
-        if cache.is_fresh(entries.get(spec.id), keys[spec.id], out, extras):
+        if not force and cache.is_fresh(entries.get(spec.id), keys[spec.id], out, extras):
             result = Result(spec.id, True, 0.0, path=str(out / f"{spec.id}.png"), cached=True)
             results.append(result)
             if on_done:
                 on_done(result)
         else:
             todo.append(spec)
+    todo.sort(key=lambda s: -_expected_seconds(s, entries.get(s.id)))
 
     def finished(result: Result) -> None:
         results.append(result)
         if result.ok:
-            entries[result.id] = {
+            entry = {
                 "key": keys[result.id],
-                "files": _outputs(out, result.id),
+                "files": cache.outputs_record(out, _outputs(out, result.id)),
                 "extras": sorted(extras),
+                "seconds": round(result.seconds, 3),
             }
+            if not entry["files"]:  # the PNG vanished at once: nothing to trust
+                entry = None
         else:
-            entries.pop(result.id, None)
+            _remove_outputs(out, result.id)
+            entry = {"failed": (result.error or "failed").splitlines()[0][:500]}
+        cache.update(out, {result.id: entry}, warn_once)
         if on_done:
             on_done(result)
 
@@ -114,19 +309,9 @@ def build(
             for spec in todo:
                 finished(build_one(spec, out, extras))
         else:
-            with ProcessPoolExecutor(max_workers=min(jobs, len(todo))) as pool:
-                futures = {
-                    pool.submit(_build_in_worker, s.lesson_path, s.id, str(out), extras): s.id
-                    for s in todo
-                }
-                for future in as_completed(futures):
-                    try:
-                        result = future.result()
-                    except Exception as exc:  # the worker itself died
-                        result = Result(futures[future], False, 0.0, error=f"worker failed: {exc}")
-                    finished(result)
-    finally:
-        cache.save(out, entries)
+            _run_parallel(todo, out, jobs, extras, finished)
+    except KeyboardInterrupt:
+        raise BuildInterrupted(results, len(specs)) from None
     order = {s.id: k for k, s in enumerate(specs)}
     return sorted(results, key=lambda r: order[r.id])
 
@@ -144,7 +329,7 @@ def build_cli(
     walks: bool = False,
     formats=(),
 ) -> int:
-    """The ``build`` command: progress bar, closing summary, exit status (0, 1 or 2).
+    """The ``build`` command: progress, closing summary, exit status (0, 1, 2; Ctrl-C 130).
 
     ``formats`` may add ``"svg"`` and ``"pdf"`` (written beside each PNG, which is always made:
     the gallery, the presenter and the cache need it)."""
@@ -183,15 +368,22 @@ def build_cli(
             def done(r: Result) -> None:
                 progress.update(task, advance=1, description=r.id)
 
-            results = build(specs, out, jobs, on_done=done, extras=extras, force=force)
+            def warn(message: str) -> None:
+                print(f"bsviz: warning: {printable(message, 300)}", file=sys.stderr)
+
+            results = build(specs, out, jobs, on_done=done, extras=extras, force=force, warn=warn)
         if gallery and figures is None:
+            from bsviz.app.cache import failures
             from bsviz.app.gallery import write_gallery
             from bsviz.app.lessons import all_figures
 
-            write_gallery(list(all_figures()), out)
+            write_gallery(list(all_figures()), out, failed=failures(out))
     except BsvizError as exc:
-        print(f"bsviz: error: {exc}", file=sys.stderr)
+        print(f"bsviz: error: {printable(exc, 500)}", file=sys.stderr)
         return 2
+    except BuildInterrupted as stop:
+        print(f"bsviz: {stop.line}", file=sys.stderr)
+        return 130
     failed = [r for r in results if not r.ok]
     cached = sum(r.cached for r in results)
     total = sum(r.seconds for r in results)
@@ -201,7 +393,7 @@ def build_cli(
             f"{cached} unchanged ({total:.1f} s of figure time, jobs={jobs})"
         )
     for r in failed:
-        print(f"bsviz: figure {r.id} failed: {r.error}", file=sys.stderr)
+        print(f"bsviz: figure {r.id} failed: {printable(r.error, 500)}", file=sys.stderr)
     if failed:
         print(
             f"bsviz: {len(failed)} figure(s) failed: {', '.join(r.id for r in failed)}",

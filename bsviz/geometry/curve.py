@@ -21,6 +21,7 @@ import numpy as np
 from bsviz.errors import BsvizError
 from bsviz.geometry.banded import solve_collocation
 from bsviz.geometry.basis import compact_basis
+from bsviz.geometry.checks import point_rows, real_array, weight_array
 from bsviz.geometry.knots import (
     check_degree,
     greville_abscissae,
@@ -36,41 +37,12 @@ __all__ = ["BSplineCurve"]
 
 
 def as_control_points(control_points) -> np.ndarray:
-    try:
-        P = np.array(control_points, dtype=float)
-    except (TypeError, ValueError):
-        raise BsvizError(
-            f"control points must be an (n, 2) or (n, 3) array of numbers, got {control_points!r}"
-        ) from None
-    if P.ndim != 2 or P.shape[1] not in (2, 3) or P.shape[0] < 1:
-        raise BsvizError(
-            f"control points must be an (n, 2) or (n, 3) array of coordinates, got shape {P.shape}"
-        )
-    if not np.isfinite(P).all():
-        i = int(np.flatnonzero(~np.isfinite(P).all(axis=1))[0])
-        coords = ", ".join(_fmt(v) for v in P[i])
-        raise BsvizError(f"control point {i} is ({coords}): every coordinate must be finite")
-    return P
+    """(n, 2) or (n, 3) real, finite, bounded points: :func:`bsviz.geometry.checks.point_rows`."""
+    return point_rows(control_points)
 
 
 def _as_weights(weights, n: int) -> np.ndarray | None:
-    if weights is None:
-        return None
-    try:
-        w = np.array(weights, dtype=float)
-    except (TypeError, ValueError):
-        raise BsvizError(f"NURBS weights must be a list of numbers, got {weights!r}") from None
-    if w.shape != (n,):
-        raise BsvizError(
-            f"NURBS weights need one weight per control point ({n}), got shape {w.shape}"
-        )
-    bad = np.flatnonzero(~np.isfinite(w) | (w <= 0))
-    if bad.size:
-        i = int(bad[0])
-        raise BsvizError(
-            f"NURBS weights must be positive (Hovey eq. 4.2): weight {i} is {_fmt(w[i])}"
-        )
-    return w
+    return None if weights is None else weight_array(weights, (n,))
 
 
 _CHUNK = 8192  # points per block in evaluation: keeps the temporaries in cache
@@ -381,7 +353,7 @@ class BSplineCurve:
 
     # -- evaluation ------------------------------------------------------------------------
     def _parameters(self, t, lo: float, hi: float, where: str) -> np.ndarray:
-        x = np.asarray(t, dtype=float)
+        x = np.atleast_1d(real_array(t, "parameter values t", "a flat list"))
         if x.ndim != 1:
             if x.ndim:
                 raise BsvizError(f"parameter values t must be a flat list, got shape {x.shape}")

@@ -14,8 +14,13 @@ from dataclasses import dataclass
 import numpy as np
 
 from bsviz.errors import BsvizError
-from bsviz.geometry.banded import normal_equations, solve_collocation, solve_positive_definite
+from bsviz.geometry.banded import (
+    normal_equations,
+    solve_collocation,
+    solve_positive_definite,
+)
 from bsviz.geometry.basis import basis_nonzero, compact_basis
+from bsviz.geometry.checks import point_rows
 from bsviz.geometry.curve import BSplineCurve
 from bsviz.geometry.knots import (
     check_degree,
@@ -38,16 +43,7 @@ _KNOT_METHODS = ("equal", "average")
 
 
 def _as_samples(points) -> np.ndarray:
-    try:
-        Q = np.asarray(points, dtype=float)
-    except (TypeError, ValueError):
-        raise BsvizError("sample points must be an (s + 1, 2) or (s + 1, 3) array") from None
-    if Q.ndim != 2 or Q.shape[0] < 2:
-        raise BsvizError(f"sample points must be an (s + 1, d) array of 2 or more, got {Q.shape}")
-    if not np.isfinite(Q).all():
-        bad = np.flatnonzero(~np.all(np.isfinite(Q), axis=1))
-        raise BsvizError(f"sample point {bad[0]} is {tuple(Q[bad[0]])}: coordinates must be finite")
-    return Q
+    return point_rows(points, "sample points", "sample point", min_rows=2)
 
 
 def sample_parameters(points, method: str = "chord") -> np.ndarray:
