@@ -16,6 +16,8 @@ from bsviz.app import cache
 from bsviz.app.gallery import gallery_html
 from bsviz.app.lessons import select
 
+pytestmark = pytest.mark.render  # builds figures (not imported by make test-fast)
+
 CACHE = ".bsviz-cache.json"
 
 
