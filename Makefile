@@ -8,7 +8,7 @@ OUT ?= out
 JOBS ?= 2
 export VTK_DEFAULT_OPENGL_WINDOW ?= vtkEGLRenderWindow
 
-.PHONY: figures test test-fast baselines bench lint clean
+.PHONY: figures test test-fast baselines bench lint locale clean
 
 $(BIN)/python:
 	$(PYTHON) -m venv $(VENV)
@@ -41,6 +41,20 @@ bench: $(VENV)/.installed
 lint: $(VENV)/.installed
 	$(BIN)/ruff check bsviz lessons tests benchmarks
 	$(BIN)/ruff format --check bsviz lessons tests benchmarks
+
+# Translations (bsviz/figures/i18n.py): extract the msgids of the Cao lessons and of the gallery,
+# merge them into every bsviz/locale/<lang>/LC_MESSAGES/*.po, compile the .mo files (commit both;
+# tests/test_i18n.py fails on an untranslated msgid or a .mo that does not match its .po).
+# A new language: `$(BIN)/pybabel init -i bsviz/locale/cao.pot -d bsviz/locale -D cao -l de`.
+locale: $(VENV)/.installed
+	$(BIN)/pybabel extract --no-location --omit-header --sort-output -o bsviz/locale/cao.pot \
+		lessons/cao_courbes.py lessons/cao_approximation.py
+	$(BIN)/pybabel extract --no-location --omit-header --sort-output -o bsviz/locale/bsviz.pot \
+		bsviz/app/gallery.py
+	for d in cao bsviz; do \
+		$(BIN)/pybabel update --no-fuzzy-matching --ignore-obsolete -w 100 \
+			-i bsviz/locale/$$d.pot -d bsviz/locale -D $$d; \
+		$(BIN)/pybabel compile -d bsviz/locale -D $$d; done
 
 clean:
 	rm -rf $(OUT) tests/failed

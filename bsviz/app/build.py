@@ -54,11 +54,13 @@ def build_one(spec: FigureSpec, out: Path, extras=()) -> Result:
     return Result(spec.id, True, time.perf_counter() - start, path=str(path))
 
 
-def _build_in_worker(lesson_path: str, figure_id: str, out: str, extras=()) -> Result:
+def _build_in_worker(lesson_path: str, figure_id: str, out: str, extras=(), lang=None) -> Result:
     from bsviz.app.lessons import load_lesson
+    from bsviz.figures.i18n import choose
 
     spec = next(s for s in load_lesson(Path(lesson_path)) if s.id == figure_id)
-    return build_one(spec, Path(out), extras)
+    with choose(lang):  # the parent's --lang, set for this figure only
+        return build_one(spec, Path(out), extras)
 
 
 def _outputs(out: Path, figure_id: str) -> list[str]:
@@ -81,7 +83,9 @@ def build(
     :mod:`bsviz.app.cache`) unless ``force``.
     """
     from bsviz.app import cache
+    from bsviz.figures.i18n import chosen
 
+    lang = chosen()
     out = prepare_out_dir(out)
     entries = {} if force else cache.load(out)
     keys = {s.id: cache.figure_key(s) for s in specs}
@@ -116,7 +120,7 @@ def build(
         else:
             with ProcessPoolExecutor(max_workers=min(jobs, len(todo))) as pool:
                 futures = {
-                    pool.submit(_build_in_worker, s.lesson_path, s.id, str(out), extras): s.id
+                    pool.submit(_build_in_worker, s.lesson_path, s.id, str(out), extras, lang): s.id
                     for s in todo
                 }
                 for future in as_completed(futures):
@@ -131,7 +135,21 @@ def build(
     return sorted(results, key=lambda r: order[r.id])
 
 
-def build_cli(
+def build_cli(*args, lang: str | None = None, **kwargs) -> int:
+    """The ``build`` command in the language ``lang`` (``--lang``; None: each document's own)."""
+    from bsviz.figures.i18n import check_language, choose
+
+    try:
+        if lang:
+            check_language(lang)
+    except BsvizError as exc:
+        print(f"bsviz: error: {exc}", file=sys.stderr)
+        return 2
+    with choose(lang):
+        return _build_cli(*args, **kwargs)
+
+
+def _build_cli(
     patterns,
     out,
     jobs,

@@ -49,8 +49,16 @@ def _main(
 def list_figures(
     patterns: list[str] = typer.Argument(None, help="Figure ids or glob patterns (hovey-1.*)."),
     as_json: bool = typer.Option(False, "--json", help="Print JSON instead of a table."),
+    lang: str = typer.Option(None, "--lang", help="Language of titles and captions (en, fr)."),
 ) -> None:
     """List figures: id, title, lesson and source."""
+    from bsviz.figures.i18n import choose
+
+    with choose(lang):
+        _list_figures(patterns, as_json)
+
+
+def _list_figures(patterns, as_json: bool) -> None:
     from bsviz.app.lessons import select
 
     figures = select(patterns or [])
@@ -95,12 +103,20 @@ def build(
     walks: bool = typer.Option(
         False, "--walks", help="Also write each construction's steps as OUT/<id>/step-NN.png."
     ),
+    lang: str = typer.Option(
+        None,
+        "--lang",
+        help="Language of the figures' texts and the gallery (en, fr); default: each "
+        "document's own (Cao in French), where a catalogue exists.",
+    ),
 ) -> None:
     """Build figures into OUT/<id>.png (animations also as OUT/<id>.gif)."""
     from bsviz.app.build import build_cli
 
     raise typer.Exit(
-        build_cli(patterns or [], out, jobs, movie=movie, force=force, html=html, walks=walks)
+        build_cli(
+            patterns or [], out, jobs, movie=movie, force=force, html=html, walks=walks, lang=lang
+        )
     )
 
 

@@ -10,19 +10,22 @@ import html
 from pathlib import Path
 
 from bsviz.figures.description import FigureSpec
+from bsviz.figures.i18n import N_, Texts, language_of
+
+_ = Texts("bsviz")  # the gallery's own strings (bsviz/locale/<lang>/LC_MESSAGES/bsviz.po)
 
 DOCUMENTS = {
-    "hovey": "Hovey — B-Spline Geometry",
-    "sederberg": "Sederberg — Chapter 5, B-spline curves (polar form)",
+    "hovey": N_("Hovey — B-Spline Geometry"),
+    "sederberg": N_("Sederberg — Chapter 5, B-spline curves (polar form)"),
     "cao": "Cao — Courbes de Bézier et B-splines",
-    "extra": "Beyond the documents",
+    "extra": N_("Beyond the documents"),
 }
 CHAPTERS = {
-    ("hovey", "1"): "Chapter 1 — Basis functions",
-    ("hovey", "2"): "Chapter 2 — B-spline curves",
-    ("hovey", "3"): "Chapter 3 — Curves from sample points",
-    ("hovey", "4"): "Chapter 4 — NURBS",
-    ("hovey", "5"): "Chapter 5 — Surfaces and volumes",
+    ("hovey", "1"): N_("Chapter 1 — Basis functions"),
+    ("hovey", "2"): N_("Chapter 2 — B-spline curves"),
+    ("hovey", "3"): N_("Chapter 3 — Curves from sample points"),
+    ("hovey", "4"): N_("Chapter 4 — NURBS"),
+    ("hovey", "5"): N_("Chapter 5 — Surfaces and volumes"),
 }
 
 STYLE = """
@@ -55,7 +58,9 @@ a{color:#0b3d91}
 def _chapter(spec: FigureSpec) -> tuple[str, str]:
     doc = spec.source.document
     number = spec.source.figure.split(".")[0] if "." in spec.source.figure else ""
-    return doc, CHAPTERS.get((doc, number), f"Chapter {number}" if number else "Figures")
+    if (doc, number) in CHAPTERS:
+        return doc, _(CHAPTERS[doc, number])
+    return doc, _("Chapter {number}", number=number) if number else _("Figures")
 
 
 def _card(spec: FigureSpec, out: Path) -> str:
@@ -64,11 +69,12 @@ def _card(spec: FigureSpec, out: Path) -> str:
     gif = out / f"{spec.id}.gif"
     page = out / f"{spec.id}.html"
     shown = f"{spec.id}.gif" if gif.exists() else png
-    links = [f'<a href="{e(png)}">full image</a>']
+    full, movie, rotate = _("full image"), _("animation"), _("rotate in 3-D")
+    links = [f'<a href="{e(png)}">{e(full)}</a>']
     if gif.exists():
-        links.append(f'<a href="{e(spec.id)}.gif">animation</a>')
+        links.append(f'<a href="{e(spec.id)}.gif">{e(movie)}</a>')
     if page.exists():
-        links.append(f'<a href="{e(spec.id)}.html">rotate in 3-D</a>')
+        links.append(f'<a href="{e(spec.id)}.html">{e(rotate)}</a>')
     steps = sorted((out / spec.id).glob("step-*.png")) if (out / spec.id).is_dir() else []
     strip = ""
     if steps:
@@ -81,8 +87,9 @@ def _card(spec: FigureSpec, out: Path) -> str:
             )
             + "</div>"
         )
+    lang = language_of(spec.source.document)  # the figure's texts may differ from the page's
     return (
-        f'<figure id="{e(spec.id)}"><a href="{e(png)}"><img src="{e(shown)}" '
+        f'<figure id="{e(spec.id)}" lang="{lang}"><a href="{e(png)}"><img src="{e(shown)}" '
         f'alt="{e(spec.title)}" loading="lazy"></a><figcaption><span class="id">{e(spec.id)}'
         f"</span> — <b>{e(spec.title)}</b><br>{e(spec.caption)}<br>"
         f'<span class="src">{e(str(spec.source))} · {" · ".join(links)}</span></figcaption>'
@@ -99,7 +106,7 @@ def gallery_html(figures: list[FigureSpec], out: Path) -> str:
         mine = [f for f in present if f.source.document == doc]
         if not mine:
             continue
-        parts.append(f"<section><h2>{html.escape(title)}</h2>")
+        parts.append(f"<section><h2>{html.escape(_(title))}</h2>")
         chapters: dict[str, list[FigureSpec]] = {}
         for f in mine:
             chapters.setdefault(_chapter(f)[1], []).append(f)
@@ -108,12 +115,15 @@ def gallery_html(figures: list[FigureSpec], out: Path) -> str:
             parts.extend(_card(s, out) for s in specs)
             parts.append("</div>")
         parts.append("</section>")
+    e = html.escape
+    title = _("bsviz gallery")
+    heading = _("bsviz — B-splines, rebuilt from the mathematics")
+    count = _("{count} figures. Click a figure for the full image.", count=len(present))
     return (
-        "<!DOCTYPE html><html lang='en'><head><meta charset='utf-8'>"
+        f"<!DOCTYPE html><html lang='{language_of('bsviz')}'><head><meta charset='utf-8'>"
         "<meta name='viewport' content='width=device-width, initial-scale=1'>"
-        f"<title>bsviz gallery</title><style>{STYLE}</style></head><body>"
-        "<header><h1>bsviz — B-splines, rebuilt from the mathematics</h1>"
-        f"<p>{len(present)} figures. Click a figure for the full image.</p></header>"
+        f"<title>{e(title)}</title><style>{STYLE}</style></head><body>"
+        f"<header><h1>{e(heading)}</h1><p>{e(count)}</p></header>"
         f"<main>{''.join(parts)}</main></body></html>\n"
     )
 

@@ -13,6 +13,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from bsviz.errors import BsvizError
+from bsviz.figures.i18n import decimal_sign
 from bsviz.geometry.curve import BSplineCurve
 
 __all__ = [
@@ -93,11 +94,13 @@ class Panel:
     yticks: list[float] | None = None
     legend: bool = False
     legend_columns: int = 1
+    decimal: str = field(default_factory=decimal_sign)  # tick labels' decimal sign (i18n)
     title: str | None = None
     xscale: str = "linear"
     yscale: str = "linear"
     knots: list[float] | None = None  # drawn as light vertical lines
     equal_aspect: bool = False  # one unit is as long in x as in y (geometry, not a graph)
+    legend_inside: bool = False  # the legend inside the axes instead of the legend column
 
 
 @dataclass
@@ -367,6 +370,26 @@ class Animation:
 Content = Graph | Diagram | Scene | Panels | Table | Animation
 
 
+class _Translated:
+    """A text field of :class:`FigureSpec` read in the current language of its document
+    (:func:`bsviz.figures.i18n.translate`, domain = the source's document). The msgid is kept
+    in the instance's ``__dict__`` under the field's own name (so ``spec.__dict__`` still
+    rebuilds the spec)."""
+
+    def __set_name__(self, owner, name):
+        self.name = name
+
+    def __get__(self, spec, owner=None):
+        if spec is None:
+            raise AttributeError(self.name)  # no default: the field stays required
+        from bsviz.figures.i18n import translate
+
+        return translate(spec.__dict__[self.name], spec.source.document)
+
+    def __set__(self, spec, value):
+        spec.__dict__[self.name] = value
+
+
 @dataclass(eq=False)
 class FigureSpec:
     """A figure declared by a lesson: title, caption, source, and the function that draws it.
@@ -375,11 +398,12 @@ class FigureSpec:
     or a construction sketch (anything with ``scene()`` and ``walk()``): then :meth:`make` gives
     its scene and :attr:`steps` its walk, unless ``walk`` names another one. ``data_files`` are
     the inputs ``draw`` read (recorded by :mod:`bsviz.figures.reads`); asked before any
-    :meth:`make`, they come from one trial run.
+    :meth:`make`, they come from one trial run. ``title`` and ``caption`` read in the language
+    of the document (:mod:`bsviz.figures.i18n`); ``draw`` runs with that language active.
     """
 
-    title: str
-    caption: str
+    title: str = _Translated()
+    caption: str = _Translated()
     source: Source
     draw: Callable[[], object]
     lesson: str = ""
@@ -394,9 +418,10 @@ class FigureSpec:
             self.id = f"{self.source.document}-{self.source.figure}"
 
     def _run(self):
+        from bsviz.figures.i18n import speaking
         from bsviz.figures.reads import recording
 
-        with recording() as reads:
+        with recording() as reads, speaking(self.source.document):
             try:
                 result = self.draw()
             finally:

@@ -14,6 +14,7 @@ from matplotlib import rc_context  # noqa: E402
 from matplotlib.backends.backend_agg import FigureCanvasAgg  # noqa: E402
 from matplotlib.figure import Figure  # noqa: E402
 from matplotlib.patches import FancyArrowPatch  # noqa: E402
+from matplotlib.ticker import Formatter  # noqa: E402
 
 from bsviz.figures import style  # noqa: E402
 from bsviz.figures.description import Diagram, Graph, Panel, Series  # noqa: E402
@@ -70,7 +71,9 @@ def _draw_panel(ax, panel: Panel) -> None:
     ax.minorticks_on() if panel.xscale == "linear" else None
     ax.grid(True, which="major", linestyle="-", color=style.GRID, lw=0.8)
     ax.grid(True, which="minor", linestyle=":", color=style.GRID, lw=0.6)
-    if panel.legend:
+    if panel.legend and panel.legend_inside:
+        ax.legend(loc="best", ncols=panel.legend_columns, frameon=True)
+    elif panel.legend:
         ax.legend(
             loc="upper left",
             bbox_to_anchor=(1.01, 1.0),
@@ -78,6 +81,33 @@ def _draw_panel(ax, panel: Panel) -> None:
             frameon=True,
             borderaxespad=0.0,
         )
+    if panel.decimal != ".":
+        for axis in (ax.xaxis, ax.yaxis):
+            axis.set_major_formatter(DecimalSign(axis.get_major_formatter(), panel.decimal))
+            axis.set_minor_formatter(DecimalSign(axis.get_minor_formatter(), panel.decimal))
+
+
+class DecimalSign(Formatter):
+    """Tick text of ``inner`` with ``sign`` for the decimal point (the French comma; ``{,}``
+    in mathtext so that no space follows it)."""
+
+    def __init__(self, inner: Formatter, sign: str):
+        self.inner, self.sign = inner, sign
+
+    def set_locs(self, locs):
+        """Let the wrapped formatter see the tick locations (it picks its format from them)."""
+        self.inner.set_locs(locs)
+
+    def get_offset(self):
+        """The offset text (×10ⁿ, +c) with the decimal sign swapped."""
+        return self._swap(self.inner.get_offset())
+
+    def __call__(self, x, pos=None):
+        """The wrapped formatter's text for ``x``, decimal sign swapped."""
+        return self._swap(self.inner(x, pos))
+
+    def _swap(self, text: str) -> str:
+        return text.replace(".", "{" + self.sign + "}" if "$" in text else self.sign)
 
 
 def render_graph(graph: Graph, path) -> None:
