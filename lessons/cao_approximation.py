@@ -2,8 +2,10 @@
 
 The spline approximation S_f = Σ f(t_i*) B_{i,k} of f(x) = cos(2πx) on uniform clamped knots
 (:func:`bsviz.geometry.fit.spline_approximation`), its derivative, and its error against the
-mesh h next to the text's bound, which is false for k = 3. FIG. 1–10 are the lesson
-``cao_courbes``.
+mesh h next to the text's bound h²‖f''‖∞/(2k²). That bound holds for k ≤ 2 and fails for k ≥ 3
+(review, section 4.5); the valid one drawn is (k+1)h²‖f''‖∞/24, for k ≥ 2 (for k = 1 it is
+h²‖f''‖∞/8, max(k+1, 3)/24 in general). FIG. 1–10 are the lesson ``cao_courbes``. Every text is
+in the document's French by default (:mod:`bsviz.figures.i18n`).
 Run on its own: ``python lessons/cao_approximation.py --out DIR``.
 """
 
@@ -12,17 +14,22 @@ from __future__ import annotations
 import numpy as np
 
 from bsviz.figures import Graph, Panel, Series, Source, figure, style
+from bsviz.figures.i18n import N_, Texts, fixed
 from bsviz.geometry.fit import spline_approximation
 from bsviz.geometry.knots import span_samples
 
 SRC = "cao"
+_ = Texts(SRC)
 
-
-F_NAME = "f(x) = cos(2πx)"
 F_TEX = r"$f(x) = \cos 2\pi x$"
 F2_SUP = 4 * np.pi**2  # ‖f''‖∞ on [0, 1]
 DEGREE = 3
 CONVERGENCE_N = [10, 20, 40, 80, 160, 320]  # n ≥ 7: the uniform-knot formulas hold
+X_TICKS = [0, 0.2, 0.4, 0.6, 0.8, 1.0]
+VALID_TEX = r"$\dfrac{k+1}{24}h^2\|f''\|_\infty$"  # \dfrac: fractions at full size
+PRINTED_TEX = r"$\dfrac{h^2}{2k^2}\|f''\|_\infty$"
+BOUND_COLOR = style.SUM  # the bounds are not basis functions: no basis-index colour
+PRINTED_COLOR = style.CONTROL
 
 
 def f(x):
@@ -42,6 +49,52 @@ def fitted_slope(h, e) -> float:
     return float(np.polyfit(np.log(h), np.log(e), 1)[0])
 
 
+def valid_label(value: float | None = None) -> str:
+    """The legend of the bound that holds: (k+1)/24 h²‖f''‖∞, stated for k ≥ 2 only."""
+    if value is None:
+        return _("valid bound (k ≥ 2) {formula}", formula=VALID_TEX)
+    return _("valid bound (k ≥ 2) {formula} = {bound}", formula=VALID_TEX, bound=value)
+
+
+def printed_label(value: float | None = None) -> str:
+    """The legend of the text's bound: it holds for k ≤ 2 and fails for k ≥ 3."""
+    if value is None:
+        return _("text's bound {formula} (fails for k ≥ 3)", formula=PRINTED_TEX)
+    return _("text's bound {formula} = {bound} (fails for k ≥ 3)", formula=PRINTED_TEX, bound=value)
+
+
+def knot_series(s, y_of) -> Series:
+    """The knots t_j as points (t_j, S(t_j)) on a curve, as cao's scenes mark them: no
+    vertical lines (n = 20 would make a curtain of them)."""
+    t = np.unique(s.knots)
+    return Series(
+        t,
+        y_of(t),
+        label=_("knots $t_j$"),
+        color=style.KNOT,
+        marker="D",
+        linestyle="none",
+        role="knots",
+    )
+
+
+def band(x, value: float, label: str, color: str, linestyle: str, role: str) -> list[Series]:
+    """A bound ±value drawn as two horizontal lines, one legend entry."""
+    return [
+        Series(
+            x[[0, -1]],
+            [sgn * value] * 2,
+            color=color,
+            linestyle=linestyle,
+            linewidth=1.8,
+            label=label if sgn > 0 else None,
+            role=role,
+            meta={"bound": value},
+        )
+        for sgn in (1, -1)
+    ]
+
+
 def approximation_graph(n: int) -> Graph:
     """f (dotted), S_f (navy), the points (t_i*, f(t_i*)) and below them f − S_f with bounds."""
     s = approximation(n)
@@ -49,15 +102,14 @@ def approximation_graph(n: int) -> Graph:
     fx, sx = f(x), s(x)
     err = float(np.abs(fx - sx).max())
     valid, printed = s.error_bound(F2_SUP), s.printed_error_bound(F2_SUP)
-    knots = [float(v) for v in np.unique(s.knots)]
     top = Panel(
         [
             Series(
                 s.greville,
                 s.coefficients,
-                label=r"$(t_i^*, f(t_i^*))$",
+                label=_("control polygon $(t_i^*, f(t_i^*))$"),
                 color=style.CONTROL,
-                marker="o",
+                marker="o" if n <= 10 else ".",  # 20 circles would hide the two curves
                 linestyle="--",
                 linewidth=1.0,
                 role="control",
@@ -71,144 +123,144 @@ def approximation_graph(n: int) -> Graph:
                 linewidth=2.2,
                 role="S_f",
             ),
+            knot_series(s, s),
         ],
         xlabel="$x$",
         ylabel="$y$",
         xlim=(-0.02, 1.02),
         ylim=(-1.25, 1.25),
-        xticks=[0, 0.2, 0.4, 0.6, 0.8, 1.0],
+        xticks=X_TICKS,
         yticks=[-1, -0.5, 0, 0.5, 1],
         legend=True,
-        knots=knots,
+        legend_inside=True,
     )
-    scale = 1.35 * max(valid, err)
+    scale = max(valid, err)
     bottom = Panel(
         [
             Series(
                 x,
                 fx - sx,
-                label=rf"$f - S_f$ (max {err:.3g})",
+                label=_("$f - S_f$ (maximum {err})", err=err),
                 color=style.CURVE,
-                linewidth=2.0,
+                linewidth=2.2,
                 role="error",
+                meta={"max": err},
             ),
-            *[
-                Series(
-                    x[[0, -1]],
-                    [sgn * valid] * 2,
-                    color=style.SUM,
-                    linestyle="--",
-                    linewidth=1.4,
-                    label=(
-                        rf"valid bound $\frac{{k+1}}{{24}}h^2\|f''\|_\infty$ = {valid:.3g}"
-                        if sgn > 0
-                        else None
-                    ),
-                    role="bound",
-                    meta={"bound": valid},
-                )
-                for sgn in (1, -1)
-            ],
-            *[
-                Series(
-                    x[[0, -1]],
-                    [sgn * printed] * 2,
-                    color=style.basis_color(1),
-                    linestyle=":",
-                    linewidth=1.8,
-                    label=(
-                        rf"text's bound $\frac{{h^2}}{{2k^2}}\|f''\|_\infty$ = {printed:.3g}"
-                        " (false)"
-                        if sgn > 0
-                        else None
-                    ),
-                    role="printed_bound",
-                    meta={"bound": printed},
-                )
-                for sgn in (1, -1)
-            ],
+            *band(x, valid, valid_label(valid), BOUND_COLOR, "--", "bound"),
+            *band(x, printed, printed_label(printed), PRINTED_COLOR, ":", "printed_bound"),
         ],
         xlabel="$x$",
         ylabel=r"$f - S_f$",
         xlim=(-0.02, 1.02),
-        ylim=(-scale, scale),
-        xticks=[0, 0.2, 0.4, 0.6, 0.8, 1.0],
+        ylim=(-1.3 * scale, 3.3 * scale),  # room above the bounds for the legend
+        xticks=X_TICKS,
         legend=True,
-        knots=knots,
+        legend_inside=True,
     )
-    return Graph([top, bottom], rows=2, size=(10.0, 7.0))
+    return Graph([top, bottom], rows=2, size=(10.0, 7.6))
 
 
 def convergence_graph(norm: str) -> Graph:
-    """Errors of S_f and S_f' against h on log-log axes with fitted slopes (norm: linf or l2)."""
+    """Errors of S_f and S_f' against h on log-log axes with fitted slopes (norm: linf or l2);
+    for L∞ the two bounds, and below the ratio of the error to each bound."""
     runs = [approximation(n) for n in CONVERGENCE_N]
     h = np.array([s.mesh for s in runs])
     errs = [s.errors(f, df) for s in runs]
     e_f = np.array([e[norm] for e in errs])
     e_d = np.array([e[f"{norm}_derivative"] for e in errs])
     sym = r"\infty" if norm == "linf" else "2"
-    series = [
-        Series(
+
+    def measured(y, name, color, role):
+        slope = fitted_slope(h, y)
+        return Series(
             h,
-            e_f,
-            label=rf"$\|f - S_f\|_{sym}$, slope {fitted_slope(h, e_f):.2f}",
-            color=style.CURVE,
+            y,
+            label=_("{name}, slope {slope}", name=name, slope=fixed(slope, 2)),
+            color=color,
             marker="o",
             linestyle="-",
-            role="error_f",
-            meta={"n": CONVERGENCE_N, "slope": fitted_slope(h, e_f)},
-        ),
-        Series(
-            h,
-            e_d,
-            label=rf"$\|f' - S_f'\|_{sym}$, slope {fitted_slope(h, e_d):.2f}",
-            color=style.basis_color(2),
-            marker="o",
-            linestyle="-",
-            role="error_derivative",
-            meta={"n": CONVERGENCE_N, "slope": fitted_slope(h, e_d)},
-        ),
-    ]
-    if norm == "linf":
-        valid = np.array([s.error_bound(F2_SUP) for s in runs])
-        printed = np.array([s.printed_error_bound(F2_SUP) for s in runs])
-        bound = Series(
-            h,
-            valid,
-            label=r"valid bound $\frac{k+1}{24}h^2\|f''\|_\infty$",
-            color=style.BOUND,
-            linestyle="-",
-            linewidth=6.0,
-            role="bound",
-        )
-        text = Series(
-            h,
-            printed,
-            label=r"text's bound $\frac{h^2}{2k^2}\|f''\|_\infty$ (false)",
-            color=style.basis_color(1),
-            linestyle=":",
             linewidth=2.2,
-            role="printed_bound",
+            role=role,
+            meta={"n": CONVERGENCE_N, "slope": slope},
         )
-        series = [bound, *series, text]
-    panel = Panel(
-        series,
-        xlabel="mesh $h$",
-        ylabel=r"$L^\infty$ error" if norm == "linf" else r"$L^2$ error",
-        xscale="log",
+
+    series = [
+        measured(e_f, rf"$\|f - S_f\|_{sym}$", style.CURVE, "error_f"),
+        measured(e_d, rf"$\|f' - S_f'\|_{sym}$", style.basis_color(2), "error_derivative"),
+    ]
+    title = rf"{F_TEX}, $k = {DEGREE}$, $n$ = " + ", ".join(map(str, CONVERGENCE_N))
+    xlabel = _("mesh $h$")
+    common = {"xlabel": xlabel, "xscale": "log", "legend": True, "legend_inside": True}
+    if norm != "linf":
+        panel = Panel(series, ylabel=_("$L^2$ error"), yscale="log", title=title, **common)
+        return Graph([panel], size=(10.0, 5.6))
+    valid = np.array([s.error_bound(F2_SUP) for s in runs])
+    printed = np.array([s.printed_error_bound(F2_SUP) for s in runs])
+    bound = Series(
+        h, valid, label=valid_label(), color=style.BOUND, linestyle="-", linewidth=7.0,
+        role="bound",
+    )  # fmt: skip
+    text = Series(
+        h, printed, label=printed_label(), color=PRINTED_COLOR, linestyle=":", linewidth=2.2,
+        role="printed_bound",
+    )  # fmt: skip
+    top = Panel(
+        [bound, *series, text],
+        ylabel=_("$L^\\infty$ error"),
         yscale="log",
-        legend=True,
-        title=(rf"{F_TEX}, $k = {DEGREE}$, $n$ = " + ", ".join(map(str, CONVERGENCE_N))),
+        ylim=(1e-7, 3.0),  # room under the lines for the legend
+        title=title,
+        **common,
     )
-    return Graph([panel], size=(10.0, 5.6))
+    ratios = Panel(
+        [
+            Series(
+                h[[0, -1]],
+                [1.0, 1.0],
+                label=_("ratio 1: the bound is reached"),
+                color=style.GUIDE,
+                linewidth=1.6,
+                role="one",
+            ),
+            Series(
+                h,
+                e_f / valid,
+                label=_("error / valid bound"),
+                color=BOUND_COLOR,
+                marker="o",
+                linestyle="-",
+                linewidth=2.2,
+                role="ratio_valid",
+            ),
+            Series(
+                h,
+                e_f / printed,
+                label=_("error / text's bound"),
+                color=PRINTED_COLOR,
+                marker="o",
+                linestyle=":",
+                linewidth=2.2,
+                role="ratio_printed",
+            ),
+        ],  # fmt: skip
+        ylabel=r"$\|f - S_f\|_\infty$ / " + _("bound"),
+        ylim=(0.0, 3.4),
+        yticks=[0, 0.5, 1, 1.5, 2, 2.5, 3],
+        **common,
+    )
+    return Graph([top, ratios], rows=2, size=(10.0, 8.6))
 
 
 @figure(
-    "Cubic spline approximation S_f of f(x) = cos(2πx), n = 10",
-    f"S_f = Σ f(t_i*) B_{{i,3}}, t_i* the mean of 3 knots, for {F_NAME} on [0, 1] (dotted). Its "
-    "error 0.127 stays under the valid bound (k+1)h²‖f''‖∞/24 = 0.134 (below, dashed) but not "
-    "under the text's h²‖f''‖∞/(2k²) = 0.045 (dotted): for k = 3 the printed bound is false, 3 "
-    "times too small; f = x² attains the valid one, with error exactly h²/3 for n ≥ 7.",
+    N_("Cubic spline approximation S_f of f(x) = cos(2πx), n = 10"),
+    N_(
+        "S_f = Σ f(t_i*) B_{i,3}, t_i* the mean of 3 knots, for f(x) = cos(2πx) on [0, 1] "
+        "(dotted). Its error 0.127 stays under the valid bound (k+1)h²‖f''‖∞/24 = 0.134 (for "
+        "k ≥ 2; h²‖f''‖∞/6 for k = 3; below, dashed) but not under the text's h²‖f''‖∞/(2k²) = "
+        "0.0448 (dotted), which holds for k ≤ 2 and fails for k ≥ 3: here it is 2.84 times too "
+        "small, and 3 times for f = x², which attains the valid bound with error exactly h²/3 "
+        "for n ≥ 7."
+    ),
     Source(SRC, "11"),
 )
 def fig_11():
@@ -216,10 +268,13 @@ def fig_11():
 
 
 @figure(
-    "Cubic spline approximation S_f of f(x) = cos(2πx), n = 20",
-    f"Doubling n to 20 for {F_NAME} cuts the mesh h from 1/7 to 1/17 and "
-    "the error from 0.127 to 0.0226, close to the factor (17/7)² ≈ 5.9 of an h² method; the "
-    "error is again under the valid bound and above the text's.",
+    N_("Cubic spline approximation S_f of f(x) = cos(2πx), n = 20"),
+    N_(
+        "Doubling n to 20 for f(x) = cos(2πx) cuts the mesh h from 1/7 to 1/17 and the error "
+        "from 0.127 to 0.0226, close to the factor (17/7)² ≈ 5.9 of an h² method; the error is "
+        "again under the valid bound 0.0228 (k ≥ 2) and above the text's 0.00759, which fails "
+        "for k ≥ 3."
+    ),
     Source(SRC, "12"),
 )
 def fig_12():
@@ -227,17 +282,18 @@ def fig_12():
 
 
 @figure(
-    "Derivatives f' and S_f' of f(x) = cos(2πx) and its cubic approximation, n = 20",
-    "S_f' from the text's formula Σ k (f(t_i*) − f(t_{i−1}*))/(t_{i+k} − t_i) B_{i,k−1}: "
-    "a quadratic spline close to f' = −2π sin(2πx) inside, with its largest error at the "
-    "clamped ends, where it shrinks only like h.",
+    N_("Derivatives f' and S_f' of f(x) = cos(2πx) and its cubic approximation, n = 20"),
+    N_(
+        "S_f' from the text's formula Σ k (f(t_i*) − f(t_{i−1}*))/(t_{i+k} − t_i) B_{i,k−1}: "
+        "a quadratic spline close to f' = −2π sin(2πx) inside, with its largest error 0.387 at "
+        "the clamped ends, where it shrinks only like h."
+    ),
     Source(SRC, "13"),
 )
 def fig_13():
     s = approximation(20)
     x = span_samples(s.knots, 32)
     d, ds = df(x), s.derivative(x)
-    knots = [float(v) for v in np.unique(s.knots)]
     top = Panel(
         [
             Series(
@@ -257,15 +313,16 @@ def fig_13():
                 linewidth=2.2,
                 role="S_f'",
             ),
+            knot_series(s, s.derivative),
         ],
         xlabel="$x$",
-        ylabel="$y$",
+        ylabel=r"$f'$, $S_f'$",
         xlim=(-0.02, 1.02),
         ylim=(-7.5, 7.5),
-        xticks=[0, 0.2, 0.4, 0.6, 0.8, 1.0],
+        xticks=X_TICKS,
         yticks=[-6, -3, 0, 3, 6],
         legend=True,
-        knots=knots,
+        legend_inside=True,
     )
     err = d - ds
     m = float(np.abs(err).max())
@@ -274,29 +331,33 @@ def fig_13():
             Series(
                 x,
                 err,
-                label=rf"$f' - S_f'$ (max {m:.3g})",
+                label=_("$f' - S_f'$ (maximum {err})", err=m),
                 color=style.CURVE,
-                linewidth=2.0,
+                linewidth=2.2,
                 role="error",
+                meta={"max": m},
             )
         ],
         xlabel="$x$",
         ylabel=r"$f' - S_f'$",
         xlim=(-0.02, 1.02),
-        ylim=(-1.2 * m, 1.2 * m),
-        xticks=[0, 0.2, 0.4, 0.6, 0.8, 1.0],
+        ylim=(-1.2 * m, 1.6 * m),
+        xticks=X_TICKS,
         legend=True,
-        knots=knots,
+        legend_inside=True,
     )
     return Graph([top, bottom], rows=2, size=(10.0, 7.0))
 
 
 @figure(
-    "L∞ error of S_f and S_f' against the mesh h",
-    f"For {F_NAME} and k = 3 the error of S_f falls like h² and that of S_f' like h "
-    "(its boundary layer at the clamped ends). The valid bound (k+1)h²‖f''‖∞/24 holds; the "
-    "text's h²‖f''‖∞/(2k²) is below the measured error for every h: false for k = 3, by a "
-    "factor 3 for f = x².",
+    N_("L∞ error of S_f and S_f' against the mesh h"),
+    N_(
+        "For f(x) = cos(2πx) and k = 3 the error of S_f falls like h² (slope 1.99) and that of "
+        "S_f' like h (slope 1.00: its boundary layer at the clamped ends). The valid bound "
+        "(k+1)h²‖f''‖∞/24 (k ≥ 2) holds: the error is 0.948 to 1.00 of it (below), the bound is "
+        "sharp. The text's h²‖f''‖∞/(2k²), true for k ≤ 2, is below the measured error for "
+        "every h: it fails for k = 3, by a factor 2.84 to 3.00 here, 3 for f = x²."
+    ),
     Source(SRC, "14"),
 )
 def fig_14():
@@ -304,9 +365,12 @@ def fig_14():
 
 
 @figure(
-    "L2 error of S_f and S_f' against the mesh h",
-    f"In the mean square, for {F_NAME}, S_f converges like h² and S_f' like h^1.5: the "
-    "derivative's O(h) error lives only in a boundary layer of width about h.",
+    N_("L2 error of S_f and S_f' against the mesh h"),
+    N_(
+        "In the mean square, for f(x) = cos(2πx), S_f converges like h² (slope 1.93) and S_f' "
+        "like h^1.5 (slope 1.56): the derivative's O(h) error lives only in a boundary layer of "
+        "width about h."
+    ),
     Source(SRC, "15"),
 )
 def fig_15():

@@ -1,10 +1,13 @@
 """The numbers of the cao document's figures (FIG. 1–15), checked on the figure descriptions."""
 
+import re
+
 import numpy as np
 import pytest
 from scipy.interpolate import BSpline
 
 from bsviz.app.lessons import select
+from bsviz.figures import i18n
 from bsviz.figures.description import Graph, Scene
 from bsviz.geometry.fit import spline_approximation
 
@@ -130,8 +133,12 @@ def test_cao_5_start_point_and_knot_count_in_caption():
     assert len(P) == 4
     assert np.allclose(C[0], (P[0] + 4 * P[1] + P[2]) / 6)  # S_0(0)
     assert np.allclose(C[-1], (P[1] + 4 * P[2] + P[3]) / 6)  # S_0(1)
-    caption = spec("cao-5").caption
+    with i18n.choose("en"):
+        caption = spec("cao-5").caption
+        (shown,) = content("cao-5").of_role("note")  # the departure, in the image too
     assert "8 knots t_0…t_7" in caption and "says 7" in caption
+    assert shown.text == "8 knots t = 0, 1, …, 7 (the text says 7)"
+    assert "8 nœuds t = 0, 1, …, 7 (le texte en dit 7)" == layer(scene, "note").text
     labels = [lab.text for lab in scene.of_role("knot_label")]
     assert labels == ["t₃", "t₄"]
 
@@ -244,7 +251,19 @@ def test_cao_11_12_error_within_the_valid_bound_not_the_printed_one(fid, n):
     assert np.isclose(valid, (3 + 1) * h**2 / 24 * F2_SUP, rtol=1e-6)
     assert err <= valid
     assert err > printed  # the text's bound fails for k = 3
-    assert f"{err:.3g}" in spec(fid).caption
+    assert series(graph, "error")[0].meta["max"] == pytest.approx(err)
+    with i18n.choose("en"):
+        caption = spec(fid).caption
+        legends = [s.label for s in content(fid).panels[1].series if s.label]
+    assert f"{err:.3g}" in caption
+    # the valid bound is stated for k ≥ 2 only, the text's is said to fail for k ≥ 3 (not "false")
+    assert legends[1].startswith("valid bound (k ≥ 2)") and f"= {valid:.3g}" in legends[1]
+    assert legends[2].startswith("text's bound") and legends[2].endswith("(fails for k ≥ 3)")
+    assert f"= {printed:.3g}" in legends[2] and "false" not in " ".join(legends)
+    assert all(r"\frac" not in t for t in legends)  # \dfrac: fractions at full size
+    assert content(fid).panels[0].knots is None  # knots as points on S_f, not a curtain of lines
+    (knots,) = series(graph, "knots")
+    assert np.allclose(knots.x, np.unique(T)) and np.allclose(knots.y, sf.y[np.isin(sf.x, knots.x)])
 
 
 def test_printed_bound_fails_by_3_for_x_squared_and_caption_says_so():
@@ -255,10 +274,13 @@ def test_printed_bound_fails_by_3_for_x_squared_and_caption_says_so():
         assert np.isclose(err, s.mesh**2 / 3, rtol=1e-6)
         assert np.isclose(err / s.printed_error_bound(2.0), 3.0, rtol=1e-6)
         assert err <= s.error_bound(2.0) * (1 + 1e-9)
-    caption = spec("cao-11").caption
-    assert "false" in caption and "3 times" in caption and "h²/3" in caption
+    with i18n.choose("en"):
+        caption = spec("cao-11").caption
+        c14 = spec("cao-14").caption
+    assert "fails for k ≥ 3" in caption and "holds for k ≤ 2" in caption
+    assert "3 times" in caption and "h²/3" in caption and "k ≥ 2" in caption
     assert "cos(2πx)" in caption
-    assert "false" in spec("cao-14").caption
+    assert "fails for k = 3" in c14 and "true for k ≤ 2" in c14
 
 
 def test_cao_13_derivative_formula_of_the_text():
@@ -286,8 +308,16 @@ def test_cao_14_observed_slopes_and_bound():
     (printed,) = series(graph, "printed_bound")
     assert abs(_slope(ef) - 2) < 0.05  # observed slope ≈ 2 for f
     assert abs(_slope(ed) - 1) < 0.05  # and ≈ 1 for f' (boundary layer)
-    assert f"slope {_slope(ef):.2f}" in ef.label and f"slope {_slope(ed):.2f}" in ed.label
+    assert f"pente {_slope(ef):.2f}".replace(".", ",") in ef.label
+    assert f"pente {_slope(ed):.2f}".replace(".", ",") in ed.label
     assert np.all(ef.y <= bound.y) and np.all(ef.y > printed.y)
+    (ratio_valid,) = series(graph, "ratio_valid")  # the ratio panel: the bound is sharp
+    (ratio_printed,) = series(graph, "ratio_printed")
+    assert np.allclose(ratio_valid.y, ef.y / bound.y) and np.allclose(
+        ratio_printed.y, ef.y / printed.y
+    )
+    assert np.all((ratio_valid.y > 0.94) & (ratio_valid.y <= 1))
+    assert np.all((ratio_printed.y > 2.8) & (ratio_printed.y < 3))
     assert np.allclose(ef.x, [1 / (n - 3) for n in ef.meta["n"]])
     assert graph.panels[0].xscale == graph.panels[0].yscale == "log"
 
@@ -298,7 +328,105 @@ def test_cao_15_l2_slopes():
     (ed,) = series(graph, "error_derivative")
     assert abs(_slope(ef) - 2) < 0.1
     assert 1.4 < _slope(ed) < 1.7  # h^1.5: O(h) only in a layer of width h
-    assert f"slope {_slope(ef):.2f}" in ef.label
+    assert f"pente {_slope(ef):.2f}".replace(".", ",") in ef.label
     # L2 on [0, 1] never exceeds L∞
     linf = series(content("cao-14"), "error_f")[0]
     assert np.all(ef.y <= linf.y)
+
+
+def test_cao_notes_state_the_departures_in_the_image():
+    """The text's typos and knot counts are corrected in the PNG itself, not only the caption."""
+    with i18n.choose("en"):
+        notes = {fid: [lab.text for lab in content(fid).of_role("note")] for fid in
+                 ("cao-1", "cao-2", "cao-5", "cao-9", "cao-10")}  # fmt: skip
+    assert notes["cao-1"] == ["S'(0) = 3·P₀P₁, not −3·P₀P₁\n(a typo in the text)"]
+    assert notes["cao-2"] == ["S'(1) = 9·P₈P₉\n(the text: 3·Pₙ₋₁Pₙ, a typo)"]
+    assert notes["cao-9"][0].startswith("n' = n + k = 7 points")
+    assert notes["cao-10"][0].startswith("n' = n + k = 8 points")
+    # the numbers the notes state, from the figures' data
+    scene = content("cao-2")
+    P, C = layer(scene, "control_points").points, layer(scene, "curve").points
+    dt = 1.0 / (len(C) - 1)
+    d1 = (3 * C[-1] - 4 * C[-2] + C[-3]) / (2 * dt)
+    assert np.allclose(d1, 9 * (P[9] - P[8]), rtol=1e-3)
+
+
+def test_cao_2_moving_one_point_changes_the_whole_curve():
+    scene = content("cao-2")
+    C, G = layer(scene, "curve").points, layer(scene, "moved_curve").points
+    P, moved = layer(scene, "control_points").points, layer(scene, "moved_point").points
+    assert len(moved) == 1 and not np.allclose(moved[0], P[7])
+    gap = np.linalg.norm(C - G, axis=1)
+    # the moved point's Bernstein weight B_7^9(t) is > 0 on (0, 1): every point but the ends moves
+    assert np.all(gap[1:-1] > 0) and gap[0] < 1e-12 and gap[-1] < 1e-12
+    assert gap[len(gap) // 3 : -len(gap) // 3].min() > 0.01  # visibly, in the middle third
+
+
+def test_cao_3_one_legend_for_the_three_panels():
+    graph = content("cao-3")
+    assert [p.legend for p in graph.panels] == [True, False, False]
+    assert graph.panels[0].legend_inside
+    labels = [s.label for s in graph.panels[0].series]
+    assert labels[:2] == ["$B_{0,k}$", "$B_{1,k}$"]
+
+
+def test_cao_4_draws_the_unity_zone():
+    graph = content("cao-4")
+    (unity,) = series(graph, "unity")
+    assert unity.meta["interval"] == (0.0, 3.0) and list(unity.x) == [0.0, 3.0]
+    (total,) = series(graph, "sum")
+    inside = (total.x >= 0) & (total.x < 3)
+    assert np.allclose(total.y[inside], 1.0) and total.y[total.x > 3].max() < 1
+
+
+def test_cao_10_overlays_the_quadratic_of_fig_9():
+    q = layer(content("cao-10"), "compare_quadratic").points
+    fig9 = layer(content("cao-9"), "curve").points
+    assert np.allclose(q, fig9)
+
+
+def test_cao_13_axis_names_the_derivatives():
+    graph = content("cao-13")
+    assert graph.panels[0].ylabel == r"$f'$, $S_f'$"
+    (err,) = series(graph, "error")
+    assert f"{err.meta['max']:.3g}".replace(".", ",") in spec("cao-13").caption
+
+
+def _numbers(text: str) -> set[str]:
+    return set(re.findall(r"(?<![\w^])\d+[.,]\d+", text))
+
+
+def test_every_decimal_number_of_the_captions_is_the_figures():
+    """Each decimal a caption states (errors, bounds, ratios, slopes) is computed here from the
+    figure's own data, in English and in French (decimal comma)."""
+
+    def data():
+        out = {}
+        for fid in ("cao-11", "cao-12"):
+            g = content(fid)
+            err = series(g, "error")[0].meta["max"]
+            valid = series(g, "bound")[0].meta["bound"]
+            printed = series(g, "printed_bound")[0].meta["bound"]
+            out[fid] = {f"{err:.3g}", f"{valid:.3g}", f"{printed:.3g}"}
+            if fid == "cao-11":  # how many times too small the text's bound is
+                out[fid].add(f"{err / printed:.3g}")
+        out["cao-12"] |= {f"{series(content('cao-11'), 'error')[0].meta['max']:.3g}", "5.9"}
+        out["cao-13"] = {f"{series(content('cao-13'), 'error')[0].meta['max']:.3g}"}
+        g = content("cao-14")
+        ef, ed = series(g, "error_f")[0], series(g, "error_derivative")[0]
+        rv, rp = series(g, "ratio_valid")[0].y, series(g, "ratio_printed")[0].y
+        out["cao-14"] = {f"{_slope(ef):.2f}", f"{_slope(ed):.2f}", f"{rv.min():.3g}",
+                         f"{rv.max():.2f}", f"{rp.min():.3g}", f"{rp.max():.2f}"}  # fmt: skip
+        g = content("cao-15")
+        ef, ed = series(g, "error_f")[0], series(g, "error_derivative")[0]
+        out["cao-15"] = {f"{_slope(ef):.2f}", f"{_slope(ed):.2f}"}
+        return out
+
+    with i18n.choose("en"):
+        expected = data()
+        english = {fid: spec(fid).caption for fid in expected}
+    french = {fid: spec(fid).caption for fid in expected}
+    assert (17 / 7) ** 2 == pytest.approx(5.9, abs=0.01)
+    for fid, wanted in expected.items():
+        assert _numbers(english[fid]) == wanted, fid
+        assert _numbers(french[fid]) == {w.replace(".", ",") for w in wanted}, fid

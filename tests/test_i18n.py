@@ -1,0 +1,225 @@
+"""Translations (bsviz/figures/i18n.py): complete French catalogues, .mo matching .po, every
+user-visible text of the Cao figures translated, the decimal comma, and no language leaking
+from one figure to the next."""
+
+import gettext
+import re
+from pathlib import Path
+
+import pytest
+from babel.messages.extract import extract_from_file
+from babel.messages.pofile import read_po
+
+from bsviz.app.lessons import select
+from bsviz.errors import BsvizError
+from bsviz.figures import i18n
+from bsviz.figures.description import Graph, Label, Panels, Scene
+
+ROOT = Path(__file__).resolve().parent.parent
+LOCALE = ROOT / "bsviz" / "locale"
+SOURCES = {
+    "cao": [ROOT / "lessons" / "cao_courbes.py", ROOT / "lessons" / "cao_approximation.py"],
+    "bsviz": [ROOT / "bsviz" / "app" / "gallery.py"],
+}
+CATALOGUES = sorted(LOCALE.glob("*/LC_MESSAGES/*.po"))
+
+
+def extracted(domain):
+    """Every msgid marked with _() or N_() in the domain's source files."""
+    ids = set()
+    for path in SOURCES[domain]:
+        for _line, msgid, _comments, _context in extract_from_file("python", str(path)):
+            ids.add(msgid)
+    return ids
+
+
+def catalogue(path):
+    with open(path, "rb") as fh:
+        return read_po(fh)
+
+
+def test_there_are_french_catalogues_for_cao_and_the_gallery():
+    names = {(p.parent.parent.name, p.stem) for p in CATALOGUES}
+    assert {("fr", "cao"), ("fr", "bsviz")} <= names
+    assert i18n.languages() == ("en", "fr")
+
+
+@pytest.mark.parametrize("po", CATALOGUES, ids=lambda p: f"{p.parent.parent.name}/{p.stem}")
+def test_every_msgid_of_the_sources_is_translated(po):
+    cat = catalogue(po)
+    translated = {m.id: m.string for m in cat if m.id}
+    missing = sorted(extracted(po.stem) - set(translated))
+    assert not missing, f"{po} lacks: {missing}"
+    empty = sorted(k for k, v in translated.items() if not v)
+    assert not empty, f"{po} leaves untranslated: {empty}"
+    assert not [m.id for m in cat if m.id and m.fuzzy], "fuzzy entries are not used by gettext"
+    stale = sorted(set(translated) - extracted(po.stem))
+    assert not stale, f"{po} keeps msgids no source uses: {stale}"
+    for m in cat:  # the {fields} a text is filled with survive the translation
+        if m.id:
+            assert set(re.findall(r"\{(\w+)\}", m.id)) == set(re.findall(r"\{(\w+)\}", m.string))
+
+
+@pytest.mark.parametrize("po", CATALOGUES, ids=lambda p: f"{p.parent.parent.name}/{p.stem}")
+def test_shipped_mo_matches_its_po(po):
+    with open(po.with_suffix(".mo"), "rb") as fh:
+        shipped = gettext.GNUTranslations(fh)._catalog
+    written = {m.id: m.string for m in catalogue(po) if m.id}
+    assert {k: v for k, v in shipped.items() if k} == written, "run `make locale`"
+
+
+def texts(content):
+    """Every string a figure description shows: legends, axis labels, titles, scene labels."""
+    if isinstance(content, Graph):
+        for p in content.panels:
+            yield from (p.xlabel, p.ylabel, p.title)
+            yield from (s.label for s in p.series)
+    elif isinstance(content, Scene):
+        yield content.title
+        yield from (v.xlabel, v.ylabel) if (v := content.view) else ()
+        for layer in content.layers:
+            yield getattr(layer, "text", None) if isinstance(layer, Label) else layer.label
+    elif isinstance(content, Panels):
+        for s in content.scenes:
+            yield from texts(s)
+
+
+CAO = [s.id for s in select(["cao-*"])]
+# English words that no French text of these figures contains (whole words)
+ENGLISH = {
+    "the", "and", "of", "bound", "valid", "text's", "false", "fails", "slope", "mesh", "error",
+    "knots", "curve", "degree", "convex", "hull", "uniform", "moved", "whole", "typo", "ratio",
+    "control", "polygon", "wrapped", "says", "not", "max", "times", "below", "dashed", "dotted",
+}  # fmt: skip
+
+
+def english_msgids():
+    """The msgids whose French differs (so finding one means a text was not translated)."""
+    cat = catalogue(LOCALE / "fr" / "LC_MESSAGES" / "cao.po")
+    return {m.id for m in cat if m.id and m.string != m.id}
+
+
+@pytest.mark.parametrize("figure_id", CAO)
+def test_cao_figure_is_french_by_default(figure_id):
+    (spec,) = select([figure_id])
+    content = spec.make()
+    shown = [t for t in [spec.title, spec.caption, *texts(content)] if t]
+    english = english_msgids()
+    for text in shown:
+        plain = re.sub(r"\$[^$]*\$", " ", text)  # mathematics is not language
+        words = set(re.findall(r"[A-Za-z']+", plain.replace("’", "'")))
+        assert not words & ENGLISH, (figure_id, text)
+        assert text not in english, (figure_id, text)
+        assert not re.search(r"\d\.\d", plain), f"decimal point in French: {text!r}"
+    if isinstance(content, Graph):
+        assert all(p.decimal == "," for p in content.panels)
+
+
+@pytest.mark.parametrize("figure_id", CAO)
+def test_cao_figure_in_english_with_lang_en(figure_id):
+    (spec,) = select([figure_id])
+    with i18n.choose("en"):
+        content = spec.make()
+        shown = [t for t in [spec.title, spec.caption, *texts(content)] if t]
+    french = {"le", "la", "les", "du", "des", "nœuds", "majoration", "pente", "maille", "degré"}
+    for text in shown:
+        words = set(re.findall(r"\w+", re.sub(r"\$[^$]*\$", " ", text)))
+        assert not words & french, (figure_id, text)
+    if isinstance(content, Graph):
+        assert all(p.decimal == "." for p in content.panels)
+
+
+def test_the_words_the_review_asks_for():
+    fr = {
+        "cao-2": ["enveloppe convexe"],
+        "cao-3": ["degré k = 1"],
+        "cao-8": ["courbe de Bézier (FIG. 2)", "nœuds uniformes (FIG. 7)"],
+        "cao-11": ["majoration valable (k ≥ 2)", "(fausse pour k ≥ 3)", "majoration du texte"],
+        "cao-14": ["pente", "maille $h$", "erreur $L^\\infty$"],
+    }
+    for fid, wanted in fr.items():
+        shown = " | ".join(t for t in texts(select([fid])[0].make()) if t)
+        for w in wanted:
+            assert w in shown, (fid, w)
+
+
+def test_numbers_take_the_decimal_comma_in_french_only():
+    with i18n.speaking("cao"):
+        assert i18n.number(0.12729) == "0,127" and i18n.fixed(1.98843, 2) == "1,99"
+        assert i18n.decimal_sign() == ","
+    with i18n.choose("en"), i18n.speaking("cao"):
+        assert i18n.number(0.12729) == "0.127" and i18n.decimal_sign() == "."
+    with i18n.speaking("hovey"):
+        assert i18n.number(0.5) == "0.5"
+
+
+def test_hovey_stays_english_under_lang_fr_without_a_catalogue():
+    with i18n.choose("fr"):
+        assert i18n.language_of("hovey") == "en"
+        assert i18n.language_of("cao") == "fr" and i18n.language_of("bsviz") == "fr"
+        (spec,) = select(["hovey-1.1"])
+        graph = spec.make()
+        assert all(p.decimal == "." for p in graph.panels)
+    assert i18n.language_of("bsviz") == "en"  # the gallery: English unless asked
+
+
+def test_language_does_not_leak_between_figures_of_one_process():
+    cao, hovey = select(["cao-11"])[0], select(["hovey-1.11"])[0]
+    assert cao.make().panels[0].decimal == ","
+    assert hovey.make().panels[0].decimal == "."  # made right after, in the same process
+    assert i18n.active() == "en" and i18n.chosen() is None
+
+
+def test_unknown_language_is_one_line():
+    with pytest.raises(BsvizError, match="unknown language 'de': choose one of en, fr"):
+        with i18n.choose("de"):
+            pass
+
+
+def test_gallery_strings_follow_lang(tmp_path):
+    from bsviz.app.gallery import gallery_html
+
+    specs = select(["cao-1", "hovey-1.1"])
+    for s in specs:
+        (tmp_path / f"{s.id}.png").write_bytes(b"")
+    page = gallery_html(specs, tmp_path)
+    assert "<html lang='en'>" in page and "full image" in page
+    assert 'id="cao-1" lang="fr"' in page and "Courbe élémentaire de Bézier" in page
+    with i18n.choose("fr"):
+        page = gallery_html(specs, tmp_path)
+    assert "<html lang='fr'>" in page and "image entière" in page and "Chapitre 1" in page
+    assert 'id="hovey-1.1" lang="en"' in page
+
+
+def test_cache_key_depends_on_the_language():
+    from bsviz.app.cache import figure_key
+
+    (spec,) = select(["cao-1"])
+    fr = figure_key(spec)
+    with i18n.choose("en"):
+        assert figure_key(spec) != fr
+    (hovey,) = select(["hovey-1.1"])
+    plain = figure_key(hovey)
+    with i18n.choose("fr"):
+        assert figure_key(hovey) == plain  # no catalogue: the same English figure
+
+
+@pytest.mark.render
+def test_french_graph_ticks_carry_the_decimal_comma():
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+
+    from bsviz.render.graphs import DecimalSign, _draw_panel
+
+    assert DecimalSign(None, ",")._swap("0.5") == "0,5"
+    assert DecimalSign(None, ",")._swap("$\\mathdefault{0.5}$") == "$\\mathdefault{0{,}5}$"
+    for lang, sign in (("fr", ","), ("en", ".")):
+        with i18n.choose(lang):
+            graph = select(["cao-11"])[0].make()
+        fig = Figure()
+        FigureCanvasAgg(fig)
+        ax = fig.add_subplot()
+        _draw_panel(ax, graph.panels[0])
+        fig.canvas.draw()
+        shown = [t.get_text() for t in ax.get_xticklabels()]
+        assert shown[1].replace("\u2212", "-") == f"0{sign}2", shown
