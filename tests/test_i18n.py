@@ -223,3 +223,51 @@ def test_french_graph_ticks_carry_the_decimal_comma():
         fig.canvas.draw()
         shown = [t.get_text() for t in ax.get_xticklabels()]
         assert shown[1].replace("\u2212", "-") == f"0{sign}2", shown
+
+
+def _report_language(spec, out, extras=()):
+    """Stands in for build_one in the workers: what language the figure was made in."""
+    from bsviz.app.build import Result
+
+    content = spec.make()
+    decimal = content.panels[0].decimal if isinstance(content, Graph) else "-"
+    return Result(spec.id, True, 0.0, error=f"{i18n.chosen()}|{decimal}")
+
+
+@pytest.mark.parametrize("jobs", [1, 2])
+def test_build_passes_lang_to_every_figure_and_worker(tmp_path, monkeypatch, jobs):
+    from bsviz.app import build as build_module
+
+    monkeypatch.setattr(build_module, "build_one", _report_language)
+    specs = select(["cao-11", "hovey-1.11", "cao-14"])
+    with i18n.choose("en"):
+        results = build_module.build(specs, tmp_path, jobs=jobs, force=True)
+    assert [r.error for r in results] == ["en|.", "en|.", "en|."]
+    results = build_module.build(specs, tmp_path / "b", jobs=jobs, force=True)
+    assert [r.error for r in results] == ["None|,", "None|.", "None|,"]  # Cao's own French
+
+
+def test_cli_refuses_an_unknown_language_in_one_line(tmp_path, capsys):
+    from bsviz.app.cli import main
+
+    with pytest.raises(SystemExit) as stop:
+        main(["build", "--lang", "xx", "--out", str(tmp_path), "cao-1"])
+    assert stop.value.code == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert err == ["bsviz: error: unknown language 'xx': choose one of en, fr"]
+
+
+@pytest.mark.render
+def test_cli_build_lang_en_gives_an_english_gallery_and_cao(tmp_path):
+    from bsviz.app.cli import main
+
+    with pytest.raises(SystemExit) as stop:
+        main(["build", "--lang", "en", "--jobs", "1", "--out", str(tmp_path), "cao-4"])
+    assert stop.value.code == 0
+    page = (tmp_path / "index.html").read_text(encoding="utf-8")
+    assert "B_{0,3} … B_{5,3} for the knots" in page and "full image" in page
+    with pytest.raises(SystemExit) as stop:
+        main(["build", "--jobs", "1", "--out", str(tmp_path), "cao-4"])
+    assert stop.value.code == 0  # rebuilt (the key follows the language), in French
+    page = (tmp_path / "index.html").read_text(encoding="utf-8")
+    assert "B_{0,3} à B_{5,3} pour les nœuds" in page
