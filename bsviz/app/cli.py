@@ -127,12 +127,20 @@ def walk(
         None, "--out", "-o", help="Write OUT/<id>/step-NN.png (default without a display: out)."
     ),
     gif: bool = typer.Option(False, "--gif", help="Also write the steps as an animated GIF."),
+    lang: str = typer.Option(None, "--lang", help="Language of the narration (en, fr)."),
 ) -> None:
     """Walk through a figure's construction step by step, each step narrated.
 
     With a display and no --out/--gif: a window (→ or n next, ← or p previous). Otherwise the
     steps are written as OUT/<id>/step-NN.png, earlier steps faint and the new one highlighted.
     """
+    from bsviz.figures.i18n import choose
+
+    with choose(lang):
+        _walk(figure_id, out, gif)
+
+
+def _walk(figure_id: str, out, gif: bool) -> None:
     from rich.console import Console
 
     from bsviz.app.lessons import select
@@ -248,6 +256,7 @@ def run_lesson_main(path: str) -> None:
     parser.add_argument("ids", nargs="*", help="figure ids or patterns (default: all)")
     parser.add_argument("--out", default="out", help="output folder (default: out)")
     parser.add_argument("--jobs", type=int, default=1)
+    parser.add_argument("--lang", default=None, help="en or fr (default: the document's own)")
     args = parser.parse_args()
     figures = load_lesson(Path(path).resolve())
-    raise SystemExit(build_cli(args.ids, args.out, args.jobs, figures=figures))
+    raise SystemExit(build_cli(args.ids, args.out, args.jobs, figures=figures, lang=args.lang))
