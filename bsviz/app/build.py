@@ -96,12 +96,15 @@ def _stop(signum, frame):
     raise _Stop
 
 
-def _worker(conn, out: str, extras) -> None:
+def _worker(conn, out: str, extras, lang=None) -> None:
     """A build worker: receives (lesson, id) tasks on ``conn`` until None, sends back Results.
 
     Ctrl-C is the parent's to handle (ignored here); SIGTERM from the parent unwinds the figure
     in progress, so :func:`write_atomically` removes its temporary file, and ends the worker.
+    ``lang`` is the parent's ``--lang``, chosen around each figure only.
     """
+    from bsviz.figures.i18n import choose
+
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     signal.signal(signal.SIGTERM, _stop)
     signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGINT, signal.SIGTERM})
@@ -114,7 +117,8 @@ def _worker(conn, out: str, extras) -> None:
             except Exception as exc:  # the lesson cannot be loaded here
                 conn.send(Result(figure_id, False, 0.0, error=f"{exc}"))
                 continue
-            conn.send(build_one(spec, Path(out), extras))
+            with choose(lang):  # the parent's --lang, set for this figure only
+                conn.send(build_one(spec, Path(out), extras))
     except (_Stop, EOFError, OSError):
         pass
     finally:
@@ -148,7 +152,9 @@ class _Worker:
     started: bool = False  # it said it took that figure
 
 
-def _run_parallel(todo: list[FigureSpec], out: Path, jobs: int, extras, finished) -> None:
+def _run_parallel(
+    todo: list[FigureSpec], out: Path, jobs: int, extras, finished, lang=None
+) -> None:
     """Build ``todo`` (already ordered) in ``jobs`` worker processes that start once.
 
     The parent hands each worker its next figure over the worker's own pipe as soon as it
@@ -166,7 +172,9 @@ def _run_parallel(todo: list[FigureSpec], out: Path, jobs: int, extras, finished
         # the child must not take a Ctrl-C before it has chosen to ignore it
         old = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT, signal.SIGTERM})
         try:
-            process = ctx.Process(target=_worker, args=(child_end, str(out), extras), daemon=True)
+            process = ctx.Process(
+                target=_worker, args=(child_end, str(out), extras, lang), daemon=True
+            )
             process.start()
         finally:
             signal.pthread_sigmask(signal.SIG_SETMASK, old)
@@ -263,7 +271,9 @@ def build(
     ``warn(message)`` receives cache problems.
     """
     from bsviz.app import cache
+    from bsviz.figures.i18n import chosen
 
+    lang = chosen()
     out = prepare_out_dir(out)
     said: set[str] = set()
 
@@ -309,14 +319,28 @@ def build(
             for spec in todo:
                 finished(build_one(spec, out, extras))
         else:
-            _run_parallel(todo, out, jobs, extras, finished)
+            _run_parallel(todo, out, jobs, extras, finished, lang)
     except KeyboardInterrupt:
         raise BuildInterrupted(results, len(specs)) from None
     order = {s.id: k for k, s in enumerate(specs)}
     return sorted(results, key=lambda r: order[r.id])
 
 
-def build_cli(
+def build_cli(*args, lang: str | None = None, **kwargs) -> int:
+    """The ``build`` command in the language ``lang`` (``--lang``; None: each document's own)."""
+    from bsviz.figures.i18n import check_language, choose
+
+    try:
+        if lang:
+            check_language(lang)
+    except BsvizError as exc:
+        print(f"bsviz: error: {exc}", file=sys.stderr)
+        return 2
+    with choose(lang):
+        return _build_cli(*args, **kwargs)
+
+
+def _build_cli(
     patterns,
     out,
     jobs,

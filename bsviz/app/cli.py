@@ -49,8 +49,16 @@ def _main(
 def list_figures(
     patterns: list[str] = typer.Argument(None, help="Figure ids or glob patterns (hovey-1.*)."),
     as_json: bool = typer.Option(False, "--json", help="Print JSON instead of a table."),
+    lang: str = typer.Option(None, "--lang", help="Language of titles and captions (en, fr)."),
 ) -> None:
     """List figures: id, title, lesson and source."""
+    from bsviz.figures.i18n import choose
+
+    with choose(lang):
+        _list_figures(patterns, as_json)
+
+
+def _list_figures(patterns, as_json: bool) -> None:
     from bsviz.app.lessons import select
 
     figures = select(patterns or [])
@@ -102,6 +110,12 @@ def build(
         help="png, svg or pdf; repeat for several (--format svg --format pdf). SVG and PDF are "
         "written beside the PNG, which is always made for the gallery.",
     ),
+    lang: str = typer.Option(
+        None,
+        "--lang",
+        help="Language of the figures' texts and the gallery (en, fr); default: each "
+        "document's own (Cao in French), where a catalogue exists.",
+    ),
 ) -> None:
     """Build figures into OUT/<id>.png (animations also as OUT/<id>.gif)."""
     from bsviz.app.build import build_cli
@@ -117,6 +131,7 @@ def build(
             html=html,
             walks=walks,
             formats=formats,
+            lang=lang,
         )
     )
 
@@ -144,12 +159,20 @@ def walk(
     list_walks: bool = typer.Option(
         False, "--list", help="List the figures that have a walkthrough, with their step counts."
     ),
+    lang: str = typer.Option(None, "--lang", help="Language of the narration (en, fr)."),
 ) -> None:
     """Walk through a figure's construction step by step, each step narrated.
 
     With a display and no --out/--gif: a window (→ or n next, ← or p previous). Otherwise the
     steps are written as OUT/<id>/step-NN.png, earlier steps faint and the new one highlighted.
     """
+    from bsviz.figures.i18n import choose
+
+    with choose(lang):
+        _walk(figure_id, out, gif, list_walks)
+
+
+def _walk(figure_id: str, out, gif: bool, list_walks: bool = False) -> None:
     from rich.console import Console
 
     from bsviz.app.lessons import select
@@ -332,6 +355,7 @@ def run_lesson_main(path: str) -> None:
     parser.add_argument("ids", nargs="*", help="figure ids or patterns (default: all)")
     parser.add_argument("--out", default="out", help="output folder (default: out)")
     parser.add_argument("--jobs", type=int, default=1)
+    parser.add_argument("--lang", default=None, help="en or fr (default: the document's own)")
     args = parser.parse_args()
     figures = load_lesson(Path(path).resolve())
-    raise SystemExit(build_cli(args.ids, args.out, args.jobs, figures=figures))
+    raise SystemExit(build_cli(args.ids, args.out, args.jobs, figures=figures, lang=args.lang))

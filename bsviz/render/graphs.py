@@ -17,7 +17,7 @@ from matplotlib import rc_context  # noqa: E402
 from matplotlib.backends.backend_agg import FigureCanvasAgg  # noqa: E402
 from matplotlib.figure import Figure  # noqa: E402
 from matplotlib.patches import FancyArrowPatch  # noqa: E402
-from matplotlib.ticker import AutoMinorLocator, FuncFormatter, MultipleLocator  # noqa: E402
+from matplotlib.ticker import AutoMinorLocator, Formatter, FuncFormatter, MultipleLocator  # noqa: E402
 from matplotlib.transforms import ScaledTranslation, blended_transform_factory  # noqa: E402
 
 from bsviz.figures import style  # noqa: E402
@@ -222,6 +222,10 @@ def _draw_panel(ax, panel: Panel, show_x: bool = True) -> None:
             fontsize=style.MPL_RC["xtick.labelsize"], color=style.TEXT, zorder=7,
             bbox={"boxstyle": "round,pad=0.3", "fc": "white", "ec": style.GRID, "alpha": 0.9},
         )  # fmt: skip
+    if panel.decimal != ".":
+        for axis in (ax.xaxis, ax.yaxis):
+            axis.set_major_formatter(DecimalSign(axis.get_major_formatter(), panel.decimal))
+            axis.set_minor_formatter(DecimalSign(axis.get_minor_formatter(), panel.decimal))
 
 
 def _shares_x(graph: Graph) -> bool:
@@ -255,6 +259,29 @@ def _legend(target, ax, panel: Panel, inside: bool):
         handles, labels, loc="upper left", bbox_to_anchor=(0.0, 1.0), ncols=panel.legend_columns,
         frameon=True, borderaxespad=0.0,
     )  # fmt: skip
+
+
+class DecimalSign(Formatter):
+    """Tick text of ``inner`` with ``sign`` for the decimal point (the French comma; ``{,}``
+    in mathtext so that no space follows it)."""
+
+    def __init__(self, inner: Formatter, sign: str):
+        self.inner, self.sign = inner, sign
+
+    def set_locs(self, locs):
+        """Let the wrapped formatter see the tick locations (it picks its format from them)."""
+        self.inner.set_locs(locs)
+
+    def get_offset(self):
+        """The offset text (×10ⁿ, +c) with the decimal sign swapped."""
+        return self._swap(self.inner.get_offset())
+
+    def __call__(self, x, pos=None):
+        """The wrapped formatter's text for ``x``, decimal sign swapped."""
+        return self._swap(self.inner(x, pos))
+
+    def _swap(self, text: str) -> str:
+        return text.replace(".", "{" + self.sign + "}" if "$" in text else self.sign)
 
 
 def render_graph(graph: Graph, path) -> None:
