@@ -52,7 +52,10 @@ def control_points(name: str) -> np.ndarray:
 
 def note(where, text: str) -> Label:
     """A departure from the document, stated in the image itself (not only in the caption)."""
-    return Label(np.asarray(where, dtype=float), text, color=style.NOTE, size=14, role="note")
+    # centred on ``where``, chosen in the empty part of the plot: not moved by the label placer
+    return Label(
+        np.asarray(where, dtype=float), text, color=style.NOTE, size=14, role="note", placed=True
+    )
 
 
 # -- Courbes de Bézier --------------------------------------------------------------------------
@@ -108,7 +111,7 @@ def fig_2():
         Markers(moved[[MOVED]], color=style.COMPARE, size=12, role="moved_point"),
         Polyline(bezier_curve(moved, t), color=style.COMPARE, width=2.0, role="moved_curve"),
         Label(moved[MOVED], _("P₇ moved: the whole curve changes"), color=style.COMPARE,
-              size=14, offset=(-150, 4), role="moved_label"),
+              size=14, offset=(-270, 0), role="moved_label"),
     ]  # fmt: skip
     layers = [
         hull,
@@ -116,9 +119,9 @@ def fig_2():
         *polygon_layers(P),
         curve_layer(bezier_curve(P, t), role="curve"),
         name,
-        note((9.6, -0.85), _("S'(1) = 9·P₈P₉\n(the text: 3·Pₙ₋₁Pₙ, a typo)")),
+        note((2.0, -1.3), _("S'(1) = 9·P₈P₉\n(the text: 3·Pₙ₋₁Pₙ, a typo)")),
     ]
-    return Scene(layers, plane_view((-1.0, 13.0), (-1.5, 6.0)), size=(1000, 620))
+    return Scene(layers, plane_view((-1.6, 13.0), (-1.9, 6.0)), size=(1000, 650))
 
 
 # -- Les B-Splines ------------------------------------------------------------------------------

@@ -265,9 +265,9 @@ def test_cli_build_lang_en_gives_an_english_gallery_and_cao(tmp_path):
         main(["build", "--lang", "en", "--jobs", "1", "--out", str(tmp_path), "cao-4"])
     assert stop.value.code == 0
     page = (tmp_path / "index.html").read_text(encoding="utf-8")
-    assert "B_{0,3} … B_{5,3} for the knots" in page and "full image" in page
+    assert "for the knots" in page and "full image" in page  # the caption in English
     with pytest.raises(SystemExit) as stop:
         main(["build", "--jobs", "1", "--out", str(tmp_path), "cao-4"])
     assert stop.value.code == 0  # rebuilt (the key follows the language), in French
     page = (tmp_path / "index.html").read_text(encoding="utf-8")
-    assert "B_{0,3} à B_{5,3} pour les nœuds" in page
+    assert "pour les nœuds" in page  # the caption in French

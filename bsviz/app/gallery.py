@@ -190,13 +190,14 @@ def gallery_html(figures: list[FigureSpec], out: Path, failed: dict | None = Non
         toc.append(
             f'<li><a href="#{e(doc_anchor)}">{e(_(title))}</a><ul>{"".join(toc_chapters)}</ul></li>'
         )
+    page_title = _("bsviz gallery")
     heading = _("bsviz — B-splines, rebuilt from the mathematics")
     count = _("{count} figures. Click a figure for the full image.", count=len(present))
     presenter = ' <a href="present.html">Presenter mode</a>: one figure per screen, → or a clicker.'
     return (
         f"<!DOCTYPE html><html lang='{language_of('bsviz')}'><head><meta charset='utf-8'>"
         "<meta name='viewport' content='width=device-width, initial-scale=1'>"
-        f"<title>{e(_('bsviz gallery'))}</title><style>{STYLE}</style></head><body>"
+        f"<title>{e(page_title)}</title><style>{STYLE}</style></head><body>"
         f"<header><h1>{e(heading)}</h1>"
         f"<p>{e(count)}{presenter}</p>"
         '<p class="filter"><label for="filter">Filter</label>'

@@ -208,7 +208,8 @@ class Label:
     Where it goes is decided once, by :func:`bsviz.figures.layout.prepare_scene`: ``direction``
     (dx, dy) is the side it prefers, ``distance`` the preferred pixels between the point and the
     text (a legacy pixel ``offset`` still works as a preference). After placement ``offset`` is
-    the drawn pixel offset of the text's centre and ``placed`` is true.
+    the drawn pixel offset of the text's centre and ``placed`` is true; a label made with
+    ``placed=True`` (a note the lesson puts in an empty part of the plot) is drawn at its offset.
     """
 
     position: np.ndarray

@@ -513,6 +513,8 @@ def prepare_scene(scene, steps: list[int] | None = None):
     labels = [layers[k] for k in index]
     anchors = to_px(np.array([lab.position[:2] for lab in labels])) if labels else np.zeros((0, 2))
     keep = thin_knot_labels(labels, merge_coincident(labels, anchors))
+    fixed = [k for k in keep if labels[k].placed]  # placed by the lesson: drawn where they are
+    keep = [k for k in keep if not labels[k].placed]
     if view.axes:
         bounds = (frame.x0 + 2, frame.y0 + 2, frame.x1 - 2, frame.y1 - 2)
     else:
@@ -525,7 +527,7 @@ def prepare_scene(scene, steps: list[int] | None = None):
         prefs.append(u)
         gaps.append(g)
     centres = place_boxes(anchors[keep], boxes, prefs, gaps, obstacles, bounds)
-    placed = {}
+    placed = {index[k]: labels[k] for k in fixed}
     leaders = []
     for k, c, box in zip(keep, centres, boxes, strict=True):
         lab = labels[k]
