@@ -106,11 +106,14 @@ def build(
 
 @app.command()
 def walk(
-    figure_id: str = typer.Argument(..., help="Figure id with a construction (sederberg-5.6)."),
+    figure_id: str = typer.Argument(None, help="Figure id with a construction (sederberg-5.6)."),
     out: str = typer.Option(
         None, "--out", "-o", help="Write OUT/<id>/step-NN.png (default without a display: out)."
     ),
     gif: bool = typer.Option(False, "--gif", help="Also write the steps as an animated GIF."),
+    list_walks: bool = typer.Option(
+        False, "--list", help="List every figure that has a walk, with its step count."
+    ),
 ) -> None:
     """Walk through a figure's construction step by step, each step narrated.
 
@@ -120,16 +123,28 @@ def walk(
     from rich.console import Console
 
     from bsviz.app.lessons import select
-    from bsviz.app.walk import show_live, walk_of, write_frames
+    from bsviz.app.walk import is_scene_walk, listing, show_live, walk_of, write_frames
 
+    console = Console()
+    if list_walks:
+        from rich.table import Table
+
+        rows = listing(select([figure_id] if figure_id else []))
+        table = Table("id", "steps", "title")
+        for fid, count, title in rows:
+            table.add_row(fid, str(count), title)
+        console.print(table)
+        console.print(f"{len(rows)} walks, {sum(r[1] for r in rows)} steps")
+        return
+    if figure_id is None:
+        raise BsvizError("walk needs a figure id (or --list)")
     specs = select([figure_id])
     if len(specs) != 1:
         raise BsvizError(f"walk takes one figure id, not a pattern: {figure_id}")
     spec = specs[0]
-    walk_of(spec)  # a figure without steps: one line, exit 2
-    console = Console()
+    steps = walk_of(spec)  # a figure without steps: one line, exit 2
     display = display_name()
-    if display and out is None and not gif:
+    if display and out is None and not gif and is_scene_walk(steps):
         show_live(spec, console)
         return
     paths = write_frames(spec, out or "out", gif=gif, console=console)

@@ -14,7 +14,18 @@ import copy
 from pathlib import Path
 
 from bsviz.errors import BsvizError
-from bsviz.figures.description import FigureSpec, Label, Markers, Polyline, Scene, Walk
+from bsviz.figures.description import (
+    Diagram,
+    FigureSpec,
+    Graph,
+    Label,
+    Markers,
+    Panels,
+    Polyline,
+    Scene,
+    Table,
+    Walk,
+)
 
 FAINT = 0.25
 
@@ -33,15 +44,56 @@ def walk_of(spec: FigureSpec) -> Walk:
     if spec.steps is None:
         raise BsvizError(f"figure {spec.id} has no construction steps to walk through")
     walk = spec.steps()
-    if len(walk.step_of) != len(walk.scene.layers):
+    if walk.frames is not None:
+        if len(walk.frames) != walk.count:
+            raise RuntimeError(f"walk of {spec.id}: one frame per narrated step")
+    elif len(walk.step_of) != len(walk.scene.layers):
         raise RuntimeError(f"walk of {spec.id}: step_of must name the step of every layer")
     return walk
+
+
+def wrap(text: str, width: int) -> str:
+    """``text`` broken into lines of at most ``width`` characters (titles must not be clipped)."""
+    import textwrap
+
+    return "\n".join(textwrap.wrap(text, width)) or text
+
+
+def step_title(walk: Walk, s: int, chars: int) -> str:
+    """"Step s/N: narration", wrapped to ``chars`` characters a line."""
+    return wrap(f"Step {s}/{walk.count}: {walk.narration[s - 1]}", chars)
+
+
+def _titled(content, title: str):
+    """A copy of a frame's content with ``title`` (the narration) on top."""
+    content = copy.copy(content)
+    if isinstance(content, Scene | Graph | Diagram | Table):
+        content.title = title
+    elif isinstance(content, Panels):
+        first = copy.copy(content.scenes[0])
+        first.title = title
+        content.scenes = [first, *content.scenes[1:]]
+    return content
+
+
+def _chars(content) -> int:
+    """How many title characters fit across a frame (font 18 px on scenes, 16 pt on graphs)."""
+    if isinstance(content, Scene):
+        return max(30, int(content.size[0] / 11))
+    if isinstance(content, Panels):
+        return max(30, int(content.scenes[0].size[0] / 11))
+    if isinstance(content, Graph) and content.size:
+        return max(30, int(content.size[0] * 9))
+    return 100
 
 
 def frame(walk: Walk, s: int) -> Scene:
     """Scene of step ``s`` (1-based): background, earlier steps faint, step s highlighted."""
     if not 1 <= s <= walk.count:
         raise BsvizError(f"step {s} does not exist; this walk has steps 1..{walk.count}")
+    if walk.frames is not None:
+        content = walk.frames[s - 1]
+        return _titled(content, step_title(walk, s, _chars(content)))
     layers = []
     for layer, k in zip(walk.scene.layers, walk.step_of, strict=True):
         if k > s:
@@ -60,7 +112,7 @@ def frame(walk: Walk, s: int) -> Scene:
         layers.append(layer)
     scene = copy.copy(walk.scene)
     scene.layers = layers
-    scene.title = f"Step {s}/{walk.count}: {walk.narration[s - 1]}"
+    scene.title = step_title(walk, s, _chars(scene))
     scene.legend = False
     return scene
 
@@ -72,10 +124,25 @@ def narration_panel(walk: Walk, s: int, figure_id: str):
     return Panel(walk.narration[s - 1], title=f"{figure_id} — step {s}/{walk.count}", expand=False)
 
 
+def is_scene_walk(walk: Walk) -> bool:
+    """Whether every step of ``walk`` is a plane scene (the live window can show it)."""
+    frames = walk.frames if walk.frames is not None else [walk.scene]
+    return all(isinstance(f, Scene) for f in frames)
+
+
+def listing(specs) -> list[tuple[str, int, str]]:
+    """(id, step count, title) of every figure among ``specs`` that has a walk."""
+    rows = []
+    for spec in specs:
+        if spec.steps is not None:
+            rows.append((spec.id, walk_of(spec).count, spec.title))
+    return rows
+
+
 def write_frames(spec: FigureSpec, out, gif: bool = False, console=None) -> list[Path]:
     """Render every step of ``spec``'s walk into ``out/<id>/step-NN.png`` (and ``walk.gif``)."""
     from bsviz.files import prepare_out_dir, write_atomically
-    from bsviz.render.scene import render_scene
+    from bsviz.render import render_png
 
     walk = walk_of(spec)
     folder = prepare_out_dir(Path(out) / spec.id)
@@ -85,12 +152,14 @@ def write_frames(spec: FigureSpec, out, gif: bool = False, console=None) -> list
             console.print(narration_panel(walk, s, spec.id))
         path = folder / f"step-{s:02d}.png"
         scene = frame(walk, s)
-        write_atomically(path, lambda tmp, scene=scene: render_scene(scene, tmp))
+        write_atomically(path, lambda tmp, scene=scene: render_png(scene, tmp))
         paths.append(path)
     if gif:
         from PIL import Image
 
         images = [Image.open(p).convert("RGB") for p in paths]
+        size = images[0].size  # frames of a framed walk may differ in size
+        images = [im if im.size == size else im.resize(size) for im in images]
         gif_path = folder / f"{spec.id}.gif"
 
         def save(tmp):
@@ -143,6 +212,8 @@ def show_live(spec: FigureSpec, console=None) -> None:
     import pyvista as pv
 
     walk = walk_of(spec)
+    if walk.frames is not None and not all(isinstance(f, Scene) for f in walk.frames):
+        raise BsvizError(f"{spec.id}: its steps are graphs; write them with --out DIR")
     plotter = pv.Plotter(off_screen=False, window_size=list(walk.scene.size))
     plotter.set_background("white")
     view = WalkView(walk, plotter, spec.id, console)

@@ -108,6 +108,7 @@ class Graph:
     rows: int = 1
     cols: int = 1
     size: tuple[float, float] | None = None  # inches; None: the style's default for the layout
+    title: str | None = None  # above all panels (a walk step's narration)
 
 
 @dataclass
@@ -124,6 +125,7 @@ class Node:
     degree: int | None = None
     index: int | None = None
     curve: np.ndarray | None = None
+    emphasis: str | None = None  # in a walk step: "hidden" (later), "faint" (earlier), "new"
 
 
 @dataclass
@@ -139,6 +141,7 @@ class Link:
     style: str = "dots"  # "dots" (Fig. 1.5) or "arrow" (Figs. 1.6, 1.9)
     label: str | None = None
     weight: np.ndarray | None = None
+    emphasis: str | None = None  # as :attr:`Node.emphasis`
 
 
 @dataclass
@@ -153,6 +156,7 @@ class Diagram:
     banner: str | None = None  # a formula shown above the diagram
     col_pitch: float = 2.0  # inches between cell centres
     row_pitch: float = 1.9
+    title: str | None = None  # a walk step's narration, above everything
 
 
 # -- scenes (rendered by PyVista) ---------------------------------------------------------------
@@ -332,13 +336,20 @@ class Table:
 class Walk:
     """A construction shown step by step (``bsviz walk``).
 
-    ``scene`` is the complete figure; ``step_of[k]`` says at which step layer k appears (0: from
-    the start, as background); ``narration[s - 1]`` is the sentence of step s.
+    Two forms. Layered: ``scene`` is the complete figure; ``step_of[k]`` says at which step
+    layer k appears (0: from the start, as background). Framed: ``frames[s - 1]`` is the content
+    of step s (a :class:`Scene`, :class:`Diagram`, :class:`Graph`, :class:`Panels` or
+    :class:`Table`), already drawn with earlier steps faint and the new one highlighted; then
+    ``scene`` is the last frame and ``step_of`` is empty. ``narration[s - 1]`` is the sentence
+    of step s. ``results[s - 1]`` (optional) names the texts step s computes: no earlier frame
+    shows them (tests check the descriptions).
     """
 
-    scene: Scene
+    scene: Content
     step_of: list[int]
     narration: list[str]
+    frames: list | None = None
+    results: list[list[str]] = field(default_factory=list)
 
     @property
     def count(self) -> int:
@@ -425,6 +436,11 @@ class FigureSpec:
         """A function returning the figure's walk, or None when it has no construction steps."""
         if self.walk is not None:
             return self.walk
+        from bsviz.figures.walks import registered  # walks are declared by figure id
+
+        declared = registered(self.id)
+        if declared is not None:
+            return lambda: declared(self)
         if self.drawn_walk is None:
             try:
                 self._run()

@@ -90,6 +90,8 @@ def render_graph(graph: Graph, path) -> None:
             _draw_panel(ax, panel)
         for ax in axes.ravel()[len(graph.panels) :]:
             ax.set_visible(False)
+        if graph.title:  # a walk step's narration
+            fig.suptitle(graph.title, fontsize=style.FONT_SIZE + 2, wrap=True)
         _save(fig, path)
 
 
@@ -107,6 +109,23 @@ def _coef_box() -> dict:
     return {"boxstyle": "square,pad=0.25", "fc": "white", "ec": "#707070", "lw": 0.8}
 
 
+def _new_cell(cx: float, cy: float):
+    """The frame around the cell a walk step computes."""
+    from matplotlib.patches import FancyBboxPatch
+
+    w, top, bottom = GRAPH_W + 0.3, cy + LABEL_DY + 0.3, cy + GRAPH_TOP - GRAPH_H - TICKS_BELOW
+    return FancyBboxPatch(
+        (cx - w / 2, bottom),
+        w,
+        top - bottom,
+        boxstyle="round,pad=0.05",
+        fc="#fff4fa",
+        ec=style.RESULT,
+        lw=2.5,
+        zorder=0,
+    )
+
+
 def render_diagram(diagram: Diagram, path) -> None:
     """Draw a Cox–de Boor recursion diagram: labelled cells with small graphs, and their links."""
     cp, rp = diagram.col_pitch, diagram.row_pitch
@@ -114,6 +133,7 @@ def render_diagram(diagram: Diagram, path) -> None:
     rows = [n.row for n in diagram.nodes]
     left = 0.3 + HEADER_W * len(diagram.columns) + GRAPH_W / 2 + 0.2
     top = 0.35 + (0.95 if diagram.banner else 0.0) + LABEL_DY + 0.25
+    top += 0.6 if diagram.title else 0.0
     width = left + (max(cols) - min(cols)) * cp + GRAPH_W / 2 + 0.5
     bottom_pad = GRAPH_H - GRAPH_TOP + TICKS_BELOW + 0.3
     height = top + (max(rows) - min(rows)) * rp + bottom_pad
@@ -129,10 +149,20 @@ def render_diagram(diagram: Diagram, path) -> None:
         ax.set_ylim(0, height)
         fs = style.FONT_SIZE
 
+        if diagram.title:  # a walk step's narration, above the banner
+            ax.text(
+                width / 2,
+                height - 0.4,
+                diagram.title,
+                ha="center",
+                va="center",
+                fontsize=fs + 3,
+                wrap=True,
+            )
         if diagram.banner:
             ax.text(
                 width / 2,
-                height - 0.6,
+                height - 0.6 - (0.6 if diagram.title else 0.0),
                 diagram.banner,
                 ha="center",
                 va="center",
@@ -151,6 +181,11 @@ def render_diagram(diagram: Diagram, path) -> None:
         for node in diagram.nodes:
             cx, cy = centre(node)
             knot = node.degree is None
+            if node.emphasis == "hidden":  # not yet computed in a walk step (keeps the layout)
+                continue
+            alpha = 0.25 if node.emphasis == "faint" else 1.0
+            if node.emphasis == "new":  # the cell a walk step computes
+                ax.add_patch(_new_cell(cx, cy))
             ax.text(
                 cx,
                 cy + LABEL_DY,
@@ -160,12 +195,16 @@ def render_diagram(diagram: Diagram, path) -> None:
                 fontsize=fs + (6 if knot else 5),
                 color=style.KNOT if knot else style.basis_color(node.index or 0),
                 zorder=5,
+                alpha=alpha,
             )
             if node.curve is None or diagram.x is None:
                 continue
             gx, gy = cx - GRAPH_W / 2, cy + GRAPH_TOP - GRAPH_H
             inset = fig.add_axes((gx / width, gy / height, GRAPH_W / width, GRAPH_H / height))
-            inset.plot(diagram.x, node.curve, color=style.basis_color(node.index or 0), lw=1.6)
+            inset.plot(
+                diagram.x, node.curve, color=style.basis_color(node.index or 0), lw=1.6, alpha=alpha
+            )
+            inset.patch.set_alpha(alpha)
             inset.set_ylim(-0.1, 1.15)
             inset.set_xlim(diagram.x[0], diagram.x[-1])
             if diagram.knots is not None:
@@ -177,7 +216,10 @@ def render_diagram(diagram: Diagram, path) -> None:
                 spine.set_color("#909090")
 
         for link in diagram.links:
+            if link.emphasis == "hidden":
+                continue
             child, parent = diagram.nodes[link.child], diagram.nodes[link.parent]
+            link_color = {"faint": "#d0d0d0", "new": style.RESULT}.get(link.emphasis, "#404040")
             (cx, cy), (px, py) = centre(child), centre(parent)
             label_top = cy + LABEL_DY + 0.22
             if parent.degree is None:
@@ -189,8 +231,8 @@ def render_diagram(diagram: Diagram, path) -> None:
                     [px, cx],
                     [parent_bottom, label_top],
                     linestyle=(0, (1, 3)),
-                    color="#606060",
-                    lw=2.0,
+                    color="#606060" if link.emphasis is None else link_color,
+                    lw=3.0 if link.emphasis == "new" else 2.0,
                 )
                 continue
             if abs(px - cx) < 1e-9:  # ↑ to the cell above
@@ -206,15 +248,22 @@ def render_diagram(diagram: Diagram, path) -> None:
                     end,
                     arrowstyle="-|>",
                     mutation_scale=18,
-                    lw=1.5,
-                    color="#404040",
+                    lw=2.5 if link.emphasis == "new" else 1.5,
+                    color=link_color,
                     shrinkA=0,
                     shrinkB=0,
                 )
             )
             if link.label:
                 ax.text(
-                    *at, link.label, ha=ha, va="center", fontsize=fs, bbox=_coef_box(), zorder=6
+                    *at,
+                    link.label,
+                    ha=ha,
+                    va="center",
+                    fontsize=fs,
+                    bbox=_coef_box(),
+                    zorder=6,
+                    alpha=0.3 if link.emphasis == "faint" else 1.0,
                 )
         _save(fig, path)
 

@@ -1,0 +1,86 @@
+"""Walkthroughs of the figures that show a process, declared by figure id (``bsviz walk ID``).
+
+A walk function takes the figure's :class:`~bsviz.figures.description.FigureSpec` (so it can
+start from the figure's own content, ``spec.make()``) and returns a
+:class:`~bsviz.figures.description.Walk`. It is registered with :func:`walk_for`; the figure
+finds it through :func:`registered`, so lessons need no change. Every number a narration states
+is computed (:mod:`bsviz.geometry`), never typed.
+
+:func:`visible_texts` lists what a step's description shows, so tests can check that no step
+shows a result before the step that computes it.
+"""
+
+from __future__ import annotations
+
+import importlib
+from collections.abc import Callable
+from fractions import Fraction
+
+from bsviz.figures.description import (
+    Diagram,
+    FigureSpec,
+    Graph,
+    Label,
+    Panels,
+    Scene,
+    Table,
+    Walk,
+)
+
+__all__ = ["fraction_text", "registered", "visible_texts", "walk_for"]
+
+_WALKS: dict[str, Callable[[FigureSpec], Walk]] = {}
+_MODULES = ("recursion",)
+_loaded = False
+
+
+def walk_for(*ids: str):
+    """Register the decorated ``fn(spec) -> Walk`` as the walk of the figures ``ids``."""
+
+    def mark(fn):
+        for figure_id in ids:
+            _WALKS[figure_id] = fn
+        return fn
+
+    return mark
+
+
+def registered(figure_id: str) -> Callable[[FigureSpec], Walk] | None:
+    """The walk function registered for ``figure_id``, or None."""
+    global _loaded
+    if not _loaded:
+        _loaded = True
+        for name in _MODULES:
+            importlib.import_module(f"{__name__}.{name}")
+    return _WALKS.get(figure_id)
+
+
+def fraction_text(x, limit: int = 1000) -> str:
+    """``x`` as the documents write it: ``5/17``, ``3``, ``-1/2`` (exact for small rationals)."""
+    f = x if isinstance(x, Fraction) else Fraction(float(x)).limit_denominator(limit)
+    return str(f)
+
+
+def visible_texts(content) -> list[str]:
+    """Every text a frame's description shows: labels, titles, cells, legend entries."""
+    out: list[str] = []
+    if isinstance(content, Scene):
+        out += [layer.text for layer in content.layers if isinstance(layer, Label)]
+        out += [layer.label for layer in content.layers if getattr(layer, "label", None)]
+        out += [content.title] if content.title else []
+    elif isinstance(content, Panels):
+        for scene in content.scenes:
+            out += visible_texts(scene)
+    elif isinstance(content, Diagram):
+        out += [n.text for n in content.nodes if n.emphasis != "hidden"]
+        out += [lk.label for lk in content.links if lk.label and lk.emphasis != "hidden"]
+        out += [content.title] if content.title else []
+    elif isinstance(content, Graph):
+        for panel in content.panels:
+            out += [s.label for s in panel.series if s.label]
+            out += [panel.title] if panel.title else []
+        out += [content.title] if content.title else []
+    elif isinstance(content, Table):
+        out += list(content.header) + [c for row in content.rows for c in row]
+        out += [content.title] if content.title else []
+    return out
