@@ -60,8 +60,12 @@ def wrap(text: str, width: int) -> str:
 
 
 def step_title(walk: Walk, s: int, chars: int) -> str:
-    """"Step s/N: narration", wrapped to ``chars`` characters a line."""
-    return wrap(f"Step {s}/{walk.count}: {walk.narration[s - 1]}", chars)
+    """The title "Step s/N: narration", wrapped to ``chars`` characters a line.
+
+    It always has two lines or more (the scene renderer draws such a title smaller, at the top).
+    """
+    text = wrap(f"Step {s}/{walk.count}: {walk.narration[s - 1]}", chars)
+    return text if "\n" in text else text.replace(": ", ":\n", 1)
 
 
 def _titled(content, title: str):
@@ -79,9 +83,9 @@ def _titled(content, title: str):
 def _chars(content) -> int:
     """How many title characters fit across a frame (font 18 px on scenes, 16 pt on graphs)."""
     if isinstance(content, Scene):
-        return max(30, int(content.size[0] / 11))
+        return max(30, int(content.size[0] / 19))
     if isinstance(content, Panels):
-        return max(30, int(content.scenes[0].size[0] / 11))
+        return max(30, int(content.scenes[0].size[0] / 19))
     if isinstance(content, Graph) and content.size:
         return max(30, int(content.size[0] * 9))
     return 100

@@ -142,7 +142,11 @@ def render_scene_2d(scene: Scene, plotter: pv.Plotter) -> Frame2D:
         _draw_axes_2d(plotter, frame, view)
     for k, layer in enumerate(_placed_labels(scene, frame)):
         _draw_layer_2d(plotter, frame, layer, z=1.0 + 0.05 * k)
-    if scene.title:
+    if scene.title and "\n" in scene.title:  # a walk step's narration, wrapped: smaller, on top
+        screen_text(
+            plotter, scene.title, scene.size[0] / 2, scene.size[1] - 4, 14, "#202020", valign="top"
+        )
+    elif scene.title:
         screen_text(plotter, scene.title, scene.size[0] / 2, scene.size[1] - 30, 18, "#202020")
     if scene.legend:
         _draw_legend(plotter, scene)

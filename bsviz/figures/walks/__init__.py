@@ -30,7 +30,7 @@ from bsviz.figures.description import (
 __all__ = ["fraction_text", "registered", "visible_texts", "walk_for"]
 
 _WALKS: dict[str, Callable[[FigureSpec], Walk]] = {}
-_MODULES = ("recursion",)
+_MODULES = ("recursion", "curves", "sederberg")
 _loaded = False
 
 
@@ -84,3 +84,41 @@ def visible_texts(content) -> list[str]:
         out += list(content.header) + [c for row in content.rows for c in row]
         out += [content.title] if content.title else []
     return out
+
+
+FAINT_TEXT = "#b8b8b8"  # labels of earlier steps (a label has no opacity)
+FAINT = 0.25
+
+
+def scene_frames(scene: Scene, step_of: list[int], count: int) -> list[Scene]:
+    """The frames of a layered walk: step s shows layers of steps ≤ s, earlier ones faint.
+
+    The same rule as ``bsviz walk``'s frames of a sketch; framed walks use it for their scene
+    steps so a walk can mix scenes with tables or graphs.
+    """
+    import copy
+
+    from bsviz.figures.description import Markers, Polyline
+
+    frames = []
+    for s in range(1, count + 1):
+        layers = []
+        for layer, k in zip(scene.layers, step_of, strict=True):
+            if k > s:
+                continue
+            layer = copy.copy(layer)
+            if 0 < k < s:
+                if isinstance(layer, Polyline | Markers):
+                    layer.opacity = FAINT
+                elif isinstance(layer, Label):
+                    layer.color = FAINT_TEXT
+            elif k == s:
+                if isinstance(layer, Polyline):
+                    layer.width *= 1.7
+                elif isinstance(layer, Markers):
+                    layer.size *= 1.3
+            layers.append(layer)
+        frame = copy.copy(scene)
+        frame.layers, frame.legend = layers, False
+        frames.append(frame)
+    return frames

@@ -1,0 +1,107 @@
+"""Walks of curve figures: interpolation (Hovey Fig. 3.1), periodic elements (Fig. 2.6)."""
+
+from __future__ import annotations
+
+from fractions import Fraction
+
+import numpy as np
+
+from bsviz.figures.description import FigureSpec, Label, Polyline, Table, Walk
+from bsviz.figures.recipe import load_json
+from bsviz.figures.style import CONTROL, SAMPLE, TEXT
+from bsviz.figures.walks import fraction_text, scene_frames, walk_for
+from bsviz.geometry.basis import basis_functions
+from bsviz.geometry.fit import fit_knots, interpolate, sample_parameters
+
+
+def _point(p) -> str:
+    return "(" + ", ".join(fraction_text(round(float(v), 9), 100) for v in p) + ")"
+
+
+def _decimal(p) -> str:
+    return "(" + ", ".join(f"{float(v):.2f}".replace("-0.00", "0.00") for v in p) + ")"
+
+
+@walk_for("hovey-3.1")
+def interpolation_walk(spec: FigureSpec) -> Walk:
+    """Chord parameters (eq. 3.7), averaged knots (eq. 3.13), the system N P = Q (eq. 3.4–3.5),
+    the curve through the samples."""
+    scene = spec.make()
+    cfg = load_json("Piegl_Ex9p1.json")
+    Q = np.array(cfg["samples"], float)
+    p = int(cfg["degree_t"])
+    n = len(Q)
+    tau = sample_parameters(Q, "chord")
+    T = fit_knots(tau, p, n, "average")
+    curve = interpolate(Q, p)
+    chords = np.hypot(*np.diff(Q, axis=0).T)
+    total = chords.sum()
+    tau_f = [Fraction(0)]
+    for c in chords:
+        tau_f.append(tau_f[-1] + Fraction(fraction_text(c)) / Fraction(fraction_text(total)))
+    inner = [Fraction(fraction_text(k)) for k in T[p + 1 : -(p + 1)]]
+    tau_text = ", ".join(str(x) for x in tau_f)
+    knot_text = ", ".join(str(x) for x in inner)
+
+    role_step = {"samples": 1, "sample_centres": 1, "polygon": 5, "control_points": 5}
+    layers, step_of = [], []
+    for layer in scene.layers:
+        role = getattr(layer, "role", None)
+        layers.append(layer)
+        step_of.append(role_step.get(role, 6))  # the curve, its knots and their labels: last
+    center = Q.mean(axis=0)
+
+    def add(layer, s):
+        layers.append(layer)
+        step_of.append(s)
+
+    for k, q in enumerate(Q):
+        out = q - center
+        out = 34 * out / (np.linalg.norm(out) or 1.0)
+        add(Label(q, f"Q{k}", TEXT, 16, (float(out[0]), float(out[1]))), 1)
+    for k in range(n - 1):  # step 2: the chords and their lengths
+        add(Polyline(Q[k : k + 2], SAMPLE, 1.5, True, role="chord"), 2)
+        add(Label(Q[k : k + 2].mean(axis=0), fraction_text(chords[k]), SAMPLE, 15, (0, -18)), 2)
+    for k, q in enumerate(Q):
+        out = q - center
+        out = 34 * out / (np.linalg.norm(out) or 1.0)
+        inward = -1.6 * out if k not in (0, n - 1) else np.array([60.0, 0.0])
+        add(Label(q, f"τ{k} = {tau_f[k]}", TEXT, 15, (float(inward[0]), float(inward[1]))), 2)
+    box = np.array([scene.view.xlim[1] - 0.5, scene.view.ylim[0] + 0.6])
+    add(Label(box, f"T = {{0×4, {knot_text}, 1×4}}", TEXT, 16, (-150, 0)), 3)
+    P = curve.control_points
+    for j, pj in enumerate(P):
+        add(Label(pj, f"P{j}", CONTROL, 15, (18, 14)), 5)
+    count = 6
+    frames = scene_frames(type(scene)(layers, scene.view, scene.size), step_of, count)
+
+    N = basis_functions(T, p, tau)
+    rows = [
+        [f"τ{k} = {tau_f[k]}", *[f"{N[k, j]:.4f}" if N[k, j] else "0" for j in range(n)], _point(q)]
+        for k, q in enumerate(Q)
+    ]
+    header = ["", *[f"N{j}(τ)" for j in range(n)], "Q"]
+    frames[3] = Table(
+        header,
+        rows,
+        highlight={
+            (k, j + 1): CONTROL for k in range(n) for j in range(n) if N[k, j] and abs(k - j) <= 1
+        },
+    )
+
+    narration = [
+        "The five samples Q0…Q4 = " + ", ".join(_point(q) for q in Q) + " to interpolate",
+        "Chord lengths "
+        + " + ".join(fraction_text(c) for c in chords)
+        + f" = {fraction_text(total)}"
+        f": τ = {{{tau_text}}} (eq. 3.7)",
+        f"Averaged knots (eq. 3.13): T{p + 1} = ({' + '.join(map(str, tau_f[1 : p + 1]))})/{p}"
+        f" = {knot_text}, so T = {{0×4, {knot_text}, 1×4}}",
+        f"The banded system N P = Q (eq. 3.4): row k holds N_j^{p}(τk); "
+        f"at most {p + 1} non-zeros a row",
+        "Solving it gives the control points P0…P4 = " + ", ".join(_decimal(pj) for pj in P),
+        "The curve C(t) = Σ N_j(t) P_j passes through every Q_k at τ_k: "
+        f"C({tau_f[1]}) = {_point(curve(np.array([tau[1]]))[0])}",
+    ]
+    results = [[], [f"τ1 = {tau_f[1]}"], [knot_text], [], ["P0"], []]
+    return Walk(frames[-1], [], narration, frames=frames, results=results)
