@@ -127,5 +127,3 @@ def extraction_walk(spec: FigureSpec) -> Walk:
     scene = copy.copy(walk.scene)
     scene.layers = layers
     return Walk(scene, step_of, narration)
-
-
