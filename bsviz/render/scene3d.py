@@ -305,7 +305,10 @@ def render_scene_3d(scene: Scene, plotter: pv.Plotter) -> Frame3D:
         _draw_axes_3d(plotter, frame)
     for layer in scene.layers:
         _draw_layer_3d(plotter, layer, frame)
-    if scene.title:
+    if scene.title and "\n" in scene.title:  # a walk step's narration, wrapped: smaller, on top
+        W, H = scene.size
+        screen_text(plotter, scene.title, W / 2, H - 4, 14, style.TEXT, valign="top")
+    elif scene.title:
         screen_text(plotter, scene.title, scene.size[0] / 2, scene.size[1] - 30, 18, style.TEXT)
     frame.apply(plotter)
     return frame

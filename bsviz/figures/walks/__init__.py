@@ -30,7 +30,7 @@ from bsviz.figures.description import (
 __all__ = ["fraction_text", "registered", "visible_texts", "walk_for"]
 
 _WALKS: dict[str, Callable[[FigureSpec], Walk]] = {}
-_MODULES = ("recursion", "curves", "sederberg")
+_MODULES = ("recursion", "recovery", "curves", "approximation", "morphs", "sederberg")
 _loaded = False
 
 
@@ -121,4 +121,51 @@ def scene_frames(scene: Scene, step_of: list[int], count: int) -> list[Scene]:
         frame = copy.copy(scene)
         frame.layers, frame.legend = layers, False
         frames.append(frame)
+    return frames
+
+
+_NAMED = {"black": "#000000", "navy": "#000080", "red": "#ff0000", "orange": "#ffa500",
+          "darkcyan": "#008b8b", "white": "#ffffff"}  # fmt: skip
+
+
+def faint_color(color: str, keep: float = 0.3) -> str:
+    """``color`` (``#rrggbb`` or one of the few names the figures use) mixed with white."""
+    hexa = _NAMED.get(color, color)
+    if not (isinstance(hexa, str) and hexa.startswith("#") and len(hexa) == 7):
+        return FAINT_TEXT
+    rgb = [int(hexa[k : k + 2], 16) for k in (1, 3, 5)]
+    return "#" + "".join(f"{round(255 - keep * (255 - c)):02x}" for c in rgb)
+
+
+def graph_frames(graph: Graph, step_of: list[int], count: int) -> list[Graph]:
+    """Frames of a graph walk: ``step_of[k]`` is the step of the k-th series (panels in order);
+    series of earlier steps faint, the new ones wider, later ones absent."""
+    import copy
+
+    frames = []
+    for s in range(1, count + 1):
+        g = copy.copy(graph)
+        g.panels, k = [], 0
+        for panel in graph.panels:
+            p = copy.copy(panel)
+            p.series = []
+            for series in panel.series:
+                v = step_of[k]
+                k += 1
+                if v > s:
+                    continue
+                series = copy.copy(series)
+                if 0 < v < s:
+                    from bsviz.figures.style import CURVE, basis_color
+
+                    base = series.color or (
+                        basis_color(series.index) if series.index is not None else CURVE
+                    )
+                    series.color = faint_color(base)
+                    series.label = None
+                elif v == s:
+                    series.linewidth = (series.linewidth or 2.0) * 1.6
+                p.series.append(series)
+            g.panels.append(p)
+        frames.append(g)
     return frames

@@ -105,3 +105,39 @@ def interpolation_walk(spec: FigureSpec) -> Walk:
     ]
     results = [[], [f"τ1 = {tau_f[1]}"], [knot_text], [], ["P0"], []]
     return Walk(frames[-1], [], narration, frames=frames, results=results)
+
+
+@walk_for("hovey-2.6", "hovey-2.7")
+def elements_walk(spec: FigureSpec) -> Walk:
+    """One periodic modified Bézier element a step (eq. 1.22), its ends computed."""
+    from bsviz.figures.config import read_points_csv
+    from bsviz.figures.recipe import data_path
+
+    scene = spec.make()
+    P = read_points_csv(data_path("circle-points.csv"))
+    N = len(P)
+    step_of, k_line, k_label = [], 0, 0
+    for layer in scene.layers:
+        if getattr(layer, "role", None) == "element":
+            k_line += 1
+            step_of.append(k_line)
+        else:
+            k_label += 1
+            step_of.append(k_label)
+    elements = [layer.points for layer in scene.layers if getattr(layer, "role", None) == "element"]
+    narration = []
+    for k, points in enumerate(elements):
+        a, b = points[0], points[-1]  # the element's ends, as the geometry computed them
+        j, m = (k + 1) % N, (k + 2) % N
+        if spec.id == "hovey-2.6":
+            narration.append(
+                f"Element {k} runs from (P{k} + P{j})/2 = {_point(a)} to (P{j} + P{m})/2 = "
+                f"{_point(b)}, pulled toward P{j} = {_point(P[j])}; its middle is "
+                f"{_point(points[len(points) // 2])}"
+            )
+        else:
+            narration.append(
+                f"Element {k} is the side from P{k} = {_point(a)} to P{j} = {_point(b)}"
+            )
+    frames = scene_frames(scene, step_of, N)
+    return Walk(frames[-1], [], narration, frames=frames, results=[[str(k)] for k in range(N)])

@@ -1,0 +1,46 @@
+"""The morphs of Hovey Figs. 5.9 and 5.14: one step per s = i/20 (every frame of the movie)."""
+
+from __future__ import annotations
+
+import copy
+from fractions import Fraction
+
+from bsviz.figures.description import FigureSpec, Walk
+from bsviz.figures.walks import walk_for
+from bsviz.geometry.shapes import half_cylinder_to_sphere_nets, square_to_triangle_net
+
+
+def _pt(p) -> str:
+    return "(" + ", ".join(f"{float(v):.3g}" for v in p) + ")"
+
+
+@walk_for("hovey-5.9", "hovey-5.14")
+def morph_walk(spec: FigureSpec) -> Walk:
+    """Frame i at s = i/20, with the control point that moves most and where it is at s."""
+    animation = spec.make()
+    count = len(animation.frames)
+    narration = []
+    for i in range(count):
+        s = Fraction(i, count - 1)
+        if spec.id == "hovey-5.9":
+            net = square_to_triangle_net(float(s))
+            start, end = square_to_triangle_net(0.0)[2, 0], square_to_triangle_net(1.0)[2, 0]
+            text = (
+                f"s = {s}: every control point moves linearly in s; "
+                f"P(2,0) = (1 − s)·{_pt(start)} + s·{_pt(end)} = {_pt(net[2, 0])}"
+            )
+        else:
+            A, _ = half_cylinder_to_sphere_nets(float(s))
+            text = (
+                f"s = {s}: row 1 at x = 1 − s/4 = {float(1 - s / 4):g}, row 2 at "
+                f"x = 2 − 5s/4 = {float(2 - 5 * s / 4):g}; P(2,0) = {_pt(A[2, 0])}"
+            )
+            if s == 1:
+                text += ": row 2 has coalesced at the pole"
+        narration.append(text)
+    frames = []
+    for scene in animation.frames:  # larger than the flip-book's cells: room for the sentence
+        scene = copy.copy(scene)
+        scene.size = (2 * scene.size[0], 2 * scene.size[1])
+        frames.append(scene)
+    return Walk(frames[-1], [], narration, frames=frames)
