@@ -26,7 +26,7 @@ WALKED = [
     "sederberg-5.20",
     "sederberg-5.25",
     "sederberg-5.26",
-]
+]  # the layered walks; tests/test_walks_all.py checks every walk
 REGRESSION = "sederberg-5.6"  # its frames are image baselines
 
 
@@ -64,9 +64,9 @@ def test_boehm_walk_narrates_the_text():
         "P(3,3,3) lies halfway between P(2,3,3) and P(3,3,4)",
         "P(4,4,4) lies halfway between P(3,4,4) and P(4,4,5)",
     ]
-    # 5.6 and 5.7 are one construction
+    # 5.6 and 5.7 are one construction; 5.7 then announces its result (review §2.13)
     (spec7,) = select(["sederberg-5.7"])
-    assert walk_of(spec7).narration == walk.narration
+    assert walk_of(spec7).narration[:-1] == walk.narration
 
 
 @pytest.mark.render

@@ -31,12 +31,10 @@ FAINT = 0.25
 
 
 def _faint_color(color: str) -> str:
-    """``color`` mixed with white (labels have no opacity)."""
-    from matplotlib.colors import to_rgb  # colour names → rgb; matplotlib is a dependency
+    """``color`` mixed with white (labels have no opacity); no drawing library needed."""
+    from bsviz.figures.walks import faint_color
 
-    r, g, b = to_rgb(color)
-    mix = [c + (1 - c) * (1 - FAINT - 0.2) for c in (r, g, b)]
-    return "#" + "".join(f"{int(round(255 * c)):02x}" for c in mix)
+    return faint_color(color, keep=1 - (1 - FAINT - 0.2))
 
 
 def walk_of(spec: FigureSpec) -> Walk:

@@ -111,7 +111,7 @@ def scene_frames(scene: Scene, step_of: list[int], count: int) -> list[Scene]:
                 if isinstance(layer, Polyline | Markers):
                     layer.opacity = FAINT
                 elif isinstance(layer, Label):
-                    layer.color = FAINT_TEXT
+                    layer.color = faint_color(layer.color, keep=0.45)
             elif k == s:
                 if isinstance(layer, Polyline):
                     layer.width *= 1.7

@@ -103,7 +103,14 @@ def interpolation_walk(spec: FigureSpec) -> Walk:
         "The curve C(t) = Σ N_j(t) P_j passes through every Q_k at τ_k: "
         f"C({tau_f[1]}) = {_point(curve(np.array([tau[1]]))[0])}",
     ]
-    results = [[], [f"τ1 = {tau_f[1]}"], [knot_text], [], ["P0"], []]
+    results = [
+        [],
+        [f"τ1 = {tau_f[1]}"],
+        [f"T = {{0×4, {knot_text}, 1×4}}"],
+        [],
+        ["P0", "control_points"],
+        ["curve", "knots"],
+    ]
     return Walk(frames[-1], [], narration, frames=frames, results=results)
 
 

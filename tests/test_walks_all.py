@@ -1,0 +1,201 @@
+"""Every construction's walk (issue #13): counts, the document's numbers, no answer shown early.
+
+The descriptions are checked, not pixels: what a step's frame shows (:func:`visible_texts`, the
+layers' roles) against what the narration says it computes.
+"""
+
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+from fractions import Fraction
+
+import numpy as np
+import pytest
+
+from bsviz.app.lessons import select
+from bsviz.app.walk import frame, walk_of
+from bsviz.figures.walks import visible_texts
+
+COUNTS = {
+    "hovey-1.5": 11,
+    "hovey-1.6": 11,
+    "hovey-1.9": 11,
+    "hovey-1.17": 2,
+    "hovey-1.18": 3,
+    "hovey-1.19": 4,
+    "hovey-1.20": 5,
+    "hovey-2.6": 8,
+    "hovey-2.7": 8,
+    "hovey-3.1": 6,
+    "hovey-5.9": 21,
+    "hovey-5.14": 21,
+    "cao-11": 4,
+    "cao-12": 4,
+    "cao-13": 4,
+    "cao-14": 4,
+    "sederberg-5.5": 6,
+    "sederberg-5.6": 6,
+    "sederberg-5.7": 7,
+    "sederberg-5.12": 4,
+    "sederberg-5.13": 6,
+    "sederberg-5.18": 4,
+    "sederberg-5.19": 9,
+    "sederberg-5.20": 13,
+    "sederberg-5.25": 7,
+    "sederberg-5.26": 4,
+}
+
+
+def walk(figure_id):
+    (spec,) = select([figure_id])
+    return walk_of(spec)
+
+
+@pytest.mark.parametrize("figure_id", sorted(COUNTS))
+def test_every_walk_has_its_steps_and_a_frame_per_step(figure_id):
+    w = walk(figure_id)
+    assert w.count == COUNTS[figure_id]
+    for s in range(1, w.count + 1):
+        f = frame(w, s)
+        title = f.scenes[0].title if hasattr(f, "scenes") else f.title
+        assert title.startswith(f"Step {s}/{w.count}:")
+        assert all(len(line) <= 110 for line in title.splitlines())  # wrapped, not clipped
+
+
+def test_walk_list_names_every_walk_with_its_count():
+    env = {k: v for k, v in os.environ.items() if k != "DISPLAY"}
+    proc = subprocess.run(
+        [sys.executable, "-m", "bsviz.app.cli", "walk", "--list"],
+        capture_output=True, text=True, timeout=300, env=env,
+    )  # fmt: skip
+    assert proc.returncode == 0, proc.stderr
+    for figure_id, count in COUNTS.items():
+        row = next(line for line in proc.stdout.splitlines() if f" {figure_id} " in line)
+        assert f" {count} " in row
+    assert f"{len(COUNTS)} walks" in proc.stdout
+
+
+@pytest.mark.parametrize("figure_id", sorted(COUNTS))
+def test_no_step_shows_a_result_before_the_step_that_computes_it(figure_id):
+    w = walk(figure_id)
+    for s, results in enumerate(w.results, start=1):
+        for earlier in range(1, s):
+            shown = visible_texts(frame(w, earlier))
+            roles = {
+                getattr(layer, "role", None) for layer in getattr(frame(w, earlier), "layers", [])
+            }
+            for r in results:
+                assert r not in shown and r not in roles, (figure_id, r, earlier, s)
+        now = frame(w, s)
+        for r in results:
+            roles = {getattr(layer, "role", None) for layer in getattr(now, "layers", [])}
+            assert r in visible_texts(now) or r in roles, (figure_id, r, s)
+
+
+def test_interpolation_narrates_chord_parameters_and_averaged_knot():
+    from bsviz.geometry.fit import fit_knots, sample_parameters
+
+    Q = [(0, 0), (3, 4), (-1, 4), (-4, 0), (-4, -3)]  # Piegl Ex. 9.1
+    tau = sample_parameters(np.array(Q, float), "chord")
+    T = fit_knots(tau, 3, 5, "average")
+    assert tau[1] == pytest.approx(5 / 17) and T[4] == pytest.approx(28 / 51)
+    w = walk("hovey-3.1")
+    assert "τ = {0, 5/17, 9/17, 14/17, 1}" in w.narration[1]
+    assert "= 28/51" in w.narration[2] and "{0×4, 28/51, 1×4}" in w.narration[2]
+    assert "5 + 4 + 5 + 3 = 17" in w.narration[1]
+    assert "C(5/17) = (3, 4)" in w.narration[-1]
+    table = w.frames[3]
+    assert table.rows[1][0] == "τ1 = 5/17"
+    assert sum(float(v) for v in table.rows[1][1:6]) == pytest.approx(1.0, abs=1e-3)
+
+
+def test_recursion_narrates_eq_1_8_with_numbers():
+    from bsviz.geometry.basis import basis_functions
+
+    w = walk("hovey-1.5")
+    assert w.narration[-1].startswith("N_0^3 = t/3·N_0^2 + (4 − t)/3·N_1^2")
+    peak = basis_functions([0, 1, 2, 3, 4], 3, np.array([2.0]))[0, 0]
+    assert Fraction(peak).limit_denominator(100) == Fraction(2, 3)
+    assert "N_0^3(2) = 2/3" in w.narration[-1]
+    assert "N_0^2(3/2) = 3/4" in " ".join(w.narration)
+    # each new cell comes with the two it is built from, at full strength
+    f = w.frames[-1]
+    new = [k for k, n in enumerate(f.nodes) if n.emphasis == "new"]
+    assert len(new) == 1
+    sources = {lk.parent for lk in f.links if lk.child == new[0]}
+    assert len(sources) == 2 and all(f.nodes[k].emphasis is None for k in sources)
+    assert all(n.emphasis == "faint" for k, n in enumerate(f.nodes) if k not in sources | set(new))
+    first = w.frames[0]
+    assert all(n.emphasis == "hidden" for n in first.nodes if n.degree is not None)
+
+
+def test_grid_walk_computes_a_cell_after_both_its_sources():
+    w = walk("hovey-1.9")
+    order = {}
+    for s, f in enumerate(w.frames, start=1):
+        for k, n in enumerate(f.nodes):
+            if n.emphasis == "new":
+                order[k] = s
+    for lk in w.frames[-1].links:
+        assert order[lk.parent] <= order[lk.child]
+    assert any(lk.label for lk in w.frames[-1].links)  # the coefficients are on the arrows
+
+
+def test_recovery_peak_is_the_bernstein_value():
+    w = walk("hovey-1.19")
+    assert "N_1^3 = B_1^3 = 3t(1−t)²" in w.narration[1]
+    assert "peak at t = 1/3 is 4/9" in w.narration[1]  # 3·(1/3)·(2/3)² = 4/9
+
+
+def test_sederberg_results_are_announced_and_numbered():
+    w7 = walk("sederberg-5.7")
+    assert w7.narration[:6] == walk("sederberg-5.6").narration
+    assert "P(3,3,3), P(3,3,4), P(3,4,4), P(4,4,4)" in w7.narration[-1]
+    pink = [k for lay, k in zip(w7.scene.layers, w7.step_of, strict=True)
+            if getattr(lay, "role", None) == "bezier_polygon"]  # fmt: skip
+    assert pink and set(pink) == {7}
+    w12 = walk("sederberg-5.12")
+    assert {k for lay, k in zip(w12.scene.layers, w12.step_of, strict=True)
+            if getattr(lay, "role", None) == "new_polygon"} == {4}  # fmt: skip
+    w13 = walk("sederberg-5.13")
+    assert "(t-2)/3 = 5/6" in w13.narration[0]  # (4.5 − 2)/3
+    assert "t-4 = 1/2" in w13.narration[-1] and "C(9/2)" in w13.narration[-1]
+    w20 = walk("sederberg-5.20")
+    assert "and M, the point 1/3 of the way from Q₁ to Q₃" in w20.narration[7]
+    assert "M" in visible_texts(frame(w20, 8))
+    assert "M" not in visible_texts(frame(w20, 6))
+    w25 = walk("sederberg-5.25")
+    assert "P(2,4,4)" in w25.narration[2] and "P(2,4,4)" in visible_texts(frame(w25, 3))
+    assert "P(2,4,4)" not in visible_texts(frame(w25, 2))
+
+
+def test_approximation_steps_state_error_and_bounds():
+    from bsviz.figures.walks.approximation import refinement
+
+    w = walk("cao-11")
+    for text, n in zip(w.narration, [10, 20, 40, 80], strict=True):
+        s, _x, err, valid, printed = refinement(n)
+        assert err <= valid and err > printed  # the valid bound holds, the text's does not
+        assert f"n = {n}, h = 1/{n - 3}" in text
+        assert f"= {err:.3g} ≤" in text and f"= {valid:.3g}" in text
+
+
+def test_morph_steps_are_one_per_s():
+    w = walk("hovey-5.14")
+    assert w.narration[0].startswith("s = 0:") and w.narration[10].startswith("s = 1/2:")
+    assert "(0.75, 0, 0)" in w.narration[-1] and "pole" in w.narration[-1]
+
+
+@pytest.mark.render
+@pytest.mark.slow
+@pytest.mark.parametrize(
+    "figure_id", ["hovey-1.9", "hovey-1.19", "hovey-2.6", "hovey-3.1", "cao-11", "sederberg-5.12"]
+)
+def test_walk_steps_render(figure_id, tmp_path):
+    from bsviz.app.walk import write_frames
+
+    (spec,) = select([figure_id])
+    paths = write_frames(spec, tmp_path)
+    assert len(paths) == COUNTS[figure_id] and all(p.stat().st_size > 1000 for p in paths)
