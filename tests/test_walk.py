@@ -50,7 +50,7 @@ def test_construction_figures_declare_walks(figure_id):
     assert len(walk.step_of) == len(walk.scene.layers)
     assert set(range(1, walk.count + 1)) <= set(walk.step_of)  # every step draws something
     last = frame(walk, walk.count)
-    assert last.title.startswith(f"Step {walk.count}/{walk.count}: ")
+    assert last.title.startswith(f"Step {walk.count}/{walk.count}:")
 
 
 def test_boehm_walk_narrates_the_text():

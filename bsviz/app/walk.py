@@ -57,12 +57,19 @@ def wrap(text: str, width: int) -> str:
     return "\n".join(textwrap.wrap(text, width)) or text
 
 
-def step_title(walk: Walk, s: int, chars: int) -> str:
-    """The title "Step s/N: narration", wrapped to ``chars`` characters a line.
+def step_title(walk: Walk, s: int, content) -> str:
+    """The title "Step s/N: narration" of a frame, fitted to its width (never clipped).
 
-    It always has two lines or more (the scene renderer draws such a title smaller, at the top).
+    On a scene, a title that fits at the renderer's title size stays one line (as before); a
+    longer one is wrapped into two lines or more, which the renderer draws smaller, at the top.
     """
-    text = wrap(f"Step {s}/{walk.count}: {walk.narration[s - 1]}", chars)
+    text = f"Step {s}/{walk.count}: {walk.narration[s - 1]}"
+    width = _width(content)
+    if width is None:  # matplotlib frames
+        return wrap(text, 100)
+    if len(text) <= width / 18:
+        return text
+    text = wrap(text, max(30, int(width / 14.5)))
     return text if "\n" in text else text.replace(": ", ":\n", 1)
 
 
@@ -78,15 +85,13 @@ def _titled(content, title: str):
     return content
 
 
-def _chars(content) -> int:
-    """How many title characters fit across a frame (font 18 px on scenes, 16 pt on graphs)."""
+def _width(content) -> int | None:
+    """The pixel width of a scene frame (None for matplotlib frames)."""
     if isinstance(content, Scene):
-        return max(30, int(content.size[0] / 19))
+        return content.size[0]
     if isinstance(content, Panels):
-        return max(30, int(content.scenes[0].size[0] / 19))
-    if isinstance(content, Graph) and content.size:
-        return max(30, int(content.size[0] * 9))
-    return 100
+        return content.scenes[0].size[0]
+    return None
 
 
 def frame(walk: Walk, s: int) -> Scene:
@@ -95,7 +100,7 @@ def frame(walk: Walk, s: int) -> Scene:
         raise BsvizError(f"step {s} does not exist; this walk has steps 1..{walk.count}")
     if walk.frames is not None:
         content = walk.frames[s - 1]
-        return _titled(content, step_title(walk, s, _chars(content)))
+        return _titled(content, step_title(walk, s, content))
     layers = []
     for layer, k in zip(walk.scene.layers, walk.step_of, strict=True):
         if k > s:
@@ -114,7 +119,7 @@ def frame(walk: Walk, s: int) -> Scene:
         layers.append(layer)
     scene = copy.copy(walk.scene)
     scene.layers = layers
-    scene.title = step_title(walk, s, _chars(scene))
+    scene.title = step_title(walk, s, scene)
     scene.legend = False
     return scene
 
