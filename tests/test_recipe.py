@@ -65,4 +65,7 @@ def test_a_figure_returning_its_construction_has_a_walk():
     assert without.steps is None
     walks = {s.id for s in all_figures() if s.steps is not None}
     walked = [5, 6, 7, 12, 13, 18, 19, 20, 25, 26]  # the constructions drawn step by step
-    assert walks == {f"sederberg-5.{n}" for n in walked}
+    assert walks >= {f"sederberg-5.{n}" for n in walked}
+    from test_walks_all import COUNTS  # and those declared in bsviz/figures/walks
+
+    assert walks == set(COUNTS)

@@ -31,6 +31,8 @@ COUNTS = {
     "hovey-3.1": 6,
     "hovey-5.9": 21,
     "hovey-5.14": 21,
+    "cao-1": 3,
+    "cao-2": 9,
     "cao-11": 4,
     "cao-12": 4,
     "cao-13": 4,
@@ -199,3 +201,14 @@ def test_walk_steps_render(figure_id, tmp_path):
     (spec,) = select([figure_id])
     paths = write_frames(spec, tmp_path)
     assert len(paths) == COUNTS[figure_id] and all(p.stat().st_size > 1000 for p in paths)
+
+
+def test_de_casteljau_levels_end_at_the_curve_point():
+    from bsviz.figures.recipe import load_json
+    from bsviz.geometry.casteljau import bezier_curve
+
+    P = np.array(load_json("cao_bezier_cubic.json")["control_points"], float)
+    S = bezier_curve(P, np.array([0.4]))[0]
+    w = walk("cao-1")
+    assert f"({S[0]:.3g}, {S[1]:.3g}) is the curve point S(2/5)" in w.narration[-1]
+    assert [t.split(":")[0] for t in w.narration] == ["Level 1", "Level 2", "Level 3"]

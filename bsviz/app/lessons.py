@@ -12,12 +12,13 @@ import fnmatch
 import importlib.util
 import re
 import sys
-from functools import cache
+from functools import cache, partial
 from pathlib import Path
 
 from bsviz.errors import BsvizError
 from bsviz.figures.description import FigureSpec
 from bsviz.figures.recipe import lessons_dir
+from bsviz.figures.walks import registered
 
 
 def natural_key(figure_id: str):
@@ -40,6 +41,9 @@ def load_lesson(path: Path) -> list[FigureSpec]:
         if isinstance(spec, FigureSpec):
             spec.lesson = path.stem
             spec.lesson_path = str(path)
+            declared = registered(spec.id)  # a walk declared in bsviz/figures/walks
+            if spec.walk is None and declared is not None:
+                spec.walk = partial(declared, spec)
             found.append(spec)
     return sorted(found, key=lambda s: natural_key(s.id))
 

@@ -436,11 +436,6 @@ class FigureSpec:
         """A function returning the figure's walk, or None when it has no construction steps."""
         if self.walk is not None:
             return self.walk
-        from bsviz.figures.walks import registered  # walks are declared by figure id
-
-        declared = registered(self.id)
-        if declared is not None:
-            return lambda: declared(self)
         if self.drawn_walk is None:
             try:
                 self._run()
