@@ -1,11 +1,13 @@
 """Step-by-step walkthroughs of constructions (``bsviz walk ID``).
 
-A lesson attaches a :class:`~bsviz.figures.description.Walk` to a figure with ``@figure(...,
-steps=fn)``: the
+A figure's :class:`~bsviz.figures.description.Walk` comes from its sketch, from ``@figure(...,
+steps=fn)``, or from :mod:`bsviz.figures.walks` (declared by id). A layered walk holds the
 complete scene, the step at which each layer appears, and one sentence per step (the Step's
 ``narrate()``, e.g. "P(3,3,4) lies 1/3 of the way from P(2,3,4) to P(3,4,5)"). Frame s shows the
-background, earlier steps faint and step s highlighted. Frames are written as
-``<out>/<id>/step-NN.png`` (and optionally an animated GIF), or shown in a live window.
+background, earlier steps faint and step s highlighted; a framed walk holds one content per step
+(a diagram, graph, table or scene), rendered by :func:`bsviz.render.render_png`. Frames are
+written as ``<out>/<id>/step-NN.png`` (and optionally an animated GIF), or shown in a live
+window (scene walks).
 """
 
 from __future__ import annotations
