@@ -45,6 +45,8 @@ COUNTS = {
     "sederberg-5.18": 4,
     "sederberg-5.19": 9,
     "sederberg-5.20": 13,
+    "sederberg-5.21": 4,
+    "sederberg-5.22": 2,
     "sederberg-5.25": 7,
     "sederberg-5.26": 4,
 }
@@ -212,3 +214,11 @@ def test_de_casteljau_levels_end_at_the_curve_point():
     w = walk("cao-1")
     assert f"({S[0]:.3g}, {S[1]:.3g}) is the curve point S(2/5)" in w.narration[-1]
     assert [t.split(":")[0] for t in w.narration] == ["Level 1", "Level 2", "Level 3"]
+
+
+def test_degree_elevation_interleaves_zero_intervals_and_keeps_the_curve():
+    w = walk("sederberg-5.22")
+    assert "knot intervals 1, 2, 1, 1, 2, 1" in w.narration[0]
+    assert "intervals 0, 1, 0, 2, 0, 1, 0, 1, 0, 2, 0, 1" in w.narration[1]
+    distance = float(w.narration[1].split("largest distance ")[1].rstrip(")"))
+    assert distance < 1e-9

@@ -30,7 +30,16 @@ from bsviz.figures.description import (
 __all__ = ["fraction_text", "registered", "visible_texts", "walk_for"]
 
 _WALKS: dict[str, Callable[[FigureSpec], Walk]] = {}
-_MODULES = ("recursion", "recovery", "curves", "approximation", "morphs", "casteljau", "sederberg")
+_MODULES = (
+    "recursion",
+    "recovery",
+    "curves",
+    "approximation",
+    "morphs",
+    "casteljau",
+    "elevation",
+    "sederberg",
+)
 _loaded = False
 
 
