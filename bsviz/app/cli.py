@@ -176,8 +176,9 @@ def _walk(figure_id: str, out, gif: bool, list_walks: bool = False) -> None:
     from rich.console import Console
 
     from bsviz.app.lessons import select
-    from bsviz.app.walk import show_live, walk_of, write_frames
+    from bsviz.app.walk import is_scene_walk, show_live, walk_of, write_frames
 
+    console = Console()
     if list_walks:
         if figure_id is not None:
             raise BsvizError("walk --list takes no figure id")
@@ -185,15 +186,13 @@ def _walk(figure_id: str, out, gif: bool, list_walks: bool = False) -> None:
         return
     if figure_id is None:
         raise BsvizError("walk needs a figure id; 'bsviz walk --list' shows the figures with steps")
-
     specs = select([figure_id])
     if len(specs) != 1:
         raise BsvizError(f"walk takes one figure id, not a pattern: {figure_id}")
     spec = specs[0]
-    walk_of(spec)  # a figure without steps: one line, exit 2
-    console = Console()
+    steps = walk_of(spec)  # a figure without steps: one line, exit 2
     display = display_name()
-    if display and out is None and not gif:
+    if display and out is None and not gif and is_scene_walk(steps):
         show_live(spec, console)
         return
     paths = write_frames(spec, out or "out", gif=gif, console=console)

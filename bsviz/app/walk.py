@@ -1,11 +1,13 @@
 """Step-by-step walkthroughs of constructions (``bsviz walk ID``).
 
-A lesson attaches a :class:`~bsviz.figures.description.Walk` to a figure with ``@figure(...,
-steps=fn)``: the
+A figure's :class:`~bsviz.figures.description.Walk` comes from its sketch, from ``@figure(...,
+steps=fn)``, or from :mod:`bsviz.figures.walks` (declared by id). A layered walk holds the
 complete scene, the step at which each layer appears, and one sentence per step (the Step's
 ``narrate()``, e.g. "P(3,3,4) lies 1/3 of the way from P(2,3,4) to P(3,4,5)"). Frame s shows the
-background, earlier steps faint and step s highlighted. Frames are written as
-``<out>/<id>/step-NN.png`` (and optionally an animated GIF), or shown in a live window.
+background, earlier steps faint and step s highlighted; a framed walk holds one content per step
+(a diagram, graph, table or scene), rendered by :func:`bsviz.render.render_png`. Frames are
+written as ``<out>/<id>/step-NN.png`` (and optionally an animated GIF), or shown in a live
+window (scene walks).
 """
 
 from __future__ import annotations
@@ -14,18 +16,27 @@ import copy
 from pathlib import Path
 
 from bsviz.errors import BsvizError
-from bsviz.figures.description import FigureSpec, Label, Markers, Polyline, Scene, Walk
+from bsviz.figures.description import (
+    Diagram,
+    FigureSpec,
+    Graph,
+    Label,
+    Markers,
+    Panels,
+    Polyline,
+    Scene,
+    Table,
+    Walk,
+)
 
 FAINT = 0.25
 
 
 def _faint_color(color: str) -> str:
-    """``color`` mixed with white (labels have no opacity)."""
-    from matplotlib.colors import to_rgb  # colour names → rgb; matplotlib is a dependency
+    """``color`` mixed with white (labels have no opacity); no drawing library needed."""
+    from bsviz.figures.walks import faint_color
 
-    r, g, b = to_rgb(color)
-    mix = [c + (1 - c) * (1 - FAINT - 0.2) for c in (r, g, b)]
-    return "#" + "".join(f"{int(round(255 * c)):02x}" for c in mix)
+    return faint_color(color, keep=1 - (1 - FAINT - 0.2))
 
 
 def walk_of(spec: FigureSpec) -> Walk:
@@ -33,15 +44,42 @@ def walk_of(spec: FigureSpec) -> Walk:
     if spec.steps is None:
         raise BsvizError(f"figure {spec.id} has no construction steps to walk through")
     walk = spec.steps()
-    if len(walk.step_of) != len(walk.scene.layers):
+    if walk.frames is not None:
+        if len(walk.frames) != walk.count:
+            raise RuntimeError(f"walk of {spec.id}: one frame per narrated step")
+    elif len(walk.step_of) != len(walk.scene.layers):
         raise RuntimeError(f"walk of {spec.id}: step_of must name the step of every layer")
     return walk
+
+
+def wrap(text: str, width: int) -> str:
+    """``text`` broken into lines of at most ``width`` characters (titles must not be clipped)."""
+    import textwrap
+
+    return "\n".join(textwrap.wrap(text, width)) or text
+
+
+def _titled(content, title: str):
+    """A copy of a frame's content with ``title`` (the narration) on top, never clipped: a plane
+    scene's title is wrapped to its width by measured text and the image grows by the extra lines
+    (the plot keeps its scale, the labels their places); a graph's is wrapped at 100 characters."""
+    content = copy.copy(content)
+    if isinstance(content, Scene):
+        return _titled_scene(content, title)
+    if isinstance(content, Panels):
+        content.scenes = [_titled_scene(copy.copy(content.scenes[0]), title), *content.scenes[1:]]
+    elif isinstance(content, Graph | Diagram | Table):
+        content.title = wrap(title, 100)
+    return content
 
 
 def frame(walk: Walk, s: int) -> Scene:
     """Scene of step ``s`` (1-based): background, earlier steps faint, step s highlighted."""
     if not 1 <= s <= walk.count:
         raise BsvizError(f"step {s} does not exist; this walk has steps 1..{walk.count}")
+    if walk.frames is not None:
+        content = walk.frames[s - 1]
+        return _titled(content, f"Step {s}/{walk.count}: {walk.narration[s - 1]}")
     layers = []
     for layer, k in zip(walk.scene.layers, walk.step_of, strict=True):
         if k > s:
@@ -64,7 +102,7 @@ def frame(walk: Walk, s: int) -> Scene:
     return _titled(scene, f"Step {s}/{walk.count}: {walk.narration[s - 1]}")
 
 
-def _titled(scene: Scene, title: str) -> Scene:
+def _titled_scene(scene: Scene, title: str) -> Scene:
     """``scene`` with ``title`` wrapped to its width; the image grows by the title's extra lines
     so the plot keeps its scale and its labels their places."""
     from bsviz.figures.description import View2D
@@ -90,10 +128,25 @@ def narration_panel(walk: Walk, s: int, figure_id: str):
     return Panel(walk.narration[s - 1], title=f"{figure_id} — step {s}/{walk.count}", expand=False)
 
 
+def is_scene_walk(walk: Walk) -> bool:
+    """Whether every step of ``walk`` is a plane scene (the live window can show it)."""
+    frames = walk.frames if walk.frames is not None else [walk.scene]
+    return all(isinstance(f, Scene) for f in frames)
+
+
+def listing(specs) -> list[tuple[str, int, str]]:
+    """(id, step count, title) of every figure among ``specs`` that has a walk."""
+    rows = []
+    for spec in specs:
+        if spec.steps is not None:
+            rows.append((spec.id, walk_of(spec).count, spec.title))
+    return rows
+
+
 def write_frames(spec: FigureSpec, out, gif: bool = False, console=None) -> list[Path]:
     """Render every step of ``spec``'s walk into ``out/<id>/step-NN.png`` (and ``walk.gif``)."""
     from bsviz.files import prepare_out_dir, write_atomically
-    from bsviz.render.scene import render_scene
+    from bsviz.render import render_png
 
     walk = walk_of(spec)
     folder = prepare_out_dir(Path(out) / spec.id)
@@ -103,12 +156,14 @@ def write_frames(spec: FigureSpec, out, gif: bool = False, console=None) -> list
             console.print(narration_panel(walk, s, spec.id))
         path = folder / f"step-{s:02d}.png"
         scene = frame(walk, s)
-        write_atomically(path, lambda tmp, scene=scene: render_scene(scene, tmp))
+        write_atomically(path, lambda tmp, scene=scene: render_png(scene, tmp))
         paths.append(path)
     if gif:
         from PIL import Image
 
         images = [Image.open(p).convert("RGB") for p in paths]
+        size = images[0].size  # frames of a framed walk may differ in size
+        images = [im if im.size == size else im.resize(size) for im in images]
         gif_path = folder / f"{spec.id}.gif"
 
         def save(tmp):
@@ -161,6 +216,8 @@ def show_live(spec: FigureSpec, console=None) -> None:
     import pyvista as pv
 
     walk = walk_of(spec)
+    if walk.frames is not None and not all(isinstance(f, Scene) for f in walk.frames):
+        raise BsvizError(f"{spec.id}: its steps are graphs; write them with --out DIR")
     plotter = pv.Plotter(off_screen=False, window_size=list(walk.scene.size))
     plotter.set_background("white")
     view = WalkView(walk, plotter, spec.id, console)
