@@ -212,7 +212,9 @@ def list_walkthroughs() -> None:
     table = Table("id", "steps", "title", title=f"{len(found)} walkthroughs")
     for spec, count in found:
         table.add_row(spec.id, str(count), to_unicode(spec.title))
-    Console().print(table)
+    console = Console()
+    console.print(table)
+    console.print(f"{len(found)} walks, {sum(count for _, count in found)} steps")
 
 
 @app.command()

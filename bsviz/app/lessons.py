@@ -7,6 +7,7 @@ files live).
 
 from __future__ import annotations
 
+import dataclasses
 import difflib
 import fnmatch
 import importlib.util
@@ -16,7 +17,8 @@ from functools import cache, partial
 from pathlib import Path
 
 from bsviz.errors import BsvizError
-from bsviz.figures.description import FigureSpec
+from bsviz.figures.description import FigureSpec, Scene, Walk
+from bsviz.figures.layout import prepare_content, prepare_scene
 from bsviz.figures.recipe import lessons_dir
 from bsviz.figures.walks import registered
 
@@ -43,7 +45,7 @@ def load_lesson(path: Path) -> list[FigureSpec]:
             spec.lesson_path = str(path)
             declared = registered(spec.id)  # a walk declared in bsviz/figures/walks
             if spec.walk is None and declared is not None:
-                spec.walk = partial(declared, spec)
+                spec.walk = partial(_prepared_walk, declared, spec)
             found.append(spec)
     return sorted(found, key=lambda s: natural_key(s.id))
 
@@ -83,3 +85,16 @@ def select(patterns: list[str] | None, figures=None) -> list[FigureSpec]:
         chosen.extend(h for h in hits if h not in chosen)
     by_id = {f.id: f for f in figures}
     return [by_id[i] for i in chosen]
+
+
+def _prepared_walk(declared, spec: FigureSpec) -> Walk:
+    """The walk ``declared`` for ``spec``, its frames' labels placed once where it is described
+    (as the figure decorator does for figures: the renderer never moves a label)."""
+    walk = declared(spec)
+    if walk.frames is None:  # layered: labels the walk added are placed, the figure's stay
+        if not isinstance(walk.scene, Scene) or walk.scene.prepared:
+            return walk
+        scene, step_of = prepare_scene(walk.scene, walk.step_of)
+        return dataclasses.replace(walk, scene=scene, step_of=step_of)
+    frames = [prepare_content(f) for f in walk.frames]
+    return dataclasses.replace(walk, frames=frames, scene=frames[-1])

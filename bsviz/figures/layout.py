@@ -311,8 +311,12 @@ def place_boxes(
     bounds,
     clearance: float = CLEARANCE,
     label_gap: float = LABEL_GAP,
+    fixed=(),
 ) -> np.ndarray:
     """Centres (pixels) for label boxes near their anchors, clear of everything.
+
+    ``fixed`` is a list of (centre, half size) boxes already drawn (labels the lesson placed):
+    the new boxes keep apart from them as from each other.
 
     ``anchors_px`` (k, 2); ``boxes`` (k, 2) widths and heights; ``preferred`` (k, 2) a
     direction per label and ``distances`` (k,) the preferred gap in pixels between the anchor
@@ -337,6 +341,10 @@ def place_boxes(
     x0, y0, x1, y1 = bounds
     placed: list[tuple[np.ndarray, np.ndarray]] = []
     grid: dict = {}
+    for c, half in fixed:
+        for key in _cells(c, half, 64.0):
+            grid.setdefault(key, []).append(len(placed))
+        placed.append((np.asarray(c, dtype=float), np.asarray(half, dtype=float)))
     out = np.zeros_like(A)
     for k, a in enumerate(A):
         half = B[k] / 2
@@ -526,7 +534,14 @@ def prepare_scene(scene, steps: list[int] | None = None):
         u, g = _preference(labels[k], box / 2)
         prefs.append(u)
         gaps.append(g)
-    centres = place_boxes(anchors[keep], boxes, prefs, gaps, obstacles, bounds)
+    drawn = [
+        (
+            anchors[k] + np.asarray(labels[k].offset, dtype=float),
+            np.asarray(label_box(labels[k])) / 2,
+        )
+        for k in fixed
+    ]
+    centres = place_boxes(anchors[keep], boxes, prefs, gaps, obstacles, bounds, fixed=drawn)
     placed = {index[k]: labels[k] for k in fixed}
     leaders = []
     for k, c, box in zip(keep, centres, boxes, strict=True):

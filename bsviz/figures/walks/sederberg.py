@@ -103,6 +103,7 @@ def halving_walk(spec: FigureSpec) -> Walk:
             narration[k - 1] = narration[k - 1].replace("and the point", "and M, the point", 1)
     scene = copy.copy(walk.scene)
     scene.layers = layers
+    scene.prepared = False  # the labels added here are placed by the lesson loader
     return Walk(scene, step_of, narration)
 
 
@@ -126,4 +127,5 @@ def extraction_walk(spec: FigureSpec) -> Walk:
         step_of.append(s)
     scene = copy.copy(walk.scene)
     scene.layers = layers
+    scene.prepared = False  # the labels added here are placed by the lesson loader
     return Walk(scene, step_of, narration)
