@@ -1,5 +1,6 @@
 """Builds that are interrupted, run twice at once, fail, or find damaged files and caches."""
 
+import dataclasses
 import json
 import os
 import re
@@ -143,7 +144,7 @@ def broken(spec):
     def make():
         raise RuntimeError("boom")
 
-    return type(spec)(**{**spec.__dict__, "make": make})
+    return dataclasses.replace(spec, draw=make, reads=None)
 
 
 def test_a_failed_figure_loses_its_old_png_and_is_marked_failed(tmp_path):
@@ -255,7 +256,7 @@ def test_a_worker_that_dies_fails_its_figure_only(tmp_path):
     lesson.write_text(
         "import os\n"
         "from bsviz.figures import Source, figure\n\n\n"
-        '@figure("extra-crash", "Crash", "A figure whose process dies.", Source("extra", "1", 1))\n'
+        '@figure("Crash", "A figure whose process dies.", Source("extra", "crash"))\n'
         "def crash():\n"
         "    os._exit(3)\n"
     )

@@ -93,7 +93,10 @@ class _Stop(BaseException):
 
 
 def _stop(signum, frame):
-    raise _Stop
+    # Ends the worker at once. Raising here could land in a weakref callback, which Python
+    # reports on stderr and ignores; the parent removes the temporary files of a stopped worker
+    # (their names carry its pid, :func:`bsviz.files.remove_temporary_files`).
+    os._exit(0)
 
 
 def _worker(conn, out: str, extras, lang=None) -> None:
@@ -152,6 +155,17 @@ class _Worker:
     started: bool = False  # it said it took that figure
 
 
+def _context():
+    """Workers come from a fork server, never a fork of this process: a fork copies the locks
+    other threads hold (VTK's, OpenBLAS's, a browser test's), and a worker forked while one was
+    held waited forever (seen in the test suite). The server preloads the build module only."""
+    if "forkserver" not in mp.get_all_start_methods():
+        return mp.get_context("spawn")
+    ctx = mp.get_context("forkserver")
+    ctx.set_forkserver_preload(["bsviz.app.build"])
+    return ctx
+
+
 def _run_parallel(
     todo: list[FigureSpec], out: Path, jobs: int, extras, finished, lang=None
 ) -> None:
@@ -161,7 +175,7 @@ def _run_parallel(
     reports the last one, so the order of ``todo`` is kept, and a worker that dies (a crash in
     C) is seen at once through its process sentinel: its figure fails, a new worker goes on.
     """
-    ctx = mp.get_context("fork" if "fork" in mp.get_all_start_methods() else "spawn")
+    ctx = _context()
     pending = list(reversed(todo))  # pop() gives the next figure
     workers: list[_Worker] = []
     started: list[int] = []
