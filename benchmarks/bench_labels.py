@@ -2,7 +2,7 @@
 
 A plane scene with n control points on a spiral (dashed polygon, hollow markers, a curve through
 them, one label "P_i" per point pushed outward) is prepared by
-:func:`bsviz.figures.layout.prepare_scene`: canvas fitted, labels merged, thinned and placed
+:func:`bsviz.figures.placement.prepare_scene`: canvas fitted, labels merged, thinned and placed
 with a KD-tree of obstacles. Printed: the median time of 3 runs for n = 100, 500 and 1000, and,
 for n = 100 only, the render-time nudger it replaces (``spread_labels``, pairwise, O(n²) per
 iteration; 4.8 s at 100 points and 74 s at 500 before). Run:
@@ -16,7 +16,8 @@ import time
 import numpy as np
 
 from bsviz.figures.description import Label, Markers, Polyline, Scene, View2D
-from bsviz.figures.layout import Frame2D, outward_offsets, prepare_scene, spread_labels, subscript
+from bsviz.figures.layout import Frame2D, outward_offsets, spread_labels, subscript
+from bsviz.figures.placement import prepare_scene
 
 
 def spiral_scene(n: int) -> Scene:

@@ -9,8 +9,9 @@ from bsviz.errors import BsvizError
 from bsviz.geometry.checks import MAX_COORDINATE, point_grid, point_rows, weight_array
 from bsviz.geometry.curve import BSplineCurve
 from bsviz.geometry.fit import interpolate
+from bsviz.geometry.morph import morph
 from bsviz.geometry.periodic import periodic_modified_bezier_elements
-from bsviz.geometry.surface import BSplineSurface, morph
+from bsviz.geometry.surface import BSplineSurface
 
 T2 = [0, 0, 0, 1, 1, 1]
 NET_T = [0, 0, 1, 1]

@@ -15,13 +15,8 @@ import pytest
 
 from bsviz.app.lessons import all_figures
 from bsviz.figures.description import Label, Markers, Panels, Polyline, Scene, View2D
-from bsviz.figures.layout import (
-    MAX_KNOT_LABELS,
-    Frame2D,
-    label_box,
-    line_obstacles,
-    prepare_scene,
-)
+from bsviz.figures.layout import Frame2D, label_box
+from bsviz.figures.placement import MAX_KNOT_LABELS, line_obstacles, prepare_scene
 
 # Figures whose dense constructions still defeat the placer (a label still touches a line or
 # another label); each is listed in the report of the change that added this test.

@@ -10,6 +10,7 @@ from scipy.interpolate import BSpline, NdBSpline
 
 from bsviz.errors import BsvizError
 from bsviz.geometry.basis import basis_functions
+from bsviz.geometry.morph import morph, morph_frames
 from bsviz.geometry.shapes import (
     TABLE_5_2_NET,
     bilinear_shape_function,
@@ -27,13 +28,7 @@ from bsviz.geometry.shapes import (
     trilinear_cube,
     triquadratic_cube,
 )
-from bsviz.geometry.surface import (
-    BSplineSurface,
-    BSplineVolume,
-    morph,
-    morph_frames,
-    refined_parameters,
-)
+from bsviz.geometry.surface import BSplineSurface, BSplineVolume, refined_parameters
 
 FAST = settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 Q = (0, 0, 0, 1, 1, 1)

@@ -18,7 +18,7 @@ from pathlib import Path
 
 from bsviz.errors import BsvizError
 from bsviz.figures.description import FigureSpec, Scene, Walk
-from bsviz.figures.layout import prepare_content, prepare_scene
+from bsviz.figures.placement import prepare_content, prepare_scene
 from bsviz.figures.recipe import lessons_dir
 from bsviz.figures.walks import registered
 

@@ -20,62 +20,16 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from bsviz.errors import BsvizError
-from bsviz.files import MAX_INPUT_BYTES, printable, read_input
+from bsviz.figures import limits as lim
+from bsviz.figures.inputs import read_json, read_points_csv  # noqa: F401  (view's inputs)
+from bsviz.figures.limits import MAX_GRID_POINTS  # noqa: F401  (re-exported: the surface builder)
+from bsviz.files import printable
 from bsviz.geometry.checks import MAX_COORDINATE, point_grid, point_rows, weight_array
 from bsviz.geometry.knots import check_degree, nonempty_spans, open_uniform_knots, validate_knots
 
 CLASSES = ("basis", "curve", "curvefit", "surface")
 TIME_METHODS = ("chord", "centripetal", "uniform")
 
-# -- the limits: each checked before the work is allocated -------------------------------------
-MAX_DEGREE = 10  #: degree_t, degree_u
-MAX_KNOTS = 1000  #: knots per knot vector
-MAX_POINTS = 1000  #: control points of a curve, samples of a curvefit
-MAX_NET_POINTS = 2500  #: control points of all patches of a surface (50 × 50)
-MAX_PATCHES = 64  #: patches of a multi-patch surface
-MAX_BASIS_VALUES = 2_000_000  #: basis: evaluation samples × basis functions
-MAX_BASIS_FUNCTIONS = 200  #: basis: functions on one graph (each a line and a legend entry)
-MAX_CURVE_SAMPLES = 200_000  #: curve, curvefit: evaluation samples
-MAX_GRID_POINTS = 20_000  #: surface: evaluation points of all patches
-MAX_TICKS = 50  #: entries of xticks, yticks, zticks
-MAX_TEXT = 200  #: characters of title and axis labels
-MAX_NAME = 100  #: characters of name (it becomes a file name)
-MAX_NESTING = 8  #: levels of JSON lists and objects (a surface needs 5)
-MAX_UNKNOWN_SHOWN = 5  #: unknown keys named in the one warning line about them
-MAX_NBI = {"surface": 8}  #: nbi: 2^nbi intervals per knot span; 10 for the other classes
-CURVE_NBI = 10
-
-COLOR_NAMES = frozenset(
-    """
-    aliceblue alizarincrimson antiquewhite aquamarine aureolineyellow azure banana beige
-    bisque black blanchedalmond blue blueviolet brick brown brownmadder brownochre burlywood
-    burntsienna burntumber cadetblue cadmiumlemon cadmiumorange cadmiumyellow carrot
-    cerulean chartreuse chocolate chromeoxidegreen cinnabargreen cobalt cobaltgreen coldgrey
-    coral cornflowerblue cornsilk crimson cyan darkblue darkcyan darkgoldenrod darkgray
-    darkgreen darkkhaki darkmagenta darkolivegreen darkorange darkorchid darkred darksalmon
-    darkseagreen darkslateblue darkslategray darkturquoise darkviolet deepcadmiumred
-    deepcobaltviolet deepnaplesyellow deepochre deeppink deepskyblue dimgray dodgerblue
-    eggshell emeraldgreen englishred firebrick flesh fleshochre floralwhite forestgreen
-    gainsboro geraniumlake ghostwhite gold goldenrod goldochre gray green greenishumber
-    greenyellow honeydew hotpink indianred indigo ivory ivoryblack khaki lampblack lavender
-    lavenderblush lawngreen lemonchiffon lightblue lightcadmiumred lightcadmiumyellow
-    lightcoral lightcyan lightgoldenrodyellow lightgray lightgreen lightpink lightsalmon
-    lightseagreen lightskyblue lightslateblue lightslategray lightsteelblue lightviridian
-    lightyellow lime limegreen linen madderlakedeep magenta manganeseblue maroon marsorange
-    marsyellow mediumaquamarine mediumblue mediumorchid mediumpurple mediumseagreen
-    mediumslateblue mediumspringgreen mediumturquoise mediumvioletred melon midnightblue
-    mint mintcream mistyrose moccasin navajowhite navy oldlace olive olivedrab orange
-    orangered orchid palegoldenrod palegreen paleturquoise palevioletred papayawhip
-    paraviewbackground paraviewbackgroundwarm peachpuff peacock permanentgreen
-    permanentredviolet peru pink plum powderblue purple raspberry rawsienna rawumber
-    rebeccapurple red rosemadder rosybrown royalblue saddlebrown salmon sandybrown sapgreen
-    seagreen seashell sepia sienna silver skyblue slateblue slategray snow springgreen
-    steelblue tab:blue tab:brown tab:cyan tab:gray tab:green tab:olive tab:orange tab:pink
-    tab:purple tab:red tan teal terreverte thistle titaniumwhite tomato turquoise
-    turquoiseblue ultramarine ultramarineviolet vandykebrown venetianred violet violetred
-    warmgrey wheat white whitesmoke yellow yellowgreen yellowochre zincwhite
-    """.split()
-)
 _HEX = re.compile(r"#[0-9a-fA-F]{6}")
 
 
@@ -116,7 +70,7 @@ def _flag(value, key: str) -> bool:
     raise BsvizError(f"key '{key}' must be true or false (or 1 or 0), got {_show(value)}")
 
 
-def _text(value, key: str, limit: int = MAX_TEXT) -> str:
+def _text(value, key: str, limit: int = lim.MAX_TEXT) -> str:
     if not isinstance(value, str) or len(value) > limit or not value.isprintable():
         raise BsvizError(
             f"key '{key}' must be text of at most {limit} printable characters, got {_show(value)}"
@@ -128,13 +82,13 @@ def _name(value, key: str) -> str:
     if (
         not isinstance(value, str)
         or not value.strip()
-        or len(value) > MAX_NAME
+        or len(value) > lim.MAX_NAME
         or not value.isprintable()
         or any(c in value for c in '/\\:*?"<>|')
         or value.startswith((".", "-"))
     ):
         raise BsvizError(
-            f"key 'name' must be a file name of 1 to {MAX_NAME} printable characters without "
+            f"key 'name' must be a file name of 1 to {lim.MAX_NAME} printable characters without "
             f"/ \\ : * ? \" < > | and not starting with '.' or '-', got {_show(value)}"
         )
     return value
@@ -165,10 +119,10 @@ def _numbers_tree(value, key: str):
 def _knots(value, key: str) -> list[float]:
     if not isinstance(value, list):
         raise BsvizError(f"key '{key}' must be a list of numbers, got {_show(value)}")
-    if len(value) > MAX_KNOTS:
+    if len(value) > lim.MAX_KNOTS:
         raise BsvizError(
-            f"key '{key}' has {len(value)} knots; bsviz view draws at most {MAX_KNOTS}: use fewer "
-            "knots (a coarser knot vector)"
+            f"key '{key}' has {len(value)} knots; bsviz view draws at most {lim.MAX_KNOTS}: "
+            "use fewer knots (a coarser knot vector)"
         )
     _numbers_tree(value, key)
     return value  # checked with the degree by validate_knots
@@ -182,7 +136,7 @@ def _pair(value, key: str):
 
 
 def _ticks(value, key: str):
-    return _flat_numbers(value, key, MAX_TICKS)
+    return _flat_numbers(value, key, lim.MAX_TICKS)
 
 
 def _label(value, key: str) -> str:
@@ -192,15 +146,15 @@ def _label(value, key: str) -> str:
 
 
 def _colors(value, key: str) -> list[str]:
-    if not isinstance(value, list) or not value or len(value) > MAX_PATCHES:
-        raise BsvizError(f"key '{key}' must be a list of 1 to {MAX_PATCHES} colours")
+    if not isinstance(value, list) or not value or len(value) > lim.MAX_PATCHES:
+        raise BsvizError(f"key '{key}' must be a list of 1 to {lim.MAX_PATCHES} colours")
     for i, c in enumerate(value):
-        if not isinstance(c, str) or not (_HEX.fullmatch(c) or c.lower() in COLOR_NAMES):
+        if not isinstance(c, str) or not (_HEX.fullmatch(c) or c.lower() in lim.COLOR_NAMES):
             raise BsvizError(
                 f"key '{key}[{i}]' is {_show(c)}: give '#rrggbb' or a colour name such as "
                 "'navy', 'darkcyan', 'tab:blue'"
             )
-    return [c.lower() if c.lower() in COLOR_NAMES else c for c in value]
+    return [c.lower() if c.lower() in lim.COLOR_NAMES else c for c in value]
 
 
 def _choice(options):
@@ -244,17 +198,17 @@ def _flagkey(name, classes, default, doc, used=True):
 SCHEMA: tuple[Key, ...] = (
     Key("class", ALL, "text", "required", "basis, curve, curvefit or surface", _choice(CLASSES)),
     Key("name", ALL, "text", "required", "names the PNG (<name>.png): a file name", _name),
-    Key("degree_t", ALL, "whole number", "required", f"degree p in t, 0 to {MAX_DEGREE}",
-        lambda v, k: _whole(v, k, 0, MAX_DEGREE)),
-    Key("degree_u", ("surface",), "whole number", "required", f"degree q in u, 0 to {MAX_DEGREE}",
-        lambda v, k: _whole(v, k, 0, MAX_DEGREE)),
+    Key("degree_t", ALL, "whole number", "required", f"degree p in t, 0 to {lim.MAX_DEGREE}",
+        lambda v, k: _whole(v, k, 0, lim.MAX_DEGREE)),
+    Key("degree_u", ("surface",), "whole number", "required",
+        f"degree q in u, 0 to {lim.MAX_DEGREE}", lambda v, k: _whole(v, k, 0, lim.MAX_DEGREE)),
     Key("ncp", ("basis", "curve", "surface"), "whole number", "from the other keys",
         "number of control points: of the curve (basis, curve), of the whole net (surface); "
         "must agree with coefficients",
-        lambda v, k: _whole(v, k, 1, MAX_NET_POINTS)),
+        lambda v, k: _whole(v, k, 1, lim.MAX_NET_POINTS)),
     Key("knot_vector_t", ALL, "list of numbers",
         "basis, curve: open uniform from ncp; surface: required",
-        f"knots T_0..T_I in t, non-decreasing, at most {MAX_KNOTS}; curvefit: ignored, the "
+        f"knots T_0..T_I in t, non-decreasing, at most {lim.MAX_KNOTS}; curvefit: ignored, the "
         "knots are averaged (Hovey eq. 3.13)", _knots),
     Key("knot_vector_u", ("surface",), "list of numbers", "required", "knots in u", _knots),
     Key("coefficients", ("curve", "surface"), "list of points", "required",
@@ -264,12 +218,12 @@ SCHEMA: tuple[Key, ...] = (
         "NURBS weights, one per control point, positive (Hovey eq. 4.2): a list (curve), "
         "a [t][u] grid (surface) or a list of grids (patches)", _numbers_tree),
     Key("samples", ("curvefit",), "list of points", "required",
-        f"points [x, y] to interpolate, 2 to {MAX_POINTS}", _numbers_tree),
+        f"points [x, y] to interpolate, 2 to {lim.MAX_POINTS}", _numbers_tree),
     Key("sample_time_method", ("curvefit",), "text", "chord",
         "parameters of the samples: chord, centripetal or uniform", _choice(TIME_METHODS)),
     Key("nbi", ALL, "whole number", "5 (surface: 2)",
         "number of bisections: 2^nbi evaluation intervals per knot span; 0 to 10 (surface 0 to 8)",
-        lambda v, k: _whole(v, k, 0, CURVE_NBI)),
+        lambda v, k: _whole(v, k, 0, lim.CURVE_NBI)),
     _flagkey("knots_shown", ("curve", "curvefit", "surface"), "true",
              "knot markers and T_i labels on the curve (surface: accepted, not drawn)"),
     _flagkey("control_points_shown", ("curve", "curvefit", "surface"), "true",
@@ -289,17 +243,17 @@ SCHEMA: tuple[Key, ...] = (
         "axis limits", _pair),
     Key("zlim", ("surface",), "[low, high]", "the net's range", "axis limits", _pair),
     Key("xticks", ALL, "list of numbers", "automatic (basis: the knots)",
-        f"tick positions, at most {MAX_TICKS}", _ticks),
+        f"tick positions, at most {lim.MAX_TICKS}", _ticks),
     Key("yticks", ("curve", "curvefit", "surface"), "list of numbers", "automatic",
-        f"tick positions, at most {MAX_TICKS}", _ticks),
+        f"tick positions, at most {lim.MAX_TICKS}", _ticks),
     Key("zticks", ("surface",), "list of numbers", "automatic",
-        f"tick positions, at most {MAX_TICKS}", _ticks),
+        f"tick positions, at most {lim.MAX_TICKS}", _ticks),
     Key("xlabel", ("curve", "curvefit", "surface"), "text", "x",
         "axis title; Hovey's $x$ is drawn as x", _label),
     Key("ylabel", ("curve", "curvefit", "surface"), "text", "y", "axis title", _label),
     Key("zlabel", ("surface",), "text", "z", "axis title", _label),
-    Key("title", ALL, "text", "none", f"a title above the figure, at most {MAX_TEXT} characters",
-        _text),
+    Key("title", ALL, "text", "none",
+        f"a title above the figure, at most {lim.MAX_TEXT} characters", _text),
     Key("colors", ("surface",), "list of colours", "Hovey's blue, orange, green, ...",
         "one colour per patch: '#rrggbb' or a name ('navy', 'tab:blue')", _colors),
     Key("dpi", ALL, "-", "-",
@@ -361,56 +315,6 @@ class ViewConfig:
     options: dict = field(default_factory=dict)  # every checked key (surfaces read these)
 
 
-def _depth_ok(data, src: str) -> None:
-    stack = [(data, 1)]
-    while stack:
-        value, depth = stack.pop()
-        if depth > MAX_NESTING:
-            raise BsvizError(
-                f"{src}: lists or objects nested more than {MAX_NESTING} levels deep; a "
-                "view_bspline file needs at most 5"
-            )
-        if isinstance(value, list):
-            stack.extend((v, depth + 1) for v in value)
-        elif isinstance(value, dict):
-            stack.extend((v, depth + 1) for v in value.values())
-
-
-def read_json(path) -> dict:
-    """Load a JSON object from ``path`` with one-line errors (line and column for bad JSON).
-
-    A regular file of at most 4 MB (:func:`bsviz.files.read_input`), nested at most
-    :data:`MAX_NESTING` levels.
-    """
-    shown = printable(path)
-    data_bytes = read_input(path, MAX_INPUT_BYTES, "JSON file")
-    try:
-        text = data_bytes.decode("utf-8-sig")
-    except UnicodeDecodeError as exc:
-        raise BsvizError(
-            f"{shown}: not UTF-8 text (byte {exc.start}); give a UTF-8 JSON file"
-        ) from None
-    try:
-        data = json.loads(text)
-    except json.JSONDecodeError as exc:
-        raise BsvizError(
-            f"{shown} is not valid JSON: {exc.msg} at line {exc.lineno}, column {exc.colno}"
-        ) from None
-    except RecursionError:
-        raise BsvizError(
-            f"{shown}: lists or objects nested too deeply; a view_bspline file needs at most 5 "
-            "levels"
-        ) from None
-    except ValueError as exc:  # e.g. an integer literal of more than 4300 digits
-        raise BsvizError(f"{shown} is not valid JSON: {printable(exc, 80)}") from None
-    if not isinstance(data, dict):
-        raise BsvizError(
-            f"{shown}: the top level must be a JSON object {{...}}, got {type(data).__name__}"
-        )
-    _depth_ok(data, shown)
-    return data
-
-
 def check_keys(raw: dict, kind: str) -> tuple[dict, list[str]]:
     """Every key of ``raw`` checked for class ``kind``: (checked values, warnings).
 
@@ -428,9 +332,9 @@ def check_keys(raw: dict, kind: str) -> tuple[dict, list[str]]:
         checked = spec.check(value, key)
         if spec.used:
             clean[key] = checked
-    shown = [f"'{printable(k, 40)}'" for k in unknown[:MAX_UNKNOWN_SHOWN]]
-    if len(unknown) > MAX_UNKNOWN_SHOWN:
-        shown.append(f"{len(unknown) - MAX_UNKNOWN_SHOWN:,} more")
+    shown = [f"'{printable(k, 40)}'" for k in unknown[: lim.MAX_UNKNOWN_SHOWN]]
+    if len(unknown) > lim.MAX_UNKNOWN_SHOWN:
+        shown.append(f"{len(unknown) - lim.MAX_UNKNOWN_SHOWN:,} more")
     if unknown:
         what = "unknown key" if len(unknown) == 1 else "unknown keys"
         warnings.insert(0, f"{what} {', '.join(shown)} ignored")
@@ -459,22 +363,22 @@ def _check_work(kind: str, knots, degree: int, nbi: int) -> None:
     samples = samples_per_vector(knots, nbi)
     if kind == "basis":
         functions = len(knots) - degree - 1
-        if functions > MAX_BASIS_FUNCTIONS:
+        if functions > lim.MAX_BASIS_FUNCTIONS:
             raise BsvizError(
                 f"the basis has {functions:,} functions; one graph shows at most "
-                f"{MAX_BASIS_FUNCTIONS}: use fewer knots (or a lower 'ncp')"
+                f"{lim.MAX_BASIS_FUNCTIONS}: use fewer knots (or a lower 'ncp')"
             )
         values = samples * functions
-        if values > MAX_BASIS_VALUES:
+        if values > lim.MAX_BASIS_VALUES:
             raise BsvizError(
                 f"the basis asks for {samples:,} samples × {functions:,} functions = {values:,} "
-                f"values; the limit is {MAX_BASIS_VALUES:,}: lower 'nbi' (now {nbi}) or use "
+                f"values; the limit is {lim.MAX_BASIS_VALUES:,}: lower 'nbi' (now {nbi}) or use "
                 "fewer knots"
             )
-    elif samples > MAX_CURVE_SAMPLES:
+    elif samples > lim.MAX_CURVE_SAMPLES:
         raise BsvizError(
             f"the curve asks for {samples:,} evaluation samples; the limit is "
-            f"{MAX_CURVE_SAMPLES:,}: lower 'nbi' (now {nbi}) or use fewer knots"
+            f"{lim.MAX_CURVE_SAMPLES:,}: lower 'nbi' (now {nbi}) or use fewer knots"
         )
 
 
@@ -515,7 +419,7 @@ def _parse(raw: dict, kind: str, src: str) -> ViewConfig:
     degree = check_degree(clean["degree_t"])
     nbi = clean.get("nbi", 2 if kind == "surface" else 5)
     if kind == "surface":
-        if nbi > MAX_NBI["surface"]:
+        if nbi > lim.MAX_NBI["surface"]:
             raise BsvizError(f"key 'nbi' must be a whole number from 0 to 8, got {nbi}")
         return ViewConfig(
             kind=kind, name=clean["name"], degree=degree, knots=None, coefficients=None,
@@ -533,10 +437,10 @@ def _parse(raw: dict, kind: str, src: str) -> ViewConfig:
             "key 'coefficients': control point",
             dims=(2,),
         )
-        if len(coefficients) > MAX_POINTS:
+        if len(coefficients) > lim.MAX_POINTS:
             raise BsvizError(
                 f"key 'coefficients' has {len(coefficients)} control points; the limit is "
-                f"{MAX_POINTS}"
+                f"{lim.MAX_POINTS}"
             )
         if "weights" in clean:
             weights = weight_array(clean["weights"], (len(coefficients),))
@@ -544,8 +448,10 @@ def _parse(raw: dict, kind: str, src: str) -> ViewConfig:
         samples = point_rows(
             clean["samples"], "key 'samples'", "key 'samples': sample", dims=(2,), min_rows=2
         )
-        if len(samples) > MAX_POINTS:
-            raise BsvizError(f"key 'samples' has {len(samples)} points; the limit is {MAX_POINTS}")
+        if len(samples) > lim.MAX_POINTS:
+            raise BsvizError(
+                f"key 'samples' has {len(samples)} points; the limit is {lim.MAX_POINTS}"
+            )
     n_control = _control_count(clean, kind, None if coefficients is None else len(coefficients))
     if kind == "curvefit":
         n_control = len(samples)
@@ -563,8 +469,8 @@ def _parse(raw: dict, kind: str, src: str) -> ViewConfig:
     elif kind != "curvefit":
         if n_control is None:
             raise BsvizError("key 'knot_vector_t' is missing and so is 'ncp'; give either")
-        if n_control > MAX_KNOTS:
-            raise BsvizError(f"key 'ncp' is {n_control}; the limit is {MAX_KNOTS} here")
+        if n_control > lim.MAX_KNOTS:
+            raise BsvizError(f"key 'ncp' is {n_control}; the limit is {lim.MAX_KNOTS} here")
         knots = open_uniform_knots(degree, n_control)
         warnings.append(
             f"{src}: no 'knot_vector_t'; using the open uniform vector "
@@ -610,7 +516,7 @@ def surface_options(config: dict) -> dict:
         raise BsvizError(f"class must be 'surface', got {_show(config.get('class'))}")
     clean, _ = check_keys(config, "surface")
     nbi = clean.get("nbi", 2)
-    if nbi > MAX_NBI["surface"]:
+    if nbi > lim.MAX_NBI["surface"]:
         raise BsvizError(f"key 'nbi' must be a whole number from 0 to 8, got {nbi}")
     return clean
 
@@ -629,8 +535,8 @@ def net_array(value, key: str = "coefficients") -> list[np.ndarray]:
             f"key '{key}' must be a net [t-rows][u-columns][x, y, z] (or a list of nets), got "
             f"{depth} levels of lists"
         )
-    if len(nets) > MAX_PATCHES:
-        raise BsvizError(f"key '{key}' has {len(nets)} patches; the limit is {MAX_PATCHES}")
+    if len(nets) > lim.MAX_PATCHES:
+        raise BsvizError(f"key '{key}' has {len(nets)} patches; the limit is {lim.MAX_PATCHES}")
     arrays = [point_grid(net, f"net of key '{key}'", 2) for net in nets]
     for P in arrays:
         if P.shape[-1] != 3:
@@ -639,9 +545,9 @@ def net_array(value, key: str = "coefficients") -> list[np.ndarray]:
                 f"{P.shape[-1]} (net of shape {P.shape})"
             )
     total = sum(P.shape[0] * P.shape[1] for P in arrays)
-    if total > MAX_NET_POINTS:
+    if total > lim.MAX_NET_POINTS:
         raise BsvizError(
-            f"key '{key}' has {total:,} control points; the limit is {MAX_NET_POINTS:,} "
+            f"key '{key}' has {total:,} control points; the limit is {lim.MAX_NET_POINTS:,} "
             "(a 50 × 50 net): use a smaller net"
         )
     return arrays
@@ -650,51 +556,3 @@ def net_array(value, key: str = "coefficients") -> list[np.ndarray]:
 def read_config(path) -> ViewConfig:
     """Read and validate a ``view_bspline`` JSON file."""
     return parse_config(read_json(path), str(path))
-
-
-def read_points_csv(path) -> np.ndarray:
-    """Points from a CSV file: one ``x,y`` (or ``x,y,z``) row each, an optional header row.
-
-    A regular file of at most 4 MB and :data:`MAX_CSV_POINTS` rows, values as in
-    :func:`bsviz.geometry.checks.point_rows`.
-    """
-    shown = printable(path)
-    data = read_input(path, MAX_INPUT_BYTES, "CSV file")
-    try:
-        lines = data.decode("utf-8-sig").splitlines()
-    except UnicodeDecodeError as exc:
-        raise BsvizError(f"{shown}: not UTF-8 text (byte {exc.start})") from None
-    rows = []
-    for number, line in enumerate(lines, start=1):
-        cells = [c.strip() for c in line.split(",")]
-        if not line.strip() or line.lstrip().startswith("#"):
-            continue
-        try:
-            values = [float(c) for c in cells]
-        except ValueError:
-            if not rows and number == 1:  # a header row
-                continue
-            raise BsvizError(
-                f"{shown}, line {number}: {printable(line.strip(), 60)!r} is not a row of numbers"
-            ) from None
-        if not all(math.isfinite(v) and abs(v) <= MAX_COORDINATE for v in values):
-            raise BsvizError(
-                f"{shown}, line {number}: values must be finite numbers within ±{MAX_COORDINATE:g}"
-            )
-        if rows and len(values) != len(rows[0]):
-            raise BsvizError(
-                f"{shown}, line {number}: {len(values)} values, but earlier rows have "
-                f"{len(rows[0])}"
-            )
-        rows.append(values)
-        if len(rows) > MAX_CSV_POINTS:
-            raise BsvizError(f"{shown}: more than {MAX_CSV_POINTS:,} points; give fewer rows")
-    if not rows:
-        raise BsvizError(f"{shown}: no points found; write one 'x,y' row per point")
-    arr = np.array(rows)
-    if arr.shape[1] not in (2, 3):
-        raise BsvizError(f"{shown}: each row needs 2 or 3 numbers (x,y[,z]), got {arr.shape[1]}")
-    return arr
-
-
-MAX_CSV_POINTS = 100_000  #: rows of a CSV file of points

@@ -209,7 +209,7 @@ class Markers:
 class Label:
     """Text at a data point; ``circled`` rings it.
 
-    Where it goes is decided once, by :func:`bsviz.figures.layout.prepare_scene`: ``direction``
+    Where it goes is decided once, by :func:`bsviz.figures.placement.prepare_scene`: ``direction``
     (dx, dy) is the side it prefers, ``distance`` the preferred pixels between the point and the
     text (a legacy pixel ``offset`` still works as a preference). After placement ``offset`` is
     the drawn pixel offset of the text's centre and ``placed`` is true; a label made with
@@ -331,7 +331,7 @@ class Scene(ShowsInline):
     title: str | None = None
     legend: bool = False
     editable: EditableCurve | None = None
-    prepared: bool = False  # labels placed and canvas fitted (bsviz.figures.layout.prepare_scene)
+    prepared: bool = False  # labels placed, canvas fitted (bsviz.figures.placement.prepare_scene)
 
     def of_role(self, role: str) -> list:
         """The layers of one role (tests use it to find the curve, the knots, ...)."""

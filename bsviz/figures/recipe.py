@@ -14,7 +14,7 @@ from pathlib import Path
 
 from bsviz.errors import BsvizError
 from bsviz.figures.description import FigureSpec, Source, Walk
-from bsviz.figures.layout import prepare_content
+from bsviz.figures.placement import prepare_content
 from bsviz.figures.reads import note
 
 __all__ = ["data_dir", "data_path", "figure", "lessons_dir", "load_json"]

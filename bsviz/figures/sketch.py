@@ -2,7 +2,7 @@
 
 A :class:`Sketch` collects polylines, markers and labels in data coordinates, optionally grouped
 into numbered construction steps, and places every label once at the end with
-:func:`bsviz.figures.layout.prepare_scene` (the exact data-to-pixel map of the 2-D renderer,
+:func:`bsviz.figures.placement.prepare_scene` (the exact data-to-pixel map of the 2-D renderer,
 equal scales), which also cuts the canvas to what is drawn. ``scene()`` returns the
 :class:`~bsviz.figures.description.Scene`, ``walk()`` the same scene as a
 :class:`~bsviz.figures.description.Walk` for ``bsviz walk``.
@@ -15,7 +15,8 @@ from dataclasses import dataclass
 import numpy as np
 
 from bsviz.figures.description import Label, Markers, Polyline, Scene, View2D, Walk
-from bsviz.figures.layout import Frame2D, prepare_scene, text_size
+from bsviz.figures.layout import Frame2D, text_size
+from bsviz.figures.placement import prepare_scene
 from bsviz.figures.style import CONTROL, CURVE, TEXT  # constants only; no drawing code
 
 

@@ -27,11 +27,11 @@ from bsviz.geometry.knots import (
     greville_abscissae,
     multiplicity,
     nonempty_spans,
-    padded_knots,
     span_samples,
     validate_knots,
 )
 from bsviz.geometry.knots import format_number as _fmt
+from bsviz.geometry.refine import clamp, refine
 
 __all__ = ["BSplineCurve"]
 
@@ -186,61 +186,6 @@ def _hodograph(T: np.ndarray, p: int, A: np.ndarray) -> tuple[np.ndarray, np.nda
     d = T[i + p + 1] - T[i + 1]
     scale = np.divide(p, d, out=np.zeros(n - 1), where=d > 0)
     return T[1:-1], scale[:, None] * (A[1:] - A[:-1])
-
-
-def _refine(T: np.ndarray, p: int, A: np.ndarray, X: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Insert all the knots X (in the domain [T_p, T_n]) at once (Oslo algorithm, by blossoms).
-
-    With τ the merged knot vector, the new control points are blossom values of the curve,
-    Q_i = b(τ_{i+1}, …, τ_{i+p}) (Sederberg §5.1 rule 2, §5.9; Lyche–Mørken's Oslo algorithm
-    computes the same numbers), where b is the polar form of the polynomial piece on an old span
-    containing a non-empty new span τ_k < τ_{k+1} with i ≤ k ≤ i + p (N_i's support has one).
-    Each blossom is de Boor's algorithm (Piegl & Tiller A3.1) with the arguments τ_{i+r} at level
-    r, run for every i at once: p array steps whatever the number of knots inserted. The knots
-    and coefficients are padded by p knots and p zero coefficients at each end
-    (``padded_knots``), which changes no function of the curve and gives every old span its
-    p + 1 control points. Returns (τ, Q).
-    """
-    if X.size == 0:
-        return T, A
-    tau = np.sort(np.concatenate([T, X]))
-    if p == 0:
-        return tau, A[np.minimum(np.searchsorted(T, tau[:-1], side="right") - 1, A.shape[0] - 1)]
-    Tp, taup = padded_knots(T, p), padded_knots(tau, p)
-    zeros = np.zeros((p, A.shape[1]))
-    Ap = np.concatenate([zeros, A, zeros])
-    n_new = tau.size - p - 1
-    i = np.arange(p, p + n_new)  # padded indices of the new functions
-    start = np.where(taup[1:] > taup[:-1], np.arange(taup.size - 1), 0)
-    k = np.maximum.accumulate(start)[i + p]  # the last non-empty new span at or before i + p
-    mu = np.searchsorted(Tp, taup[k], side="right") - 1  # the old span holding it
-    r = np.arange(p + 1)[:, None]
-    D = Ap.T[:, mu - p + r]  # (dim, p + 1, n_new): the long axis last, for fast array steps
-    for level in range(1, p + 1):
-        idx = mu - p + level + r[: p + 1 - level]
-        left = Tp[idx]
-        alpha = (taup[i + level] - left) / (Tp[idx + p + 1 - level] - left)
-        D = D[:, :-1] + alpha * (D[:, 1:] - D[:, :-1])
-    return tau, np.ascontiguousarray(D[:, 0].T)
-
-
-def _clamp(T: np.ndarray, p: int, A: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """The same curve on its domain [a, b] = [T_p, T_n] with clamped knots (Hovey eq. 1.18).
-
-    Knot insertion raises a and b to multiplicity p; the control points outside the domain
-    are then dropped and the first and last knot set to a and b, which the curve on [a, b] does
-    not depend on.
-    """
-    n = A.shape[0]
-    a, b = T[p], T[n]
-    X = [v for v in (a, b) for _ in range(p - int(np.count_nonzero(T == v)))]
-    T, A = _refine(T, p, A, np.array(X, dtype=float))
-    spans = nonempty_spans(T)
-    inside = spans[(T[spans] >= a) & (T[spans + 1] <= b)]
-    s, e = int(inside[0]), int(inside[-1])
-    knots = T[s - p : e + p + 2].copy()
-    knots[0], knots[-1] = a, b
-    return knots, A[s - p : e + 1]
 
 
 class BSplineCurve:
@@ -426,7 +371,7 @@ class BSplineCurve:
                 )
             T, A = self._knots, self._coefficients()
             if k:
-                T, A = _clamp(T, p, A)
+                T, A = clamp(T, p, A)
             for q in range(p, p - k, -1):
                 T, A = _hodograph(T, q, A)
             self._derivatives[k] = (T, A)
@@ -504,7 +449,7 @@ class BSplineCurve:
                 f"knot {_fmt(u)} has multiplicity {m}; inserting it {r} more times exceeds the "
                 f"{p + 1} that degree {p} allows"
             )
-        T, A = _refine(self._knots, p, self._coefficients(), np.full(r, u))
+        T, A = refine(self._knots, p, self._coefficients(), np.full(r, u))
         return self._from_coefficients(T, p, A)
 
     def insert_knots(self, values) -> BSplineCurve:
@@ -512,7 +457,8 @@ class BSplineCurve:
 
         ``values`` may repeat a knot (each occurrence is one insertion) and be in any order;
         each must lie in the domain [T_p, T_n] and no multiplicity may exceed p + 1. The new
-        control points come from the Oslo algorithm in its polar form (see :func:`_refine`),
+        control points come from the Oslo algorithm in its polar form (see
+        :func:`bsviz.geometry.refine.refine`),
         the same curve as inserting the knots one by one with Boehm's algorithm (Sederberg
         §5.8), at the cost of one insertion. NURBS curves are refined in homogeneous coordinates.
         """
@@ -535,7 +481,7 @@ class BSplineCurve:
                 f"inserting these knots gives knot {_fmt(v)} a multiplicity above the "
                 f"{p + 1} that degree {p} allows; insert it fewer times"
             )
-        T, A = _refine(self._knots, p, self._coefficients(), X)
+        T, A = refine(self._knots, p, self._coefficients(), X)
         return self._from_coefficients(T, p, A)
 
     def _bezier_form(self) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -546,7 +492,7 @@ class BSplineCurve:
         starts = np.flatnonzero(np.concatenate([[True], D[1:] != D[:-1], [True]]))
         counts = np.diff(starts)  # multiplicity of each distinct knot of the (sorted) domain
         X = np.repeat(D[starts[:-1]], np.maximum(p - counts, 0))
-        T, A = _refine(T, p, self._coefficients(), X)
+        T, A = refine(T, p, self._coefficients(), X)
         spans = nonempty_spans(T)
         spans = spans[(T[spans] >= a) & (T[spans + 1] <= b)]
         return T, A, spans

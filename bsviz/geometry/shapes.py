@@ -15,7 +15,8 @@ import numpy as np
 
 from bsviz.errors import BsvizError
 from bsviz.geometry.basis import basis_functions
-from bsviz.geometry.surface import BSplineSurface, morph, refined_parameters
+from bsviz.geometry.morph import morph
+from bsviz.geometry.surface import BSplineSurface, refined_parameters
 
 __all__ = [
     "TABLE_5_2_NET",

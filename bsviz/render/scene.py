@@ -18,13 +18,8 @@ import pyvista as pv  # noqa: E402
 
 from bsviz.figures import style  # noqa: E402
 from bsviz.figures.description import Label, Markers, Polyline, Scene, View2D  # noqa: E402
-from bsviz.figures.layout import (  # noqa: E402, F401
-    MARGIN,
-    TITLE_SIZE,
-    Frame2D,
-    prepare_scene,
-    ring_radius,
-)
+from bsviz.figures.layout import MARGIN, TITLE_SIZE, Frame2D, ring_radius  # noqa: E402, F401
+from bsviz.figures.placement import prepare_scene  # noqa: E402
 from bsviz.render.primitives import (  # noqa: E402
     add_stroke,
     lift,
