@@ -57,12 +57,15 @@ def fig_1_1():
 
 @figure(
     "Constant basis functions N_3^0, N_4^0, N_5^0",
-    "The remaining constants. bsviz closes the right end of the last span (as scipy does), so "
-    "N_5^0(6) = 1 where Hovey's strict eq. 1.6 gives 0: the basis still sums to one at T_I.",
+    "The remaining constants, drawn with Hovey's strict eq. 1.6 also at T_I = 6, so N_5^0(6) = 0 "
+    "(the lone dot at (6, 0)); bsviz elsewhere closes the last span so that the basis sums to "
+    "one at T_I.",
     Source(SRC, "1.2", 11),
 )
 def fig_1_2():
-    return stacked_panels(UNIFORM, 0, [3, 4, 5], dots=True)
+    graph = stacked_panels(UNIFORM, 0, [3, 4, 5], dots=True, strict_end=True)
+    graph.panels[-1].note = "strict eq. 1.6: N$_5^0$(6) = 0"
+    return graph
 
 
 @figure(
@@ -137,14 +140,18 @@ def fig_1_8():
     return stacked_panels(UNIFORM, 2, [2, 3], dots=True)
 
 
-# One colour and line style per degree p = 0..4 (Figure 1.10 marks the degree, not the index).
-DEGREE_STYLES = [(style.basis_color(p), style.basis_linestyle(p)) for p in range(5)]
+# One colour (a sequential blue, never an index colour) and line style per degree p = 0..4.
+DEGREE_STYLES = [
+    (style.degree_color(p), ls)
+    for p, ls in enumerate(["-", "--", "-.", ":", (0, (6, 1.5, 1, 1.5, 1, 1.5))])
+]
 
 
 @figure(
     "The first basis function N_0^p for p = 0 … 4",
     "On uniform knots N_0^p lives on p + 1 spans, [0, p+1], is symmetric about its middle, "
-    "and grows wider and lower as the degree rises. (Here colour marks the degree, since i = 0.)",
+    "and grows wider and lower as the degree rises. Here colour and line style mark the degree "
+    "(darker blue for higher p), since i = 0 throughout.",
     Source(SRC, "1.10", 23),
 )
 def fig_1_10():
@@ -165,6 +172,7 @@ def fig_1_10():
         xticks=[0, 1, 2, 3, 4, 5],
         yticks=[0, 0.5, 1],
         legend=True,
+        knots=[0.0, 1.0, 2.0, 3.0, 4.0, 5.0],
     )
     return Graph([panel], size=(10.0, 3.8))
 
@@ -175,11 +183,11 @@ def fig_1_10():
 @figure(
     "Nine linear basis functions, open knot vector",
     "T = {0,0,1,…,8,8}: repeating the end knots makes N_0 and N_8 interpolate the ends; the "
-    "nine functions sum to one on all of [0, 8].",
+    "nine functions sum to one on all of [0, 8] (dotted Σ N_i).",
     Source(SRC, "1.11", 26),
 )
 def fig_1_11():
-    return all_functions(*json_basis("linear_expanded"))
+    return all_functions(*json_basis("linear_expanded"), with_sum=True, ytop=1.14)
 
 
 @figure(
@@ -189,7 +197,9 @@ def fig_1_11():
     Source(SRC, "1.12", 27),
 )
 def fig_1_12():
-    return all_functions(*json_basis("quadratic_expanded"))
+    kind = {0: "\n(open)", 6: "\n(open)"}
+    labels = [(e + 0.5, 1.0, f"element {e}" + kind.get(e, "")) for e in range(7)]
+    return all_functions(*json_basis("quadratic_expanded"), texts=labels, ytop=1.14)
 
 
 #: Hovey eq. 1.23: ⟨N̂_0, N̂_1, N̂_2⟩ = ½ [[1, −2, 1], [−2, 2, 1], [1, 0, 0]] [t², t, 1]ᵀ
@@ -205,7 +215,7 @@ LEFT_OPEN_MATRIX = np.array([[1.0, -2.0, 1.0], [-1.5, 2.0, 0.0], [0.5, 0.0, 0.0]
     Source(SRC, "1.13", 29),
 )
 def fig_1_13():
-    return element_basis(PERIODIC_MATRIX, "hat", "1.13")
+    return element_basis(PERIODIC_MATRIX, "hat", "1.13", first=1)
 
 
 @figure(
@@ -215,12 +225,14 @@ def fig_1_13():
     Source(SRC, "1.14", 31),
 )
 def fig_1_14():
-    return element_basis(LEFT_OPEN_MATRIX, "breve", "1.14")
+    return element_basis(LEFT_OPEN_MATRIX, "breve", "1.14", knots=[0.0, 0.0, 0.0, 1.0])
 
 
 @figure(
     "Nine cubic basis functions, open knot vector",
-    "T = {0×4, 1,…,5, 6×4}: six elements; each cubic spans four of them.",
+    "T = {0×4, 1,…,5, 6×4}: six elements; the interior cubics N_3–N_5 span p + 1 = 4 of them, "
+    "the repeated end knots shorten the first and last three (N_0–N_2 span 1, 2, 3 elements, "
+    "N_6–N_8 span 3, 2, 1).",
     Source(SRC, "1.15", 32),
 )
 def fig_1_15():
@@ -229,8 +241,9 @@ def fig_1_15():
 
 @figure(
     "Nine quartic basis functions, open knot vector",
-    "T = {0×5, 1,…,4, 5×5}: five elements; with nine control points the quartic functions "
-    "overlap five spans each.",
+    "T = {0×5, 1,…,4, 5×5}: five elements; only the middle quartic N_4 spans all five, the "
+    "repeated end knots shorten the others (N_0–N_3 span 1, 2, 3, 4 elements, N_5–N_8 span "
+    "4, 3, 2, 1).",
     Source(SRC, "1.16", 33),
 )
 def fig_1_16():
@@ -240,7 +253,7 @@ def fig_1_16():
 @figure(
     "Bézier linear basis recovered from the B-spline basis",
     "With T = {0,0,1,1} (Table 1.1) the B-spline functions N_i^1 are exactly the Bernstein "
-    "polynomials B_i^1 (dotted).",
+    "polynomials B_i^1 (circles).",
     Source(SRC, "1.17", 35),
 )
 def fig_1_17():
@@ -249,7 +262,7 @@ def fig_1_17():
 
 @figure(
     "Bézier quadratic basis recovered from the B-spline basis",
-    "T = {0×3, 1×3}: N_i^2 = B_i^2 = C(2,i) t^i (1−t)^(2−i) (dotted).",
+    "T = {0×3, 1×3}: N_i^2 = B_i^2 = C(2,i) t^i (1−t)^(2−i) (circles).",
     Source(SRC, "1.18", 36),
 )
 def fig_1_18():
@@ -258,7 +271,7 @@ def fig_1_18():
 
 @figure(
     "Bézier cubic basis recovered from the B-spline basis",
-    "T = {0×4, 1×4}: one element, four cubic functions equal to the Bernstein B_i^3 (dotted).",
+    "T = {0×4, 1×4}: one element, four cubic functions equal to the Bernstein B_i^3 (circles).",
     Source(SRC, "1.19", 37),
 )
 def fig_1_19():
@@ -268,7 +281,7 @@ def fig_1_19():
 @figure(
     "Bézier quartic basis recovered from the B-spline basis",
     "T = {0×5, 1×5}: the B-spline basis of one element with p + 1 repeated end knots is the "
-    "Bernstein basis (dotted); unlike B-splines it has global support.",
+    "Bernstein basis (circles): a single element, so every function is non-zero on all of it.",
     Source(SRC, "1.20", 38),
 )
 def fig_1_20():
@@ -282,7 +295,8 @@ def fig_1_20():
     Source(SRC, "1.21", 40),
 )
 def fig_1_21():
-    return all_functions(*json_basis("Cottrell_Fig2p5"))
+    double = [(3.93, 1.04, "double knot t = 4 (×2): C$^0$ ", "right")]
+    return all_functions(*json_basis("Cottrell_Fig2p5"), texts=double, ytop=1.14)
 
 
 @figure(
@@ -292,7 +306,14 @@ def fig_1_21():
     Source(SRC, "1.22", 41),
 )
 def fig_1_22():
-    return all_functions(*json_basis("Cottrell_Fig2p6"), legend_columns=2)
+    knots, p = json_basis("Cottrell_Fig2p6")
+    values, counts = np.unique(knots, return_counts=True)
+    texts = [
+        (float(v), 1.27, f"r={r}, C$^{p - r}$")
+        for v, r in zip(values, counts, strict=True)
+        if 0 < v < knots[-1]
+    ]
+    return all_functions(knots, p, legend_columns=2, texts=texts, peak_labels=True, ytop=1.36)
 
 
 @figure(
@@ -302,7 +323,11 @@ def fig_1_22():
     Source(SRC, "1.23", 42),
 )
 def fig_1_23():
-    return all_functions(*json_basis("Piegl_Fig2p12"))
+    knots, p = json_basis("Piegl_Fig2p12")
+    ends = np.unique(knots)
+    spans = zip(ends[:-1], ends[1:], strict=True)
+    texts = [(float(a + b) / 2, 1.04, f"length {b - a:g}") for a, b in spans]
+    return all_functions(knots, p, texts=texts, ytop=1.14)
 
 
 if __name__ == "__main__":

@@ -5,6 +5,7 @@ import pytest
 
 from bsviz import basis_functions, bernstein
 from bsviz.app.lessons import select
+from bsviz.figures import style
 from bsviz.figures.description import Diagram, Graph
 
 
@@ -26,14 +27,29 @@ def test_all_23_figures_are_declared():
 
 @pytest.mark.parametrize("fid, first", [("hovey-1.1", 0), ("hovey-1.2", 3)])
 def test_constants_are_half_open_switches(fid, first):
-    """eq. 1.6: N_i^0 = 1 on [T_i, T_{i+1}), 0 elsewhere (right end of the last span closed)."""
+    """eq. 1.6, strict also at T_I = 6: N_i^0 = 1 on [T_i, T_{i+1}), 0 elsewhere (Hovey's lone
+    dot at (6, 0) in Fig. 1.2, which says so in a note)."""
     for k, s in enumerate(basis_series(content(fid))):
         i = first + k
         want = ((s.x >= i) & (s.x < i + 1)).astype(float)
-        if i == 5:
-            want[s.x == 6] = 1.0
         assert np.array_equal(s.y, want), i
         assert s.x.min() == 0 and s.x.max() == 6  # all of [T_0, T_6]
+
+
+def test_fig_1_2_says_it_uses_the_strict_eq_1_6():
+    graph = content("hovey-1.2")
+    assert "strict eq. 1.6" in graph.panels[-1].note
+    assert basis_series(graph)[-1].y[-1] == 0.0  # N_5^0(6) = 0
+    (spec,) = select(["hovey-1.2"])
+    assert "N_5^0(6) = 0" in spec.caption
+
+
+@pytest.mark.parametrize("fid", ["hovey-1.1", "hovey-1.2", "hovey-1.3", "hovey-1.7", "hovey-1.10"])
+def test_graphs_show_their_knots(fid):
+    for panel in content(fid).panels:
+        assert panel.knots == [0.0, 1.0, 2.0, 3.0, 4.0, 5.0] + (
+            [] if fid == "hovey-1.10" else [6.0]
+        )
 
 
 def test_linear_hats_eq_1_14():
@@ -140,7 +156,9 @@ def test_open_vectors_partition_of_unity(fid, count):
     "fid, p", [("hovey-1.17", 1), ("hovey-1.18", 2), ("hovey-1.19", 3), ("hovey-1.20", 4)]
 )
 def test_bezier_recovery_figures(fid, p):
-    series = basis_series(content(fid))
+    graph = content(fid)
+    assert graph.panels[0].knots == [0.0] * (p + 1) + [1.0] * (p + 1)  # {0×(p+1), 1×(p+1)}
+    series = basis_series(graph)
     assert len(series) == p + 1
     B = bernstein(p, series[0].x)
     for i, s in enumerate(series):
@@ -171,3 +189,79 @@ def test_fig_1_21_piegl_n6_and_c0_at_the_double_knot():
     m = (s.x >= 4) & (s.x < 5)
     assert np.allclose(s.y[m], 2 * (s.x[m] - 4) * (5 - s.x[m]))
     assert series[5].y[s.x == 4][0] == pytest.approx(1.0)  # N_5 = 1 at the double knot t = 4
+
+
+def test_fig_1_10_colours_mark_the_degree_not_the_index():
+    series = content("hovey-1.10").panels[0].series
+    assert [s.color for s in series] == [style.degree_color(p) for p in range(5)]
+    assert len({str(s.linestyle) for s in series}) == 5  # one line style per degree
+
+
+def test_figs_1_13_1_14_axes_and_colours():
+    g13, g14 = content("hovey-1.13"), content("hovey-1.14")
+    assert g13.panels[0].ylabel == r"$\hat{N}_i^{2}(t)$"
+    assert g14.panels[0].ylabel == r"$\breve{N}_i^{2}(t)$"
+    # N̂_0..N̂_2 are the pieces of Fig. 1.12's N_1..N_3 on element 1: coloured so
+    assert [s.index for s in basis_series(g13)] == [1, 2, 3]
+    assert [s.index for s in basis_series(g14)] == [0, 1, 2]
+
+
+def _elements_spanned(fid):
+    """How many non-empty elements each N_i of a figure is non-zero on."""
+    series = basis_series(content(fid))
+    knots = np.asarray(content(fid).panels[0].knots)
+    ends = np.unique(knots)
+    counts = []
+    for s in series:
+        mids = (ends[:-1] + ends[1:]) / 2
+        counts.append(int(sum(np.interp(m, s.x, s.y) > 1e-9 for m in mids)))
+    return counts
+
+
+def test_caption_spans_of_figs_1_15_and_1_16():
+    """The captions: cubic N_0..N_8 span 1, 2, 3, 4, 4, 4, 3, 2, 1 of six elements; quartic
+    N_0..N_8 span 1, 2, 3, 4, 5, 4, 3, 2, 1 of five."""
+    assert _elements_spanned("hovey-1.15") == [1, 2, 3, 4, 4, 4, 3, 2, 1]
+    assert _elements_spanned("hovey-1.16") == [1, 2, 3, 4, 5, 4, 3, 2, 1]
+    assert len(np.unique(content("hovey-1.15").panels[0].knots)) - 1 == 6
+    assert len(np.unique(content("hovey-1.16").panels[0].knots)) - 1 == 5
+
+
+def test_fig_1_20_every_function_nonzero_on_its_single_element():
+    s = basis_series(content("hovey-1.20"))
+    inner = (s[0].x > 0) & (s[0].x < 1)
+    assert all(np.all(f.y[inner] > 0) for f in s)
+
+
+def test_fig_1_22_multiplicities_and_continuity_written():
+    panel = content("hovey-1.22").panels[0]
+    written = {x: t for x, _, t, *_ in panel.texts if "r=" in t}
+    assert written == {1.0: "r=1, C$^3$", 2.0: "r=2, C$^2$", 3.0: "r=3, C$^1$", 4.0: "r=4, C$^0$"}
+    knots = np.asarray(panel.knots)
+    for x, t in written.items():
+        assert f"r={int(np.sum(knots == x))}" in t
+    peaks = [t for _, _, t, *_ in panel.texts if "r=" not in t]
+    assert peaks == [str(i) for i in range(15)]
+
+
+def test_fig_1_23_span_lengths_written():
+    panel = content("hovey-1.23").panels[0]
+    assert [t for *_, t in panel.texts] == ["length 1", "length 4", "length 1", "length 2"]
+    assert list(np.diff(np.unique(panel.knots))) == [1, 4, 1, 2]
+
+
+def test_fig_1_21_double_knot_marked():
+    panel = content("hovey-1.21").panels[0]
+    assert list(panel.knots).count(4.0) == 2
+    assert any("×2" in t[2] and abs(t[0] - 4) < 0.1 for t in panel.texts)
+
+
+def test_fig_1_11_draws_the_sum():
+    (total,) = [s for s in content("hovey-1.11").panels[0].series if s.role == "sum"]
+    assert np.allclose(total.y, 1.0)
+
+
+def test_fig_1_12_labels_its_seven_elements():
+    texts = [t for *_, t in content("hovey-1.12").panels[0].texts]
+    assert [t.split("\n")[0] for t in texts] == [f"element {e}" for e in range(7)]
+    assert "open" in texts[0] and "open" in texts[6]

@@ -38,10 +38,16 @@ def knot_ticks(knots) -> list[float]:
     return [float(k) for k in np.unique(knots)]
 
 
-def stacked_panels(knots, p: int, indices, dots: bool) -> Graph:
-    """One panel per N_i^p, stacked, over all of [T_0, T_I] (Hovey Figs. 1.1–1.4, 1.7, 1.8)."""
+def stacked_panels(knots, p: int, indices, dots: bool, strict_end: bool = False) -> Graph:
+    """One panel per N_i^p, stacked, over all of [T_0, T_I] (Hovey Figs. 1.1–1.4, 1.7, 1.8).
+
+    ``strict_end``: Hovey's strict eq. 1.6 at t = T_I too (every N_i is 0 there, the lone dot of
+    his Fig. 1.2), where bsviz elsewhere closes the last span so that the basis sums to one.
+    """
     t = span_samples(knots, PER_SPAN)
     N = basis_functions(knots, p, t)
+    if strict_end:
+        N[t >= knots[-1], :] = 0.0
     panels = [
         Panel(
             [Series(t, N[:, i], index=i, marker="." if dots else None)],
@@ -50,14 +56,27 @@ def stacked_panels(knots, p: int, indices, dots: bool) -> Graph:
             yticks=[0, 1],
             xticks=knot_ticks(knots),
             xlim=(knots[0] - 0.1, knots[-1] + 0.1),
+            knots=list(map(float, knots)),
         )
         for i in indices
     ]
     return Graph(panels, rows=len(panels))
 
 
-def all_functions(knots, p: int, with_sum: bool = False, legend_columns: int = 1) -> Graph:
-    """Every N_i^p of a knot vector on one axes with a legend (Hovey Figs. 1.11–1.23)."""
+def all_functions(
+    knots,
+    p: int,
+    with_sum: bool = False,
+    legend_columns: int = 1,
+    texts: list | None = None,
+    peak_labels: bool = False,
+    ytop: float = 1.1,
+) -> Graph:
+    """Every N_i^p of a knot vector on one axes with a legend (Hovey Figs. 1.11–1.23).
+
+    ``texts`` are direct labels (x, y, text[, ha]); ``peak_labels`` writes each index i over the
+    peak of N_i; ``ytop`` raises the top of the axes to make room for them.
+    """
     t = span_samples(knots, PER_SPAN)
     N = basis_functions(knots, p, t)
     series = [Series(t, N[:, i], label=n_label(i, p), index=i) for i in range(N.shape[1])]
@@ -66,22 +85,28 @@ def all_functions(knots, p: int, with_sum: bool = False, legend_columns: int = 1
             Series(
                 t,
                 N.sum(axis=1),
-                label=r"$\sum_i N_i$",
+                label=r"$\Sigma_i\, N_i$",
                 color=style.SUM,
                 linestyle=":",
                 linewidth=1.5,
                 role="sum",
             )
         )
+    texts = list(texts or [])
+    if peak_labels:
+        for i in range(N.shape[1]):
+            k = int(np.argmax(N[:, i]))
+            texts.append((float(t[k]), float(N[k, i]) + 0.07, str(i)))
     panel = Panel(
         series,
         ylabel=rf"$N_i^{{{p}}}(t)$",
-        ylim=(-0.06, 1.1),
+        ylim=(-0.06, ytop),
         yticks=[0, 0.5, 1],
         xticks=knot_ticks(knots),
         legend=True,
         legend_columns=legend_columns,
         knots=list(map(float, knots)),
+        texts=texts,
     )
     return Graph([panel], size=(10.0, 3.8))
 
@@ -111,27 +136,38 @@ def bernstein_comparison(knots, p: int) -> Graph:
         xticks=[0, 0.5, 1],
         yticks=[0, 0.5, 1],
         legend=True,
-        knots=[0.0, 1.0],
+        knots=list(map(float, knots)),
     )
     return Graph([panel], size=(7.5, 4.6))
 
 
-def element_basis(matrix: np.ndarray, hat: str, source_fig: str) -> Graph:
-    """The three quadratic functions of one element, ``matrix`` @ [t², t, 1] (Hovey §1.6)."""
+def element_basis(
+    matrix: np.ndarray, hat: str, source_fig: str, first: int = 0, knots=(0.0, 1.0)
+) -> Graph:
+    """The three quadratic functions of one element, ``matrix`` @ [t², t, 1] (Hovey §1.6).
+
+    The curves are coloured as the global N_{first+i} of Fig. 1.12 whose pieces they are; the
+    axis names the accented functions (N̂ or N̆), as Hovey's does.
+    """
     t = np.linspace(0.0, 1.0, 129)
     N = (matrix @ np.vstack([t**2, t, np.ones_like(t)])).T
-    series = [Series(t, N[:, i], label=n_label(i, 2, hat), index=i) for i in range(3)]
+    series = [
+        Series(t, N[:, i], label=n_label(i, 2, hat), index=first + i, meta={"local": i})
+        for i in range(3)
+    ]
     series.append(
         Series(
             t, N.sum(axis=1), label="sum", color=style.SUM, linestyle=":", linewidth=1.5, role="sum"
         )
     )
+    accent = {"": "N", "hat": r"\hat{N}", "breve": r"\breve{N}"}[hat]
     panel = Panel(
         series,
-        ylabel=r"$N_i^{2}(t)$",
+        ylabel=rf"${accent}_i^{{2}}(t)$",
         ylim=(-0.05, 1.1),
         xticks=[0, 0.5, 1],
         yticks=[0, 0.5, 1],
         legend=True,
+        knots=list(map(float, knots)),
     )
     return Graph([panel], size=(7.5, 4.6))

@@ -106,6 +106,8 @@ class Panel:
     minor: float | None = None  # minor grid step on linear axes; None: quarters or automatic
     legend_inside: bool = False  # the legend inside the axes instead of the legend column
     note: str | None = None  # a short remark printed in the plot (e.g. a departure from the text)
+    # texts in data coordinates, (x, y, text) or (x, y, text, ha), e.g. multiplicities over knots
+    texts: list[tuple] = field(default_factory=list)
 
 
 @dataclass
@@ -159,6 +161,8 @@ class Diagram(ShowsInline):
     knots: list[float] | None = None  # the knot vector the curves are drawn on
     columns: list[tuple[str, dict[float, str]]] = field(default_factory=list)  # header, row->text
     banner: str | None = None  # a formula shown above the diagram
+    note: str | None = None  # a remark in a corner clear of the cells (what their axes are)
+    note_corner: str = "top right"  # or "bottom right"
     col_pitch: float = 2.0  # inches between cell centres
     row_pitch: float = 1.9
 

@@ -20,6 +20,13 @@ __all__ = [
 ]
 
 DIAGRAM_KNOTS = [0, 1, 2, 3, 4]  # the cells' graphs: i = 0 on T = {0, 1, 2, 3, 4}
+CELLS_NOTE = (
+    "each small graph: $i = 0$ on\n$\\mathsf{T} = \\{0, 1, 2, 3, 4\\}$ ($\\mathsf{T}_{i+k} = k$)"
+)
+BOXES_NOTE = (
+    "1 and 0 on the arrows of $N^0$:\n"
+    "$N_{j}^0(t) = 1$ for $\\mathsf{T}_{j} \\leq t < \\mathsf{T}_{j+1}$, else 0"
+)
 
 
 def _recursion_values():
@@ -68,7 +75,16 @@ def recursion_triangle() -> Diagram:
         for parent_col, weight in ((c, up_coefficient), (c + 1, right_coefficient)):
             parent = parent_col if q == 0 else cell[q - 1, parent_col]  # knot cells are 0..4
             links.append(Link(k, parent, "dots", weight=None if q == 0 else weight(t, c, q)))
-    return Diagram(nodes, links, x=t, knots=DIAGRAM_KNOTS, col_pitch=2.1, row_pitch=1.9)
+    return Diagram(
+        nodes,
+        links,
+        x=t,
+        knots=DIAGRAM_KNOTS,
+        col_pitch=2.1,
+        row_pitch=1.9,
+        note=CELLS_NOTE,
+        note_corner="bottom right",
+    )
 
 
 def recursion_grid(with_coefficients: bool) -> Diagram:
@@ -130,4 +146,5 @@ def recursion_grid(with_coefficients: bool) -> Diagram:
         banner=banner,
         col_pitch=col_pitch,
         row_pitch=row_pitch,
+        note=CELLS_NOTE + ("\n" + BOXES_NOTE if with_coefficients else ""),
     )

@@ -216,6 +216,11 @@ def _draw_panel(ax, panel: Panel, show_x: bool = True) -> None:
         ax.tick_params(axis="x", pad=3.0 + rows * KNOT_STEP)
     if not show_x:
         ax.tick_params(axis="x", which="both", labelbottom=False)
+    for x, y, text, *ha in panel.texts:  # direct labels, at tick-label size
+        ax.text(
+            x, y, text, ha=ha[0] if ha else "center", va="center", color=style.TEXT, zorder=7,
+            fontsize=style.MPL_RC["xtick.labelsize"],
+        )  # fmt: skip
     if panel.note:  # inside the plot, top left, as large as the tick labels
         ax.text(
             0.01, 0.97, panel.note, transform=ax.transAxes, ha="left", va="top",
@@ -372,6 +377,15 @@ def render_diagram(diagram: Diagram, path) -> None:
                 fontsize=fs + 3,
                 bbox={"boxstyle": "round,pad=0.4", "fc": "#eeeeee", "ec": "#999999"},
             )
+        if diagram.note:  # in a corner the cells leave empty
+            below_top = 0.3 + (1.1 if diagram.banner else 0.0)
+            at_top = diagram.note_corner == "top right"
+            ax.text(
+                width - 0.25, height - below_top if at_top else 0.25, diagram.note, ha="right",
+                va="top" if at_top else "bottom", multialignment="left", fontsize=fs,
+                color=style.TEXT, linespacing=1.4,
+                bbox={"boxstyle": "round,pad=0.4", "fc": "white", "ec": style.GRID},
+            )  # fmt: skip
         for h, (header, values) in enumerate(diagram.columns):
             hx = 0.3 + HEADER_W * (h + 0.5)
             # the header directly above its first value (Hovey's Fig. 1.6), not at the top row
