@@ -16,6 +16,8 @@ from bsviz.figures.style import basis_color, basis_linestyle
 from bsviz.geometry.periodic import periodic_modified_bezier_elements
 
 SRC = "hovey"
+#: Hovey's line styles by element index (solid, dashed, dash-dot) in the scenes' names
+LINESTYLES = {"-": "solid", "--": "dashed", "-.": "dashdot"}
 
 
 def from_json(name: str):
@@ -85,7 +87,7 @@ def _elements_scene(degree: int) -> Scene:
                 element(t),
                 color=basis_color(k),
                 width=4.0,
-                dashed=basis_linestyle(k) != "-",
+                linestyle=LINESTYLES[basis_linestyle(k)],
                 role="element",
                 label=None,
             )

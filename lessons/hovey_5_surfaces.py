@@ -256,14 +256,14 @@ def nurbs_circle():
     polygon = c.control_points
     arcs = Panel(
         [
-            Series(np.cos(theta), np.sin(theta), label="unit circle", color=style.GUIDE,
-                   linestyle=":", linewidth=2.5, role="reference"),
+            Series(np.cos(theta), np.sin(theta), label="unit circle (grey band)",
+                   color=style.GRID, linestyle="-", linewidth=9.0, role="reference"),
             Series(polygon[:, 0], polygon[:, 1], label="control polygon", color=style.CONTROL,
                    linestyle="--", marker="o", linewidth=1.2, role="polygon"),
             Series(c.polynomial[:, 0], c.polynomial[:, 1], label="B-spline, w = (1, 1, 1)",
                    color=style.COMPARE, role="polynomial"),
             Series(c.rational[:, 0], c.rational[:, 1], label="NURBS, w = (1, √2/2, 1)",
-                   color=style.CURVE, linestyle="--", role="rational"),
+                   color=style.CURVE, linestyle="-", role="rational"),
         ],
         xlabel="$y$", ylabel="$z$", xlim=(-0.05, 1.15), ylim=(-0.05, 1.15), equal_aspect=True,
         xticks=[0, 0.5, 1], yticks=[0, 0.5, 1], legend=True,
@@ -273,14 +273,13 @@ def nurbs_circle():
         [
             Series(c.t, c.polynomial_error, label="B-spline", color=style.COMPARE,
                    role="polynomial"),
-            Series(c.t, c.rational_error, label="NURBS", color=style.CURVE, linestyle="--",
-                   role="rational"),
+            Series(c.t, c.rational_error, label="NURBS", color=style.CURVE, role="rational"),
         ],
-        xlabel="$t$", ylabel="radial error $|C(t)| - 1$", xlim=(0, 1), ylim=(-0.005, 0.07),
+        xlabel="$t$", ylabel="radial error $|C(t)| - 1$", xlim=(-0.02, 1.02), ylim=(-0.005, 0.07),
         xticks=[0, 0.25, 0.5, 0.75, 1], legend=True,
         title="radial error along the arc",
     )  # fmt: skip
-    return Graph([arcs, error], rows=1, cols=2, size=(14.0, 6.0))
+    return Graph([arcs, error], rows=1, cols=2, size=(12.5, 6.0))
 
 
 if __name__ == "__main__":

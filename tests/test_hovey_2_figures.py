@@ -78,6 +78,11 @@ def test_periodic_elements(fid, degree):
     elements = scene.of_role("element")
     labels = scene.of_role("element_label")
     assert len(elements) == 8 and [lab.text for lab in labels] == [str(k) for k in range(8)]
+    # Hovey's line styles by element index: solid, dashed, dash-dot, repeating
+    assert [e.linestyle for e in elements] == ["solid", "dashed", "dashdot"] * 2 + [
+        "solid",
+        "dashed",
+    ]
     P = np.array([(1, 0), (1, 1), (0, 1), (-1, 1), (-1, 0), (-1, -1), (0, -1), (1, -1)], float)
     for k, e in enumerate(elements):
         if degree == 2:  # element k runs from (P_k+P_{k+1})/2 to (P_{k+1}+P_{k+2})/2
@@ -109,8 +114,9 @@ def test_3_1_piegl_example_9_1():
     c = scene.editable.curve
     assert np.allclose(c.knots, T, atol=1e-15)
     assert np.allclose(c(tau), Q, atol=1e-12)  # passes through each Q_k at tau_k
-    (samples,) = scene.of_role("samples")
-    assert np.allclose(samples.points, Q)
+    diamonds = scene.of_role("samples")  # Hovey: an orange '+' in a diamond outline
+    assert np.allclose([d.points[:4].mean(axis=0) for d in diamonds], Q)
+    assert len(scene.of_role("sample_plus")) == 2 * len(Q)
 
 
 def test_drag_update_moves_the_curve():

@@ -25,7 +25,7 @@ from bsviz.figures.description import (
     Series,
     View2D,
 )
-from bsviz.figures.layout import normal_offsets, outward_offsets, subscript
+from bsviz.figures.layout import Frame2D, normal_offsets, outward_offsets, subscript
 from bsviz.figures.style import CONTROL, CURVE, KNOT, SAMPLE
 from bsviz.geometry.basis import basis_functions
 from bsviz.geometry.curve import BSplineCurve
@@ -133,13 +133,29 @@ def basis_graph(knots, degree: int, nbi: int = 5) -> Graph:
     return Graph([panel], size=(10.0, 3.8))
 
 
+SAMPLE_HALF = 17.0  # pixels from a sample's centre to a corner of its diamond
+
+
+def sample_marks(samples, scale: float) -> list:
+    """Hovey's sample marks (Fig. 3.1): an orange '+' in a diamond outline, ``scale`` data units
+    per pixel, so they stay distinct from the round control-point and knot rings they enclose."""
+    h = SAMPLE_HALF * scale
+    layers: list = []
+    for x, y in np.asarray(samples, dtype=float):
+        diamond = np.array([[x + h, y], [x, y + h], [x - h, y], [x, y - h], [x + h, y]])
+        layers.append(Polyline(diamond, color=SAMPLE, width=2.5, role="samples"))
+        for d in ((h / 2, 0.0), (0.0, h / 2)):
+            arm = np.array([[x - d[0], y - d[1]], [x + d[0], y + d[1]]])
+            layers.append(Polyline(arm, color=SAMPLE, width=2.5, role="sample_plus"))
+    return layers
+
+
 def curvefit_scene(samples, degree: int, method: str = "chord", **view) -> Scene:
     """Interpolation of sample points (Hovey ch. 3): samples, interpolant, polygon and knots."""
     curve = interpolate(samples, degree, parameters=method, knots="average")
     scene = curve_scene(curve, **view)
-    S = np.asarray(samples, dtype=float)
-    scene.layers.insert(2, Markers(S, color=SAMPLE, size=24, hollow=True, role="samples"))
-    scene.layers.insert(3, Markers(S, color=SAMPLE, size=8, hollow=False, role="sample_centres"))
+    scale = Frame2D.fit(scene.view, scene.size, scene.title).scale
+    scene.layers[2:2] = sample_marks(samples, scale)
     return scene
 
 
