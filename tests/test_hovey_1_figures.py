@@ -265,3 +265,14 @@ def test_fig_1_12_labels_its_seven_elements():
     texts = [t for *_, t in content("hovey-1.12").panels[0].texts]
     assert [t.split("\n")[0] for t in texts] == [f"element {e}" for e in range(7)]
     assert "open" in texts[0] and "open" in texts[6]
+
+
+@pytest.mark.parametrize("fid", ["hovey-1.5", "hovey-1.6", "hovey-1.9"])
+def test_recursion_notes_state_the_cells_knot_vector(fid):
+    d = content(fid)
+    assert d.knots == [0, 1, 2, 3, 4]
+    assert r"\{0, 1, 2, 3, 4\}" in d.note and "i = 0" in d.note
+    assert ("1 and 0 on the arrows" in d.note) == (fid == "hovey-1.9")
+    if fid == "hovey-1.9":  # the 1 and 0 boxes are on the arrows of the N^0 cells, and only there
+        boxed = [link for link in d.links if link.label in ("1", "0")]
+        assert boxed and all(d.nodes[link.child].degree == 0 for link in boxed)

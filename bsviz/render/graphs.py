@@ -338,7 +338,8 @@ def row_offsets(nodes, row_pitch: float) -> dict:
 
 
 def _coef_box() -> dict:
-    return {"boxstyle": "square,pad=0.25", "fc": "white", "ec": "#707070", "lw": 0.8}
+    # not snapped to whole pixels: the thin frame is anti-aliased like the rest of the figure
+    return {"boxstyle": "square,pad=0.25", "fc": "white", "ec": "#707070", "lw": 1.0, "snap": False}
 
 
 def render_diagram(diagram: Diagram, path) -> None:
@@ -460,10 +461,11 @@ def render_diagram(diagram: Diagram, path) -> None:
                     end,
                     arrowstyle="-|>",
                     mutation_scale=18,
-                    lw=1.5,
+                    lw=1.7,
                     color="#404040",
                     shrinkA=0,
                     shrinkB=0,
+                    snap=False,
                 )
             )
             if link.label:
