@@ -276,3 +276,17 @@ def test_recursion_notes_state_the_cells_knot_vector(fid):
     if fid == "hovey-1.9":  # the 1 and 0 boxes are on the arrows of the N^0 cells, and only there
         boxed = [link for link in d.links if link.label in ("1", "0")]
         assert boxed and all(d.nodes[link.child].degree == 0 for link in boxed)
+
+
+def test_fig_1_12_interior_elements_carry_the_periodic_shape():
+    """The caption: elements 1–5 carry shifted copies of one shape (eq. 1.23's N̂_0..N̂_2,
+    Fig. 1.13), the end elements 0 and 6 do not."""
+    series = basis_series(content("hovey-1.12"))
+    x = series[0].x
+    for e in range(7):
+        m = (x >= e) & (x < e + 1)
+        u = x[m] - e
+        hat = [(1 - u) ** 2 / 2, (-2 * u**2 + 2 * u + 1) / 2, u**2 / 2]  # eq. 1.23
+        pieces = zip(series[e : e + 3], hat, strict=True)
+        same = all(np.allclose(s.y[m], h, atol=1e-12) for s, h in pieces)
+        assert same == (1 <= e <= 5), e
