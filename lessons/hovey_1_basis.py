@@ -163,7 +163,10 @@ def fig_1_10():
         if p == 0:  # the constant is 1 on [0, 1): stop the line at its jump
             y = np.where(t < 1.0, y, np.nan)
         series.append(
-            Series(t, y, label=n_label(0, p), color=color, linestyle=ls, meta={"degree": p})
+            Series(
+                t, y, label=n_label(0, p), color=color, linestyle=ls, linewidth=2.6,
+                meta={"degree": p},
+            )  # fmt: skip
         )
     panel = Panel(
         series,
