@@ -290,3 +290,14 @@ def test_fig_1_12_interior_elements_carry_the_periodic_shape():
         pieces = zip(series[e : e + 3], hat, strict=True)
         same = all(np.allclose(s.y[m], h, atol=1e-12) for s, h in pieces)
         assert same == (1 <= e <= 5), e
+
+
+@pytest.mark.parametrize("fid", ["hovey-1.5", "hovey-1.6", "hovey-1.9"])
+def test_recursion_constants_are_half_open(fid):
+    """eq. 1.6 in every N^0 cell: 1 on [T_j, T_{j+1}), so 0 at T_{j+1} (also at T_{i+4})."""
+    d = content(fid)
+    for n in d.nodes:
+        if n.degree == 0:
+            j = n.index
+            want = ((d.x >= j) & (d.x < j + 1)).astype(float)
+            assert np.array_equal(n.curve, want), j

@@ -30,9 +30,15 @@ BOXES_NOTE = (
 
 
 def _recursion_values():
-    """The cells' parameter values and every N_j^q on the diagram's knots (eq. 1.8)."""
+    """The cells' parameter values and every N_j^q on the diagram's knots (eq. 1.8).
+
+    T_{i+4} is not the end of a knot vector here, so N_{i+3}^0 keeps eq. 1.6's open right end
+    (0 at t = T_{i+4}; the higher cells are 0 there either way).
+    """
     t = np.linspace(0.0, 4.0, 161)
-    return t, basis_table(DIAGRAM_KNOTS, 3, t)
+    table = basis_table(DIAGRAM_KNOTS, 3, t)
+    table[0][t >= DIAGRAM_KNOTS[-1], :] = 0.0
+    return t, table
 
 
 def _sub(k: int) -> str:
