@@ -16,6 +16,8 @@ from bsviz.figures.style import basis_color, basis_linestyle
 from bsviz.geometry.periodic import periodic_modified_bezier_elements
 
 SRC = "hovey"
+#: Hovey's line styles by element index (solid, dashed, dash-dot) in the scenes' names
+LINESTYLES = {"-": "solid", "--": "dashed", "-.": "dashdot"}
 
 
 #: bsviz's view of Hovey's unchanged files, which give no axis limits: the frame, the ticks and
@@ -117,7 +119,7 @@ def _elements_scene(degree: int) -> Scene:
                 element(t),
                 color=basis_color(k),
                 width=4.0,
-                dashed=basis_linestyle(k) != "-",
+                linestyle=LINESTYLES[basis_linestyle(k)],
                 role="element",
                 label=None,
             )

@@ -20,12 +20,25 @@ __all__ = [
 ]
 
 DIAGRAM_KNOTS = [0, 1, 2, 3, 4]  # the cells' graphs: i = 0 on T = {0, 1, 2, 3, 4}
+CELLS_NOTE = (
+    "each small graph: $i = 0$ on\n$\\mathsf{T} = \\{0, 1, 2, 3, 4\\}$ ($\\mathsf{T}_{i+k} = k$)"
+)
+BOXES_NOTE = (
+    "1 and 0 on the arrows of $N^0$:\n"
+    "$N_{j}^0(t) = 1$ for $\\mathsf{T}_{j} \\leq t < \\mathsf{T}_{j+1}$, else 0"
+)
 
 
 def _recursion_values():
-    """The cells' parameter values and every N_j^q on the diagram's knots (eq. 1.8)."""
+    """The cells' parameter values and every N_j^q on the diagram's knots (eq. 1.8).
+
+    T_{i+4} is not the end of a knot vector here, so N_{i+3}^0 keeps eq. 1.6's open right end
+    (0 at t = T_{i+4}; the higher cells are 0 there either way).
+    """
     t = np.linspace(0.0, 4.0, 161)
-    return t, basis_table(DIAGRAM_KNOTS, 3, t)
+    table = basis_table(DIAGRAM_KNOTS, 3, t)
+    table[0][t >= DIAGRAM_KNOTS[-1], :] = 0.0
+    return t, table
 
 
 def _sub(k: int) -> str:
@@ -68,7 +81,16 @@ def recursion_triangle() -> Diagram:
         for parent_col, weight in ((c, up_coefficient), (c + 1, right_coefficient)):
             parent = parent_col if q == 0 else cell[q - 1, parent_col]  # knot cells are 0..4
             links.append(Link(k, parent, "dots", weight=None if q == 0 else weight(t, c, q)))
-    return Diagram(nodes, links, x=t, knots=DIAGRAM_KNOTS, col_pitch=2.1, row_pitch=1.9)
+    return Diagram(
+        nodes,
+        links,
+        x=t,
+        knots=DIAGRAM_KNOTS,
+        col_pitch=2.1,
+        row_pitch=1.9,
+        note=CELLS_NOTE,
+        note_corner="bottom right",
+    )
 
 
 def recursion_grid(with_coefficients: bool) -> Diagram:
@@ -130,4 +152,5 @@ def recursion_grid(with_coefficients: bool) -> Diagram:
         banner=banner,
         col_pitch=col_pitch,
         row_pitch=row_pitch,
+        note=CELLS_NOTE + ("\n" + BOXES_NOTE if with_coefficients else ""),
     )

@@ -216,6 +216,11 @@ def _draw_panel(ax, panel: Panel, show_x: bool = True) -> None:
         ax.tick_params(axis="x", pad=3.0 + rows * KNOT_STEP)
     if not show_x:
         ax.tick_params(axis="x", which="both", labelbottom=False)
+    for x, y, text, *ha in panel.texts:  # direct labels, at tick-label size
+        ax.text(
+            x, y, text, ha=ha[0] if ha else "center", va="center", color=style.TEXT, zorder=7,
+            fontsize=style.MPL_RC["xtick.labelsize"],
+        )  # fmt: skip
     if panel.note:  # inside the plot, top left, as large as the tick labels
         ax.text(
             0.01, 0.97, panel.note, transform=ax.transAxes, ha="left", va="top",
@@ -362,7 +367,8 @@ def row_offsets(nodes, row_pitch: float) -> dict:
 
 
 def _coef_box() -> dict:
-    return {"boxstyle": "square,pad=0.25", "fc": "white", "ec": "#707070", "lw": 0.8}
+    # not snapped to whole pixels: the thin frame is anti-aliased like the rest of the figure
+    return {"boxstyle": "square,pad=0.25", "fc": "white", "ec": "#707070", "lw": 1.0, "snap": False}
 
 
 def _new_cell(cx: float, cy: float):
@@ -429,6 +435,15 @@ def render_diagram(diagram: Diagram, path) -> None:
                 fontsize=fs + 3,
                 bbox={"boxstyle": "round,pad=0.4", "fc": "#eeeeee", "ec": "#999999"},
             )
+        if diagram.note:  # in a corner the cells leave empty
+            below_top = 0.3 + (1.1 if diagram.banner else 0.0)
+            at_top = diagram.note_corner == "top right"
+            ax.text(
+                width - 0.25, height - below_top if at_top else 0.25, diagram.note, ha="right",
+                va="top" if at_top else "bottom", multialignment="left", fontsize=fs,
+                color=style.TEXT, linespacing=1.4,
+                bbox={"boxstyle": "round,pad=0.4", "fc": "white", "ec": style.GRID},
+            )  # fmt: skip
         for h, (header, values) in enumerate(diagram.columns):
             hx = 0.3 + HEADER_W * (h + 0.5)
             # the header directly above its first value (Hovey's Fig. 1.6), not at the top row
@@ -515,10 +530,11 @@ def render_diagram(diagram: Diagram, path) -> None:
                     end,
                     arrowstyle="-|>",
                     mutation_scale=18,
-                    lw=2.5 if link.emphasis == "new" else 1.5,
+                    lw=2.5 if link.emphasis == "new" else 1.7,
                     color=link_color,
                     shrinkA=0,
                     shrinkB=0,
+                    snap=False,
                 )
             )
             if link.label:
