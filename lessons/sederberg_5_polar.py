@@ -31,7 +31,9 @@ from bsviz.figures.polar import (
     main_cubic,
     p_name,
     periodic_data,
+    ratio_text,
     view,
+    zoom,
 )
 from bsviz.figures.sketch import Sketch
 from bsviz.figures.style import COMB, COMB_TOOTH, CONTROL, CURVE, LEVEL_COLORS, NOTE, RESULT, TEXT
@@ -56,6 +58,7 @@ from bsviz.geometry.natural import curvature_comb, natural_cubic
 
 DOUBLE_KNOTS = [1, 2, 3, 5, 5, 6, 7, 8]  # Figure 5.8: knot 4 moved onto 5
 DE_BOOR_T = 4.5  # Figure 5.13
+ZOOM_5_13 = ((5.9, 16.1), (8.4, 13.3))  # the box of Figure 5.13 around its construction
 
 
 def src(n) -> Source:
@@ -346,12 +349,28 @@ def fig_5_12() -> Sketch:
 )
 def fig_5_13() -> Sketch:
     knots, n, P = main_cubic()
-    sk = Sketch(view((-1, 23), (-1, 13.5)), (1600, None), f"de Boor algorithm at t = {DE_BOOR_T}")
+    title = f"de Boor algorithm at t = {DE_BOOR_T}: the span [4,5] enlarged"
+    sk = Sketch(view((-1, 23), (-1, 13.5)), (1600, None), title)
     c = polar_curve(knots, n, P)
-    sk.curve(c(c.sample(48)), width=2.0)
-    draw_control(sk, P, control_point_labels(knots, n))
+    sk.curve(c(c.sample(96)), width=3.0)
+    draw_control(sk, P, control_point_labels(knots, n), size=17)
     con = de_boor_steps(knots, n, P, DE_BOOR_T, symbol="t")
-    draw_steps(sk, con, ratios=False, label_size=15)  # the text states no ratios here
+    draw_steps(sk, con, ratios=False, label_size=18)
+    zoom(sk, ZOOM_5_13[0], ZOOM_5_13[1])
+    for level in (1, 2, 3):  # the ratios, one line per level, stacked like the construction
+        line = "   ".join(
+            f"{st.label}: {ratio_text(st, True)}" for st in con.steps if st.level == level
+        )
+        sk.label((11, 9.1 + 0.45 * level), line, LEVEL_COLORS[level], 15, role="ratio", distance=0)
+    sk.label(
+        (11, 9.0),
+        "enlarged: P(2,3,4) and P(5,6,7) lie further down the cut edges",
+        NOTE,
+        15,
+        prefer=(0, 1),
+        role="note",
+        distance=0.0,
+    )
     return sk
 
 

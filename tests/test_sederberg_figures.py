@@ -423,3 +423,10 @@ def test_5_26_closed_form_insertion_same_curve():
     pts = {lay.text: lay.position for lay in sc.layers if isinstance(lay, Label)}
     assert np.allclose(pts["P_A"], newP[i], atol=1e-12)
     assert np.allclose(pts["P_C"], newP[i + 2], atol=1e-12)
+
+
+def test_5_13_ratios_at_t_written_with_their_values():
+    (sc,) = scenes("sederberg-5.13")
+    lines = " ".join(texts(sc, "ratio"))
+    for part in ("(t−2)/3 = 5/6", "(t−3)/3 = 1/2", "(t−4)/3 = 1/6", "(t−3)/2 = 3/4", "t−4 = 1/2"):
+        assert part in lines, part

@@ -15,7 +15,7 @@ import numpy as np
 from bsviz.figures.description import View2D
 from bsviz.figures.layout import subscript
 from bsviz.figures.recipe import load_json
-from bsviz.figures.sketch import Sketch
+from bsviz.figures.sketch import Sketch, fit_height
 from bsviz.figures.style import CONTROL, GUIDE, INTERVAL, KNOT, LEVEL_COLORS, TEXT
 from bsviz.geometry.blossom import control_point_labels
 from bsviz.geometry.casteljau import bezier_curve
@@ -29,6 +29,7 @@ __all__ = [
     "SIZE",
     "bezier_samples",
     "bounds_view",
+    "clip_polyline",
     "curve_with_ticks",
     "d_name",
     "draw_control",
@@ -47,6 +48,7 @@ __all__ = [
     "periodic_interval_sketch",
     "ratio_text",
     "view",
+    "zoom",
 ]
 
 SIZE = (1000, None)  # height follows each view's aspect
@@ -94,11 +96,15 @@ def bounds_view(points, pad=1.2, extra_top=0.0) -> View2D:
     return view((np.floor(lo[0]), np.ceil(hi[0])), (np.floor(lo[1]), np.ceil(hi[1])))
 
 
-def ratio_text(step: Step) -> str:
-    """The ratio a construction step divides its segment in, as the text writes it."""
-    if step.ratio_text is not None:
-        return step.ratio_text
+def ratio_text(step: Step, value: bool = False) -> str:
+    """The ratio a construction step divides its segment in, as the text writes it; with
+    ``value`` a symbolic ratio is followed by its number (``(t−2)/3 = 5/6``)."""
     r = step.ratio
+    if step.ratio_text is not None:
+        if not value:
+            return step.ratio_text
+        num = str(r) if isinstance(r, Fraction) else f"{float(r):.3g}"
+        return f"{step.ratio_text} = {num}".replace("-", "−")
     return str(r) if isinstance(r, Fraction) else f"{float(r):.3g}"
 
 
@@ -164,7 +170,14 @@ def draw_control(sk: Sketch, P, labels=None, closed=False, center=None, size=16,
 
 
 def draw_steps(
-    sk: Sketch, con: Construction, steps=None, ratios=True, label_size=15, narrate=True
+    sk: Sketch,
+    con: Construction,
+    steps=None,
+    ratios=True,
+    label_size=15,
+    narrate=True,
+    ratio_size=12,
+    values=False,
 ) -> None:
     """One construction step per Step: parent segment, new point and label in the level colour.
 
@@ -186,7 +199,8 @@ def draw_steps(
             normal = -normal
         sk.label(st.point, str(st.label), color, label_size, prefer=normal)
         if ratios:  # the ratio beside its point, across the segment from the label
-            sk.label(st.point, ratio_text(st), color, 12, prefer=-normal, role="ratio")
+            text = ratio_text(st, values)
+            sk.label(st.point, text, color, ratio_size, prefer=-normal, role="ratio")
 
 
 def curve_with_ticks(sk: Sketch, c: BSplineCurve, per_span=48) -> None:
@@ -242,3 +256,75 @@ def periodic_interval_sketch(P, iv: KnotIntervals, title, names=True, size=PANEL
     sk.polygon(P, closed=True)
     interval_labels(sk, P, iv, interval_texts(iv, names))
     return sk
+
+
+def _clip_segment(a, b, lo, hi):
+    """The part of segment ab inside the box [lo, hi] (Liang–Barsky), or None."""
+    t0, t1, d = 0.0, 1.0, b - a
+    for k in range(2):
+        for p, q in ((-d[k], a[k] - lo[k]), (d[k], hi[k] - a[k])):
+            if p == 0:
+                if q < 0:
+                    return None
+            elif p < 0:
+                t0 = max(t0, q / p)
+            else:
+                t1 = min(t1, q / p)
+    return None if t0 > t1 else (a + t0 * d, a + t1 * d)
+
+
+def clip_polyline(points, lo, hi) -> list[np.ndarray]:
+    """The pieces of the polyline ``points`` inside the box [lo, hi] (a zoom cuts, not scales)."""
+    P = np.asarray(points, float)[:, :2]
+    pieces, cur = [], []
+    for a, b in zip(P[:-1], P[1:], strict=True):
+        seg = _clip_segment(a, b, lo, hi)
+        if seg is None:
+            if len(cur) > 1:
+                pieces.append(np.array(cur))
+            cur = []
+            continue
+        if not cur or np.linalg.norm(cur[-1] - seg[0]) > 1e-9:
+            if len(cur) > 1:
+                pieces.append(np.array(cur))
+            cur = [seg[0]]
+        cur.append(seg[1])
+    if len(cur) > 1:
+        pieces.append(np.array(cur))
+    return pieces
+
+
+def zoom(sk: Sketch, xlim, ylim) -> None:
+    """Cut ``sk`` to the box ``xlim`` × ``ylim``: polylines clipped, points and labels outside
+    dropped, so the canvas (fitted to what is drawn) shows the box at a larger scale."""
+    import dataclasses
+
+    from bsviz.figures.description import Markers, Polyline
+
+    lo, hi = np.array([xlim[0], ylim[0]], float), np.array([xlim[1], ylim[1]], float)
+
+    def inside(p):
+        return bool(np.all(p >= lo - 1e-9) and np.all(p <= hi + 1e-9))
+
+    layers, steps = [], []
+    for layer, step in zip(sk.layers, sk.step_of, strict=True):
+        if isinstance(layer, Polyline):
+            P = np.asarray(layer.points, float)[:, :2]
+            if layer.closed:
+                P = np.vstack([P, P[:1]])
+            for piece in clip_polyline(P, lo, hi):
+                layers.append(dataclasses.replace(layer, points=piece, closed=False))
+                steps.append(step)
+        elif isinstance(layer, Markers):
+            keep = np.array([inside(p) for p in np.asarray(layer.points, float)[:, :2]])
+            if keep.any():
+                layers.append(dataclasses.replace(layer, points=np.asarray(layer.points)[keep]))
+                steps.append(step)
+        else:
+            layers.append(layer)
+            steps.append(step)
+    sk.layers, sk.step_of = layers, steps
+    sk.pending = [p for p in sk.pending if inside(p.position)]
+    sk.view = view(xlim, ylim)
+    if sk.size[1] is not None:
+        sk.size = (sk.size[0], fit_height(sk.view, sk.size[0], bool(sk.title)))
