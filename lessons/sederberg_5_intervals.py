@@ -269,11 +269,12 @@ def fig_5_20() -> Sketch:
     P, iv = periodic_data()
     Q, _ = halve_intervals(P, iv)
     N = len(P)
-    sk = Sketch(view((-2, 13), (-2, 10.5)), SIZE, "Interval halving, periodic cubic (eq. 5.4, 5.5)")
+    title = "Interval halving, periodic cubic (eq. 5.4, 5.5)"
+    sk = Sketch(view((-2, 13), (-2, 10.5)), (1300, None), title)
     curve_with_ticks(sk, interval_curve(P, iv))
     sk.polygon(P, closed=True)
-    sk.labels_outward(P, [p_name(i) for i in range(N)])
-    interval_label_edges(sk, P, interval_texts(iv), size=13)
+    sk.labels_outward(P, [p_name(i) for i in range(N)], size=17)
+    interval_label_edges(sk, P, interval_texts(iv), size=14)
     center = P.mean(axis=0)
     edge, vertex = LEVEL_COLORS[1], LEVEL_COLORS[2]
     for i in range(N):  # edge points, eq. 5.4
@@ -284,24 +285,26 @@ def fig_5_20() -> Sketch:
             f"Q{subscript(2 * i + 1)} lies {fraction(f)} of the way from "
             f"{p_name(i)} to {p_name((i + 1) % N)} (eq. 5.4)"
         )
-        sk.points(q, edge, size=12)
-        sk.label(q, "Q" + subscript(2 * i + 1), edge, 14, prefer=center - q)
+        sk.points(q, edge, size=13)
+        sk.label(q, "Q" + subscript(2 * i + 1), edge, 16, prefer=center - q, distance=6.0)
     for i in range(N):  # vertex points, eq. 5.5
         q = Q[2 * i]
         left, right = Q[(2 * i - 1) % (2 * N)], Q[2 * i + 1]
         dm, di = iv[i - 1], iv[i]
         m = (di * left + dm * right) / (dm + di)
         sk.begin_step(
-            f"Q{subscript(2 * i)} lies halfway between {p_name(i)} and the point "
-            f"{fraction(dm / (dm + di))} of the way from "
-            f"Q{subscript((2 * i - 1) % (2 * N))} to Q{subscript(2 * i + 1)} (eq. 5.5)"
+            f"M{subscript(i)} lies {fraction(dm / (dm + di))} of the way from "
+            f"Q{subscript((2 * i - 1) % (2 * N))} to Q{subscript(2 * i + 1)}; "
+            f"Q{subscript(2 * i)} lies halfway from {p_name(i)} to M{subscript(i)} (eq. 5.5)"
         )
-        sk.segment(left, right, vertex, width=0.8, role="construction_line")
-        sk.segment(P[i], m, vertex, width=1.0, dashed=True, role="construction_line")
-        sk.points(q, vertex, size=12)
-        sk.label(q, "Q" + subscript(2 * i), vertex, 14, prefer=center - q)
-    sk.begin_step("The new polygon Q₀…Q₁₁ defines the same curve, every interval halved")
-    sk.polygon(Q, color=vertex, closed=True, **NEW)
+        sk.segment(left, right, GUIDE, width=1.2, role="chord")
+        sk.segment(P[i], m, vertex, width=1.4, dashed=True, role="construction_line")
+        sk.points(m, vertex, size=10, hollow=True, role="auxiliary")
+        sk.label(m, "M" + subscript(i), vertex, 13, prefer=center - m, distance=6.0)
+        sk.points(q, vertex, size=13)
+        sk.label(q, "Q" + subscript(2 * i), vertex, 16, prefer=P[i] - center, distance=6.0)
+    sk.begin_step("The new polygon Q₀…Q₁₁ (pink) defines the same curve, every interval halved")
+    sk.polygon(Q, color=RESULT, closed=True, **NEW)
     return sk
 
 
