@@ -308,19 +308,34 @@ def fig_5_20() -> Sketch:
     return sk
 
 
-def elevation_scene(P, iv, title, v, closed):
+def elevation_scene(P, iv, title, v, closed, texts=None):
     """A curve with its polygon and knot intervals, before or after degree elevation."""
     sk = Sketch(v, PANEL, title)
     curve_with_ticks(sk, interval_curve(P, iv))
     sk.polygon(P, closed=closed)
-    interval_labels(sk, P, iv, interval_texts(iv, names=len(iv.d) <= 8), size=13)
+    interval_labels(sk, P, iv, texts or interval_texts(iv), size=13)
     return sk.scene()
+
+
+def elevated_texts(iv: KnotIntervals, e: KnotIntervals) -> list[str]:
+    """The elevated intervals named after the ones they came from (d₀, 0, d₁, 0, … for an odd
+    degree, 0, d₀, 0, d₁, … for degree 2 → 3): the text's names, never renumbered."""
+    names = iter(interval_texts(iv))
+    first = 0 if iv.degree == 2 else 1  # where the old intervals sit in the new list
+    return [next(names) if k % 2 == first else fmt(x) for k, x in enumerate(e.d)]
+
+
+def elevated_scene(P, iv, title, v, closed):
+    """The elevated curve of ``P``, ``iv`` with intervals named as before elevation."""
+    Q, e = elevate_degree_intervals(P, iv)
+    return elevation_scene(Q, e, title, v, closed, elevated_texts(iv, e))
 
 
 @figure(
     "Degree elevating a degree one and degree two B-spline",
-    "Degree elevation keeps the curve and turns the knot intervals d₁, d₂, … into d₁, 0, d₂, 0, "
-    "…: (a, b) degree 1 → 2 adds the edge midpoints; (c, d) degree 2 → 3 by eq. 5.9.",
+    "Degree elevation keeps the curve and puts a zero interval beside each old one, names kept "
+    "(0, d₀, 0, d₁, … in b; d₀, 0, d₁, 0, … in d): (a, b) degree 1 → 2 adds the edge midpoints; "
+    "(c, d) degree 2 → 3 by eq. 5.9.",
     src(21),
 )
 def fig_5_21():
@@ -332,14 +347,10 @@ def fig_5_21():
     va, vc = view((-1.5, 12.5), (-1.5, 6.5)), view((-2, 12.5), (-2.0, 10))
     return Panels(
         [
-            elevation_scene(P1, iv1, "(a) degree 1", va, False),
-            elevation_scene(
-                *elevate_degree_intervals(P1, iv1), "(b) elevated to degree 2", va, False
-            ),
+            elevation_scene(P1, iv1, "(a) degree 1: the curve is its polygon", va, False),
+            elevated_scene(P1, iv1, "(b) elevated to degree 2: the same line", va, False),
             elevation_scene(P2, iv2, "(c) degree 2, periodic", vc, True),
-            elevation_scene(
-                *elevate_degree_intervals(P2, iv2), "(d) elevated to degree 3 (eq. 5.9)", vc, True
-            ),
+            elevated_scene(P2, iv2, "(d) elevated to degree 3 (eq. 5.9)", vc, True),
         ],
         cols=2,
     )
@@ -357,7 +368,7 @@ def fig_5_22():
     return Panels(
         [
             elevation_scene(P, iv, "(a) degree 3", v, True),
-            elevation_scene(*elevate_degree_intervals(P, iv), "(b) elevated to degree 4", v, True),
+            elevated_scene(P, iv, "(b) elevated to degree 4: intervals now on vertices", v, True),
         ],
         cols=2,
     )

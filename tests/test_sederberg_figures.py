@@ -430,3 +430,13 @@ def test_5_13_ratios_at_t_written_with_their_values():
     lines = " ".join(texts(sc, "ratio"))
     for part in ("(t−2)/3 = 5/6", "(t−3)/3 = 1/2", "(t−4)/3 = 1/6", "(t−3)/2 = 3/4", "t−4 = 1/2"):
         assert part in lines, part
+
+
+def test_5_21_5_22_elevated_intervals_keep_their_names():
+    a, b, c, d = scenes("sederberg-5.21")
+    assert texts(a, "interval") == ["d₀=1", "d₁=2", "d₂=1"]
+    assert texts(b, "interval") == ["0", "d₀=1", "0", "d₁=2", "0", "d₂=1", "0"]
+    assert texts(c, "interval") == ["d₀=1", "d₁=2", "d₂=1", "d₃=1", "d₄=2"]
+    assert texts(d, "interval") == ["d₀=1", "0", "d₁=2", "0", "d₂=1", "0", "d₃=1", "0", "d₄=2", "0"]
+    _, e = scenes("sederberg-5.22")
+    assert texts(e, "interval")[:4] == ["0", "d₀=1", "0", "d₁=2"]
