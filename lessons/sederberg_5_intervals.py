@@ -12,6 +12,7 @@ Run on its own: ``python lessons/sederberg_5_intervals.py --out DIR``.
 
 from __future__ import annotations
 
+from collections import Counter
 from fractions import Fraction
 
 import numpy as np
@@ -22,6 +23,7 @@ from bsviz.figures.polar import (
     PANEL,
     SIZE,
     bezier_samples,
+    clip_polyline,
     curve_with_ticks,
     d_name,
     draw_control,
@@ -37,9 +39,10 @@ from bsviz.figures.polar import (
     periodic_interval_sketch,
     ratio_text,
     view,
+    zoom,
 )
 from bsviz.figures.sketch import Sketch
-from bsviz.figures.style import GUIDE, INTERVAL, LEVEL_COLORS, RESULT
+from bsviz.figures.style import GUIDE, INTERVAL, KNOT, LEVEL_COLORS, RESULT, TEXT
 from bsviz.geometry.blossom import PolarLabel, control_point_labels, polar_curve
 from bsviz.geometry.constructions import boehm_steps, cubic_bezier_pieces, cubic_insert_knot
 from bsviz.geometry.intervals import (
@@ -436,14 +439,37 @@ def cubic_525():
     return [float(k) for k in d["knots"]], np.array(d["control_points"], float), int(d["i"])
 
 
-def closed_form_sketch(knots, P, title) -> Sketch:
-    """The cubic of Figures 5.25, 5.26 with its polygon labelled P_{i-1} … P_{i+4}."""
-    sk = Sketch(view((-1.5, 16.5), (-1.5, 10.5)), (1400, None), title)
+def closed_form_sketch(knots, P, title, size=(1400, None)) -> Sketch:
+    """The cubic of Figures 5.25, 5.26 with its polygon labelled P_{i-1} … P_{i+4} and its
+    knots k_{i-1} … k_{i+2} marked on the curve with their values."""
+    sk = Sketch(view((-1.5, 16.5), (-1.5, 10.5)), size, title)
     c = polar_curve(knots, 3, P)
-    sk.curve(c(c.sample(48)), width=2.0)
+    sk.curve(c(c.sample(96)), width=3.0)
     sk.polygon(P)
-    sk.labels_outward(P, [p_i(k) for k in range(-1, 5)])
+    sk.labels_outward(P, [p_i(k) for k in range(-1, 5)], size=17)
+    a, b = c.domain
+    inner = [k for k in np.unique(knots) if a <= k <= b]
+    where = c(np.array(inner, float))
+    sk.points(where, KNOT, size=12, hollow=True, role="knots")
+    center = P.mean(axis=0)
+    for k, q in zip(inner, where, strict=True):
+        sk.label(q, f"t={fmt(k)}", KNOT, 14, prefer=center - q, role="knot")
     return sk
+
+
+KNOT_NAMES = ["kᵢ₋₂", "kᵢ₋₁", "kᵢ", "kᵢ₊₁", "kᵢ₊₂", "kᵢ₊₃"]  # knots[1:7] for piece i = 2
+
+
+def ratio_formula(step) -> str:
+    """(u − a)/(b − a) = r: the ratio of a polar-form step from the knots that differ."""
+    left, right = (Counter(p.args) for p in step.parents)
+    common = left & right
+    ((a,),), ((b,),) = [(tuple((left - common).elements()),), (tuple((right - common).elements()),)]
+    (u,) = tuple((Counter(step.label.args) - common).elements())
+    return f"({fmt(u)}−{fmt(a)})/({fmt(b)}−{fmt(a)}) = {ratio_text(step)}"
+
+
+ZOOM_5_25 = ((4.0, 12.0), (4.4, 9.5))  # the box of Figure 5.25 around its construction
 
 
 @figure(
@@ -458,26 +484,46 @@ def fig_5_25() -> Sketch:
     Qs = cubic_bezier_pieces(knots, P)[i - 1]
     a, b = knots[i + 1], knots[i + 2]  # k_i, k_{i+1} (Sederberg numbering from k_{-1})
     con = boehm_steps(knots, 3, P, (a, b))
-    sk = closed_form_sketch(knots, P, f"Bézier curve i over [kᵢ, kᵢ₊₁] = [{fmt(a)}, {fmt(b)}]")
+    title = f"Bézier curve i over [kᵢ, kᵢ₊₁] = [{fmt(a)}, {fmt(b)}], enlarged"
+    sk = closed_form_sketch(knots, P, title, size=(1500, None))
     names = {str(lab): f"Q{subscript(j)}" for j, lab in enumerate(con.result_labels)}
     eqs = {"Q₀": "5.11", "Q₁": "5.10", "Q₂": "5.12", "Q₃": "5.13"}
+    lines = []
     for st in con.steps:
         name = names.get(str(st.label))
         pa, pb = (np.asarray(con.point(p), float) for p in st.parents)
         who = [names.get(str(p)) or p_of(p, knots, i) for p in st.parents]
-        text = f"{name or 'an auxiliary point'} lies {ratio_text(st)} of the way from {who[0]} "
-        sk.begin_step(text + f"to {who[1]}" + (f" (eq. {eqs[name]})" if name else ""))
+        shown = name or str(st.label)
+        text = f"{shown} lies {ratio_text(st)} of the way from {who[0]} to {who[1]}"
+        sk.begin_step(text + (f" (eq. {eqs[name]})" if name else " (an auxiliary point)"))
         color = LEVEL_COLORS[st.level]
         if st.level > 1:
             sk.segment(pa, pb, color, width=1.6)
-        sk.points(st.point, color, size=12)
+        sk.points(st.point, color, size=13)
         normal = np.array([-(pb - pa)[1], (pb - pa)[0]])
-        if name:
-            sk.label(st.point, name, color, 17, prefer=normal)
-        sk.label(st.point, ratio_text(st), color, 12, prefer=-normal, role="ratio")
+        if normal[1] < 0:
+            normal = -normal
+        sk.label(st.point, shown, color, 18 if name else 15, prefer=normal if name else -normal)
+        lines.append((color, f"{shown}: {ratio_formula(st)} of {who[0]}→{who[1]}"))
     sk.begin_step("Q₀…Q₃ is the Bézier curve of the B-spline over [kᵢ, kᵢ₊₁]")
-    sk.polygon(Qs, color=RESULT, dashed=False, markers=False, width=2.0, role="bezier_polygon")
-    sk.curve(bezier_samples(Qs), color=RESULT, width=4.0, role="bezier_curve")
+    sk.polygon(Qs, color=RESULT, dashed=False, markers=False, width=2.5, role="bezier_polygon")
+    sk.curve(bezier_samples(Qs), color=RESULT, width=5.0, role="bezier_curve")
+    (x0, x1), (y0, y1) = ZOOM_5_25
+    zoom(sk, (x0, x1), (y0, y1))
+    for near, far, name in ((P[i], P[i - 1], p_i(0)), (P[i + 1], P[i + 2], p_i(3))):
+        (piece,) = clip_polyline(np.array([near, far]), (x0, y0), (x1, y1))
+        sk.label(piece[-1], f"to {name}", TEXT, 15, prefer=near - far)  # where the edge leaves
+    knots_line = ", ".join(f"{n}={fmt(k)}" for n, k in zip(KNOT_NAMES, knots[1:7], strict=True))
+    rows = [(TEXT, knots_line)] + [(c, t) for c, t in lines]
+    for r, (color, text) in enumerate(rows):
+        sk.label(
+            ((x0 + x1) / 2, y0 + 0.3 + 0.26 * (len(rows) - 1 - r)),
+            text,
+            color,
+            15,
+            role="ratio",
+            distance=0.0,
+        )
     return sk
 
 

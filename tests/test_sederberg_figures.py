@@ -408,7 +408,7 @@ def test_5_25_closed_forms_equal_the_bspline():
     assert np.allclose(bezier_curve(Q, s), curve(knots, 3, P)(a + s * (b - a)), atol=1e-12)
     assert np.allclose(boehm_steps(knots, 3, P, (a, b)).result, Q, atol=1e-12)
     (sc,) = scenes("sederberg-5.25")
-    assert {"Q₀", "Q₁", "Q₂", "Q₃", "Pᵢ₋₁", "Pᵢ₊₄"} <= set(texts(sc))
+    assert {"Q₀", "Q₁", "Q₂", "Q₃", "Pᵢ₊₁", "Pᵢ₊₂", "to Pᵢ", "to Pᵢ₊₃"} <= set(texts(sc))
 
 
 def test_5_26_closed_form_insertion_same_curve():
@@ -440,3 +440,24 @@ def test_5_21_5_22_elevated_intervals_keep_their_names():
     assert texts(d, "interval") == ["d₀=1", "0", "d₁=2", "0", "d₂=1", "0", "d₃=1", "0", "d₄=2", "0"]
     _, e = scenes("sederberg-5.22")
     assert texts(e, "interval")[:4] == ["0", "d₀=1", "0", "d₁=2"]
+
+
+def test_5_25_knots_and_ratios_written_match_the_points():
+    L = lesson("sederberg-5.14")
+    knots, P, i = L.cubic_525()
+    (sc,) = scenes("sederberg-5.25")
+    rows = texts(sc, "ratio")
+    assert rows[0] == "kᵢ₋₂=1, kᵢ₋₁=2, kᵢ=4, kᵢ₊₁=5, kᵢ₊₂=7, kᵢ₊₃=8"
+    assert [float(k) for k in knots[1:7]] == [1, 2, 4, 5, 7, 8]
+    Q = cubic_bezier_pieces(knots, P)[i - 1]
+    pts = {lay.text: np.asarray(lay.position) for lay in sc.layers if isinstance(lay, Label)}
+    Pi1, Pi2 = P[i], P[i + 1]  # P_{i+1}, P_{i+2}
+    assert "Q₁: (4−2)/(7−2) = 2/5 of Pᵢ₊₁→Pᵢ₊₂" in rows
+    assert "Q₂: (5−2)/(7−2) = 3/5 of Pᵢ₊₁→Pᵢ₊₂" in rows
+    assert np.allclose(pts["Q₁"], Pi1 + 0.4 * (Pi2 - Pi1)) and np.allclose(pts["Q₁"], Q[1])
+    assert np.allclose(pts["Q₂"], Pi1 + 0.6 * (Pi2 - Pi1)) and np.allclose(pts["Q₂"], Q[2])
+    aux = pts["P(2,4,4)"]
+    assert np.allclose(aux, P[i - 1] + 0.75 * (P[i] - P[i - 1]))
+    assert np.allclose(pts["Q₀"], aux + 2 / 3 * (Q[1] - aux)) and np.allclose(pts["Q₀"], Q[0])
+    assert any(r.startswith("Q₀: (4−2)/(5−2) = 2/3") for r in rows)
+    assert any(r.startswith("Q₃: (5−4)/(7−4) = 1/3") for r in rows)
