@@ -529,8 +529,8 @@ def fig_5_25() -> Sketch:
 
 @figure(
     "Knot insertion",
-    "Cubic knot insertion in closed form: P_A, P_B, P_C on three consecutive edges (eq. "
-    "5.15–5.17) replace P_{i+1} and P_{i+2}, and the curve does not change.",
+    "Cubic knot insertion in closed form: the text's P_A, P_B, P_C (A, B, C here) on three "
+    "consecutive edges (eq. 5.15–5.17) replace P_{i+1} and P_{i+2}, and the curve does not change.",
     src(26),
 )
 def fig_5_26() -> Sketch:
@@ -541,31 +541,42 @@ def fig_5_26() -> Sketch:
     title = f"Inserting the knot {fmt(u)} into [kᵢ, kᵢ₊₁] = {span} (eq. 5.15–5.17)"
     sk = closed_form_sketch(knots, P, title)
     center = P.mean(axis=0)
+    c = polar_curve(knots, 3, P)
+    q_new = c(np.array([u]))[0]
+    sk.points(q_new, RESULT, size=14, role="new_knot")
+    sk.label(q_new, f"new knot t={fmt(u)}", RESULT, 15, prefer=center - q_new, role="knot")
 
     def k(j):  # Sederberg's k_j (his numbering starts at k_{-1})
         return knots[j + 1]
 
     rows = [
-        ("A", i, (k(i + 1) - u, u - k(i - 2)), "5.15"),
-        ("B", i + 1, (k(i + 2) - u, u - k(i - 1)), "5.16"),
-        ("C", i + 2, (k(i + 3) - u, u - k(i)), "5.17"),
+        ("A", i, (k(i + 1), k(i - 2)), "5.15"),
+        ("B", i + 1, (k(i + 2), k(i - 1)), "5.16"),
+        ("C", i + 2, (k(i + 3), k(i)), "5.17"),
     ]
     color = LEVEL_COLORS[1]
-    for name, j, (wa, wb), eq in rows:
+    lines = []
+    for name, j, (hi, lo), eq in rows:
         a, b = P[j - 1], P[j]  # P_j, P_{j+1} in Sederberg's 1-based numbering
-        f = wb / (wa + wb)
+        f = (u - lo) / (hi - lo)
         q = a + f * (b - a)
         sk.begin_step(
-            f"P_{name} lies {f:.3g} of the way from {p_i(j - i)} to {p_i(j + 1 - i)} (eq. {eq})"
+            f"{name} lies {f:.3g} of the way from {p_i(j - i)} to {p_i(j + 1 - i)} (eq. {eq})"
         )
         sk.points(q, color, size=13)
         normal = np.array([-(b - a)[1], (b - a)[0]])
-        if normal @ (q - center) > 0:
+        if normal @ (q - center) < 0:
             normal = -normal
-        sk.label(q, f"P_{name}", color, 16, prefer=normal)
-        sk.label(q, f"{f:.3g}", color, 12, prefer=-normal, role="ratio")
-    sk.begin_step(f"P_A, P_B, P_C replace {p_i(1)} and {p_i(2)}: the same curve")
-    sk.polygon(newP, color=color, **NEW)
+        sk.label(q, name, color, 18, prefer=normal)
+        lines.append(
+            f"{name} (eq. {eq}): ({fmt(u)}−{fmt(lo)})/({fmt(hi)}−{fmt(lo)}) = {f:.3g} "
+            f"of {p_i(j - i)}→{p_i(j + 1 - i)}"
+        )
+    sk.begin_step(f"A, B, C replace {p_i(1)} and {p_i(2)}: the new polygon, the same curve")
+    sk.polygon(newP, color=RESULT, **NEW)
+    knots_line = ", ".join(f"{n}={fmt(x)}" for n, x in zip(KNOT_NAMES, knots[1:7], strict=True))
+    for r, (col, text) in enumerate([(TEXT, knots_line)] + [(color, t) for t in lines]):
+        sk.label((8.0, 3.6 - 0.55 * r), text, col, 15, role="ratio", distance=0.0)
     return sk
 
 

@@ -419,10 +419,19 @@ def test_5_26_closed_form_insertion_same_curve():
     x = np.linspace(knots[2], knots[-3], 80)
     assert np.allclose(curve(newk, 3, newP)(x), curve(knots, 3, P)(x), atol=1e-12)
     (sc,) = scenes("sederberg-5.26")
-    assert {"P_A", "P_B", "P_C"} <= set(texts(sc))
+    assert {"A", "B", "C"} <= set(texts(sc))
     pts = {lay.text: lay.position for lay in sc.layers if isinstance(lay, Label)}
-    assert np.allclose(pts["P_A"], newP[i], atol=1e-12)
-    assert np.allclose(pts["P_C"], newP[i + 2], atol=1e-12)
+    assert np.allclose(pts["A"], newP[i], atol=1e-12)
+    assert np.allclose(pts["B"], newP[i + 1], atol=1e-12)
+    assert np.allclose(pts["C"], newP[i + 2], atol=1e-12)
+    rows = texts(sc, "ratio")  # the ratios 0.85, 0.48, 0.1 from the knots 1, 2, 4, 5, 7, 8
+    assert rows[0] == "kᵢ₋₂=1, kᵢ₋₁=2, kᵢ=4, kᵢ₊₁=5, kᵢ₊₂=7, kᵢ₊₃=8"
+    assert rows[1].startswith("A (eq. 5.15): (4.4−1)/(5−1) = 0.85 of Pᵢ→Pᵢ₊₁")
+    assert rows[2].startswith("B (eq. 5.16): (4.4−2)/(7−2) = 0.48 of Pᵢ₊₁→Pᵢ₊₂")
+    assert rows[3].startswith("C (eq. 5.17): (4.4−4)/(8−4) = 0.1 of Pᵢ₊₂→Pᵢ₊₃")
+    for name, j, f in (("A", i, 0.85), ("B", i + 1, 0.48), ("C", i + 2, 0.1)):
+        assert np.allclose(pts[name], P[j - 1] + f * (P[j] - P[j - 1]), atol=1e-12)
+    assert "new knot t=4.4" in texts(sc, "knot")
 
 
 def test_5_13_ratios_at_t_written_with_their_values():
