@@ -27,6 +27,8 @@ from bsviz.figures.polar import (
     draw_control,
     draw_steps,
     end_cubic,
+    interval_label_edges,
+    interval_texts,
     intervals_data,
     main_cubic,
     p_name,
@@ -36,7 +38,17 @@ from bsviz.figures.polar import (
     zoom,
 )
 from bsviz.figures.sketch import Sketch
-from bsviz.figures.style import COMB, COMB_TOOTH, CONTROL, CURVE, LEVEL_COLORS, NOTE, RESULT, TEXT
+from bsviz.figures.style import (
+    COMB,
+    COMB_TOOTH,
+    CONTROL,
+    CURVE,
+    KNOT,
+    LEVEL_COLORS,
+    NOTE,
+    RESULT,
+    TEXT,
+)
 from bsviz.geometry.blossom import (
     PolarLabel,
     bezier_labels,
@@ -83,8 +95,11 @@ def fig_5_1() -> Sketch:
     t = np.linspace(x[0], x[-1], 400)
     sk.curve(np.column_stack([t, s(t)]), color=CURVE, width=5.0)
     sk.points(np.column_stack([x, y]), NOTE, size=22, hollow=False, role="ducks")
-    for xi, yi in zip(x, y, strict=True):
-        sk.label((xi, yi), "duck", NOTE, 14, prefer=(0, -1))
+    sk.label((x[0], y[0]), "ducks (weights)", NOTE, 15, prefer=(0, -1))
+    j = len(x) // 2  # the comb's kink at an inner duck: κ continuous, its slope jumps
+    kink = tips[int(np.argmin(np.abs(np.linspace(x[0], x[-1], 121) - x[j])))]
+    sk.points(kink, COMB, size=12, hollow=True, role="kink")
+    sk.label(kink, "kink at each duck: κ continuous, κ′ jumps", COMB, 14, prefer=(0, 1))
     k = int(np.argmax(np.linalg.norm(tips - base, axis=1)))
     sk.label(tips[k], "curvature comb", COMB, 14, prefer=tips[k] - base[k])
     m = (x[1] + x[2]) / 2
@@ -113,8 +128,8 @@ def fig_5_2() -> Sketch:
     )
     for t, P, iv in ((1, P1, (0, 2)), (Fraction(5, 2), P2, (2, 3))):
         q = bezier_polar_value(P, [t, t, t], iv)
-        sk.points(q, CURVE, size=10)
-        sk.label(q, str(PolarLabel.of(t, t, t)), CURVE, 15, prefer=(0, -1))
+        sk.points(q, LEVEL_COLORS[3], size=14)
+        sk.label(q, str(PolarLabel.of(t, t, t)), LEVEL_COLORS[3], 15, prefer=(0, -1))
     return sk
 
 
@@ -124,8 +139,16 @@ def polar_sketch(knots, title=None, size=SIZE, label_size=16) -> Sketch:
     sk = Sketch(view((-1.5, 23.5), (-1.5, 13.5)), size, title)
     sk.polygon(P)
     bezier_polygons(sk, bezier_pieces(knots, n, P))
-    curve_with_ticks(sk, polar_curve(knots, n, P))
+    c = polar_curve(knots, n, P)
+    curve_with_ticks(sk, c, size=13)
     sk.labels_outward(P, [str(x) for x in control_point_labels(knots, n)], size=label_size)
+    a, b = c.domain
+    center = P.mean(axis=0)
+    for k in [k for k in sorted(set(knots)) if a <= k <= b]:  # the junctions P(k,k,k)
+        q = c(np.array([float(k)]))[0]
+        sk.label(
+            q, str(PolarLabel.of(k, k, k)), KNOT, label_size - 1, prefer=q - center, role="knot"
+        )
     return sk
 
 
@@ -138,9 +161,10 @@ def polar_sketch(knots, title=None, size=SIZE, label_size=16) -> Sketch:
 def fig_5_3() -> Sketch:
     knots, n, P = main_cubic()
     sk = polar_sketch(knots)
+    center = P.mean(axis=0)
     for (a, b), _Q in bezier_pieces(knots, n, P):
         m = polar_curve(knots, n, P)(np.array([(float(a) + float(b)) / 2]))[0]
-        sk.label(m, f"[{a},{b}]", CURVE, 14, prefer=(0, -1), role="span")
+        sk.label(m, f"[{a},{b}]", CURVE, 15, prefer=center - m, role="span")
     return sk
 
 
@@ -185,7 +209,26 @@ def fig_5_5() -> Sketch:
     sk = Sketch(view((-1.5, 11.5), (-1.5, 8.0)), SIZE, "Subdivision at t = 0.4")
     sk.curve(bezier_samples(P))
     draw_control(sk, P, bezier_labels(3))
-    draw_steps(sk, de_casteljau_steps(P, d["t"], symbol="t"))
+    con = de_casteljau_steps(P, d["t"], symbol="t")
+    draw_steps(sk, con, ratios=False)
+    sk.begin_step(
+        "The two halves: P(0,0,0) P(0,0,t) P(0,t,t) P(t,t,t) and P(t,t,t) P(t,t,1) "
+        "P(t,1,1) P(1,1,1) are the Bézier polygons of the two pieces"
+    )
+    pt = {str(lab): np.asarray(p, float) for lab, p in con.initial}
+    pt |= {str(st.label): np.asarray(st.point, float) for st in con.steps}
+    left = [pt[k] for k in ("P(0,0,0)", "P(0,0,t)", "P(0,t,t)", "P(t,t,t)")]
+    right = [pt[k] for k in ("P(t,t,t)", "P(t,t,1)", "P(t,1,1)", "P(1,1,1)")]
+    for half in (left, right):
+        sk.polygon(half, color=RESULT, dashed=False, markers=False, width=2.5, role="new_polygon")
+    sk.label(
+        (5.0, -1.0),
+        f"every new point divides its segment at t = {d['t']}",
+        NOTE,
+        15,
+        role="note",
+        distance=0.0,
+    )
     return sk
 
 
@@ -200,8 +243,21 @@ def boehm_sketch(first_only: bool) -> Sketch:
     draw_control(sk, P, control_point_labels(knots, n))
     interior = {str(x) for x in con.result_labels[1:-1]}
     steps = [st for st in con.steps if str(st.label) in interior] if first_only else con.steps
+    if first_only:  # the piece the algorithm extracts, over [3, 4]
+        sk.curve(c(np.linspace(3, 4, 48)), color=RESULT, width=5.0, role="extracted_piece")
+        m = c(np.array([3.5]))[0]
+        sk.label(m, "the piece over [3,4]", RESULT, 15, prefer=(0, -1), role="span")
     draw_steps(sk, con, steps)
     if not first_only:
+        p = next(np.asarray(st.point, float) for st in con.steps if str(st.label) == "P(4,4,5)")
+        sk.label(
+            p + [0, 2.2],
+            "P(4,4,5): 1/3 of the way (the book prints 2/3)",
+            NOTE,
+            14,
+            role="note",
+            distance=0.0,
+        )
         sk.polygon(
             con.result, color=RESULT, dashed=False, markers=False, width=2.0, role="bezier_polygon"
         )
@@ -221,8 +277,9 @@ def fig_5_6() -> Sketch:
 
 @figure(
     "Second step in Böhm algorithm",
-    "The auxiliary points P(2,3,3) and P(4,4,5), then P(3,3,3) and P(4,4,4) halfway between "
-    "their neighbours: the Bézier polygon over [3,4] (pink) defines the B-spline there.",
+    "The auxiliary points P(2,3,3) and P(4,4,5) (1/3 of the way, where the book prints 2/3), then "
+    "P(3,3,3) and P(4,4,4) halfway between their neighbours: the Bézier polygon over [3,4] (pink) "
+    "defines the B-spline there.",
     src(7),
 )
 def fig_5_7() -> Sketch:
@@ -231,36 +288,50 @@ def fig_5_7() -> Sketch:
 
 @figure(
     "Double knot",
-    "Moving two knots together makes the Bézier piece between them degenerate: with knots "
-    "[1,2,3,5,5,6,7,8] the piece over [5,5] is the single point P(5,5,5), where the curve is "
-    "only C¹.",
+    "Moving two knots together makes the Bézier piece between them degenerate: the interior knot "
+    "4 moves onto 5 ([1,2,3,5,5,6,7,8], so the join stays inside the curve) and the piece over "
+    "[5,5] is the single point P(5,5,5), where the curve is only C¹.",
     src(8),
 )
 def fig_5_8():
     knots, n, P = main_cubic()
     a = polar_sketch(knots, "(a) knots 1,2,3,4,5,6,7,8", PANEL, label_size=14)
-    b = polar_sketch(DOUBLE_KNOTS, "(b) knots 1,2,3,5,5,6,7,8", PANEL, label_size=14)
+    b = polar_sketch(DOUBLE_KNOTS, "(b) knot 4 moved onto 5: 1,2,3,5,5,6,7,8", PANEL, label_size=14)
     q = polar_value(DOUBLE_KNOTS, n, P, [5, 5, 5])
+    left, right = (polar_value(DOUBLE_KNOTS, n, P, lab) for lab in ([3, 5, 5], [5, 5, 6]))
+    b.segment(left, right, RESULT, width=3.0, role="c1_edge")  # why C¹: P(5,5,5) lies on it
     b.points(q, RESULT, size=14, role="degenerate")
-    b.label(q, str(PolarLabel.of(5, 5, 5)), RESULT, 15, prefer=(0, -1))
+    b.label((12.0, 4.6), "C¹: 2/3 along the pink edge", RESULT, 14, role="note", distance=0.0)
     return Panels([a.scene(), b.scene()], cols=2)
 
 
 @figure(
     "Periodic B-spline",
     "A periodic cubic B-spline closes on itself: its first three control points are repeated at "
-    "the end, and its knot intervals repeat with the period (the first four equal the last four).",
+    "the end, and the first four knot intervals equal the last four (2n − 2 = 4; the text says "
+    "n = 3).",
     src(9),
 )
 def fig_5_9() -> Sketch:
     P, iv = periodic_data()
     knots = ",".join(format_number(k) for k in iv.knot_vector())
-    sk = Sketch(view((-2, 13), (-2, 10.5)), SIZE, "knots " + knots)
-    curve_with_ticks(sk, interval_curve(P, iv))
-    sk.polygon(P, closed=True)
     N = len(P)
+    title = "Periodic B-spline: first four intervals = last four"
+    sk = Sketch(view((-2.5, 13.5), (-2.5, 11.5)), (1100, None), title)
+    curve_with_ticks(sk, interval_curve(P, iv), size=13)
+    sk.polygon(P, closed=True)
     sk.labels_outward(
-        P, [f"{p_name(i)} = {p_name(i + N)}" if i < 3 else p_name(i) for i in range(N)]
+        P, [f"{p_name(i)} = {p_name(i + N)}" if i < 3 else p_name(i) for i in range(N)], size=17
+    )
+    interval_label_edges(sk, P, interval_texts(iv), size=15)
+    sk.label((5.5, 4.6), "knots " + knots, NOTE, 14, role="note", distance=0.0)
+    sk.label(
+        (5.5, 3.6),
+        "4 intervals repeat (2n − 2; the text says n)",
+        NOTE,
+        14,
+        role="note",
+        distance=0.0,
     )
     return sk
 
@@ -273,9 +344,19 @@ def fig_5_9() -> Sketch:
 )
 def fig_5_10() -> Sketch:
     knots, n, P = end_cubic()
-    sk = Sketch(view((-1.5, 17.5), (-1.5, 7.5)), SIZE)
-    curve_with_ticks(sk, polar_curve(knots, n, P))
+    sk = Sketch(view((-1.5, 17.5), (-1.5, 7.5)), (1100, None), "Triple end knots: Bézier ends")
+    pieces = bezier_pieces(knots, n, P)
+    bezier_polygons(sk, [pieces[0], pieces[-1]])  # the end pieces' Bézier polygons
+    curve_with_ticks(sk, polar_curve(knots, n, P), values=True, size=13)
     draw_control(sk, P, control_point_labels(knots, n))
+    sk.label(
+        (8.0, 1.0),
+        "grey: the end pieces' Bézier polygons start at P(0,0,0), P(0,0,1)",
+        NOTE,
+        14,
+        role="note",
+        distance=0.0,
+    )
     return sk
 
 
@@ -314,30 +395,36 @@ def fig_5_11():
     highlight = {}
     for r, row in enumerate(rows[1:], start=1):
         if row[2] and row[2] not in old:
-            highlight[(r, 2)] = LEVEL_COLORS[1]
+            highlight[(r, 2)] = RESULT
         if row[1] and row[1] not in new:
             highlight[(r, 1)] = CONTROL
-    return Table(["", "Initial", "After knot insertion"], rows, "Figure 5.11", highlight)
+    title = "Before and after inserting the knot 2 (pink: new, red: replaced)"
+    return Table(["", "Initial", "After knot insertion"], rows, title, highlight)
 
 
 @figure(
     "Knot insertion",
-    "Knot insertion at t = 2: the new control points (green) lie on the old polygon's edges at "
+    "Knot insertion at t = 2: the new control points lie on the old polygon's edges at "
     "the ratios the affine rule gives, and the new polygon defines the same curve.",
     src(12),
 )
 def fig_5_12() -> Sketch:
     knots, n, P, u, con = insertion()
-    sk = Sketch(view((-1.5, 17.5), (-1.5, 7.5)), SIZE, f"Inserting the knot t = {u}")
-    curve_with_ticks(sk, polar_curve(knots, n, P))
+    sk = Sketch(view((-1.5, 17.5), (-1.5, 7.5)), (1100, None), f"Inserting the knot t = {u}")
+    c = polar_curve(knots, n, P)
+    curve_with_ticks(sk, c, values=True, size=13)
+    q = c(np.array([float(u)]))[0]
+    sk.points(q, RESULT, size=15, role="new_knot")
+    sk.label(q, f"new knot t={u}", RESULT, 15, prefer=(1, -1), role="knot")
     sk.polygon(P)
     kept = {str(x) for x in con.result_labels}
     center = P.mean(axis=0)
     for lab, p in con.initial:  # the labels that go in red
         sk.label(p, str(lab), TEXT if str(lab) in kept else CONTROL, 15, prefer=p - center)
-    new = dict(color=LEVEL_COLORS[1], dashed=False, markers=False, width=2.0, role="new_polygon")
-    sk.polygon(con.result, **new)
     draw_steps(sk, con)
+    sk.begin_step("The new polygon (pink) P(0,0,0) … P(4,4,4) defines the same curve")
+    new = dict(color=RESULT, dashed=False, markers=False, width=2.5, role="new_polygon")
+    sk.polygon(con.result, **new)
     return sk
 
 

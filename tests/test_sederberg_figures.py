@@ -105,7 +105,12 @@ def test_5_1_natural_spline_is_curvature_continuous_at_each_duck():
         assert abs(s.curvature(xi - eps) - s.curvature(xi + eps)) < 1e-5
     assert abs(s(x[0], 2)) < 1e-12 and abs(s(x[-1], 2)) < 1e-12  # natural ends
     (sc,) = scenes("sederberg-5.1")
-    assert texts(sc).count("duck") == len(x)
+    assert texts(sc).count("ducks (weights)") == 1  # one label, not one per duck
+    (ducks,) = sc.of_role("ducks")
+    assert len(ducks.points) == len(x)
+    assert "kink at each duck: κ continuous, κ′ jumps" in texts(sc)
+    for xi in x[1:-1]:  # the kink the figure calls out: the third derivative jumps
+        assert abs(s(xi - eps, 3) - s(xi + eps, 3)) > 1e-3
     assert sc.of_role("comb") and len(sc.of_role("comb_tooth")) > 50
 
 
@@ -164,7 +169,11 @@ def test_5_5_halves_reproduce_the_curve():
     assert np.allclose(right, bezier_curve(P, t + s * (1 - t)), atol=1e-12)
     (sc,) = scenes("sederberg-5.5")
     assert {"P(0,0,t)", "P(0,t,t)", "P(t,t,t)", "P(t,t,1)", "P(t,1,1)"} <= set(texts(sc))
-    assert texts(sc, "ratio").count("t") == 6
+    assert texts(sc, "note") == [f"every new point divides its segment at t = {t}"]  # not six t's
+    halves = sc.of_role("new_polygon")
+    assert len(halves) == 2
+    assert np.allclose(halves[0].points, con.extra["left"], atol=1e-12)
+    assert np.allclose(halves[1].points, con.extra["right"], atol=1e-12)
 
 
 def main_cubic():
@@ -205,7 +214,13 @@ def test_5_8_double_knot_is_C1_and_degenerate_piece_is_a_point():
     knots, n, P = main_cubic()
     a, b = scenes("sederberg-5.8")
     double = lesson().DOUBLE_KNOTS
-    assert texts(b) == [str(x) for x in control_point_labels(double, n)] + ["P(5,5,5)"]
+    assert texts(b) == [str(x) for x in control_point_labels(double, n)]
+    assert "P(5,5,5)" in texts(b, "knot")  # the junction, at the double knot
+    assert texts(b, "note") == ["C¹: 2/3 along the pink edge"]
+    (edge,) = b.of_role("c1_edge")  # P(5,5,5) lies 2/3 of the way from P(3,5,5) to P(5,5,6)
+    p355, p556 = edge.points
+    q = curve(double, n, P)(np.array([5.0]))[0]
+    assert np.allclose(q, p355 + 2 / 3 * (p556 - p355), atol=1e-12)
     pieces = cubic_bezier_pieces(double, P)
     degenerate = [q for q in pieces if np.allclose(q, q[0], atol=1e-12)]
     assert len(degenerate) == 1
@@ -470,3 +485,36 @@ def test_5_25_knots_and_ratios_written_match_the_points():
     assert np.allclose(pts["Q₀"], aux + 2 / 3 * (Q[1] - aux)) and np.allclose(pts["Q₀"], Q[0])
     assert any(r.startswith("Q₀: (4−2)/(5−2) = 2/3") for r in rows)
     assert any(r.startswith("Q₃: (5−4)/(7−4) = 1/3") for r in rows)
+
+
+def test_5_7_5_9_departures_from_the_text_are_written_on_the_figures():
+    (sc7,) = scenes("sederberg-5.7")
+    assert texts(sc7, "note") == ["P(4,4,5): 1/3 of the way (the book prints 2/3)"]
+    knots, n, P = main_cubic()
+    con = boehm_steps(knots, n, P, (3, 4))
+    (st,) = [s for s in con.steps if str(s.label) == "P(4,4,5)"]
+    assert st.ratio == Fraction(1, 3)
+    (sc9,) = scenes("sederberg-5.9")
+    assert sc9.title == "Periodic B-spline: first four intervals = last four"
+    d = lesson().periodic_data()[1].d
+    assert len(d) >= 4 and texts(sc9, "interval") == [
+        f"d{chr(0x2080 + i)}={x:g}" for i, x in enumerate(d)
+    ]
+
+
+def test_5_11_5_12_new_points_in_the_result_colour_and_knot_marked():
+    from bsviz.figures.style import RESULT
+
+    t = content("sederberg-5.11")
+    assert "Figure" not in t.title and "knot 2" in t.title
+    assert set(t.highlight.values()) == {RESULT, "red"}
+    (sc,) = scenes("sederberg-5.12")
+    (poly,) = sc.of_role("new_polygon")
+    assert poly.color == RESULT
+    assert "new knot t=2" in texts(sc, "knot")
+    assert {"t=0", "t=1", "t=3", "t=4"} <= set(texts(sc, "knot"))
+    from bsviz.app.walk import walk_of
+
+    walk = walk_of(select(["sederberg-5.12"])[0])  # the new polygon is the walk's last step
+    k = next(j for j, lay in enumerate(walk.scene.layers) if lay.role == "new_polygon")
+    assert walk.step_of[k] == walk.count == len(walk.narration)

@@ -27,6 +27,7 @@ from bsviz.geometry.knots import format_number
 __all__ = [
     "PANEL",
     "SIZE",
+    "bezier_polygons",
     "bezier_samples",
     "bounds_view",
     "clip_polyline",
@@ -203,18 +204,28 @@ def draw_steps(
             sk.label(st.point, text, color, ratio_size, prefer=-normal, role="ratio")
 
 
-def curve_with_ticks(sk: Sketch, c: BSplineCurve, per_span=48) -> None:
-    """The curve over its domain and its knots on it (hollow dark-cyan circles)."""
+def curve_with_ticks(
+    sk: Sketch, c: BSplineCurve, per_span=48, values=False, size=11, label_size=14
+) -> None:
+    """The curve over its domain and its knots on it (hollow dark-cyan circles); with
+    ``values`` each knot is written beside its circle (``t=3``), toward the polygon's inside."""
     sk.curve(c(c.sample(per_span)))
     a, b = c.domain
     ks = [k for k in np.unique(c.knots) if a <= k <= b]
-    sk.points(c(np.array(ks)), KNOT, size=11, hollow=True, role="knots")
+    where = c(np.array(ks))
+    sk.points(where, KNOT, size=size, hollow=True, role="knots")
+    if values:
+        center = np.asarray(c.control_points, float)[:, :2].mean(axis=0)
+        for k, q in zip(ks, where, strict=True):
+            sk.label(q, f"t={format_number(k)}", KNOT, label_size, prefer=center - q, role="knot")
 
 
-def bezier_polygons(sk: Sketch, pieces) -> None:
-    """The Bézier polygons of a B-spline's pieces, thin and grey under it."""
+def bezier_polygons(sk: Sketch, pieces, width=2.2) -> None:
+    """The Bézier polygons of a B-spline's pieces, grey under it, their points small and filled."""
     for _span, Q in pieces:
-        sk.polygon(Q, color=GUIDE, dashed=False, markers=False, width=1.0, role="bezier_polygon")
+        Q = np.asarray(Q, float)
+        sk.polygon(Q, color=GUIDE, dashed=False, markers=False, width=width, role="bezier_polygon")
+        sk.points(Q, GUIDE, size=9, role="bezier_points")
 
 
 def interval_label_edges(sk: Sketch, P, texts, center=None, size=15) -> None:
