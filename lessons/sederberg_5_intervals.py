@@ -384,24 +384,38 @@ def square_data():
 
 
 def split_scenes(parts, j=0):
-    """(a) the curve, (b) interval j written as ``parts``, (c) the expanded form."""
+    """(a) the curve, (b) interval j written as ``parts`` with the knots they add marked on the
+    curve, (c) the expanded form: the parts as bare numbers, the other intervals keep their
+    names, the new control points marked in the result colour."""
     P, iv = square_data()
-    v = view((-2.5, 10.5), (-2.5, 8.5))
+    v = view((-2.5, 10.5), (-2.0, 8.3))
     texts = interval_texts(iv)
-    a = Sketch(v, PANEL, f"(a) top edge interval {fmt(iv.d[j])}")
-    curve_with_ticks(a, interval_curve(P, iv))
+    written = ", ".join(fmt(p) for p in parts)
+    a = Sketch(v, PANEL, f"(a) top edge interval {d_name(j)} = {fmt(iv.d[j])}")
+    curve_with_ticks(a, interval_curve(P, iv), size=13)
     a.polygon(P, closed=True)
     interval_label_edges(a, P, texts)
-    b = Sketch(v, PANEL, "(b) written " + ",".join(fmt(p) for p in parts))
-    curve_with_ticks(b, interval_curve(P, iv))
+    b = Sketch(v, PANEL, f"(b) {d_name(j)} written {written}")
+    c_b = interval_curve(P, iv)
+    curve_with_ticks(b, c_b, size=13)
     b.polygon(P, closed=True)
-    interval_label_edges(b, P, texts[:j] + [", ".join(fmt(p) for p in parts)] + texts[j + 1 :])
+    interval_label_edges(b, P, texts[:j] + [f"{d_name(j)} = {written}"] + texts[j + 1 :])
+    s, _ = unwrap(P, iv)
+    sums = np.cumsum(parts)[:-1]
+    new_knots = sorted({float(s[iv.offset + j] + x) for x in sums})
+    where = curve_points(P, iv, new_knots)
+    b.points(where, RESULT, size=14, role="new_knot")
     E, e = expand_split_interval(P, iv, j, parts)
-    c = Sketch(v, PANEL, "(c) expanded form")
-    curve_with_ticks(c, interval_curve(E, e))
+    m = len(parts)
+    c = Sketch(v, PANEL, f"(c) expanded: {d_name(j)} → {written}")
+    curve_with_ticks(c, interval_curve(E, e), size=13)
     c.polygon(E, closed=True)
-    interval_label_edges(c, E, interval_texts(e, names=False), size=14)
-    return [a, b, c], (P, iv)
+    names = iter(texts[:j] + texts[j + 1 :])
+    labels = [fmt(x) if j <= k < j + m else next(names) for k, x in enumerate(e.d)]
+    interval_label_edges(c, E, labels, size=14)
+    fresh = [k for k, q in enumerate(E) if not np.any(np.all(np.isclose(P, q), axis=1))]
+    c.points(E[fresh], RESULT, size=13, role="new_points")
+    return [a, b, c], (P, iv), (E, e, fresh, where)
 
 
 @figure(
@@ -411,25 +425,44 @@ def split_scenes(parts, j=0):
     src(23),
 )
 def fig_5_23():
-    sketches, _ = split_scenes([1, 2], 0)
+    sketches, _, (E, _e, fresh, where) = split_scenes([1, 2], 0)
+    a, b, c = sketches
+    b.label(where[0], "new knot: C∞ there", RESULT, 14, prefer=(0, -1), role="knot")
+    center = E.mean(axis=0)
+    for name, k in zip("ABC", fresh, strict=True):
+        c.label(E[k], name, RESULT, 17, prefer=E[k] - center)
     return Panels([s.scene() for s in sketches], cols=3)
 
 
 @figure(
     "Four knot intervals on one edge, expressing the de Boor algorithm",
-    "Writing the top interval as 1, 0, 0, 2 inserts a triple knot: the expanded form passes "
-    "through one of its control points, the curve point the de Boor algorithm computes.",
+    "Writing the top interval as 1, 0, 0, 2 inserts a triple knot t: the expanded form passes "
+    "through one of its control points, P(t,t,t), the curve point the de Boor algorithm computes.",
     src(24),
 )
 def fig_5_24():
     d = intervals_data("fig_5_24")
-    sketches, (P, iv) = split_scenes(d["parts"], d["split"])
-    s, _ = unwrap(P, iv)
-    knot = s[iv.offset + d["split"]] + d["parts"][0]
-    point = curve_points(P, iv, [knot])[0]  # periodic: the parameter is taken modulo the period
-    sketches[2].points(point, LEVEL_COLORS[3], size=14, role="de_boor_point")
+    sketches, (P, iv), (E, _e, fresh, where) = split_scenes(d["parts"], d["split"])
+    point = where[0]  # the triple knot t: 1 into the top interval
+    b, c = sketches[1], sketches[2]
+    b.label(point, "t (triple knot)", RESULT, 14, prefer=(0, -1), role="knot")
     label = str(PolarLabel.of("t", "t", "t"))
-    sketches[2].label(point, label, LEVEL_COLORS[3], 15, prefer=(0, -1))
+    (k,) = [k for k in fresh if np.allclose(E[k], point)]
+    c.points(point, LEVEL_COLORS[3], size=15, role="de_boor_point")
+    c.label(point, label, LEVEL_COLORS[3], 16, prefer=(0, -1))
+    # the de Boor construction the expanded form performs: one insertion of t puts three
+    # level-1 points on the old edges, the second two level-2 points, the third P(t,t,t)
+    j, parts = d["split"], d["parts"]
+    once, _ = split_interval(P, iv, j, parts[0] / iv.d[j])
+    level1 = [q for q in once if not np.any(np.all(np.isclose(P, q), axis=1))]
+    level2 = [E[q] for q in fresh if q != k and not any(np.allclose(E[q], r) for r in level1)]
+    corner = [P[j % len(P)], P[(j + 1) % len(P)]]  # the old edge that carried the interval
+    c.segment(*corner, GUIDE, width=1.4, dashed=True, role="old_edge")
+    for r0, r1 in zip(level1[:-1], level1[1:], strict=True):
+        c.segment(r0, r1, LEVEL_COLORS[1], width=1.8, role="construction_line")
+    c.points(np.array(level1), LEVEL_COLORS[1], size=12, role="construction")
+    c.segment(level2[0], level2[-1], LEVEL_COLORS[2], width=1.8, role="construction_line")
+    c.points(np.array(level2), LEVEL_COLORS[2], size=12, role="construction")
     return Panels([s.scene() for s in sketches], cols=3)
 
 

@@ -518,3 +518,25 @@ def test_5_11_5_12_new_points_in_the_result_colour_and_knot_marked():
     walk = walk_of(select(["sederberg-5.12"])[0])  # the new polygon is the walk's last step
     k = next(j for j, lay in enumerate(walk.scene.layers) if lay.role == "new_polygon")
     assert walk.step_of[k] == walk.count == len(walk.narration)
+
+
+def test_5_23_5_24_split_names_new_points_and_de_boor_levels():
+    a, b, c = scenes("sederberg-5.23")
+    assert texts(c, "interval") == ["1", "2", "d₁=1", "d₂=1", "d₃=1"]
+    assert {"A", "B", "C"} <= set(texts(c))
+    (new,) = c.of_role("new_points")
+    assert len(new.points) == 3  # one knot inserted: two points replaced by three
+    assert "new knot: C∞ there" in texts(b, "knot")
+    (knot,) = b.of_role("new_knot")
+    L = lesson("sederberg-5.14")
+    P, iv = L.square_data()
+    assert np.allclose(knot.points[0], curve_points(P, iv, [1.0])[0], atol=1e-12)
+    a, b, c = scenes("sederberg-5.24")
+    assert texts(c, "interval") == ["1", "0", "0", "2", "d₁=1", "d₂=1", "d₃=1"]
+    (pt,) = c.of_role("de_boor_point")
+    level1, level2 = c.of_role("construction")
+    assert len(level1.points) == 3 and len(level2.points) == 2
+    mid = level2.points[0] + (level2.points[1] - level2.points[0]) * np.linalg.norm(
+        pt.points[0] - level2.points[0]
+    ) / np.linalg.norm(level2.points[1] - level2.points[0])
+    assert np.allclose(mid, pt.points[0], atol=1e-9)  # P(t,t,t) lies on the level-2 segment
