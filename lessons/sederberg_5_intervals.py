@@ -179,7 +179,10 @@ def sketch_5_18a() -> Sketch:
         ends = [P[e], *pts, P[e + 1]]
         for q in range(3):
             m = 0.5 * (ends[q] + ends[q + 1])
-            sk.label(m, d_name(e - 1 + q), INTERVAL, 13, prefer=m - center, role="interval")
+            k = e - 1 + q
+            sk.label(
+                m, f"{d_name(k)}={fmt(iv[k])}", INTERVAL, 13, prefer=m - center, role="interval"
+            )
     return sk
 
 
@@ -211,7 +214,11 @@ def sketch_5_18b() -> Sketch:
         sk.label(q, name, color, 17, prefer=-normal)
         sk.label(q, str(t), color, 12, prefer=normal, role="ratio")
     sk.begin_step("A, B, C replace P₁ and P₂: the new polygon P₀ A B C P₃ defines the same curve")
-    sk.polygon(newP, color=color, **NEW)
+    sk.polygon(newP, color=RESULT, **NEW)
+    u = sum(iv.d[:j]) + float(t) * iv.d[j]  # the new knot, 1/3 into d_j
+    q = curve_points(P, iv, [u])[0]
+    sk.points(q, RESULT, size=14, role="new_knot")
+    sk.label(q, "new knot", RESULT, 14, prefer=center - q, role="knot")
     return sk
 
 
@@ -258,7 +265,23 @@ def fig_5_19() -> Sketch:
         sk.points(q, color, size=12)
         sk.label(q, "Q" + subscript(k), color, 15, prefer=center - q)
     sk.begin_step("The new polygon Q₀…Q₇ defines the same curve, every interval halved")
-    sk.polygon(Q, color=color, **NEW)
+    sk.polygon(Q, color=RESULT, **NEW)
+    s, _ = unwrap(P, iv)
+    a, b = interval_curve(P, iv).domain
+    mids = [
+        0.5 * (x + y) for x, y in zip(s[:-1], s[1:], strict=True) if a <= x and y <= b and y > x
+    ]
+    sk.points(curve_points(P, iv, mids), RESULT, size=12, hollow=True, role="new_knot")
+    _, e = halve_intervals(P, iv)
+    halves = ", ".join(fmt(x) for x in e.d)
+    sk.label(
+        (7.0, -1.3),
+        f"pink circles: the new knots; intervals now {halves}",
+        RESULT,
+        14,
+        role="note",
+        distance=0.0,
+    )
     return sk
 
 

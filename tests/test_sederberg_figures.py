@@ -540,3 +540,29 @@ def test_5_23_5_24_split_names_new_points_and_de_boor_levels():
         pt.points[0] - level2.points[0]
     ) / np.linalg.norm(level2.points[1] - level2.points[0])
     assert np.allclose(mid, pt.points[0], atol=1e-9)  # P(t,t,t) lies on the level-2 segment
+
+
+def test_5_18_5_19_intervals_and_new_knots_shown():
+    from bsviz.figures.style import RESULT
+
+    a, b = scenes("sederberg-5.18")
+    shown = set(texts(a, "interval"))
+    assert shown == {"d₋₁=1", "d₀=2", "d₁=3", "d₂=2", "d₃=1"}  # the caption's 1/3 of d₁ = 3
+    (poly,) = b.of_role("new_polygon")
+    assert poly.color == RESULT
+    d = load_json("sederberg_intervals.json")["fig_5_18"]
+    P = np.array(d["control_points"], float)
+    iv = KnotIntervals(3, d["intervals"], d["start"], d["end"])
+    newP, newiv = split_interval(P, iv, 1, 1 / 3)
+    (knot,) = b.of_role("new_knot")
+    assert np.allclose(knot.points[0], curve_points(P, iv, [3.0])[0], atol=1e-12)
+    assert np.isclose(newiv.knot_vector(), 3.0).sum() == 1 + np.isclose(iv.knot_vector(), 3.0).sum()
+    (sc,) = scenes("sederberg-5.19")
+    d = load_json("sederberg_intervals.json")["fig_5_19"]
+    P, iv = np.array(d["control_points"], float), KnotIntervals(2, d["intervals"])
+    _, e = halve_intervals(P, iv)
+    (note,) = texts(sc, "note")
+    assert note.endswith(", ".join(f"{x:g}" for x in e.d))
+    assert [x * 2 for x in e.d] == [1, 2, 2, 1, 1, 3, 3, 1]  # every interval halved
+    (poly,) = sc.of_role("new_polygon")
+    assert poly.color == RESULT
