@@ -98,22 +98,33 @@ def fig_5_14():
 @figure(
     "Periodic B-splines labelled with knot intervals",
     "Two periodic cubics on the same polygon, knot intervals on the edges: as d₁ grows from 1 "
-    "to 3 the curve segment belonging to that edge lengthens.",
+    "to 3 the curve segment belonging to that edge lengthens (4.68 → 8.27 units).",
     src(15),
 )
 def fig_5_15():
     d = intervals_data("fig_5_15")
     P = np.array(d["control_points"], float)
-    v = view((-2, 11), (-2.5, 8.5))
-    return Panels(
-        [
-            periodic_interval_sketch(
-                P, KnotIntervals(3, [1, d1, 1, 1], periodic=True), f"({tag}) d₁ = {d1}", v=v
-            ).scene()
-            for d1, tag in zip(d["d1"], "ab", strict=True)
-        ],
-        cols=2,
-    )
+    v = view((-2, 11), (-2.0, 8.0))
+    scenes = []
+    for d1, tag in zip(d["d1"], "ab", strict=True):
+        iv = KnotIntervals(3, [1, d1, 1, 1], periodic=True)
+        sk = periodic_interval_sketch(P, iv, f"({tag}) d₁ = {d1}", v=v)
+        sk.labels_outward(P, [p_name(i) for i in range(len(P))], size=15)
+        t = np.linspace(iv.d[0], iv.d[0] + d1, 160)  # the segment of d₁ (the knot origin at d₀)
+        arc = curve_points(P, iv, t)
+        sk.curve(arc, color=LEVEL_COLORS[3], width=6.0, role="d1_segment")
+        length = float(np.linalg.norm(np.diff(arc, axis=0), axis=1).sum())
+        m = arc[len(arc) // 2]
+        sk.label(
+            m,
+            f"d₁ segment: length {length:.2f}",
+            LEVEL_COLORS[3],
+            14,
+            prefer=P.mean(axis=0) - m,
+            role="note",
+        )
+        scenes.append(sk.scene())
+    return Panels(scenes, cols=2)
 
 
 @figure(
@@ -124,11 +135,17 @@ def fig_5_15():
 )
 def fig_5_16():
     P = np.array(intervals_data("fig_5_15")["control_points"], float)
-    v = view((-2, 11), (-2.5, 8.5))
+    v = view((-2, 11), (-2.0, 8.0))
     double = KnotIntervals(3, [0, 1, 1, 1], periodic=True)
     triple = KnotIntervals(3, [0, 0, 1, 1], periodic=True)
     a = periodic_interval_sketch(P, double, "(a) d₀ = 0: double knot", v=v)
     b = periodic_interval_sketch(P, triple, "(b) d₀ = d₁ = 0: triple knot", v=v)
+    center = P.mean(axis=0)
+    for sk, iv, text in ((a, double, "double knot: C¹"), (b, triple, "triple knot: C⁰")):
+        sk.labels_outward(P, [p_name(i) for i in range(len(P))], size=15)
+        q = curve_points(P, iv, [0.0])[0]  # the multiple knot, at the origin of d₀
+        sk.points(q, RESULT, size=14, role="multiple_knot")
+        sk.label(q, text, RESULT, 15, prefer=center - q, role="note")
     return Panels([a.scene(), b.scene()], cols=2)
 
 

@@ -332,6 +332,12 @@ def test_5_15_segment_for_d1_lengthens():
         return np.linalg.norm(np.diff(pts, axis=0), axis=1).sum()
 
     assert length(3) > length(1) * 1.2
+    (spec,) = select(["sederberg-5.15"])
+    assert "(4.68 → 8.27 units)" in spec.caption
+    assert (f"{length(1):.2f}", f"{length(3):.2f}") == ("4.68", "8.27")
+    a, b = scenes("sederberg-5.15")
+    assert texts(a, "note") == ["d₁ segment: length 4.68"]
+    assert texts(b, "note") == ["d₁ segment: length 8.27"]
 
 
 def test_5_16_zero_intervals_are_multiple_knots():
@@ -340,6 +346,14 @@ def test_5_16_zero_intervals_are_multiple_knots():
     P = np.array(load_json("sederberg_intervals.json")["fig_5_15"]["control_points"], float)
     iv = KnotIntervals(3, [0, 0, 1, 1], periodic=True)
     assert np.allclose(curve_points(P, iv, [0.0])[0], P[1], atol=1e-12)  # triple knot: C^0
+    (knot,) = b.of_role("multiple_knot")
+    assert np.allclose(knot.points[0], P[1], atol=1e-12) and texts(b, "note") == ["triple knot: C⁰"]
+    double = KnotIntervals(3, [0, 1, 1, 1], periodic=True)
+    h = 1e-6
+    f = curve_points(P, double, [-h, 0.0, h])
+    left, right = (f[1] - f[0]) / h, (f[2] - f[1]) / h
+    assert np.allclose(left, right, rtol=1e-3, atol=1e-3)  # C¹ at the double knot, as (a) says
+    assert "double knot: C¹" in texts(a, "note")
 
 
 def test_5_17_labels_as_sums_of_intervals():
