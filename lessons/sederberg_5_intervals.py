@@ -151,22 +151,22 @@ def fig_5_16():
 
 @figure(
     "Inferring polar labels from knot intervals",
-    "With the knot origin at P₀, each polar label is a sum of knot intervals: (a) the intervals "
-    "on the edges, (b) the labels they imply.",
+    "With the knot origin at P₀, each polar label is a sum of the knot intervals written on the "
+    "edges: P₀ = P(−d₃,0,d₀), P₁ = P(0,d₀,d₀+d₁), and so on around the polygon.",
     src(17),
 )
-def fig_5_17():
+def fig_5_17() -> Sketch:
     P = np.array(intervals_data("fig_5_17")["control_points"], float)
     iv = KnotIntervals(3, [1, 1, 1, 1], periodic=True)
-    v = view((-12, 20), (-2.5, 8.5))
-    a = Sketch(v, (1000, None), "(a) knot intervals")
-    a.polygon(P, closed=True)
-    interval_label_edges(a, P, [d_name(i) for i in range(4)])
-    a.labels_outward(P, [p_name(i) for i in range(4)])
-    b = Sketch(v, (1000, None), "(b) polar labels, origin at P₀")
-    b.polygon(P, closed=True)
-    b.labels_outward(P, [interval_text(x) for x in interval_polar_labels(iv)], size=14)
-    return Panels([a.scene(), b.scene()], cols=2)
+    title = "Knot intervals on the edges, polar labels at the vertices (origin at P₀)"
+    sk = Sketch(view((-1.6, 9.6), (-1.0, 7.4)), (1300, None), title)
+    sk.polygon(P, closed=True)
+    interval_label_edges(sk, P, [d_name(i) for i in range(4)], size=20)
+    labels = [interval_text(x) for x in interval_polar_labels(iv)]
+    center = P.mean(axis=0)
+    for i, (p, lab) in enumerate(zip(P, labels, strict=True)):
+        sk.label(p, f"{p_name(i)} = {lab}", TEXT, 19, prefer=(0, p[1] - center[1]))
+    return sk
 
 
 def fig_5_18_data():

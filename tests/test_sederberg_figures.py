@@ -357,8 +357,9 @@ def test_5_16_zero_intervals_are_multiple_knots():
 
 
 def test_5_17_labels_as_sums_of_intervals():
-    a, b = scenes("sederberg-5.17")
-    assert texts(b)[:2] == ["P(−d₃,0,d₀)", "P(0,d₀,d₀+d₁)"]
+    (sc,) = scenes("sederberg-5.17")
+    assert texts(sc)[:2] == ["P₀ = P(−d₃,0,d₀)", "P₁ = P(0,d₀,d₀+d₁)"]  # as the caption says
+    assert texts(sc, "interval") == ["d₀", "d₁", "d₂", "d₃"]
 
 
 def test_5_18_interval_split_equals_knot_insertion():
