@@ -176,7 +176,7 @@ def fig_5_3() -> Sketch:
 )
 def fig_5_4() -> Sketch:
     P = np.array(load_json("sederberg_bezier.json")["fig_5_4"]["control_points"], float)
-    sk = Sketch(view((-1.5, 11.5), (-1.5, 7.5)), SIZE)
+    sk = Sketch(view((-1.5, 11.5), (-1.0, 6.6)), (1500, None), "P(0,t,1) for t = 0, ¼, ½, ¾, 1")
     sk.curve(bezier_samples(P), width=2.0)
     sk.polygon(P)
     sk.labels_outward(P, [str(x) for x in bezier_labels(3)])
@@ -185,14 +185,16 @@ def fig_5_4() -> Sketch:
     sk.segment(a, b, color, width=3.0, role="affine_line")
     normal = np.array([-(b - a)[1], (b - a)[0]])
     normal /= np.linalg.norm(normal)
+    if normal[1] < 0:
+        normal = -normal  # the ruler's values above the line, the polar labels below
     for k in range(5):
         t = Fraction(k, 4)
         q = bezier_polar_value(P, [0, t, 1])
         sk.segment(q - 0.25 * normal, q + 0.25 * normal, color, width=2.0, role="tick")
         if 0 < k < 4:
             sk.points(q, color, size=11)
-            sk.label(q, str(PolarLabel.of(0, t, 1)), color, 14, prefer=-normal)
-        sk.label(q, f"t={t}", NOTE, 13, prefer=normal, role="tick_label")
+            sk.label(q, str(PolarLabel.of(0, t, 1)), color, 15, prefer=-normal)
+        sk.label(q + 0.25 * normal, f"t={t}", NOTE, 14, prefer=normal, role="tick_label")
     return sk
 
 

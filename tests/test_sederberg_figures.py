@@ -581,3 +581,15 @@ def test_5_18_5_19_intervals_and_new_knots_shown():
     assert [x * 2 for x in e.d] == [1, 2, 2, 1, 1, 3, 3, 1]  # every interval halved
     (poly,) = sc.of_role("new_polygon")
     assert poly.color == RESULT
+
+
+def test_5_4_ruler_values_on_one_side_polar_labels_on_the_other():
+    (sc,) = scenes("sederberg-5.4")
+    ticks = [lay for lay in sc.layers if isinstance(lay, Label) and lay.role == "tick_label"]
+    polar = [lay for lay in sc.layers if isinstance(lay, Label) and lay.text.startswith("P(0,")]
+    polar = [lay for lay in polar if lay.text not in ("P(0,0,1)", "P(0,1,1)", "P(0,0,0)")]
+    assert [lay.text for lay in ticks] == ["t=0", "t=1/4", "t=1/2", "t=3/4", "t=1"]
+    assert len(polar) == 3
+    up = {np.sign(lay.offset[1]) for lay in ticks}
+    down = {np.sign(lay.offset[1]) for lay in polar}
+    assert len(up) == 1 and len(down) == 1 and up != down
