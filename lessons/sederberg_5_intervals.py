@@ -86,12 +86,13 @@ def fig_5_14():
     b.polygon(P)
     iv = knot_intervals(knots, n)
     interval_label_edges(b, P, interval_texts(iv), size=14)
-    center = P.mean(axis=0)  # end-condition intervals on short 'phantom' edges at each end
+    # end-condition intervals on short 'phantom' edges at each end, written beyond them
     for end, nxt, value, j in ((P[0], P[1], iv.start[0], -1), (P[-1], P[-2], iv.end[0], len(iv.d))):
-        q = end + 1.6 * (end - nxt) / np.linalg.norm(end - nxt)
-        b.segment(end, q, GUIDE, width=1.5, dashed=True, role="phantom_edge")
-        m = 0.5 * (end + q)
-        b.label(m, f"{d_name(j)}={fmt(value)}", INTERVAL, 14, prefer=m - center, role="interval")
+        u = (end - nxt) / np.linalg.norm(end - nxt)
+        q = end + 2.2 * u
+        b.segment(end, q, GUIDE, width=2.5, dashed=True, role="phantom_edge")
+        b.label(q, f"{d_name(j)}={fmt(value)}", INTERVAL, 14, prefer=u, role="interval")
+    b.labels_outward(P, [p_name(i) for i in range(len(P))], size=14)
     return Panels([a.scene(), b.scene()], cols=2)
 
 
