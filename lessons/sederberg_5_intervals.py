@@ -352,13 +352,18 @@ def fig_5_20() -> Sketch:
     return sk
 
 
-def elevation_scene(P, iv, title, v, closed, texts=None):
+def elevation_sketch(P, iv, title, v, closed, texts=None) -> Sketch:
     """A curve with its polygon and knot intervals, before or after degree elevation."""
     sk = Sketch(v, PANEL, title)
     curve_with_ticks(sk, interval_curve(P, iv))
     sk.polygon(P, closed=closed)
     interval_labels(sk, P, iv, texts or interval_texts(iv), size=13)
-    return sk.scene()
+    return sk
+
+
+def elevation_scene(P, iv, title, v, closed, texts=None):
+    """:func:`elevation_sketch`, finished."""
+    return elevation_sketch(P, iv, title, v, closed, texts).scene()
 
 
 def elevated_texts(iv: KnotIntervals, e: KnotIntervals) -> list[str]:
@@ -409,13 +414,18 @@ def fig_5_21():
 def fig_5_22():
     P, iv = periodic_data()
     v = view((-2, 13), (-2, 10.5))
-    return Panels(
-        [
-            elevation_scene(P, iv, "(a) degree 3", v, True),
-            elevated_scene(P, iv, "(b) elevated to degree 4: intervals now on vertices", v, True),
-        ],
-        cols=2,
-    )
+    Q, e = elevate_degree_intervals(P, iv)
+    title = "(b) elevated to degree 4: intervals now on vertices"
+    b = elevation_sketch(Q, e, title, v, True, elevated_texts(iv, e))
+    vertex, edge = Q[0::2], Q[1::2]  # Qᵢ (interval 0) and P_{i,i+1} (interval dᵢ)
+    b.points(vertex, LEVEL_COLORS[2], size=12, role="vertex_points")
+    b.points(edge, LEVEL_COLORS[1], size=12, role="edge_points")
+    for y, color, text in (
+        (5.0, LEVEL_COLORS[1], "green: edge points Pᵢ,ᵢ₊₁ (dᵢ)"),
+        (4.0, LEVEL_COLORS[2], "purple: vertex points Qᵢ (0)"),
+    ):
+        b.label((5.5, y), text, color, 13, role="note", distance=0.0)
+    return Panels([elevation_scene(P, iv, "(a) degree 3", v, True), b.scene()], cols=2)
 
 
 def square_data():

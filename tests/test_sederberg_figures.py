@@ -593,3 +593,13 @@ def test_5_4_ruler_values_on_one_side_polar_labels_on_the_other():
     up = {np.sign(lay.offset[1]) for lay in ticks}
     down = {np.sign(lay.offset[1]) for lay in polar}
     assert len(up) == 1 and len(down) == 1 and up != down
+
+
+def test_5_22_edge_and_vertex_points_told_apart():
+    _, b = scenes("sederberg-5.22")
+    P, iv = lesson("sederberg-5.14").periodic_data()
+    Q, e = elevate_degree_intervals(P, iv)
+    (vertex,) = b.of_role("vertex_points")
+    (edge,) = b.of_role("edge_points")
+    assert np.allclose(vertex.points, Q[0::2]) and all(x == 0 for x in e.d[0::2])
+    assert np.allclose(edge.points, Q[1::2]) and list(e.d[1::2]) == list(iv.d)
