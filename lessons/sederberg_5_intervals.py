@@ -393,11 +393,11 @@ def fig_5_21():
     iv1 = KnotIntervals(1, d["linear"]["intervals"])
     P2 = np.array(d["quadratic"]["control_points"], float)
     iv2 = KnotIntervals(2, d["quadratic"]["intervals"], periodic=True)
-    va, vc = view((-1.5, 12.5), (-1.5, 6.5)), view((-2, 12.5), (-2.0, 10))
+    va, vc = view((-1.5, 12.5), (-1.5, 9.5)), view((-2, 12.5), (-2.0, 10))
     return Panels(
         [
-            elevation_scene(P1, iv1, "(a) degree 1: the curve is its polygon", va, False),
-            elevated_scene(P1, iv1, "(b) elevated to degree 2: the same line", va, False),
+            elevation_scene(P1, iv1, "(a) degree 1 (curve = polygon)", va, False),
+            elevated_scene(P1, iv1, "(b) elevated to 2: same line", va, False),
             elevation_scene(P2, iv2, "(c) degree 2, periodic", vc, True),
             elevated_scene(P2, iv2, "(d) elevated to degree 3 (eq. 5.9)", vc, True),
         ],

@@ -352,8 +352,8 @@ def fig_5_10() -> Sketch:
     curve_with_ticks(sk, polar_curve(knots, n, P), values=True, size=13)
     draw_control(sk, P, control_point_labels(knots, n))
     sk.label(
-        (8.0, 1.0),
-        "grey: the end pieces' Bézier polygons start at P(0,0,0), P(0,0,1)",
+        (8.5, -0.4),
+        "grey: the end Bézier polygons; their first two points are P(0,0,0), P(0,0,1)",
         NOTE,
         14,
         role="note",
