@@ -293,8 +293,8 @@ def fig_5_19() -> Sketch:
     _, e = halve_intervals(P, iv)
     halves = ", ".join(fmt(x) for x in e.d)
     sk.label(
-        (7.0, -1.3),
-        f"pink circles: the new knots; intervals now {halves}",
+        (9.6, -1.55),
+        f"pink ○: new knots; intervals now {halves}",
         RESULT,
         14,
         role="note",
