@@ -66,6 +66,7 @@ def src(n) -> Source:
 
 
 NEW = dict(dashed=False, markers=False, width=2.0, role="new_polygon")  # a construction's result
+SPLIT = (680, None)  # Figures 5.23, 5.24: three panels in a row, about 2000 px in all
 
 
 @figure(
@@ -439,14 +440,14 @@ def split_scenes(parts, j=0):
     curve, (c) the expanded form: the parts as bare numbers, the other intervals keep their
     names, the new control points marked in the result colour."""
     P, iv = square_data()
-    v = view((-2.5, 10.5), (-2.0, 8.3))
+    v = view((-2.2, 10.2), (-1.6, 7.8))
     texts = interval_texts(iv)
     written = ", ".join(fmt(p) for p in parts)
-    a = Sketch(v, PANEL, f"(a) top edge interval {d_name(j)} = {fmt(iv.d[j])}")
+    a = Sketch(v, SPLIT, f"(a) top edge interval {d_name(j)} = {fmt(iv.d[j])}")
     curve_with_ticks(a, interval_curve(P, iv), size=13)
     a.polygon(P, closed=True)
     interval_label_edges(a, P, texts)
-    b = Sketch(v, PANEL, f"(b) {d_name(j)} written {written}")
+    b = Sketch(v, SPLIT, f"(b) {d_name(j)} written {written}")
     c_b = interval_curve(P, iv)
     curve_with_ticks(b, c_b, size=13)
     b.polygon(P, closed=True)
@@ -458,7 +459,7 @@ def split_scenes(parts, j=0):
     b.points(where, RESULT, size=14, role="new_knot")
     E, e = expand_split_interval(P, iv, j, parts)
     m = len(parts)
-    c = Sketch(v, PANEL, f"(c) expanded: {d_name(j)} → {written}")
+    c = Sketch(v, SPLIT, f"(c) expanded: {d_name(j)} → {written}")
     curve_with_ticks(c, interval_curve(E, e), size=13)
     c.polygon(E, closed=True)
     names = iter(texts[:j] + texts[j + 1 :])
