@@ -603,3 +603,21 @@ def test_5_22_edge_and_vertex_points_told_apart():
     (edge,) = b.of_role("edge_points")
     assert np.allclose(vertex.points, Q[0::2]) and all(x == 0 for x in e.d[0::2])
     assert np.allclose(edge.points, Q[1::2]) and list(e.d[1::2]) == list(iv.d)
+
+
+def test_captions_state_the_figures_numbers():
+    cap = {s.id: s.caption for s in select(["sederberg-*"])}
+    assert lesson().DOUBLE_KNOTS == [1, 2, 3, 5, 5, 6, 7, 8]  # knot 4 moved onto 5
+    assert "4 moves onto 5 ([1,2,3,5,5,6,7,8]" in cap["sederberg-5.8"]
+    P, iv = lesson().periodic_data()
+    n = iv.degree
+    assert "first four knot intervals equal the last four (2n − 2 = 4" in cap["sederberg-5.9"]
+    assert 2 * n - 2 == 4
+    k = iv.knot_vector()
+    assert np.allclose(np.diff(k)[:4], np.diff(k)[-4:])  # the condition the caption states
+    L = lesson("sederberg-5.14")
+    Ps, ivs = L.square_data()
+    assert ivs.d[0] == 3 and "interval 3 is written as 1, 2" in cap["sederberg-5.23"]
+    assert L.intervals_data("fig_5_24")["parts"] == [1, 0, 0, 2]
+    assert "1, 0, 0, 2 inserts a triple knot" in cap["sederberg-5.24"]
+    assert "(1/3 of the way, where the book prints 2/3)" in cap["sederberg-5.7"]
