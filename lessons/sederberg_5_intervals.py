@@ -12,6 +12,7 @@ Run on its own: ``python lessons/sederberg_5_intervals.py --out DIR``.
 
 from __future__ import annotations
 
+from collections import Counter
 from fractions import Fraction
 
 import numpy as np
@@ -22,6 +23,7 @@ from bsviz.figures.polar import (
     PANEL,
     SIZE,
     bezier_samples,
+    clip_polyline,
     curve_with_ticks,
     d_name,
     draw_control,
@@ -37,9 +39,10 @@ from bsviz.figures.polar import (
     periodic_interval_sketch,
     ratio_text,
     view,
+    zoom,
 )
 from bsviz.figures.sketch import Sketch
-from bsviz.figures.style import GUIDE, INTERVAL, LEVEL_COLORS, RESULT
+from bsviz.figures.style import GUIDE, INTERVAL, KNOT, LEVEL_COLORS, RESULT, TEXT
 from bsviz.geometry.blossom import PolarLabel, control_point_labels, polar_curve
 from bsviz.geometry.constructions import boehm_steps, cubic_bezier_pieces, cubic_insert_knot
 from bsviz.geometry.intervals import (
@@ -63,6 +66,7 @@ def src(n) -> Source:
 
 
 NEW = dict(dashed=False, markers=False, width=2.0, role="new_polygon")  # a construction's result
+SPLIT = (680, None)  # Figures 5.23, 5.24: three panels in a row, about 2000 px in all
 
 
 @figure(
@@ -83,34 +87,46 @@ def fig_5_14():
     b.polygon(P)
     iv = knot_intervals(knots, n)
     interval_label_edges(b, P, interval_texts(iv), size=14)
-    center = P.mean(axis=0)  # end-condition intervals on short 'phantom' edges at each end
+    # end-condition intervals on short 'phantom' edges at each end, written beyond them
     for end, nxt, value, j in ((P[0], P[1], iv.start[0], -1), (P[-1], P[-2], iv.end[0], len(iv.d))):
-        q = end + 1.6 * (end - nxt) / np.linalg.norm(end - nxt)
-        b.segment(end, q, GUIDE, width=1.5, dashed=True, role="phantom_edge")
-        m = 0.5 * (end + q)
-        b.label(m, f"{d_name(j)}={fmt(value)}", INTERVAL, 14, prefer=m - center, role="interval")
+        u = (end - nxt) / np.linalg.norm(end - nxt)
+        q = end + 2.2 * u
+        b.segment(end, q, GUIDE, width=2.5, dashed=True, role="phantom_edge")
+        b.label(q, f"{d_name(j)}={fmt(value)}", INTERVAL, 14, prefer=u, role="interval")
+    b.labels_outward(P, [p_name(i) for i in range(len(P))], size=14)
     return Panels([a.scene(), b.scene()], cols=2)
 
 
 @figure(
     "Periodic B-splines labelled with knot intervals",
     "Two periodic cubics on the same polygon, knot intervals on the edges: as d₁ grows from 1 "
-    "to 3 the curve segment belonging to that edge lengthens.",
+    "to 3 the curve segment belonging to that edge lengthens (4.68 → 8.27 units).",
     src(15),
 )
 def fig_5_15():
     d = intervals_data("fig_5_15")
     P = np.array(d["control_points"], float)
-    v = view((-2, 11), (-2.5, 8.5))
-    return Panels(
-        [
-            periodic_interval_sketch(
-                P, KnotIntervals(3, [1, d1, 1, 1], periodic=True), f"({tag}) d₁ = {d1}", v=v
-            ).scene()
-            for d1, tag in zip(d["d1"], "ab", strict=True)
-        ],
-        cols=2,
-    )
+    v = view((-2, 11), (-2.0, 8.0))
+    scenes = []
+    for d1, tag in zip(d["d1"], "ab", strict=True):
+        iv = KnotIntervals(3, [1, d1, 1, 1], periodic=True)
+        sk = periodic_interval_sketch(P, iv, f"({tag}) d₁ = {d1}", v=v)
+        sk.labels_outward(P, [p_name(i) for i in range(len(P))], size=15)
+        t = np.linspace(iv.d[0], iv.d[0] + d1, 160)  # the segment of d₁ (the knot origin at d₀)
+        arc = curve_points(P, iv, t)
+        sk.curve(arc, color=LEVEL_COLORS[3], width=6.0, role="d1_segment")
+        length = float(np.linalg.norm(np.diff(arc, axis=0), axis=1).sum())
+        m = arc[len(arc) // 2]
+        sk.label(
+            m,
+            f"d₁ segment: length {length:.2f}",
+            LEVEL_COLORS[3],
+            14,
+            prefer=P.mean(axis=0) - m,
+            role="note",
+        )
+        scenes.append(sk.scene())
+    return Panels(scenes, cols=2)
 
 
 @figure(
@@ -121,32 +137,38 @@ def fig_5_15():
 )
 def fig_5_16():
     P = np.array(intervals_data("fig_5_15")["control_points"], float)
-    v = view((-2, 11), (-2.5, 8.5))
+    v = view((-2, 11), (-2.0, 8.0))
     double = KnotIntervals(3, [0, 1, 1, 1], periodic=True)
     triple = KnotIntervals(3, [0, 0, 1, 1], periodic=True)
     a = periodic_interval_sketch(P, double, "(a) d₀ = 0: double knot", v=v)
     b = periodic_interval_sketch(P, triple, "(b) d₀ = d₁ = 0: triple knot", v=v)
+    center = P.mean(axis=0)
+    for sk, iv, text in ((a, double, "double knot: C¹"), (b, triple, "triple knot: C⁰")):
+        sk.labels_outward(P, [p_name(i) for i in range(len(P))], size=15)
+        q = curve_points(P, iv, [0.0])[0]  # the multiple knot, at the origin of d₀
+        sk.points(q, RESULT, size=14, role="multiple_knot")
+        sk.label(q, text, RESULT, 15, prefer=center - q, role="note")
     return Panels([a.scene(), b.scene()], cols=2)
 
 
 @figure(
     "Inferring polar labels from knot intervals",
-    "With the knot origin at P₀, each polar label is a sum of knot intervals: (a) the intervals "
-    "on the edges, (b) the labels they imply.",
+    "With the knot origin at P₀, each polar label is a sum of the knot intervals written on the "
+    "edges: P₀ = P(−d₃,0,d₀), P₁ = P(0,d₀,d₀+d₁), and so on around the polygon.",
     src(17),
 )
-def fig_5_17():
+def fig_5_17() -> Sketch:
     P = np.array(intervals_data("fig_5_17")["control_points"], float)
     iv = KnotIntervals(3, [1, 1, 1, 1], periodic=True)
-    v = view((-12, 20), (-2.5, 8.5))
-    a = Sketch(v, (1000, None), "(a) knot intervals")
-    a.polygon(P, closed=True)
-    interval_label_edges(a, P, [d_name(i) for i in range(4)])
-    a.labels_outward(P, [p_name(i) for i in range(4)])
-    b = Sketch(v, (1000, None), "(b) polar labels, origin at P₀")
-    b.polygon(P, closed=True)
-    b.labels_outward(P, [interval_text(x) for x in interval_polar_labels(iv)], size=14)
-    return Panels([a.scene(), b.scene()], cols=2)
+    title = "Knot intervals on the edges, polar labels at the vertices (origin at P₀)"
+    sk = Sketch(view((-1.6, 9.6), (-1.0, 7.4)), (1300, None), title)
+    sk.polygon(P, closed=True)
+    interval_label_edges(sk, P, [d_name(i) for i in range(4)], size=20)
+    labels = [interval_text(x) for x in interval_polar_labels(iv)]
+    center = P.mean(axis=0)
+    for i, (p, lab) in enumerate(zip(P, labels, strict=True)):
+        sk.label(p, f"{p_name(i)} = {lab}", TEXT, 19, prefer=(0, p[1] - center[1]))
+    return sk
 
 
 def fig_5_18_data():
@@ -176,7 +198,10 @@ def sketch_5_18a() -> Sketch:
         ends = [P[e], *pts, P[e + 1]]
         for q in range(3):
             m = 0.5 * (ends[q] + ends[q + 1])
-            sk.label(m, d_name(e - 1 + q), INTERVAL, 13, prefer=m - center, role="interval")
+            k = e - 1 + q
+            sk.label(
+                m, f"{d_name(k)}={fmt(iv[k])}", INTERVAL, 13, prefer=m - center, role="interval"
+            )
     return sk
 
 
@@ -208,7 +233,11 @@ def sketch_5_18b() -> Sketch:
         sk.label(q, name, color, 17, prefer=-normal)
         sk.label(q, str(t), color, 12, prefer=normal, role="ratio")
     sk.begin_step("A, B, C replace P₁ and P₂: the new polygon P₀ A B C P₃ defines the same curve")
-    sk.polygon(newP, color=color, **NEW)
+    sk.polygon(newP, color=RESULT, **NEW)
+    u = sum(iv.d[:j]) + float(t) * iv.d[j]  # the new knot, 1/3 into d_j
+    q = curve_points(P, iv, [u])[0]
+    sk.points(q, RESULT, size=14, role="new_knot")
+    sk.label(q, "new knot", RESULT, 14, prefer=center - q, role="knot")
     return sk
 
 
@@ -255,7 +284,23 @@ def fig_5_19() -> Sketch:
         sk.points(q, color, size=12)
         sk.label(q, "Q" + subscript(k), color, 15, prefer=center - q)
     sk.begin_step("The new polygon Q₀…Q₇ defines the same curve, every interval halved")
-    sk.polygon(Q, color=color, **NEW)
+    sk.polygon(Q, color=RESULT, **NEW)
+    s, _ = unwrap(P, iv)
+    a, b = interval_curve(P, iv).domain
+    mids = [
+        0.5 * (x + y) for x, y in zip(s[:-1], s[1:], strict=True) if a <= x and y <= b and y > x
+    ]
+    sk.points(curve_points(P, iv, mids), RESULT, size=12, hollow=True, role="new_knot")
+    _, e = halve_intervals(P, iv)
+    halves = ", ".join(fmt(x) for x in e.d)
+    sk.label(
+        (9.6, -1.55),
+        f"pink ○: new knots; intervals now {halves}",
+        RESULT,
+        14,
+        role="note",
+        distance=0.0,
+    )
     return sk
 
 
@@ -269,11 +314,12 @@ def fig_5_20() -> Sketch:
     P, iv = periodic_data()
     Q, _ = halve_intervals(P, iv)
     N = len(P)
-    sk = Sketch(view((-2, 13), (-2, 10.5)), SIZE, "Interval halving, periodic cubic (eq. 5.4, 5.5)")
+    title = "Interval halving, periodic cubic (eq. 5.4, 5.5)"
+    sk = Sketch(view((-2, 13), (-2, 10.5)), (1300, None), title)
     curve_with_ticks(sk, interval_curve(P, iv))
     sk.polygon(P, closed=True)
-    sk.labels_outward(P, [p_name(i) for i in range(N)])
-    interval_label_edges(sk, P, interval_texts(iv), size=13)
+    sk.labels_outward(P, [p_name(i) for i in range(N)], size=17)
+    interval_label_edges(sk, P, interval_texts(iv), size=14)
     center = P.mean(axis=0)
     edge, vertex = LEVEL_COLORS[1], LEVEL_COLORS[2]
     for i in range(N):  # edge points, eq. 5.4
@@ -284,40 +330,62 @@ def fig_5_20() -> Sketch:
             f"Q{subscript(2 * i + 1)} lies {fraction(f)} of the way from "
             f"{p_name(i)} to {p_name((i + 1) % N)} (eq. 5.4)"
         )
-        sk.points(q, edge, size=12)
-        sk.label(q, "Q" + subscript(2 * i + 1), edge, 14, prefer=center - q)
+        sk.points(q, edge, size=13)
+        sk.label(q, "Q" + subscript(2 * i + 1), edge, 16, prefer=center - q, distance=6.0)
     for i in range(N):  # vertex points, eq. 5.5
         q = Q[2 * i]
         left, right = Q[(2 * i - 1) % (2 * N)], Q[2 * i + 1]
         dm, di = iv[i - 1], iv[i]
         m = (di * left + dm * right) / (dm + di)
         sk.begin_step(
-            f"Q{subscript(2 * i)} lies halfway between {p_name(i)} and the point "
-            f"{fraction(dm / (dm + di))} of the way from "
-            f"Q{subscript((2 * i - 1) % (2 * N))} to Q{subscript(2 * i + 1)} (eq. 5.5)"
+            f"M{subscript(i)} lies {fraction(dm / (dm + di))} of the way from "
+            f"Q{subscript((2 * i - 1) % (2 * N))} to Q{subscript(2 * i + 1)}; "
+            f"Q{subscript(2 * i)} lies halfway from {p_name(i)} to M{subscript(i)} (eq. 5.5)"
         )
-        sk.segment(left, right, vertex, width=0.8, role="construction_line")
-        sk.segment(P[i], m, vertex, width=1.0, dashed=True, role="construction_line")
-        sk.points(q, vertex, size=12)
-        sk.label(q, "Q" + subscript(2 * i), vertex, 14, prefer=center - q)
-    sk.begin_step("The new polygon Q₀…Q₁₁ defines the same curve, every interval halved")
-    sk.polygon(Q, color=vertex, closed=True, **NEW)
+        sk.segment(left, right, GUIDE, width=1.2, role="chord")
+        sk.segment(P[i], m, vertex, width=1.4, dashed=True, role="construction_line")
+        sk.points(m, vertex, size=10, hollow=True, role="auxiliary")
+        sk.label(m, "M" + subscript(i), vertex, 13, prefer=center - m, distance=6.0)
+        sk.points(q, vertex, size=13)
+        sk.label(q, "Q" + subscript(2 * i), vertex, 16, prefer=P[i] - center, distance=6.0)
+    sk.begin_step("The new polygon Q₀…Q₁₁ (pink) defines the same curve, every interval halved")
+    sk.polygon(Q, color=RESULT, closed=True, **NEW)
     return sk
 
 
-def elevation_scene(P, iv, title, v, closed):
+def elevation_sketch(P, iv, title, v, closed, texts=None) -> Sketch:
     """A curve with its polygon and knot intervals, before or after degree elevation."""
     sk = Sketch(v, PANEL, title)
     curve_with_ticks(sk, interval_curve(P, iv))
     sk.polygon(P, closed=closed)
-    interval_labels(sk, P, iv, interval_texts(iv, names=len(iv.d) <= 8), size=13)
-    return sk.scene()
+    interval_labels(sk, P, iv, texts or interval_texts(iv), size=13)
+    return sk
+
+
+def elevation_scene(P, iv, title, v, closed, texts=None):
+    """:func:`elevation_sketch`, finished."""
+    return elevation_sketch(P, iv, title, v, closed, texts).scene()
+
+
+def elevated_texts(iv: KnotIntervals, e: KnotIntervals) -> list[str]:
+    """The elevated intervals named after the ones they came from (d₀, 0, d₁, 0, … for an odd
+    degree, 0, d₀, 0, d₁, … for degree 2 → 3): the text's names, never renumbered."""
+    names = iter(interval_texts(iv))
+    first = 0 if iv.degree == 2 else 1  # where the old intervals sit in the new list
+    return [next(names) if k % 2 == first else fmt(x) for k, x in enumerate(e.d)]
+
+
+def elevated_scene(P, iv, title, v, closed):
+    """The elevated curve of ``P``, ``iv`` with intervals named as before elevation."""
+    Q, e = elevate_degree_intervals(P, iv)
+    return elevation_scene(Q, e, title, v, closed, elevated_texts(iv, e))
 
 
 @figure(
     "Degree elevating a degree one and degree two B-spline",
-    "Degree elevation keeps the curve and turns the knot intervals d₁, d₂, … into d₁, 0, d₂, 0, "
-    "…: (a, b) degree 1 → 2 adds the edge midpoints; (c, d) degree 2 → 3 by eq. 5.9.",
+    "Degree elevation keeps the curve and puts a zero interval beside each old one, names kept "
+    "(0, d₀, 0, d₁, … in b; d₀, 0, d₁, 0, … in d): (a, b) degree 1 → 2 adds the edge midpoints; "
+    "(c, d) degree 2 → 3 by eq. 5.9.",
     src(21),
 )
 def fig_5_21():
@@ -326,17 +394,13 @@ def fig_5_21():
     iv1 = KnotIntervals(1, d["linear"]["intervals"])
     P2 = np.array(d["quadratic"]["control_points"], float)
     iv2 = KnotIntervals(2, d["quadratic"]["intervals"], periodic=True)
-    va, vc = view((-1.5, 12.5), (-1.5, 6.5)), view((-2, 12.5), (-2.0, 10))
+    va, vc = view((-1.5, 12.5), (-1.5, 9.5)), view((-2, 12.5), (-2.0, 10))
     return Panels(
         [
-            elevation_scene(P1, iv1, "(a) degree 1", va, False),
-            elevation_scene(
-                *elevate_degree_intervals(P1, iv1), "(b) elevated to degree 2", va, False
-            ),
+            elevation_scene(P1, iv1, "(a) degree 1 (curve = polygon)", va, False),
+            elevated_scene(P1, iv1, "(b) elevated to 2: same line", va, False),
             elevation_scene(P2, iv2, "(c) degree 2, periodic", vc, True),
-            elevation_scene(
-                *elevate_degree_intervals(P2, iv2), "(d) elevated to degree 3 (eq. 5.9)", vc, True
-            ),
+            elevated_scene(P2, iv2, "(d) elevated to degree 3 (eq. 5.9)", vc, True),
         ],
         cols=2,
     )
@@ -351,13 +415,18 @@ def fig_5_21():
 def fig_5_22():
     P, iv = periodic_data()
     v = view((-2, 13), (-2, 10.5))
-    return Panels(
-        [
-            elevation_scene(P, iv, "(a) degree 3", v, True),
-            elevation_scene(*elevate_degree_intervals(P, iv), "(b) elevated to degree 4", v, True),
-        ],
-        cols=2,
-    )
+    Q, e = elevate_degree_intervals(P, iv)
+    title = "(b) elevated to degree 4: intervals now on vertices"
+    b = elevation_sketch(Q, e, title, v, True, elevated_texts(iv, e))
+    vertex, edge = Q[0::2], Q[1::2]  # Qᵢ (interval 0) and P_{i,i+1} (interval dᵢ)
+    b.points(vertex, LEVEL_COLORS[2], size=12, role="vertex_points")
+    b.points(edge, LEVEL_COLORS[1], size=12, role="edge_points")
+    for y, color, text in (
+        (5.0, LEVEL_COLORS[1], "green: edge points Pᵢ,ᵢ₊₁ (dᵢ)"),
+        (4.0, LEVEL_COLORS[2], "purple: vertex points Qᵢ (0)"),
+    ):
+        b.label((5.5, y), text, color, 13, role="note", distance=0.0)
+    return Panels([elevation_scene(P, iv, "(a) degree 3", v, True), b.scene()], cols=2)
 
 
 def square_data():
@@ -367,24 +436,38 @@ def square_data():
 
 
 def split_scenes(parts, j=0):
-    """(a) the curve, (b) interval j written as ``parts``, (c) the expanded form."""
+    """(a) the curve, (b) interval j written as ``parts`` with the knots they add marked on the
+    curve, (c) the expanded form: the parts as bare numbers, the other intervals keep their
+    names, the new control points marked in the result colour."""
     P, iv = square_data()
-    v = view((-2.5, 10.5), (-2.5, 8.5))
+    v = view((-2.2, 10.2), (-1.6, 7.8))
     texts = interval_texts(iv)
-    a = Sketch(v, PANEL, f"(a) top edge interval {fmt(iv.d[j])}")
-    curve_with_ticks(a, interval_curve(P, iv))
+    written = ", ".join(fmt(p) for p in parts)
+    a = Sketch(v, SPLIT, f"(a) top edge interval {d_name(j)} = {fmt(iv.d[j])}")
+    curve_with_ticks(a, interval_curve(P, iv), size=13)
     a.polygon(P, closed=True)
     interval_label_edges(a, P, texts)
-    b = Sketch(v, PANEL, "(b) written " + ",".join(fmt(p) for p in parts))
-    curve_with_ticks(b, interval_curve(P, iv))
+    b = Sketch(v, SPLIT, f"(b) {d_name(j)} written {written}")
+    c_b = interval_curve(P, iv)
+    curve_with_ticks(b, c_b, size=13)
     b.polygon(P, closed=True)
-    interval_label_edges(b, P, texts[:j] + [", ".join(fmt(p) for p in parts)] + texts[j + 1 :])
+    interval_label_edges(b, P, texts[:j] + [f"{d_name(j)} = {written}"] + texts[j + 1 :])
+    s, _ = unwrap(P, iv)
+    sums = np.cumsum(parts)[:-1]
+    new_knots = sorted({float(s[iv.offset + j] + x) for x in sums})
+    where = curve_points(P, iv, new_knots)
+    b.points(where, RESULT, size=14, role="new_knot")
     E, e = expand_split_interval(P, iv, j, parts)
-    c = Sketch(v, PANEL, "(c) expanded form")
-    curve_with_ticks(c, interval_curve(E, e))
+    m = len(parts)
+    c = Sketch(v, SPLIT, f"(c) expanded: {d_name(j)} → {written}")
+    curve_with_ticks(c, interval_curve(E, e), size=13)
     c.polygon(E, closed=True)
-    interval_label_edges(c, E, interval_texts(e, names=False), size=14)
-    return [a, b, c], (P, iv)
+    names = iter(texts[:j] + texts[j + 1 :])
+    labels = [fmt(x) if j <= k < j + m else next(names) for k, x in enumerate(e.d)]
+    interval_label_edges(c, E, labels, size=14)
+    fresh = [k for k, q in enumerate(E) if not np.any(np.all(np.isclose(P, q), axis=1))]
+    c.points(E[fresh], RESULT, size=13, role="new_points")
+    return [a, b, c], (P, iv), (E, e, fresh, where)
 
 
 @figure(
@@ -394,25 +477,44 @@ def split_scenes(parts, j=0):
     src(23),
 )
 def fig_5_23():
-    sketches, _ = split_scenes([1, 2], 0)
+    sketches, _, (E, _e, fresh, where) = split_scenes([1, 2], 0)
+    a, b, c = sketches
+    b.label(where[0], "new knot: C∞ there", RESULT, 14, prefer=(0, -1), role="knot")
+    center = E.mean(axis=0)
+    for name, k in zip("ABC", fresh, strict=True):
+        c.label(E[k], name, RESULT, 17, prefer=E[k] - center)
     return Panels([s.scene() for s in sketches], cols=3)
 
 
 @figure(
     "Four knot intervals on one edge, expressing the de Boor algorithm",
-    "Writing the top interval as 1, 0, 0, 2 inserts a triple knot: the expanded form passes "
-    "through one of its control points, the curve point the de Boor algorithm computes.",
+    "Writing the top interval as 1, 0, 0, 2 inserts a triple knot t: the expanded form passes "
+    "through one of its control points, P(t,t,t), the curve point the de Boor algorithm computes.",
     src(24),
 )
 def fig_5_24():
     d = intervals_data("fig_5_24")
-    sketches, (P, iv) = split_scenes(d["parts"], d["split"])
-    s, _ = unwrap(P, iv)
-    knot = s[iv.offset + d["split"]] + d["parts"][0]
-    point = curve_points(P, iv, [knot])[0]  # periodic: the parameter is taken modulo the period
-    sketches[2].points(point, LEVEL_COLORS[3], size=14, role="de_boor_point")
+    sketches, (P, iv), (E, _e, fresh, where) = split_scenes(d["parts"], d["split"])
+    point = where[0]  # the triple knot t: 1 into the top interval
+    b, c = sketches[1], sketches[2]
+    b.label(point, "t (triple knot)", RESULT, 14, prefer=(0, -1), role="knot")
     label = str(PolarLabel.of("t", "t", "t"))
-    sketches[2].label(point, label, LEVEL_COLORS[3], 15, prefer=(0, -1))
+    (k,) = [k for k in fresh if np.allclose(E[k], point)]
+    c.points(point, LEVEL_COLORS[3], size=15, role="de_boor_point")
+    c.label(point, label, LEVEL_COLORS[3], 16, prefer=(0, -1))
+    # the de Boor construction the expanded form performs: one insertion of t puts three
+    # level-1 points on the old edges, the second two level-2 points, the third P(t,t,t)
+    j, parts = d["split"], d["parts"]
+    once, _ = split_interval(P, iv, j, parts[0] / iv.d[j])
+    level1 = [q for q in once if not np.any(np.all(np.isclose(P, q), axis=1))]
+    level2 = [E[q] for q in fresh if q != k and not any(np.allclose(E[q], r) for r in level1)]
+    corner = [P[j % len(P)], P[(j + 1) % len(P)]]  # the old edge that carried the interval
+    c.segment(*corner, GUIDE, width=1.4, dashed=True, role="old_edge")
+    for r0, r1 in zip(level1[:-1], level1[1:], strict=True):
+        c.segment(r0, r1, LEVEL_COLORS[1], width=1.8, role="construction_line")
+    c.points(np.array(level1), LEVEL_COLORS[1], size=12, role="construction")
+    c.segment(level2[0], level2[-1], LEVEL_COLORS[2], width=1.8, role="construction_line")
+    c.points(np.array(level2), LEVEL_COLORS[2], size=12, role="construction")
     return Panels([s.scene() for s in sketches], cols=3)
 
 
@@ -422,14 +524,37 @@ def cubic_525():
     return [float(k) for k in d["knots"]], np.array(d["control_points"], float), int(d["i"])
 
 
-def closed_form_sketch(knots, P, title) -> Sketch:
-    """The cubic of Figures 5.25, 5.26 with its polygon labelled P_{i-1} … P_{i+4}."""
-    sk = Sketch(view((-1.5, 16.5), (-1.5, 10.5)), (1400, None), title)
+def closed_form_sketch(knots, P, title, size=(1400, None)) -> Sketch:
+    """The cubic of Figures 5.25, 5.26 with its polygon labelled P_{i-1} … P_{i+4} and its
+    knots k_{i-1} … k_{i+2} marked on the curve with their values."""
+    sk = Sketch(view((-1.5, 16.5), (-1.5, 10.5)), size, title)
     c = polar_curve(knots, 3, P)
-    sk.curve(c(c.sample(48)), width=2.0)
+    sk.curve(c(c.sample(96)), width=3.0)
     sk.polygon(P)
-    sk.labels_outward(P, [p_i(k) for k in range(-1, 5)])
+    sk.labels_outward(P, [p_i(k) for k in range(-1, 5)], size=17)
+    a, b = c.domain
+    inner = [k for k in np.unique(knots) if a <= k <= b]
+    where = c(np.array(inner, float))
+    sk.points(where, KNOT, size=12, hollow=True, role="knots")
+    center = P.mean(axis=0)
+    for k, q in zip(inner, where, strict=True):
+        sk.label(q, f"t={fmt(k)}", KNOT, 14, prefer=center - q, role="knot")
     return sk
+
+
+KNOT_NAMES = ["kᵢ₋₂", "kᵢ₋₁", "kᵢ", "kᵢ₊₁", "kᵢ₊₂", "kᵢ₊₃"]  # knots[1:7] for piece i = 2
+
+
+def ratio_formula(step) -> str:
+    """(u − a)/(b − a) = r: the ratio of a polar-form step from the knots that differ."""
+    left, right = (Counter(p.args) for p in step.parents)
+    common = left & right
+    ((a,),), ((b,),) = [(tuple((left - common).elements()),), (tuple((right - common).elements()),)]
+    (u,) = tuple((Counter(step.label.args) - common).elements())
+    return f"({fmt(u)}−{fmt(a)})/({fmt(b)}−{fmt(a)}) = {ratio_text(step)}"
+
+
+ZOOM_5_25 = ((4.0, 12.0), (4.4, 9.5))  # the box of Figure 5.25 around its construction
 
 
 @figure(
@@ -444,33 +569,53 @@ def fig_5_25() -> Sketch:
     Qs = cubic_bezier_pieces(knots, P)[i - 1]
     a, b = knots[i + 1], knots[i + 2]  # k_i, k_{i+1} (Sederberg numbering from k_{-1})
     con = boehm_steps(knots, 3, P, (a, b))
-    sk = closed_form_sketch(knots, P, f"Bézier curve i over [kᵢ, kᵢ₊₁] = [{fmt(a)}, {fmt(b)}]")
+    title = f"Bézier curve i over [kᵢ, kᵢ₊₁] = [{fmt(a)}, {fmt(b)}], enlarged"
+    sk = closed_form_sketch(knots, P, title, size=(1500, None))
     names = {str(lab): f"Q{subscript(j)}" for j, lab in enumerate(con.result_labels)}
     eqs = {"Q₀": "5.11", "Q₁": "5.10", "Q₂": "5.12", "Q₃": "5.13"}
+    lines = []
     for st in con.steps:
         name = names.get(str(st.label))
         pa, pb = (np.asarray(con.point(p), float) for p in st.parents)
         who = [names.get(str(p)) or p_of(p, knots, i) for p in st.parents]
-        text = f"{name or 'an auxiliary point'} lies {ratio_text(st)} of the way from {who[0]} "
-        sk.begin_step(text + f"to {who[1]}" + (f" (eq. {eqs[name]})" if name else ""))
+        shown = name or str(st.label)
+        text = f"{shown} lies {ratio_text(st)} of the way from {who[0]} to {who[1]}"
+        sk.begin_step(text + (f" (eq. {eqs[name]})" if name else " (an auxiliary point)"))
         color = LEVEL_COLORS[st.level]
         if st.level > 1:
             sk.segment(pa, pb, color, width=1.6)
-        sk.points(st.point, color, size=12)
+        sk.points(st.point, color, size=13)
         normal = np.array([-(pb - pa)[1], (pb - pa)[0]])
-        if name:
-            sk.label(st.point, name, color, 17, prefer=normal)
-        sk.label(st.point, ratio_text(st), color, 12, prefer=-normal, role="ratio")
+        if normal[1] < 0:
+            normal = -normal
+        sk.label(st.point, shown, color, 18 if name else 15, prefer=normal if name else -normal)
+        lines.append((color, f"{shown}: {ratio_formula(st)} of {who[0]}→{who[1]}"))
     sk.begin_step("Q₀…Q₃ is the Bézier curve of the B-spline over [kᵢ, kᵢ₊₁]")
-    sk.polygon(Qs, color=RESULT, dashed=False, markers=False, width=2.0, role="bezier_polygon")
-    sk.curve(bezier_samples(Qs), color=RESULT, width=4.0, role="bezier_curve")
+    sk.polygon(Qs, color=RESULT, dashed=False, markers=False, width=2.5, role="bezier_polygon")
+    sk.curve(bezier_samples(Qs), color=RESULT, width=5.0, role="bezier_curve")
+    (x0, x1), (y0, y1) = ZOOM_5_25
+    zoom(sk, (x0, x1), (y0, y1))
+    for near, far, name in ((P[i], P[i - 1], p_i(0)), (P[i + 1], P[i + 2], p_i(3))):
+        (piece,) = clip_polyline(np.array([near, far]), (x0, y0), (x1, y1))
+        sk.label(piece[-1], f"to {name}", TEXT, 15, prefer=near - far)  # where the edge leaves
+    knots_line = ", ".join(f"{n}={fmt(k)}" for n, k in zip(KNOT_NAMES, knots[1:7], strict=True))
+    rows = [(TEXT, knots_line)] + [(c, t) for c, t in lines]
+    for r, (color, text) in enumerate(rows):
+        sk.label(
+            ((x0 + x1) / 2, y0 + 0.3 + 0.26 * (len(rows) - 1 - r)),
+            text,
+            color,
+            15,
+            role="ratio",
+            distance=0.0,
+        )
     return sk
 
 
 @figure(
     "Knot insertion",
-    "Cubic knot insertion in closed form: P_A, P_B, P_C on three consecutive edges (eq. "
-    "5.15–5.17) replace P_{i+1} and P_{i+2}, and the curve does not change.",
+    "Cubic knot insertion in closed form: the text's P_A, P_B, P_C (A, B, C here) on three "
+    "consecutive edges (eq. 5.15–5.17) replace P_{i+1} and P_{i+2}, and the curve does not change.",
     src(26),
 )
 def fig_5_26() -> Sketch:
@@ -481,31 +626,42 @@ def fig_5_26() -> Sketch:
     title = f"Inserting the knot {fmt(u)} into [kᵢ, kᵢ₊₁] = {span} (eq. 5.15–5.17)"
     sk = closed_form_sketch(knots, P, title)
     center = P.mean(axis=0)
+    c = polar_curve(knots, 3, P)
+    q_new = c(np.array([u]))[0]
+    sk.points(q_new, RESULT, size=14, role="new_knot")
+    sk.label(q_new, f"new knot t={fmt(u)}", RESULT, 15, prefer=center - q_new, role="knot")
 
     def k(j):  # Sederberg's k_j (his numbering starts at k_{-1})
         return knots[j + 1]
 
     rows = [
-        ("A", i, (k(i + 1) - u, u - k(i - 2)), "5.15"),
-        ("B", i + 1, (k(i + 2) - u, u - k(i - 1)), "5.16"),
-        ("C", i + 2, (k(i + 3) - u, u - k(i)), "5.17"),
+        ("A", i, (k(i + 1), k(i - 2)), "5.15"),
+        ("B", i + 1, (k(i + 2), k(i - 1)), "5.16"),
+        ("C", i + 2, (k(i + 3), k(i)), "5.17"),
     ]
     color = LEVEL_COLORS[1]
-    for name, j, (wa, wb), eq in rows:
+    lines = []
+    for name, j, (hi, lo), eq in rows:
         a, b = P[j - 1], P[j]  # P_j, P_{j+1} in Sederberg's 1-based numbering
-        f = wb / (wa + wb)
+        f = (u - lo) / (hi - lo)
         q = a + f * (b - a)
         sk.begin_step(
-            f"P_{name} lies {f:.3g} of the way from {p_i(j - i)} to {p_i(j + 1 - i)} (eq. {eq})"
+            f"{name} lies {f:.3g} of the way from {p_i(j - i)} to {p_i(j + 1 - i)} (eq. {eq})"
         )
         sk.points(q, color, size=13)
         normal = np.array([-(b - a)[1], (b - a)[0]])
-        if normal @ (q - center) > 0:
+        if normal @ (q - center) < 0:
             normal = -normal
-        sk.label(q, f"P_{name}", color, 16, prefer=normal)
-        sk.label(q, f"{f:.3g}", color, 12, prefer=-normal, role="ratio")
-    sk.begin_step(f"P_A, P_B, P_C replace {p_i(1)} and {p_i(2)}: the same curve")
-    sk.polygon(newP, color=color, **NEW)
+        sk.label(q, name, color, 18, prefer=normal)
+        lines.append(
+            f"{name} (eq. {eq}): ({fmt(u)}−{fmt(lo)})/({fmt(hi)}−{fmt(lo)}) = {f:.3g} "
+            f"of {p_i(j - i)}→{p_i(j + 1 - i)}"
+        )
+    sk.begin_step(f"A, B, C replace {p_i(1)} and {p_i(2)}: the new polygon, the same curve")
+    sk.polygon(newP, color=RESULT, **NEW)
+    knots_line = ", ".join(f"{n}={fmt(x)}" for n, x in zip(KNOT_NAMES, knots[1:7], strict=True))
+    for r, (col, text) in enumerate([(TEXT, knots_line)] + [(color, t) for t in lines]):
+        sk.label((8.0, 3.6 - 0.55 * r), text, col, 15, role="ratio", distance=0.0)
     return sk
 
 

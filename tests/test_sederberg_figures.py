@@ -105,7 +105,12 @@ def test_5_1_natural_spline_is_curvature_continuous_at_each_duck():
         assert abs(s.curvature(xi - eps) - s.curvature(xi + eps)) < 1e-5
     assert abs(s(x[0], 2)) < 1e-12 and abs(s(x[-1], 2)) < 1e-12  # natural ends
     (sc,) = scenes("sederberg-5.1")
-    assert texts(sc).count("duck") == len(x)
+    assert texts(sc).count("ducks (weights)") == 1  # one label, not one per duck
+    (ducks,) = sc.of_role("ducks")
+    assert len(ducks.points) == len(x)
+    assert "kink at each duck: κ continuous, κ′ jumps" in texts(sc)
+    for xi in x[1:-1]:  # the kink the figure calls out: the third derivative jumps
+        assert abs(s(xi - eps, 3) - s(xi + eps, 3)) > 1e-3
     assert sc.of_role("comb") and len(sc.of_role("comb_tooth")) > 50
 
 
@@ -164,7 +169,11 @@ def test_5_5_halves_reproduce_the_curve():
     assert np.allclose(right, bezier_curve(P, t + s * (1 - t)), atol=1e-12)
     (sc,) = scenes("sederberg-5.5")
     assert {"P(0,0,t)", "P(0,t,t)", "P(t,t,t)", "P(t,t,1)", "P(t,1,1)"} <= set(texts(sc))
-    assert texts(sc, "ratio").count("t") == 6
+    assert texts(sc, "note") == [f"every new point divides its segment at t = {t}"]  # not six t's
+    halves = sc.of_role("new_polygon")
+    assert len(halves) == 2
+    assert np.allclose(halves[0].points, con.extra["left"], atol=1e-12)
+    assert np.allclose(halves[1].points, con.extra["right"], atol=1e-12)
 
 
 def main_cubic():
@@ -205,7 +214,13 @@ def test_5_8_double_knot_is_C1_and_degenerate_piece_is_a_point():
     knots, n, P = main_cubic()
     a, b = scenes("sederberg-5.8")
     double = lesson().DOUBLE_KNOTS
-    assert texts(b) == [str(x) for x in control_point_labels(double, n)] + ["P(5,5,5)"]
+    assert texts(b) == [str(x) for x in control_point_labels(double, n)]
+    assert "P(5,5,5)" in texts(b, "knot")  # the junction, at the double knot
+    assert texts(b, "note") == ["C¹: 2/3 along the pink edge"]
+    (edge,) = b.of_role("c1_edge")  # P(5,5,5) lies 2/3 of the way from P(3,5,5) to P(5,5,6)
+    p355, p556 = edge.points
+    q = curve(double, n, P)(np.array([5.0]))[0]
+    assert np.allclose(q, p355 + 2 / 3 * (p556 - p355), atol=1e-12)
     pieces = cubic_bezier_pieces(double, P)
     degenerate = [q for q in pieces if np.allclose(q, q[0], atol=1e-12)]
     assert len(degenerate) == 1
@@ -317,6 +332,12 @@ def test_5_15_segment_for_d1_lengthens():
         return np.linalg.norm(np.diff(pts, axis=0), axis=1).sum()
 
     assert length(3) > length(1) * 1.2
+    (spec,) = select(["sederberg-5.15"])
+    assert "(4.68 → 8.27 units)" in spec.caption
+    assert (f"{length(1):.2f}", f"{length(3):.2f}") == ("4.68", "8.27")
+    a, b = scenes("sederberg-5.15")
+    assert texts(a, "note") == ["d₁ segment: length 4.68"]
+    assert texts(b, "note") == ["d₁ segment: length 8.27"]
 
 
 def test_5_16_zero_intervals_are_multiple_knots():
@@ -325,11 +346,20 @@ def test_5_16_zero_intervals_are_multiple_knots():
     P = np.array(load_json("sederberg_intervals.json")["fig_5_15"]["control_points"], float)
     iv = KnotIntervals(3, [0, 0, 1, 1], periodic=True)
     assert np.allclose(curve_points(P, iv, [0.0])[0], P[1], atol=1e-12)  # triple knot: C^0
+    (knot,) = b.of_role("multiple_knot")
+    assert np.allclose(knot.points[0], P[1], atol=1e-12) and texts(b, "note") == ["triple knot: C⁰"]
+    double = KnotIntervals(3, [0, 1, 1, 1], periodic=True)
+    h = 1e-6
+    f = curve_points(P, double, [-h, 0.0, h])
+    left, right = (f[1] - f[0]) / h, (f[2] - f[1]) / h
+    assert np.allclose(left, right, rtol=1e-3, atol=1e-3)  # C¹ at the double knot, as (a) says
+    assert "double knot: C¹" in texts(a, "note")
 
 
 def test_5_17_labels_as_sums_of_intervals():
-    a, b = scenes("sederberg-5.17")
-    assert texts(b)[:2] == ["P(−d₃,0,d₀)", "P(0,d₀,d₀+d₁)"]
+    (sc,) = scenes("sederberg-5.17")
+    assert texts(sc)[:2] == ["P₀ = P(−d₃,0,d₀)", "P₁ = P(0,d₀,d₀+d₁)"]  # as the caption says
+    assert texts(sc, "interval") == ["d₀", "d₁", "d₂", "d₃"]
 
 
 def test_5_18_interval_split_equals_knot_insertion():
@@ -408,7 +438,7 @@ def test_5_25_closed_forms_equal_the_bspline():
     assert np.allclose(bezier_curve(Q, s), curve(knots, 3, P)(a + s * (b - a)), atol=1e-12)
     assert np.allclose(boehm_steps(knots, 3, P, (a, b)).result, Q, atol=1e-12)
     (sc,) = scenes("sederberg-5.25")
-    assert {"Q₀", "Q₁", "Q₂", "Q₃", "Pᵢ₋₁", "Pᵢ₊₄"} <= set(texts(sc))
+    assert {"Q₀", "Q₁", "Q₂", "Q₃", "Pᵢ₊₁", "Pᵢ₊₂", "to Pᵢ", "to Pᵢ₊₃"} <= set(texts(sc))
 
 
 def test_5_26_closed_form_insertion_same_curve():
@@ -419,7 +449,175 @@ def test_5_26_closed_form_insertion_same_curve():
     x = np.linspace(knots[2], knots[-3], 80)
     assert np.allclose(curve(newk, 3, newP)(x), curve(knots, 3, P)(x), atol=1e-12)
     (sc,) = scenes("sederberg-5.26")
-    assert {"P_A", "P_B", "P_C"} <= set(texts(sc))
+    assert {"A", "B", "C"} <= set(texts(sc))
     pts = {lay.text: lay.position for lay in sc.layers if isinstance(lay, Label)}
-    assert np.allclose(pts["P_A"], newP[i], atol=1e-12)
-    assert np.allclose(pts["P_C"], newP[i + 2], atol=1e-12)
+    assert np.allclose(pts["A"], newP[i], atol=1e-12)
+    assert np.allclose(pts["B"], newP[i + 1], atol=1e-12)
+    assert np.allclose(pts["C"], newP[i + 2], atol=1e-12)
+    rows = texts(sc, "ratio")  # the ratios 0.85, 0.48, 0.1 from the knots 1, 2, 4, 5, 7, 8
+    assert rows[0] == "kᵢ₋₂=1, kᵢ₋₁=2, kᵢ=4, kᵢ₊₁=5, kᵢ₊₂=7, kᵢ₊₃=8"
+    assert rows[1].startswith("A (eq. 5.15): (4.4−1)/(5−1) = 0.85 of Pᵢ→Pᵢ₊₁")
+    assert rows[2].startswith("B (eq. 5.16): (4.4−2)/(7−2) = 0.48 of Pᵢ₊₁→Pᵢ₊₂")
+    assert rows[3].startswith("C (eq. 5.17): (4.4−4)/(8−4) = 0.1 of Pᵢ₊₂→Pᵢ₊₃")
+    for name, j, f in (("A", i, 0.85), ("B", i + 1, 0.48), ("C", i + 2, 0.1)):
+        assert np.allclose(pts[name], P[j - 1] + f * (P[j] - P[j - 1]), atol=1e-12)
+    assert "new knot t=4.4" in texts(sc, "knot")
+
+
+def test_5_13_ratios_at_t_written_with_their_values():
+    (sc,) = scenes("sederberg-5.13")
+    lines = " ".join(texts(sc, "ratio"))
+    for part in ("(t−2)/3 = 5/6", "(t−3)/3 = 1/2", "(t−4)/3 = 1/6", "(t−3)/2 = 3/4", "t−4 = 1/2"):
+        assert part in lines, part
+
+
+def test_5_21_5_22_elevated_intervals_keep_their_names():
+    a, b, c, d = scenes("sederberg-5.21")
+    assert texts(a, "interval") == ["d₀=1", "d₁=2", "d₂=1"]
+    assert texts(b, "interval") == ["0", "d₀=1", "0", "d₁=2", "0", "d₂=1", "0"]
+    assert texts(c, "interval") == ["d₀=1", "d₁=2", "d₂=1", "d₃=1", "d₄=2"]
+    assert texts(d, "interval") == ["d₀=1", "0", "d₁=2", "0", "d₂=1", "0", "d₃=1", "0", "d₄=2", "0"]
+    _, e = scenes("sederberg-5.22")
+    assert texts(e, "interval")[:4] == ["0", "d₀=1", "0", "d₁=2"]
+
+
+def test_5_25_knots_and_ratios_written_match_the_points():
+    L = lesson("sederberg-5.14")
+    knots, P, i = L.cubic_525()
+    (sc,) = scenes("sederberg-5.25")
+    rows = texts(sc, "ratio")
+    assert rows[0] == "kᵢ₋₂=1, kᵢ₋₁=2, kᵢ=4, kᵢ₊₁=5, kᵢ₊₂=7, kᵢ₊₃=8"
+    assert [float(k) for k in knots[1:7]] == [1, 2, 4, 5, 7, 8]
+    Q = cubic_bezier_pieces(knots, P)[i - 1]
+    pts = {lay.text: np.asarray(lay.position) for lay in sc.layers if isinstance(lay, Label)}
+    Pi1, Pi2 = P[i], P[i + 1]  # P_{i+1}, P_{i+2}
+    assert "Q₁: (4−2)/(7−2) = 2/5 of Pᵢ₊₁→Pᵢ₊₂" in rows
+    assert "Q₂: (5−2)/(7−2) = 3/5 of Pᵢ₊₁→Pᵢ₊₂" in rows
+    assert np.allclose(pts["Q₁"], Pi1 + 0.4 * (Pi2 - Pi1)) and np.allclose(pts["Q₁"], Q[1])
+    assert np.allclose(pts["Q₂"], Pi1 + 0.6 * (Pi2 - Pi1)) and np.allclose(pts["Q₂"], Q[2])
+    aux = pts["P(2,4,4)"]
+    assert np.allclose(aux, P[i - 1] + 0.75 * (P[i] - P[i - 1]))
+    assert np.allclose(pts["Q₀"], aux + 2 / 3 * (Q[1] - aux)) and np.allclose(pts["Q₀"], Q[0])
+    assert any(r.startswith("Q₀: (4−2)/(5−2) = 2/3") for r in rows)
+    assert any(r.startswith("Q₃: (5−4)/(7−4) = 1/3") for r in rows)
+
+
+def test_5_7_5_9_departures_from_the_text_are_written_on_the_figures():
+    (sc7,) = scenes("sederberg-5.7")
+    assert texts(sc7, "note") == ["P(4,4,5): 1/3 of the way (the book prints 2/3)"]
+    knots, n, P = main_cubic()
+    con = boehm_steps(knots, n, P, (3, 4))
+    (st,) = [s for s in con.steps if str(s.label) == "P(4,4,5)"]
+    assert st.ratio == Fraction(1, 3)
+    (sc9,) = scenes("sederberg-5.9")
+    assert sc9.title == "Periodic B-spline: first four intervals = last four"
+    d = lesson().periodic_data()[1].d
+    assert len(d) >= 4 and texts(sc9, "interval") == [
+        f"d{chr(0x2080 + i)}={x:g}" for i, x in enumerate(d)
+    ]
+
+
+def test_5_11_5_12_new_points_in_the_result_colour_and_knot_marked():
+    from bsviz.figures.style import RESULT
+
+    t = content("sederberg-5.11")
+    assert "Figure" not in t.title and "knot 2" in t.title
+    assert set(t.highlight.values()) == {RESULT, "red"}
+    (sc,) = scenes("sederberg-5.12")
+    (poly,) = sc.of_role("new_polygon")
+    assert poly.color == RESULT
+    assert "new knot t=2" in texts(sc, "knot")
+    assert {"t=0", "t=1", "t=3", "t=4"} <= set(texts(sc, "knot"))
+    from bsviz.app.walk import walk_of
+
+    walk = walk_of(select(["sederberg-5.12"])[0])  # the new polygon is the walk's last step
+    k = next(j for j, lay in enumerate(walk.scene.layers) if lay.role == "new_polygon")
+    assert walk.step_of[k] == walk.count == len(walk.narration)
+
+
+def test_5_23_5_24_split_names_new_points_and_de_boor_levels():
+    a, b, c = scenes("sederberg-5.23")
+    assert texts(c, "interval") == ["1", "2", "d₁=1", "d₂=1", "d₃=1"]
+    assert {"A", "B", "C"} <= set(texts(c))
+    (new,) = c.of_role("new_points")
+    assert len(new.points) == 3  # one knot inserted: two points replaced by three
+    assert "new knot: C∞ there" in texts(b, "knot")
+    (knot,) = b.of_role("new_knot")
+    L = lesson("sederberg-5.14")
+    P, iv = L.square_data()
+    assert np.allclose(knot.points[0], curve_points(P, iv, [1.0])[0], atol=1e-12)
+    a, b, c = scenes("sederberg-5.24")
+    assert texts(c, "interval") == ["1", "0", "0", "2", "d₁=1", "d₂=1", "d₃=1"]
+    (pt,) = c.of_role("de_boor_point")
+    level1, level2 = c.of_role("construction")
+    assert len(level1.points) == 3 and len(level2.points) == 2
+    mid = level2.points[0] + (level2.points[1] - level2.points[0]) * np.linalg.norm(
+        pt.points[0] - level2.points[0]
+    ) / np.linalg.norm(level2.points[1] - level2.points[0])
+    assert np.allclose(mid, pt.points[0], atol=1e-9)  # P(t,t,t) lies on the level-2 segment
+
+
+def test_5_18_5_19_intervals_and_new_knots_shown():
+    from bsviz.figures.style import RESULT
+
+    a, b = scenes("sederberg-5.18")
+    shown = set(texts(a, "interval"))
+    assert shown == {"d₋₁=1", "d₀=2", "d₁=3", "d₂=2", "d₃=1"}  # the caption's 1/3 of d₁ = 3
+    (poly,) = b.of_role("new_polygon")
+    assert poly.color == RESULT
+    d = load_json("sederberg_intervals.json")["fig_5_18"]
+    P = np.array(d["control_points"], float)
+    iv = KnotIntervals(3, d["intervals"], d["start"], d["end"])
+    newP, newiv = split_interval(P, iv, 1, 1 / 3)
+    (knot,) = b.of_role("new_knot")
+    assert np.allclose(knot.points[0], curve_points(P, iv, [3.0])[0], atol=1e-12)
+    assert np.isclose(newiv.knot_vector(), 3.0).sum() == 1 + np.isclose(iv.knot_vector(), 3.0).sum()
+    (sc,) = scenes("sederberg-5.19")
+    d = load_json("sederberg_intervals.json")["fig_5_19"]
+    P, iv = np.array(d["control_points"], float), KnotIntervals(2, d["intervals"])
+    _, e = halve_intervals(P, iv)
+    (note,) = texts(sc, "note")
+    assert note.endswith(", ".join(f"{x:g}" for x in e.d))
+    assert [x * 2 for x in e.d] == [1, 2, 2, 1, 1, 3, 3, 1]  # every interval halved
+    (poly,) = sc.of_role("new_polygon")
+    assert poly.color == RESULT
+
+
+def test_5_4_ruler_values_on_one_side_polar_labels_on_the_other():
+    (sc,) = scenes("sederberg-5.4")
+    ticks = [lay for lay in sc.layers if isinstance(lay, Label) and lay.role == "tick_label"]
+    polar = [lay for lay in sc.layers if isinstance(lay, Label) and lay.text.startswith("P(0,")]
+    polar = [lay for lay in polar if lay.text not in ("P(0,0,1)", "P(0,1,1)", "P(0,0,0)")]
+    assert [lay.text for lay in ticks] == ["t=0", "t=1/4", "t=1/2", "t=3/4", "t=1"]
+    assert len(polar) == 3
+    up = {np.sign(lay.offset[1]) for lay in ticks}
+    down = {np.sign(lay.offset[1]) for lay in polar}
+    assert len(up) == 1 and len(down) == 1 and up != down
+
+
+def test_5_22_edge_and_vertex_points_told_apart():
+    _, b = scenes("sederberg-5.22")
+    P, iv = lesson("sederberg-5.14").periodic_data()
+    Q, e = elevate_degree_intervals(P, iv)
+    (vertex,) = b.of_role("vertex_points")
+    (edge,) = b.of_role("edge_points")
+    assert np.allclose(vertex.points, Q[0::2]) and all(x == 0 for x in e.d[0::2])
+    assert np.allclose(edge.points, Q[1::2]) and list(e.d[1::2]) == list(iv.d)
+
+
+def test_captions_state_the_figures_numbers():
+    cap = {s.id: s.caption for s in select(["sederberg-*"])}
+    assert lesson().DOUBLE_KNOTS == [1, 2, 3, 5, 5, 6, 7, 8]  # knot 4 moved onto 5
+    assert "4 moves onto 5 ([1,2,3,5,5,6,7,8]" in cap["sederberg-5.8"]
+    P, iv = lesson().periodic_data()
+    n = iv.degree
+    assert "first four knot intervals equal the last four (2n − 2 = 4" in cap["sederberg-5.9"]
+    assert 2 * n - 2 == 4
+    k = iv.knot_vector()
+    assert np.allclose(np.diff(k)[:4], np.diff(k)[-4:])  # the condition the caption states
+    L = lesson("sederberg-5.14")
+    Ps, ivs = L.square_data()
+    assert ivs.d[0] == 3 and "interval 3 is written as 1, 2" in cap["sederberg-5.23"]
+    assert L.intervals_data("fig_5_24")["parts"] == [1, 0, 0, 2]
+    assert "1, 0, 0, 2 inserts a triple knot" in cap["sederberg-5.24"]
+    assert "(1/3 of the way, where the book prints 2/3)" in cap["sederberg-5.7"]
