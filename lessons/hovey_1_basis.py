@@ -167,7 +167,12 @@ def fig_1_10():
             y = np.where(t < 1.0, y, np.nan)
         series.append(
             Series(
-                t, y, label=n_label(0, p), color=color, linestyle=ls, linewidth=2.6,
+                t,
+                y,
+                label=n_label(0, p),
+                color=color,
+                linestyle=ls,
+                linewidth=2.6,
                 meta={"degree": p},
             )  # fmt: skip
         )

@@ -234,17 +234,30 @@ def _report_language(spec, out, extras=()):
     return Result(spec.id, True, 0.0, error=f"{i18n.chosen()}|{decimal}")
 
 
-@pytest.mark.parametrize("jobs", [1, 2])
-def test_build_passes_lang_to_every_figure_and_worker(tmp_path, monkeypatch, jobs):
+def test_build_passes_lang_to_every_figure(tmp_path, monkeypatch):
     from bsviz.app import build as build_module
 
     monkeypatch.setattr(build_module, "build_one", _report_language)
     specs = select(["cao-11", "hovey-1.11", "cao-14"])
     with i18n.choose("en"):
-        results = build_module.build(specs, tmp_path, jobs=jobs, force=True)
+        results = build_module.build(specs, tmp_path, jobs=1, force=True)
     assert [r.error for r in results] == ["en|.", "en|.", "en|."]
-    results = build_module.build(specs, tmp_path / "b", jobs=jobs, force=True)
+    results = build_module.build(specs, tmp_path / "b", jobs=1, force=True)
     assert [r.error for r in results] == ["None|,", "None|.", "None|,"]  # Cao's own French
+
+
+@pytest.mark.render
+def test_build_passes_lang_to_every_worker(tmp_path):
+    """Workers come from a fork server (no monkeypatch reaches them): each real result says the
+    language it was built in."""
+    from bsviz.app import build as build_module
+
+    specs = select(["cao-14", "hovey-1.11"])
+    with i18n.choose("en"):
+        results = build_module.build(specs, tmp_path, jobs=2, force=True)
+    assert [(r.ok, r.lang) for r in results] == [(True, "en"), (True, "en")]
+    results = build_module.build(specs, tmp_path / "b", jobs=2, force=True)
+    assert [(r.ok, r.lang) for r in results] == [(True, None), (True, None)]
 
 
 def test_cli_refuses_an_unknown_language_in_one_line(tmp_path, capsys):

@@ -37,7 +37,7 @@ COUNTS = {
     "cao-12": 4,
     "cao-13": 4,
     "cao-14": 4,
-    "sederberg-5.5": 6,
+    "sederberg-5.5": 7,
     "sederberg-5.6": 6,
     "sederberg-5.7": 7,
     "sederberg-5.12": 4,
@@ -167,9 +167,9 @@ def test_sederberg_results_are_announced_and_numbered():
     assert "(t-2)/3 = 5/6" in w13.narration[0]  # (4.5 − 2)/3
     assert "t-4 = 1/2" in w13.narration[-1] and "C(9/2)" in w13.narration[-1]
     w20 = walk("sederberg-5.20")
-    assert "and M, the point 1/3 of the way from Q₁ to Q₃" in w20.narration[7]
-    assert "M" in visible_texts(frame(w20, 8))
-    assert "M" not in visible_texts(frame(w20, 6))
+    assert "M₁ lies 1/3 of the way from Q₁ to Q₃" in w20.narration[7]  # eq. 5.5's M, named
+    assert "M₁" in visible_texts(frame(w20, 8))
+    assert "M₁" not in visible_texts(frame(w20, 7))
     w25 = walk("sederberg-5.25")
     assert "P(2,4,4)" in w25.narration[2] and "P(2,4,4)" in visible_texts(frame(w25, 3))
     assert "P(2,4,4)" not in visible_texts(frame(w25, 2))

@@ -37,6 +37,7 @@ class Result:
     path: str | None = None
     error: str | None = None
     cached: bool = False
+    lang: str | None = None  # the language chosen while it was built (``--lang``; None: its own)
 
 
 def build_one(spec: FigureSpec, out: Path, extras=()) -> Result:
@@ -45,6 +46,7 @@ def build_one(spec: FigureSpec, out: Path, extras=()) -> Result:
     An animation is also written as GIF (and MP4 with ``"movie"`` in ``extras``); a 3-D scene
     gets an interactive page with ``"html"``.
     """
+    from bsviz.figures.i18n import chosen
     from bsviz.render import render_png, write_extras
 
     start = time.perf_counter()
@@ -60,7 +62,7 @@ def build_one(spec: FigureSpec, out: Path, extras=()) -> Result:
     except Exception as exc:  # a failing figure is reported, the others go on
         detail = "".join(traceback.format_exception_only(type(exc), exc)).strip()
         return Result(spec.id, False, time.perf_counter() - start, error=detail)
-    return Result(spec.id, True, time.perf_counter() - start, path=str(path))
+    return Result(spec.id, True, time.perf_counter() - start, path=str(path), lang=chosen())
 
 
 class BuildInterrupted(KeyboardInterrupt):
