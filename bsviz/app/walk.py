@@ -28,6 +28,7 @@ from bsviz.figures.description import (
     Table,
     Walk,
 )
+from bsviz.figures.notation import to_unicode
 
 FAINT = 0.25
 
@@ -68,8 +69,8 @@ def _titled(content, title: str):
         return _titled_scene(content, title)
     if isinstance(content, Panels):
         content.scenes = [_titled_scene(copy.copy(content.scenes[0]), title), *content.scenes[1:]]
-    elif isinstance(content, Graph | Diagram | Table):
-        content.title = wrap(title, 100)
+    elif isinstance(content, Graph | Diagram | Table):  # the renderer wraps to its width
+        content.title = to_unicode(title)
     return content
 
 

@@ -247,6 +247,16 @@ def _shares_x(graph: Graph) -> bool:
     )
 
 
+def wrap_title(text: str, width_in: float, fontsize: float) -> str:
+    """``text`` wrapped to lines that fit ``width_in`` inches at ``fontsize`` points (DejaVu
+    Sans averages 0.6 em a character; a margin of half an inch is kept)."""
+    import textwrap
+
+    chars = max(20, int((width_in - 0.5) * 72 / (0.6 * fontsize)))
+    lines = [w for line in text.splitlines() for w in (textwrap.wrap(line, chars) or [""])]
+    return "\n".join(lines)
+
+
 def legible(text: str) -> str:
     r"""Legend text whose fractions are set at full size: mathtext's inline ``\frac`` shrinks
     numerator and denominator to ≈8 px, below the tick labels; ``\dfrac`` does not."""
@@ -335,8 +345,9 @@ def graph_figure(graph: Graph) -> Figure:
         _legend(legend_axes[k] if not inside else None, ax, panel, inside)
     for ax in axes[len(graph.panels) :]:
         ax.set_visible(False)
-    if graph.title:  # a walk step's narration
-        fig.suptitle(graph.title, fontsize=style.FONT_SIZE + 2, wrap=True)
+    if graph.title:  # a walk step's narration, wrapped to the figure's width
+        fs = style.FONT_SIZE + 2
+        fig.suptitle(wrap_title(graph.title, size[0], fs), fontsize=fs)
     return fig
 
 
@@ -565,8 +576,10 @@ def render_table(table, path) -> None:
     ]
     col_w = [0.35 + 0.125 * w for w in widths]  # inches per column
     row_h = 0.42
-    title_h = 0.6 if table.title else 0.15
     width = sum(col_w) + 0.4
+    fs = style.FONT_SIZE + 1
+    title = wrap_title(table.title, width, fs) if table.title else None
+    title_h = 0.3 + 0.3 * (title.count("\n") + 1) if title else 0.15
     height = title_h + row_h * (nrows + 1) + 0.25
     if table.size:
         width, height = table.size
@@ -578,9 +591,8 @@ def render_table(table, path) -> None:
         ax.set_ylim(0, height)
         x0 = (width - sum(col_w)) / 2
         top = height - title_h
-        fs = style.FONT_SIZE + 1
-        if table.title:
-            ax.text(width / 2, height - 0.32, table.title, ha="center", va="center", fontsize=fs)
+        if title:
+            ax.text(width / 2, height - 0.12, title, ha="center", va="top", fontsize=fs)
         xs = [x0]
         for w in col_w:
             xs.append(xs[-1] + w)
