@@ -161,7 +161,8 @@ CAO4_KNOTS = [0, 0, 0, 0, 1, 2, 3, 4, 5, 6]
 )
 def fig_4():
     panel = basis_panel(CAO4_KNOTS, 3, (-0.1, 6.1))
-    panel.ylim = (-0.06, 1.2)
+    panel.ylim = (-0.06, 1.62)  # room above the curves for the legend, in four columns
+    panel.legend_columns = 4
     panel.series.append(  # the partition of unity t_3 ≤ t < t_6 = [0, 3), drawn
         Series(
             np.array([0.0, 3.0]),
@@ -173,6 +174,7 @@ def fig_4():
             meta={"interval": (0.0, 3.0)},
         )
     )
+    panel.legend_inside = True  # the unity label is longer than the legend column
     return Graph([panel], size=(10.0, 4.2))
 
 
