@@ -44,10 +44,15 @@ from bsviz.figures import style
 from bsviz.figures.description import Label, Markers, Polyline, Scene, Surface, View3D
 from bsviz.render.primitives import (
     FONT_FILE,
+    LINE_SCALE,
+    MIN_WIDTH,
     add_polyline,
     lift,
     lines_mesh,
+    ring_mesh,
     screen_text,
+    shared_plotter,
+    snapshot,
     tick_text,
     ticks,
 )
@@ -66,6 +71,11 @@ DASH_PX, GAP_PX = 9.0, 6.0  # dashes of the control nets, measured on the screen
 EVAL_RADIUS, EVAL_RIM = 3.2, 1.4  # evaluation points: dot radius and white rim (pixels)
 DENSE_EVAL = (2.3, 1.0)  # the same on grids of more than 5 × 5 points
 EVAL_COLOR = "#0b0b3b"
+RING_WIDTH = 2.0  # pixels: the stroke of a hollow control-point circle
+# final-image line widths (pixels); VTK lines are drawn LINE_SCALE wider under SSAA
+AXIS_WIDTH = MIN_WIDTH  # the axis lines and tick marks
+PANE_WIDTH = 1.2  # pane edges and grid lines: background, lighter than any content line
+ISOLINE_WIDTH = 1.2  # the white isoparametric lines on a patch
 PEELS = 8  # depth peeling layers for translucent patches
 FIT_MARGIN = 14.0  # pixels kept free around the fitted box and its axis texts
 TITLE_BAND = 56.0  # pixels above the fitted content for a scene title
@@ -189,10 +199,7 @@ class Frame3D:
     def refit(self, shift_px, scale: float) -> None:
         """Pan the camera so the pixel offset ``shift_px`` from the image centre moves to the
         centre, then magnify by ``scale`` (a narrower view angle, or a smaller parallel scale)."""
-        forward = -self.direction
-        right = np.cross(forward, self.up)
-        right = right / np.linalg.norm(right)
-        screen_up = np.cross(right, forward)
+        right, screen_up = self.screen_axes()
         per_px = self.window / self.size[1]
         self.target = self.target + per_px * (shift_px[0] * right + shift_px[1] * screen_up)
         self.position = self.target + self.distance * self.direction
@@ -202,6 +209,13 @@ class Frame3D:
         else:
             half = np.tan(np.radians(self.view_angle) / 2) / scale
             self.view_angle = float(np.degrees(2 * np.arctan(half)))
+
+    def screen_axes(self) -> tuple[np.ndarray, np.ndarray]:
+        """The camera's right and up vectors (world units): the plane of rings facing it."""
+        forward = -self.direction
+        right = np.cross(forward, self.up)
+        right = right / np.linalg.norm(right)
+        return right, np.cross(right, forward)
 
     def toward_camera(self, world_points, amount: float) -> np.ndarray:
         """Points moved ``amount`` (world units) along their rays toward the camera.
@@ -233,18 +247,19 @@ def _to_display(plotter, world_point) -> tuple[float, float]:
     return float(x), float(y)
 
 
-def _rings(centers, normal, radii, inner_frac) -> pv.PolyData:
-    discs = [
-        pv.Disc(center=tuple(c), inner=r * f, outer=r, normal=tuple(normal), r_res=1, c_res=32)
-        for c, r, f in zip(centers, radii, inner_frac, strict=True)
-    ]
-    return pv.merge(discs) if len(discs) > 1 else discs[0]
+def _rings(frame: Frame3D, centers, radii, inner=0.0) -> pv.PolyData:
+    """Circles (``inner`` 0) or rings facing the camera, one mesh (:func:`ring_mesh`)."""
+    return ring_mesh(centers, radii, inner, axes=frame.screen_axes())
 
 
 def _clip(plotter, world_points) -> tuple[np.ndarray, np.ndarray]:
-    """Display pixels (x right, y up) and the homogeneous w of world points (current camera)."""
+    """Display pixels (x right, y up) and the homogeneous w of world points (current camera).
+
+    The renderer's viewport, not the window, gives the pixels: the shared plotter draws a
+    figure in the lower-left corner of a larger window.
+    """
     P = np.atleast_2d(np.asarray(world_points, dtype=float))
-    w, h = plotter.window_size
+    w, h = plotter.renderer.GetSize()
     M = plotter.camera.GetCompositeProjectionTransformMatrix(w / h, -1, 1)
     A = np.array([[M.GetElement(i, j) for j in range(4)] for i in range(4)])
     Q = np.column_stack([P, np.ones(len(P))]) @ A.T
@@ -319,17 +334,20 @@ def _draw_surface(plotter, layer: Surface, frame: Frame3D) -> None:
         Q = frame.toward_camera(P.reshape(-1, 3), 0.002).reshape(P.shape)
         lines = [Q[i, :, :] for i in range(Q.shape[0])] + [Q[:, j, :] for j in range(Q.shape[1])]
         plotter.add_mesh(
-            lines_mesh(lines), color="white", line_width=1, opacity=0.45, lighting=False
+            lines_mesh(lines),
+            color="white",
+            line_width=ISOLINE_WIDTH * LINE_SCALE,
+            opacity=0.45,
+            lighting=False,
         )
     if layer.points_shown:
         # opaque dark dots with a white rim, just in front of the patch: visible on any colour
         pts = frame.toward_camera(P.reshape(-1, 3), 0.004)
         px = frame.pixel(pts)
-        zero = np.zeros(len(pts))
         radius, rim = (EVAL_RADIUS, EVAL_RIM) if max(P.shape[:2]) <= 5 else DENSE_EVAL
-        rim = _rings(pts, frame.direction, (radius + rim) * px, zero)
+        rim = _rings(frame, pts, (radius + rim) * px)
         plotter.add_mesh(rim, color="white", lighting=False)
-        dots = _rings(frame.toward_camera(pts, 0.002), frame.direction, radius * px, zero)
+        dots = _rings(frame, frame.toward_camera(pts, 0.002), radius * px)
         plotter.add_mesh(dots, color=EVAL_COLOR, lighting=False)
 
 
@@ -344,9 +362,9 @@ def _draw_layer_3d(plotter, layer, frame: Frame3D) -> None:
         lifted = frame.toward_camera(pts, 0.12)
         px = frame.pixel(lifted)
         r = layer.size / 2 * px
-        inner = (r - 1.8 * px) / r if layer.hollow else np.zeros(len(pts))
+        inner = r - RING_WIDTH * px if layer.hollow else 0.0
         plotter.add_mesh(
-            _rings(lifted, frame.direction, r, np.broadcast_to(inner, len(pts))),
+            _rings(frame, lifted, r, inner),
             color=layer.color,
             opacity=layer.opacity,
             lighting=False,
@@ -401,9 +419,13 @@ def _draw_axes_3d(plotter, frame: Frame3D, draw: bool = True) -> list:
             pv.PolyData(np.concatenate(panes), faces=faces), color=PANE, lighting=False
         )
         edges = [np.vstack([c, c[:1]]) for c in panes]
-        plotter.add_mesh(lines_mesh(edges), color=PANE_EDGE, line_width=1, lighting=False)
+        plotter.add_mesh(
+            lines_mesh(edges), color=PANE_EDGE, line_width=PANE_WIDTH * LINE_SCALE, lighting=False
+        )
         if grid:
-            plotter.add_mesh(lines_mesh(grid), color=GRID_3D, line_width=1, lighting=False)
+            plotter.add_mesh(
+                lines_mesh(grid), color=GRID_3D, line_width=PANE_WIDTH * LINE_SCALE, lighting=False
+            )
 
     frame.apply(plotter)
     center_px = project(plotter, frame.center)[0]
@@ -463,9 +485,13 @@ def _draw_axes_3d(plotter, frame: Frame3D, draw: bool = True) -> list:
     if not draw:
         return kept
     if axis_lines:
-        plotter.add_mesh(lines_mesh(axis_lines), color=AXIS, line_width=1.2, lighting=False)
+        plotter.add_mesh(
+            lines_mesh(axis_lines), color=AXIS, line_width=AXIS_WIDTH * LINE_SCALE, lighting=False
+        )
     if tick_marks:
-        plotter.add_mesh(lines_mesh(tick_marks), color=AXIS, line_width=1.2, lighting=False)
+        plotter.add_mesh(
+            lines_mesh(tick_marks), color=AXIS, line_width=AXIS_WIDTH * LINE_SCALE, lighting=False
+        )
     for label in kept:
         x, y = label.centre
         screen_text(plotter, label.text, x, y, label.font, style.TEXT)
@@ -538,18 +564,65 @@ def fit_frame(plotter, frame: Frame3D, axes: bool, title: bool) -> None:
     frame.apply(plotter)
 
 
-def render_scene_3d(scene: Scene, plotter: pv.Plotter) -> Frame3D:
-    """Draw a 3-D scene: axes furniture first, then the layers in order, then the camera."""
+def _needs_peeling(scene: Scene) -> bool:
+    return any(getattr(layer, "opacity", 1.0) < 1.0 for layer in scene.layers)
+
+
+def draw_furniture_3d(scene: Scene, plotter: pv.Plotter) -> Frame3D:
+    """The camera fitted to the view, the axes furniture and the title: everything of a 3-D
+    scene but its layers (the part the frames of a morph share)."""
     frame = Frame3D(covering_view(scene.view, scene.layers), scene.size)
-    if any(getattr(layer, "opacity", 1.0) < 1.0 for layer in scene.layers):
+    if _needs_peeling(scene):
         enable_peeling(plotter)
     axes = getattr(scene.view, "axes", True)
     fit_frame(plotter, frame, axes, bool(scene.title))
     if axes:
         _draw_axes_3d(plotter, frame)
-    for layer in scene.layers:
-        _draw_layer_3d(plotter, layer, frame)
     if scene.title:
         screen_text(plotter, scene.title, scene.size[0] / 2, scene.size[1] - 30, 18, style.TEXT)
-    frame.apply(plotter)
     return frame
+
+
+def draw_layers_3d(scene: Scene, plotter: pv.Plotter, frame: Frame3D) -> list[str]:
+    """Draw the scene's layers in order; returns the names of the actors they added."""
+    before = set(plotter.renderer.actors)
+    for layer in scene.layers:
+        _draw_layer_3d(plotter, layer, frame)
+    frame.apply(plotter)
+    return [name for name in plotter.renderer.actors if name not in before]
+
+
+def render_scene_3d(scene: Scene, plotter: pv.Plotter) -> Frame3D:
+    """Draw a 3-D scene: axes furniture first, then the layers in order, then the camera."""
+    frame = draw_furniture_3d(scene, plotter)
+    draw_layers_3d(scene, plotter, frame)
+    return frame
+
+
+def shares_furniture(a: Scene, b: Scene) -> bool:
+    """Whether ``b`` draws the same camera, axes and title as ``a`` (only its layers differ)."""
+    return (
+        isinstance(b.view, View3D)
+        and tuple(a.size) == tuple(b.size)
+        and a.title == b.title
+        and covering_view(a.view, a.layers) == covering_view(b.view, b.layers)
+        and _needs_peeling(a) == _needs_peeling(b)
+    )
+
+
+def frame_images_3d(scenes: list[Scene]) -> list[np.ndarray]:
+    """RGB images of the frames of a 3-D animation, updating one scene: the camera, axes and
+    title are drawn once, and each frame only replaces the layers' actors (a frame whose
+    furniture differs is drawn afresh). The images are those of drawing each scene alone."""
+    images: list[np.ndarray] = []
+    first, plotter, frame, actors = None, None, None, []
+    for scene in scenes:
+        if first is None or not shares_furniture(first, scene):
+            first, plotter = scene, shared_plotter(scene.size)
+            frame = draw_furniture_3d(scene, plotter)
+        else:
+            plotter.suppress_rendering = True
+            plotter.remove_actor(actors, render=False)
+        actors = draw_layers_3d(scene, plotter, frame)
+        images.append(snapshot(plotter))
+    return images
