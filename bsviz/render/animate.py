@@ -29,9 +29,16 @@ def frame_images(animation: Animation) -> list[np.ndarray]:
     cached = getattr(animation, "_images", None)
     if cached is not None and len(cached) == len(animation.frames):
         return cached
-    from bsviz.render.scene import scene_image
+    from bsviz.figures.description import View3D
 
-    images = [scene_image(scene) for scene in animation.frames]
+    if all(isinstance(scene.view, View3D) for scene in animation.frames):
+        from bsviz.render.scene3d import frame_images_3d
+
+        images = frame_images_3d(list(animation.frames))
+    else:
+        from bsviz.render.scene import scene_image
+
+        images = [scene_image(scene) for scene in animation.frames]
     animation._images = images
     return images
 
@@ -54,6 +61,15 @@ def content_box(images, pad: int = CELL_PAD) -> tuple[int, int, int, int]:
     )
 
 
+def cropped(images: list[np.ndarray], pad: int = CELL_PAD) -> list[np.ndarray]:
+    """The images cut to the one box holding the drawing of all of them (:func:`content_box`),
+    so they stay aligned; images of different sizes are returned as they are."""
+    if len({i.shape for i in images}) != 1:
+        return list(images)
+    top, bottom, left, right = content_box(images, pad)
+    return [i[top:bottom, left:right] for i in images]
+
+
 def sheet_image(animation: Animation) -> np.ndarray:
     """The printed flip-book: the ``sheet`` frames in rows of ``sheet_cols``, thin grey gaps.
 
@@ -61,10 +77,7 @@ def sheet_image(animation: Animation) -> np.ndarray:
     ``CELL_PAD``), so the panels fill their cells instead of half their width being margin.
     """
     images = frame_images(animation)
-    chosen = [images[k] for k in animation.sheet]
-    if len({i.shape for i in chosen}) == 1:
-        top, bottom, left, right = content_box(chosen)
-        chosen = [i[top:bottom, left:right] for i in chosen]
+    chosen = cropped([images[k] for k in animation.sheet])
     h = max(i.shape[0] for i in chosen)
     w = max(i.shape[1] for i in chosen)
     cols = animation.sheet_cols
@@ -86,11 +99,12 @@ def render_sheet(animation: Animation, path) -> None:
 
 
 def render_gif(animation: Animation, path) -> None:
-    """Write the movie as an animated GIF: ``sequence`` order, ``duration_ms`` a frame."""
+    """Write the movie as an animated GIF: ``sequence`` order, ``duration_ms`` a frame, each
+    frame cropped like the flip-book cells (to the box of the drawing of every frame)."""
     from PIL import Image
 
-    images = frame_images(animation)
-    frames = [Image.fromarray(images[k]) for k in animation.sequence]
+    images = cropped(frame_images(animation))
+    frames = [Image.fromarray(np.ascontiguousarray(images[k])) for k in animation.sequence]
     # one shared adaptive palette keeps colours steady from frame to frame
     palette = frames[0].quantize(colors=255, method=Image.Quantize.MEDIANCUT)
     frames = [f.quantize(palette=palette, dither=Image.Dither.NONE) for f in frames]
