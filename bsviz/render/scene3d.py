@@ -65,7 +65,12 @@ VIEW_ANGLE = 22.0  # degrees: matplotlib's mild perspective
 TICK_FONT, TITLE_FONT = 10, 12
 DISTANCE = 2.9  # camera distance in units of the world box diagonal
 TICK_IN, TICK_OUT = 3.0, 6.0  # tick marks: pixels inside and outside the box edge
-TICK_GAP, TITLE_GAP = 4.0, 6.0  # pixels between tick mark and label, labels and axis title
+TICK_GAP, TITLE_GAP = 4.0, 10.0  # pixels between tick mark and label, labels and axis title
+RING_PAD = 6.0  # pixels kept between an axis text and a control-point circle
+# labels of two axes closer than this (pixels side by side, and stacked) at a corner are pushed
+# apart: side by side "1 0" reads "10", stacked "0" over "1" reads as two labels (matplotlib)
+CORNER_PAD = (22.0, 8.0)
+MAX_PUSH = 30  # pixels an axis text may move outward to clear a circle or another label
 WIDEN = 0.04  # a limit widened to cover the data leaves this fraction of the extent as margin
 DASH_PX, GAP_PX = 9.0, 6.0  # dashes of the control nets, measured on the screen
 EVAL_RADIUS, EVAL_RIM = 3.2, 1.4  # evaluation points: dot radius and white rim (pixels)
@@ -78,7 +83,18 @@ PANE_WIDTH = 1.2  # pane edges and grid lines: background, lighter than any cont
 ISOLINE_WIDTH = 1.2  # the white isoparametric lines on a patch
 PEELS = 8  # depth peeling layers for translucent patches
 FIT_MARGIN = 14.0  # pixels kept free around the fitted box and its axis texts
-TITLE_BAND = 56.0  # pixels above the fitted content for a scene title
+TITLE_FONTS = (18, 14)  # a scene title's font size: large images, and images ≤ SMALL pixels high
+SMALL = 500
+
+
+def title_font(size) -> int:
+    """The font size of a scene title in an image of ``size`` (a flip-book panel's is smaller)."""
+    return TITLE_FONTS[0] if size[1] > SMALL else TITLE_FONTS[1]
+
+
+def title_band(size) -> float:
+    """Pixels kept above the fitted content for a scene title (56 at font size 18)."""
+    return 2.4 * title_font(size) + 13.0
 MAX_FIT = 1.6  # the fit magnifies (or shrinks) the matplotlib-like framing at most this much
 FIT_PASSES = 3  # texts keep their pixel size, so the fit converges in a few passes
 
@@ -172,6 +188,8 @@ class Frame3D:
         self.direction = np.array([np.cos(el) * np.cos(az), np.cos(el) * np.sin(az), np.sin(el)])
         self.distance = DISTANCE / view.zoom
         self.target = self.center.copy()  # the focal point (moved by fit)
+        # marker circles the axis texts keep clear of: (data points (n, 3), radius in pixels)
+        self.obstacles: list[tuple[np.ndarray, float]] = []
         self.position = self.target + self.distance * self.direction
         self.view_angle = VIEW_ANGLE
         up = np.array([0.0, 0.0, 1.0])
@@ -439,6 +457,7 @@ def _draw_axes_3d(plotter, frame: Frame3D, draw: bool = True) -> list:
     }
     axis_lines, tick_marks = [], []
     labels: list[AxisText] = []
+    titles = []  # per axis: (AxisText, the title's anchor on the axis, out)
     for k in range(3):
         if not visible[k]:
             continue
@@ -460,11 +479,12 @@ def _draw_axes_3d(plotter, frame: Frame3D, draw: bool = True) -> list:
         )
         outward = outward / np.linalg.norm(outward)
         px = float(frame.pixel((a + b) / 2)[0])
-        reach = 0.0  # furthest extent of this axis's tick labels from the axis line (pixels)
         values = [v for v in ticks[k] if -1e-9 <= (v - frame.lo[k]) * frame.scale[k] <= B[k] + 1e-9]
+        fractions = []
         for v in values:
             p = a.copy()
             p[k] = (v - frame.lo[k]) * frame.scale[k]
+            fractions.append(p[k] / B[k])
             inner, outer = p - TICK_IN * px * outward, p + TICK_OUT * px * outward
             tick_marks.append(np.array([inner, outer]))
             p_px, tip_px = project(plotter, [p, outer])
@@ -473,14 +493,34 @@ def _draw_axes_3d(plotter, frame: Frame3D, draw: bool = True) -> list:
             half = abs(out[0]) * size[0] / 2 + abs(out[1]) * size[1] / 2
             d = max(float(np.dot(tip_px - p_px, out)), 0.0) + TICK_GAP + half
             at_end = abs(v - ticks[k][0]) < 1e-12 or abs(v - ticks[k][-1]) < 1e-12
-            labels.append(AxisText(k, False, text, p_px + d * out, size, TICK_FONT, at_end))
-            reach = max(reach, d + half)
-        if not values:
-            reach = TICK_OUT + TICK_GAP
+            label = AxisText(k, False, text, p_px + d * out, size, TICK_FONT, at_end)
+            label.out, label.half, label.anchor = out, half, p_px
+            labels.append(label)
+        # the title goes between two ticks (the gap nearest the axis's middle), never beside
+        # a tick label where it would read as one text with it ("z 0.5")
+        f = _title_fraction(fractions)
+        anchor = a_px + f * (b_px - a_px)
         size = np.array(text_extent(names[k], TITLE_FONT))
-        half = abs(out[0]) * size[0] / 2 + abs(out[1]) * size[1] / 2
-        centre = mid_px + (reach + TITLE_GAP + half) * out
-        labels.append(AxisText(k, True, names[k], centre, size, TITLE_FONT))
+        title = AxisText(k, True, names[k], anchor, size, TITLE_FONT)
+        title.out = out
+        title.half = abs(out[0]) * size[0] / 2 + abs(out[1]) * size[1] / 2
+        titles.append((title, anchor, out))
+    discs = _obstacles(plotter, frame)
+    labels = _relaxed(labels, discs)
+    for title, anchor, out in titles:
+        mine = [lab for lab in labels if lab.axis == title.axis]
+        # the furthest extent of this axis's tick labels from the axis line (pixels)
+        reach = max(
+            (float(np.dot(lab.centre - lab.anchor, out)) + lab.half for lab in mine),
+            default=TICK_OUT + TICK_GAP,
+        )
+        dist = reach + TITLE_GAP + title.half
+        for _ in range(MAX_PUSH // 2):  # off any control point ring
+            title.centre = anchor + dist * out
+            if not any(_hits_disc(title, c, r) for c, r in discs):
+                break
+            dist += 2.0
+        labels.append(title)
     kept = unpiled(labels)
     if not draw:
         return kept
@@ -509,14 +549,78 @@ class AxisText:
     size: np.ndarray  # width, height (pixels)
     font: int
     at_end: bool = False  # the first or last tick of its axis (where axes share corners)
+    out: np.ndarray | None = None  # unit screen direction away from the box
+    half: float = 0.0  # the text's half extent along ``out``
+    anchor: np.ndarray | None = None  # a tick label's tick, on the axis line (pixels)
+
+    def __post_init__(self):
+        self.base = np.asarray(self.centre, dtype=float).copy()  # where it was first placed
+
+
+def _title_fraction(fractions: list[float]) -> float:
+    """Where along its axis (0–1) a title goes: the middle, or if a tick lies within a fifth of
+    a tick gap of it, the middle of the tick gap nearest the axis's middle."""
+    fs = sorted(fractions)
+    if len(fs) < 2:
+        return 0.5
+    gap = min(b - a for a, b in zip(fs, fs[1:], strict=False))
+    if min(abs(f - 0.5) for f in fs) > 0.2 * gap:
+        return 0.5
+    mids = [(a + b) / 2 for a, b in zip(fs, fs[1:], strict=False)]
+    return min(mids, key=lambda m: (abs(m - 0.5), -m))
+
+
+def _obstacles(plotter, frame: Frame3D) -> list[tuple[np.ndarray, float]]:
+    """The marker circles (display centre, radius in pixels) axis texts must keep clear of."""
+    discs = []
+    for points, radius in frame.obstacles:
+        for c in project(plotter, frame.world(points)):
+            discs.append((c, float(radius)))
+    return discs
+
+
+def _hits_disc(label: AxisText, centre, radius: float, pad: float = RING_PAD) -> bool:
+    """Whether the text's box comes within ``pad`` pixels of the circle."""
+    half = np.asarray(label.size) / 2
+    nearest = np.clip(np.asarray(centre), label.centre - half, label.centre + half)
+    return bool(np.linalg.norm(np.asarray(centre) - nearest) < radius + pad)
+
+
+def _relaxed(labels: list[AxisText], discs) -> list[AxisText]:
+    """Tick labels moved outward (at most ``MAX_PUSH`` pixels, along their axis's ``out``) off
+    the control-point circles and apart where labels of two axes nearly meet at a corner with
+    different texts ("1 0" would read "10"); coincident equal texts ("0 0") keep one label,
+    and a pile-up pushing cannot clear is left to :func:`unpiled`."""
+    labels = list(labels)
+    for _ in range(MAX_PUSH // 2):
+        moved = False
+        for lab in labels:
+            if any(_hits_disc(lab, c, r) for c, r in discs) and _push(lab, 2.0):
+                moved = True
+        for i, p in enumerate(labels):
+            for q in labels[i + 1 :]:
+                if p.axis == q.axis or p.text == q.text or not _overlap(p, q, CORNER_PAD):
+                    continue
+                moved |= _push(p, 2.0) | _push(q, 2.0)
+        if not moved:
+            break
+    return unpiled(labels, CORNER_PAD)
+
+
+def _push(label: AxisText, step: float) -> bool:
+    if np.linalg.norm(label.centre + step * label.out - label.base) > MAX_PUSH:
+        return False
+    label.centre = label.centre + step * label.out
+    return True
 
 
 def _overlap(p: AxisText, q: AxisText, pad=6.0) -> bool:
+    """Whether the boxes of two texts come closer than ``pad`` pixels (one value, or (x, y))."""
     d = np.abs(np.asarray(p.centre) - np.asarray(q.centre))
-    return bool(np.all(d < (np.asarray(p.size) + np.asarray(q.size)) / 2 + pad))
+    return bool(np.all(d < (np.asarray(p.size) + np.asarray(q.size)) / 2 + np.asarray(pad)))
 
 
-def unpiled(labels: list[AxisText]) -> list[AxisText]:
+def unpiled(labels: list[AxisText], pad=6.0) -> list[AxisText]:
     """The axis labels without pile-ups: where two labels of different axes overlap (at a
     corner the axes share), the tick label is dropped (z's before y's before x's, an end tick
     before an inner one), so "0 0" at a corner becomes one "0"; titles are always kept."""
@@ -526,7 +630,7 @@ def unpiled(labels: list[AxisText]) -> list[AxisText]:
     order = sorted(ticks_only, key=lambda lab: (not lab.at_end, -lab.axis))
     for lab in order:
         others = [o for o in kept if o is not lab and o.axis != lab.axis]
-        if any(_overlap(lab, o) for o in others):
+        if any(_overlap(lab, o, pad) for o in others):
             kept.remove(lab)
     return kept
 
@@ -553,7 +657,7 @@ def fit_frame(plotter, frame: Frame3D, axes: bool, title: bool) -> None:
     view's limits (not from the data, and never by VTK's reset_camera), so a live view does
     not jump while a point is dragged inside the box."""
     w, h = frame.size
-    top = h - FIT_MARGIN - (TITLE_BAND if title else 0.0)
+    top = h - FIT_MARGIN - (title_band(frame.size) if title else 0.0)
     for _ in range(FIT_PASSES):
         frame.apply(plotter)
         x0, y0, x1, y1 = content_box(plotter, frame, axes)
@@ -568,26 +672,41 @@ def _needs_peeling(scene: Scene) -> bool:
     return any(getattr(layer, "opacity", 1.0) < 1.0 for layer in scene.layers)
 
 
-def draw_furniture_3d(scene: Scene, plotter: pv.Plotter) -> Frame3D:
-    """The camera fitted to the view, the axes furniture and the title: everything of a 3-D
-    scene but its layers (the part the frames of a morph share)."""
+def marker_obstacles(scenes) -> list[tuple[np.ndarray, float]]:
+    """The marker circles of the scenes' layers, as :attr:`Frame3D.obstacles`."""
+    return [
+        (lift(layer.points, 0.0), layer.size / 2)
+        for scene in scenes
+        for layer in scene.layers
+        if isinstance(layer, Markers) and len(layer.points)
+    ]
+
+
+def draw_furniture_3d(scene: Scene, plotter: pv.Plotter, obstacles=None) -> Frame3D:
+    """The camera fitted to the view, and the axes furniture: everything of a 3-D
+    scene but its layers and title (the part the frames of a morph share). Axis texts keep clear of
+    ``obstacles`` (default: the scene's own marker circles, :func:`marker_obstacles`)."""
     frame = Frame3D(covering_view(scene.view, scene.layers), scene.size)
+    frame.obstacles = marker_obstacles([scene]) if obstacles is None else list(obstacles)
     if _needs_peeling(scene):
         enable_peeling(plotter)
     axes = getattr(scene.view, "axes", True)
     fit_frame(plotter, frame, axes, bool(scene.title))
     if axes:
         _draw_axes_3d(plotter, frame)
-    if scene.title:
-        screen_text(plotter, scene.title, scene.size[0] / 2, scene.size[1] - 30, 18, style.TEXT)
     return frame
 
 
 def draw_layers_3d(scene: Scene, plotter: pv.Plotter, frame: Frame3D) -> list[str]:
-    """Draw the scene's layers in order; returns the names of the actors they added."""
+    """Draw the scene's layers in order and its title; returns the names of the actors they
+    added."""
     before = set(plotter.renderer.actors)
     for layer in scene.layers:
         _draw_layer_3d(plotter, layer, frame)
+    if scene.title:
+        font = title_font(scene.size)
+        y = scene.size[1] - FIT_MARGIN - 0.9 * font  # its centre, 30 px down at font size 18
+        screen_text(plotter, scene.title, scene.size[0] / 2, y, font, style.TEXT)
     frame.apply(plotter)
     return [name for name in plotter.renderer.actors if name not in before]
 
@@ -600,29 +719,41 @@ def render_scene_3d(scene: Scene, plotter: pv.Plotter) -> Frame3D:
 
 
 def shares_furniture(a: Scene, b: Scene) -> bool:
-    """Whether ``b`` draws the same camera, axes and title as ``a`` (only its layers differ)."""
+    """Whether ``b`` draws the same camera and axes as ``a`` (its layers and title may differ)."""
     return (
         isinstance(b.view, View3D)
         and tuple(a.size) == tuple(b.size)
-        and a.title == b.title
+        and bool(a.title) == bool(b.title)
         and covering_view(a.view, a.layers) == covering_view(b.view, b.layers)
         and _needs_peeling(a) == _needs_peeling(b)
     )
 
 
-def frame_images_3d(scenes: list[Scene]) -> list[np.ndarray]:
-    """RGB images of the frames of a 3-D animation, updating one scene: the camera, axes and
-    title are drawn once, and each frame only replaces the layers' actors (a frame whose
-    furniture differs is drawn afresh). The images are those of drawing each scene alone."""
-    images: list[np.ndarray] = []
-    first, plotter, frame, actors = None, None, None, []
-    for scene in scenes:
-        if first is None or not shares_furniture(first, scene):
-            first, plotter = scene, shared_plotter(scene.size)
-            frame = draw_furniture_3d(scene, plotter)
+def furniture_runs(scenes: list[Scene]) -> list[list[int]]:
+    """The scenes' indices in runs of consecutive scenes sharing the first one's furniture."""
+    runs: list[list[int]] = []
+    for k, scene in enumerate(scenes):
+        if runs and shares_furniture(scenes[runs[-1][0]], scene):
+            runs[-1].append(k)
         else:
+            runs.append([k])
+    return runs
+
+
+def frame_images_3d(scenes: list[Scene]) -> list[np.ndarray]:
+    """RGB images of the frames of a 3-D animation, updating one scene per run of frames that
+    share their furniture (:func:`furniture_runs`): the camera and axes are drawn once, their
+    texts kept clear of the control points of every frame of the run (so they do not jump
+    from frame to frame), and each frame only replaces the layers' actors."""
+    images: list[np.ndarray] = []
+    for run in furniture_runs(scenes):
+        group = [scenes[k] for k in run]
+        plotter = shared_plotter(group[0].size)
+        frame = draw_furniture_3d(group[0], plotter, marker_obstacles(group))
+        actors: list[str] = []
+        for scene in group:
             plotter.suppress_rendering = True
             plotter.remove_actor(actors, render=False)
-        actors = draw_layers_3d(scene, plotter, frame)
-        images.append(snapshot(plotter))
+            actors = draw_layers_3d(scene, plotter, frame)
+            images.append(snapshot(plotter))
     return images
