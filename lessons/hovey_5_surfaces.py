@@ -43,6 +43,10 @@ SHEET = list(range(0, 20, 2))  # the printed flip-book: frames 0, 2, ..., 18
 LONG = (1000, 820)  # the x-elongated boxes of 5.8, 5.10–5.13
 LONG_ASPECT = (2.5, 1.0, 1.0)
 UNIT_TICKS = [0.0, 1.0]
+# the end caps of 5.10–5.13 (cap, cylinder, cap) more opaque than the cylinder, so a cap seen
+# against the cylinder's inside reads as green, not as an olive blend of green and orange
+CAPS_OPACITY = (0.8, 0.6, 0.8)
+FRAME = (400, 440)  # a flip-book panel and GIF frame: the drawing below its "s = …" title
 
 
 def table_5_2_scene(n: int) -> Scene:
@@ -70,8 +74,8 @@ def control_net_5_2():
 
 @figure(
     "Surface at 2¹ evaluation intervals",
-    "S(t, u) of eq. 5.8 at t, u ∈ {0, ½, 1}: nine points, four flat facets. "
-    "The corners interpolate P_00, P_02, P_30, P_32.",
+    "S(t, u) of eq. 5.8 at t, u ∈ {0, ½, 1}: nine points and 2 × 2 cells, each shaded as two "
+    "flat triangles (the cells are not planar). The corners interpolate P_00, P_02, P_30, P_32.",
     Source("hovey", "5.3", 74),
 )
 def surface_coarse_5_3():
@@ -151,6 +155,11 @@ def quad_to_tri_5_8():
     return shape_scene(patches, long_view(3), nbi=3, size=LONG, colors=[style.basis_color(0)] * 4)
 
 
+def frame_title(s: float) -> str:
+    """The panel's morph parameter, e.g. "s = 0.35" (the flip-book's panels are told apart)."""
+    return f"s = {s:.2f}"
+
+
 def morph_animation(frames: list[Scene]) -> Animation:
     forward = list(range(len(frames)))
     return Animation(
@@ -169,14 +178,15 @@ def square_to_triangle_frame(s: float) -> Scene:
         xticks=UNIT_TICKS, yticks=UNIT_TICKS, zticks=UNIT_TICKS, box_aspect=(1, 1, 1),
         zoom=1.05,
     )  # fmt: skip
-    return Scene(layers=patch_layers(square_to_triangle(s), nbi=3), view=view, size=(400, 400))
+    layers = patch_layers(square_to_triangle(s), nbi=3)
+    return Scene(layers=layers, view=view, size=FRAME, title=frame_title(s))
 
 
 @figure(
     "Square → triangle, planar flip-book",
     "The patch of Figure 5.8 seen along x while its control points move linearly in s = i/20: "
-    "the square (s = 0) becomes the quarter-cylinder end cap (s = 1). Frames 0, 2, …, 18; "
-    "the GIF plays all 21 forward and back.",
+    "the square (s = 0) becomes the quarter-cylinder end cap (s = 1). Frames 0, 2, …, 18 "
+    "(s = 0 to 0.9); the GIF plays all 21 forward and back.",
     Source("hovey", "5.9", 81),
 )
 def square_to_triangle_5_9():
@@ -191,7 +201,7 @@ def square_to_triangle_5_9():
     Source("hovey", "5.10", 82),
 )
 def quarter_cylinder_5_10():
-    return shape_scene(quarter_cylinder(), long_view(3), nbi=3, size=LONG)
+    return shape_scene(quarter_cylinder(), long_view(3), nbi=3, size=LONG, opacity=CAPS_OPACITY)
 
 
 @figure(
@@ -200,17 +210,20 @@ def quarter_cylinder_5_10():
     Source("hovey", "5.11", 83),
 )
 def quarter_cylinder_5_11():
-    return shape_scene(quarter_cylinder(), long_view(3, azimuth=120), nbi=3, size=LONG)
+    view = long_view(3, azimuth=120)
+    return shape_scene(quarter_cylinder(), view, nbi=3, size=LONG, opacity=CAPS_OPACITY)
 
 
 @figure(
     "Quarter cylinder morphed toward a sphere",
-    "Pole coalescence: small caps of radius ½ at x = 0 and x = 2, the middle patch bulging to "
-    "radius ≈ 1 at x = 1.",
+    "Pole coalescence: the end caps at x = 0 and x = 2 have their control points at radius ½, "
+    "the middle row of the middle patch at radius 1. The surface stays well inside: at x = 1 "
+    "its radius is 0.75 on the edges and at most 0.795 (t = u = ½); the caps reach 0.530.",
     Source("hovey", "5.12", 84),
 )
 def cylinder_to_sphere_5_12():
-    return shape_scene(quarter_cylinder_to_sphere(), long_view(2), nbi=3, size=LONG)
+    patches = quarter_cylinder_to_sphere()
+    return shape_scene(patches, long_view(2), nbi=3, size=LONG, opacity=CAPS_OPACITY)
 
 
 @figure(
@@ -220,7 +233,8 @@ def cylinder_to_sphere_5_12():
     Source("hovey", "5.13", 85),
 )
 def cylinder_to_sphere_5_13():
-    return shape_scene(quarter_cylinder_to_sphere(), long_view(2, azimuth=120), nbi=3, size=LONG)
+    patches, view = quarter_cylinder_to_sphere(), long_view(2, azimuth=120)
+    return shape_scene(patches, view, nbi=3, size=LONG, opacity=CAPS_OPACITY)
 
 
 def half_cylinder_frame(s: float) -> Scene:
@@ -229,14 +243,16 @@ def half_cylinder_frame(s: float) -> Scene:
         xticks=[0, 1, 2], yticks=[-1, 0, 1], zticks=[-1, 0, 1], box_aspect=(1, 1, 1),
         zoom=0.95,
     )  # fmt: skip
-    return Scene(layers=patch_layers(half_cylinder_to_sphere(s), nbi=2), view=view, size=(400, 400))
+    layers = patch_layers(half_cylinder_to_sphere(s), nbi=2)
+    return Scene(layers=layers, view=view, size=FRAME, title=frame_title(s))
 
 
 @figure(
     "Half cylinder → half sphere, isometric flip-book",
-    "Two mirrored biquadratic patches; row 2 of each net moves in and shrinks linearly in s "
-    "until, at s = 1, it coalesces at the pole (0.75, 0, 0). Frames 0, 2, …, 18; the GIF "
-    "plays all 21 forward and back.",
+    "Two mirrored biquadratic patches whose rows 1 and 2 move linearly in s: row 1 to "
+    "x = 1 − s/4, row 2 to x = 2 − 5s/4 while its arc shrinks by 1 − s, until at s = 1 it "
+    "coalesces at the pole (0.75, 0, 0). Frames 0, 2, …, 18 (s = 0 to 0.9); the GIF plays "
+    "all 21 forward and back.",
     Source("hovey", "5.14", 86),
 )
 def half_cylinder_to_sphere_5_14():

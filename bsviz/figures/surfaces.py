@@ -47,16 +47,20 @@ def patch_layers(
     control_net: bool = False,
     evaluation_points: bool = True,
     isolines: bool = True,
-    opacity: float = 0.6,
+    opacity: float | Sequence[float] = 0.6,
 ) -> list:
     """Layers for ``patches``: surfaces first, then nets and control points (drawn on top).
 
     Each surface is evaluated at 2^nbi intervals per knot span in t and u (Hovey eq. 5.8) and
     carries its unit normals (limits at collapsed control points, so shading stays finite).
     At nbi ≤ 1 the cells are shaded flat (``faceted``), so a coarse evaluation looks coarse
-    (Hovey Fig. 5.3) instead of like one smooth sheet.
+    (Hovey Fig. 5.3) instead of like one smooth sheet. ``opacity`` is one value for every
+    patch or one per patch.
     """
     colors = list(colors or PATCH_COLORS)
+    opacities = [float(opacity)] * len(patches) if np.isscalar(opacity) else list(opacity)
+    if len(opacities) != len(patches):
+        raise BsvizError(f"{len(opacities)} opacities for {len(patches)} patches")
     layers: list = []
     if surface:
         for k, patch in enumerate(patches):
@@ -65,7 +69,7 @@ def patch_layers(
                 Surface(
                     points=points,
                     color=colors[k % len(colors)],
-                    opacity=opacity,
+                    opacity=opacities[k],
                     isolines=isolines,
                     points_shown=evaluation_points,
                     normals=patch.normals(t, u),
