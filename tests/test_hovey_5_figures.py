@@ -115,6 +115,8 @@ def test_gif_is_21_frames_forward_then_back_at_100_ms(tmp_path):
     assert gif.exists() and not list(tmp_path.glob(".*tmp*"))
     im = Image.open(gif)
     assert im.info["loop"] == 0
+    w, h = spec.make().frames[0].size
+    assert im.size[0] < w - 20 and im.size[1] < h  # cropped to the drawing, like the cells
     frames, durations = [], []
     for k in range(im.n_frames):
         im.seek(k)
@@ -171,3 +173,137 @@ def test_movie_is_written_when_asked(tmp_path):
     frames = iio.imread(tmp_path / "hovey-5.9.mp4", index=None)
     assert frames.shape[0] >= 41 and frames.ndim == 4
     assert not [p for p in tmp_path.iterdir() if ".tmp" in p.name]
+
+
+# -- every number a caption states, checked against the figure's data ------------------------
+
+
+def caption(figure_id) -> str:
+    (spec,) = select([figure_id])
+    return spec.caption
+
+
+def test_caption_5_1_a_4_by_3_net_cubic_in_t_quadratic_in_u():
+    assert "4 × 3" in caption("hovey-5.1") and "cubic in t, quadratic in u" in caption("hovey-5.1")
+    config = load_json("hovey_5_1_table_5_2.json")
+    assert np.asarray(config["coefficients"]).shape == (4, 3, 3)
+    assert (config["degree_t"], config["degree_u"]) == (3, 2)
+    (markers,) = make("hovey-5.1").of_role("control_points")
+    assert len(markers.points) == 12
+
+
+def test_caption_5_3_nine_points_2_by_2_non_planar_cells_and_the_corners():
+    text = caption("hovey-5.3")
+    assert "{0, ½, 1}" in text and "nine points" in text and "2 × 2 cells" in text
+    (surface,) = make("hovey-5.3").of_role("surface")
+    P = surface.points
+    assert P.shape == (3, 3, 3) and surface.faceted  # 9 points, 2 x 2 cells shaded flat
+    from bsviz.geometry.shapes import table_5_2_surface
+
+    t, u, _ = table_5_2_surface().grid(1)
+    assert np.allclose(t, [0, 0.5, 1]) and np.allclose(u, [0, 0.5, 1])
+    # "not planar": a cell's fourth corner lies off the plane of its other three
+    a, b, c, d = P[1, 1], P[2, 1], P[1, 2], P[2, 2]
+    n = np.cross(b - a, c - a)
+    assert abs(np.dot(d - a, n / np.linalg.norm(n))) > 0.5
+    assert "P_00, P_02, P_30, P_32" in text
+    for i, j in ((0, 0), (0, -1), (-1, 0), (-1, -1)):
+        assert np.allclose(P[i, j], TABLE_5_2_NET[i, j])
+
+
+def test_caption_5_4_17_by_17_points():
+    assert "17 × 17" in caption("hovey-5.4")
+    (surface,) = make("hovey-5.4").of_role("surface")
+    assert surface.points.shape[:2] == (17, 17)
+
+
+def test_caption_5_5_p00_at_height_one_and_the_others_at_zero():
+    assert "P_00 = (0, 0, 1)" in caption("hovey-5.5")
+    (markers,) = make("hovey-5.5").of_role("control_points")
+    P = markers.points
+    assert np.array_equal(P[0], [0, 0, 1]) and np.all(P[1:, 2] == 0)
+
+
+def test_caption_5_6_and_5_7_six_patches_and_3_by_3_nets_at_0_half_1():
+    assert "six bilinear Bézier patches" in caption("hovey-5.6")
+    assert len(make("hovey-5.6").of_role("surface")) == 6
+    assert "3 × 3 control points per face at 0, ½, 1" in caption("hovey-5.7")
+    markers = make("hovey-5.7").of_role("control_points")
+    assert len(markers) == 6
+    for m in markers:
+        assert len(m.points) == 9 and set(np.unique(m.points)) == {0.0, 0.5, 1.0}
+
+
+def test_caption_5_8_four_patches_from_a_square_at_x_0_to_a_triangle_at_x_3():
+    text = caption("hovey-5.8")
+    assert "Four biquadratic patches" in text and "x = 0" in text and "x = 3" in text
+    nets = [m.points.reshape(3, 3, 3) for m in make("hovey-5.8").of_role("control_points")]
+    assert [float(np.unique(n[..., 0])[0]) for n in nets] == [0, 1, 2, 3]
+    assert all(len(np.unique(n[..., 0])) == 1 for n in nets)
+    square = nets[0]
+    assert {tuple(square[i, j, 1:]) for i in (0, -1) for j in (0, -1)} == {
+        (0, 0), (0, 1), (1, 0), (1, 1)
+    }  # fmt: skip
+    triangle = nets[-1]
+    assert np.all(triangle[:, 0] == [3, 0, 0])  # column u = 0 coalesced at (3, 0, 0)
+
+
+def test_caption_5_9_and_5_14_s_is_i_over_20_and_the_sheet_shows_0_to_0_9():
+    for fid in ("hovey-5.9", "hovey-5.14"):
+        text = caption(fid)
+        assert "Frames 0, 2, …, 18 (s = 0 to 0.9)" in text and "all 21" in text
+        anim = make(fid)
+        assert len(anim.frames) == 21
+        assert [anim.frames[k].title for k in anim.sheet] == [
+            f"s = {k / 20:.2f}" for k in range(0, 20, 2)
+        ]
+    assert "s = i/20" in caption("hovey-5.9")
+
+
+def test_caption_5_10_two_caps_at_x_0_and_3_and_an_arc_off_the_circle():
+    text = caption("hovey-5.10")
+    assert "(x = 0, x = 3)" in text
+    caps = [m.points for m in make("hovey-5.10").of_role("control_points")][::2]
+    assert [float(np.unique(c[:, 0])[0]) for c in caps] == [0.0, 3.0]
+    cylinder = make("hovey-5.10").of_role("surface")[1].points
+    r = np.hypot(cylinder[..., 1], cylinder[..., 2])
+    assert r.max() == pytest.approx(3 * np.sqrt(2) / 4) and r.min() == pytest.approx(1.0)
+
+
+def test_caption_5_12_radii_of_the_control_points_and_of_the_surface():
+    text = caption("hovey-5.12")
+    for number in ("x = 0 and x = 2", "radius ½", "radius 1", "0.75", "0.795", "0.530"):
+        assert number in text
+    scene = make("hovey-5.12")
+    caps_net = [m.points for m in scene.of_role("control_points")][::2]
+    middle_net = scene.of_role("control_points")[1].points.reshape(3, 3, 3)
+    assert [float(np.unique(c[:, 0])[0]) for c in caps_net] == [0.0, 2.0]
+    for c in caps_net:  # the arc's control points (the last column): (½, 0), (½, ½), (0, ½)
+        arc = c.reshape(3, 3, 3)[:, -1, 1:]
+        assert np.allclose(np.sort(np.abs(arc), axis=None), [0, 0, 0.5, 0.5, 0.5, 0.5])
+    assert np.allclose(middle_net[1][:, 0], 1.0)
+    assert np.abs(middle_net[1][:, 1:]).max() == 1.0  # the middle row at radius 1
+    cap0, middle, cap2 = (s.points for s in scene.of_role("surface"))
+    half = middle.shape[0] // 2
+    assert np.allclose(middle[half, :, 0], 1.0)  # t = ½ is x = 1
+    r = np.hypot(middle[..., 1], middle[..., 2])
+    assert r[half, 0] == pytest.approx(0.75) and r[half, -1] == pytest.approx(0.75)
+    assert r.max() == pytest.approx(r[half, half]) and round(r.max(), 3) == 0.795
+    for cap in (cap0, cap2):
+        assert round(float(np.hypot(cap[..., 1], cap[..., 2]).max()), 3) == 0.530
+
+
+def test_caption_5_14_rows_1_and_2_move_and_row_2_ends_at_the_pole():
+    text = caption("hovey-5.14")
+    assert "x = 1 − s/4" in text and "x = 2 − 5s/4" in text and "1 − s" in text
+    assert "(0.75, 0, 0)" in text
+    anim = make("hovey-5.14")
+    for k in (0, 7, 13, 20):
+        s = k / 20
+        A = anim.frames[k].of_role("control_points")[0].points.reshape(3, 3, 3)
+        assert np.allclose(A[0, :, 0], 0.0)  # row 0 fixed at x = 0
+        assert np.allclose(A[1, :, 0], 1 - s / 4)
+        assert np.allclose(A[2, :, 0], 2 - 5 * s / 4)
+        assert np.abs(A[2, :, 1:]).max() == pytest.approx(1 - s)
+    A = anim.frames[20].of_role("control_points")[0].points.reshape(3, 3, 3)
+    assert np.allclose(A[2], [0.75, 0, 0])

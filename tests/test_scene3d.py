@@ -167,3 +167,62 @@ def test_the_box_and_its_axis_texts_fill_the_image_within_the_margin():
         and max(x0, w - x1) < FIT_MARGIN + 2
         or (min(y0, h - y1) < FIT_MARGIN + 2 and max(y0, h - y1) < FIT_MARGIN + 2)
     )
+
+
+def test_a_label_on_a_control_point_circle_moves_outward_until_clear():
+    from bsviz.render.scene3d import RING_PAD, _hits_disc, _relaxed
+
+    label = _label(2, 100, 100, at_end=False)
+    label.out = np.array([-1.0, 0.0])
+    disc = (np.array([110.0, 100.0]), 8.5)
+    assert _hits_disc(label, *disc)
+    (moved,) = _relaxed([label], [disc])
+    assert not _hits_disc(moved, *disc) and moved.centre[0] < 100 and moved.centre[1] == 100
+    assert moved.centre[0] >= 110 - 8.5 - RING_PAD - 6 - 2.0 - 1e-9  # no further than needed
+
+
+def test_side_by_side_labels_of_two_axes_are_pushed_apart_equal_ones_merged():
+    from bsviz.render.scene3d import CORNER_PAD, _overlap, _relaxed
+
+    one, zero = _label(0, 100, 100), _label(1, 125, 100)
+    one.text, zero.text = "1", "0"
+    one.out, zero.out = np.array([-0.6, -0.8]), np.array([0.6, -0.8])
+    assert _overlap(one, zero, CORNER_PAD)
+    kept = _relaxed([one, zero], [])
+    assert kept == [one, zero] and not _overlap(one, zero, CORNER_PAD)
+    a, b = _label(0, 100, 100), _label(2, 104, 100)
+    a.out = b.out = np.array([0.0, -1.0])
+    assert len(_relaxed([a, b], [])) == 1  # "0 0" at a corner: one "0"
+
+
+def test_a_title_goes_between_two_ticks_not_beside_the_middle_one():
+    from bsviz.render.scene3d import _title_fraction
+
+    assert _title_fraction([0.0, 1.0]) == 0.5
+    assert _title_fraction([0.0, 0.5, 1.0]) == 0.75
+    assert _title_fraction([0.0, 0.25, 0.5, 0.75, 1.0]) == 0.625
+    assert _title_fraction([0.0, 1 / 3, 2 / 3, 1.0]) == 0.5
+
+
+def test_animation_frames_updated_in_one_scene_equal_frames_drawn_alone():
+    from bsviz.app.lessons import select
+    from bsviz.render.primitives import shared_plotter, snapshot
+    from bsviz.render.scene3d import (
+        draw_furniture_3d,
+        draw_layers_3d,
+        frame_images_3d,
+        furniture_runs,
+        marker_obstacles,
+    )
+
+    (spec,) = select(["hovey-5.14"])
+    frames = [spec.make().frames[k] for k in (0, 9, 20)]
+    assert furniture_runs(frames) == [[0, 1, 2]]
+    images = frame_images_3d(frames)
+    obstacles = marker_obstacles(frames)
+    for scene, image in zip(frames, images, strict=True):
+        plotter = shared_plotter(scene.size)
+        frame = draw_furniture_3d(scene, plotter, obstacles)
+        draw_layers_3d(scene, plotter, frame)
+        assert np.array_equal(snapshot(plotter), image)
+    assert not np.array_equal(images[0], images[2])
