@@ -30,10 +30,8 @@ SOFTNESS = 0.6
 FILL = 0.75
 
 # id (or "id/step-NN") -> why it still fails; owned by other parts of issue #10.
-_EMPTY_3D = "3-D view: the box leaves wide empty margins (layout of render/scene3d.py)"
 KNOWN: dict[str, str] = {
     "hovey-1.9": "matplotlib diagram: boxed coefficients' pixel-snapped frames read as hard edges",
-    **{f"hovey-5.{n}": _EMPTY_3D for n in (1, 2, 3, 4, 5, 6, 7, 8, 10, 11, 12, 13)},
     "sederberg-5.11": "matplotlib table: pixel-snapped cell borders read as hard edges",
 }
 
