@@ -95,6 +95,8 @@ def title_font(size) -> int:
 def title_band(size) -> float:
     """Pixels kept above the fitted content for a scene title (56 at font size 18)."""
     return 2.4 * title_font(size) + 13.0
+
+
 MAX_FIT = 1.6  # the fit magnifies (or shrinks) the matplotlib-like framing at most this much
 FIT_PASSES = 3  # texts keep their pixel size, so the fit converges in a few passes
 
