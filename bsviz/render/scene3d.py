@@ -85,6 +85,8 @@ PEELS = 8  # depth peeling layers for translucent patches
 FIT_MARGIN = 14.0  # pixels kept free around the fitted box and its axis texts
 TITLE_FONTS = (18, 14)  # a scene title's font size: large images, and images ≤ SMALL pixels high
 SMALL = 500
+MAX_FIT = 1.6  # the fit magnifies (or shrinks) the matplotlib-like framing at most this much
+FIT_PASSES = 3  # texts keep their pixel size, so the fit converges in a few passes
 
 
 def title_font(size) -> int:
@@ -95,10 +97,6 @@ def title_font(size) -> int:
 def title_band(size) -> float:
     """Pixels kept above the fitted content for a scene title (56 at font size 18)."""
     return 2.4 * title_font(size) + 13.0
-
-
-MAX_FIT = 1.6  # the fit magnifies (or shrinks) the matplotlib-like framing at most this much
-FIT_PASSES = 3  # texts keep their pixel size, so the fit converges in a few passes
 
 
 def _layer_points(layer) -> np.ndarray | None:
