@@ -258,7 +258,9 @@ def test_a_worker_that_dies_fails_its_figure_only(tmp_path):
         "from bsviz.figures import Source, figure\n\n\n"
         '@figure("Crash", "A figure whose process dies.", Source("extra", "crash"))\n'
         "def crash():\n"
-        "    os._exit(3)\n"
+        f"    if os.getpid() != {os.getpid()}:  # a worker; the test's process only reads it\n"
+        "        os._exit(3)\n"
+        "    return None\n"
     )
     (crash,) = load_lesson(lesson)
     specs = [crash, *select(["hovey-1.1", "hovey-1.2"])]
