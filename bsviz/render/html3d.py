@@ -11,6 +11,7 @@ from __future__ import annotations
 import html
 import importlib.util
 import re
+import sys
 from pathlib import Path
 
 from bsviz.errors import BsvizError
@@ -99,7 +100,13 @@ def write_page(content: Scene, path: Path, title: str | None = None, heading: st
         draw_scene(content, plotter)
 
         def export(tmp):
-            plotter.trame.export_html(tmp)
+            # trame parses sys.argv for its server options (-p/--port, ...): the program's own
+            # arguments (pytest's -p, a lesson's flags) must not reach it
+            argv, sys.argv = sys.argv, sys.argv[:1]
+            try:
+                plotter.trame.export_html(tmp)
+            finally:
+                sys.argv = argv
             page = Path(tmp).read_text(encoding="utf-8")
             page = with_heading(page, title or path.stem, heading or heading_html(path.stem))
             Path(tmp).write_text(page, encoding="utf-8")
