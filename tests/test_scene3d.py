@@ -8,18 +8,17 @@ from bsviz.figures import load_json
 from bsviz.figures.description import Animation, Markers, Polyline, Scene, View3D
 from bsviz.figures.surfaces import surface_scene_from_config
 from bsviz.render.animate import CELL_PAD, content_box, sheet_image
+from bsviz.render.axis_texts import AxisText, unpiled
+from bsviz.render.frame3d import Frame3D
 from bsviz.render.primitives import make_plotter, screen_text
 from bsviz.render.scene3d import (
     DASH_PX,
-    AxisText,
-    Frame3D,
     covering_view,
     dashes_screen,
     enable_peeling,
     project,
     render_scene_3d,
     text_extent,
-    unpiled,
 )
 
 pytestmark = pytest.mark.render  # the whole module draws (not imported by make test-fast)
@@ -170,38 +169,38 @@ def test_the_box_and_its_axis_texts_fill_the_image_within_the_margin():
 
 
 def test_a_label_on_a_control_point_circle_moves_outward_until_clear():
-    from bsviz.render.scene3d import RING_PAD, _hits_disc, _relaxed
+    from bsviz.render.axis_texts import RING_PAD, hits_disc, relaxed
 
     label = _label(2, 100, 100, at_end=False)
     label.out = np.array([-1.0, 0.0])
     disc = (np.array([110.0, 100.0]), 8.5)
-    assert _hits_disc(label, *disc)
-    (moved,) = _relaxed([label], [disc])
-    assert not _hits_disc(moved, *disc) and moved.centre[0] < 100 and moved.centre[1] == 100
+    assert hits_disc(label, *disc)
+    (moved,) = relaxed([label], [disc])
+    assert not hits_disc(moved, *disc) and moved.centre[0] < 100 and moved.centre[1] == 100
     assert moved.centre[0] >= 110 - 8.5 - RING_PAD - 6 - 2.0 - 1e-9  # no further than needed
 
 
 def test_side_by_side_labels_of_two_axes_are_pushed_apart_equal_ones_merged():
-    from bsviz.render.scene3d import CORNER_PAD, _overlap, _relaxed
+    from bsviz.render.axis_texts import CORNER_PAD, overlap, relaxed
 
     one, zero = _label(0, 100, 100), _label(1, 125, 100)
     one.text, zero.text = "1", "0"
     one.out, zero.out = np.array([-0.6, -0.8]), np.array([0.6, -0.8])
-    assert _overlap(one, zero, CORNER_PAD)
-    kept = _relaxed([one, zero], [])
-    assert kept == [one, zero] and not _overlap(one, zero, CORNER_PAD)
+    assert overlap(one, zero, CORNER_PAD)
+    kept = relaxed([one, zero], [])
+    assert kept == [one, zero] and not overlap(one, zero, CORNER_PAD)
     a, b = _label(0, 100, 100), _label(2, 104, 100)
     a.out = b.out = np.array([0.0, -1.0])
-    assert len(_relaxed([a, b], [])) == 1  # "0 0" at a corner: one "0"
+    assert len(relaxed([a, b], [])) == 1  # "0 0" at a corner: one "0"
 
 
 def test_a_title_goes_between_two_ticks_not_beside_the_middle_one():
-    from bsviz.render.scene3d import _title_fraction
+    from bsviz.render.axis_texts import title_fraction
 
-    assert _title_fraction([0.0, 1.0]) == 0.5
-    assert _title_fraction([0.0, 0.5, 1.0]) == 0.75
-    assert _title_fraction([0.0, 0.25, 0.5, 0.75, 1.0]) == 0.625
-    assert _title_fraction([0.0, 1 / 3, 2 / 3, 1.0]) == 0.5
+    assert title_fraction([0.0, 1.0]) == 0.5
+    assert title_fraction([0.0, 0.5, 1.0]) == 0.75
+    assert title_fraction([0.0, 0.25, 0.5, 0.75, 1.0]) == 0.625
+    assert title_fraction([0.0, 1 / 3, 2 / 3, 1.0]) == 0.5
 
 
 def test_animation_frames_updated_in_one_scene_equal_frames_drawn_alone():

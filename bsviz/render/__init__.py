@@ -39,7 +39,7 @@ def render_png(content, path: str | Path) -> None:
 
         render_panels(content, path)
     elif isinstance(content, Table):
-        from bsviz.render.graphs import render_table
+        from bsviz.render.tables import render_table
 
         render_table(content, path)
     elif isinstance(content, Animation):

@@ -42,6 +42,15 @@ from vtkmodules.vtkRenderingOpenGL2 import (
 
 from bsviz.figures import style
 from bsviz.figures.description import Label, Markers, Polyline, Scene, Surface, View3D
+from bsviz.render.axis_texts import (
+    MAX_PUSH,
+    AxisText,
+    hits_disc,
+    relaxed,
+    title_fraction,
+    unpiled,
+)
+from bsviz.render.frame3d import Frame3D
 from bsviz.render.primitives import (
     FONT_FILE,
     LINE_SCALE,
@@ -61,16 +70,11 @@ PANE = "#f2f2f2"
 PANE_EDGE = "#c8c8c8"
 GRID_3D = "#d4d4d4"
 AXIS = "#202020"
-VIEW_ANGLE = 22.0  # degrees: matplotlib's mild perspective
 TICK_FONT, TITLE_FONT = 10, 12
-DISTANCE = 2.9  # camera distance in units of the world box diagonal
 TICK_IN, TICK_OUT = 3.0, 6.0  # tick marks: pixels inside and outside the box edge
 TICK_GAP, TITLE_GAP = 4.0, 10.0  # pixels between tick mark and label, labels and axis title
-RING_PAD = 6.0  # pixels kept between an axis text and a control-point circle
 # labels of two axes closer than this (pixels side by side, and stacked) at a corner are pushed
 # apart: side by side "1 0" reads "10", stacked "0" over "1" reads as two labels (matplotlib)
-CORNER_PAD = (22.0, 8.0)
-MAX_PUSH = 30  # pixels an axis text may move outward to clear a circle or another label
 WIDEN = 0.04  # a limit widened to cover the data leaves this fraction of the extent as margin
 DASH_PX, GAP_PX = 9.0, 6.0  # dashes of the control nets, measured on the screen
 EVAL_RADIUS, EVAL_RIM = 3.2, 1.4  # evaluation points: dot radius and white rim (pixels)
@@ -169,92 +173,6 @@ def text_extent(text: str, size: int) -> tuple[float, float]:
     bbox = [0, 0, 0, 0]
     vtkTextRenderer.GetInstance().GetBoundingBox(prop, text, bbox, 72)
     return float(bbox[1] - bbox[0] + 1), float(bbox[3] - bbox[2] + 1)
-
-
-class Frame3D:
-    """The data → world map (box aspect) and the camera of one 3-D view."""
-
-    def __init__(self, view: View3D, size):
-        self.view = view
-        self.size = size
-        self.lo = np.array([view.xlim[0], view.ylim[0], view.zlim[0]], dtype=float)
-        hi = np.array([view.xlim[1], view.ylim[1], view.zlim[1]], dtype=float)
-        self.extent = hi - self.lo
-        aspect = np.asarray(view.box_aspect, dtype=float)
-        self.box = aspect / np.linalg.norm(aspect)  # world box edge lengths, diagonal 1
-        self.scale = self.box / self.extent
-        self.center = self.box / 2
-        el, az = np.radians(view.elevation), np.radians(view.azimuth)
-        self.direction = np.array([np.cos(el) * np.cos(az), np.cos(el) * np.sin(az), np.sin(el)])
-        self.distance = DISTANCE / view.zoom
-        self.target = self.center.copy()  # the focal point (moved by fit)
-        # marker circles the axis texts keep clear of: (data points (n, 3), radius in pixels)
-        self.obstacles: list[tuple[np.ndarray, float]] = []
-        self.position = self.target + self.distance * self.direction
-        self.view_angle = VIEW_ANGLE
-        up = np.array([0.0, 0.0, 1.0])
-        if abs(self.direction[2]) > 0.999:  # looking straight down: matplotlib keeps +y up
-            up = np.array([-np.cos(az), -np.sin(az), 0.0])
-        self.up = up
-        # height of the visible window at the box centre, in world units
-        if view.parallel:
-            self.parallel_scale = 0.62 / view.zoom
-            self.window = 2 * self.parallel_scale
-        else:
-            self.window = 2 * self.distance * np.tan(np.radians(VIEW_ANGLE) / 2)
-
-    def world(self, points) -> np.ndarray:
-        return (np.asarray(points, dtype=float) - self.lo) * self.scale
-
-    def pixel(self, world_points) -> np.ndarray:
-        """World units per pixel at each point (perspective: grows with depth)."""
-        P = np.atleast_2d(world_points)
-        if self.view.parallel:
-            return np.full(len(P), self.window / self.size[1])
-        depth = (self.position - P) @ self.direction
-        return 2 * depth * np.tan(np.radians(self.view_angle) / 2) / self.size[1]
-
-    def refit(self, shift_px, scale: float) -> None:
-        """Pan the camera so the pixel offset ``shift_px`` from the image centre moves to the
-        centre, then magnify by ``scale`` (a narrower view angle, or a smaller parallel scale)."""
-        right, screen_up = self.screen_axes()
-        per_px = self.window / self.size[1]
-        self.target = self.target + per_px * (shift_px[0] * right + shift_px[1] * screen_up)
-        self.position = self.target + self.distance * self.direction
-        self.window = self.window / scale
-        if self.view.parallel:
-            self.parallel_scale = self.parallel_scale / scale
-        else:
-            half = np.tan(np.radians(self.view_angle) / 2) / scale
-            self.view_angle = float(np.degrees(2 * np.arctan(half)))
-
-    def screen_axes(self) -> tuple[np.ndarray, np.ndarray]:
-        """The camera's right and up vectors (world units): the plane of rings facing it."""
-        forward = -self.direction
-        right = np.cross(forward, self.up)
-        right = right / np.linalg.norm(right)
-        return right, np.cross(right, forward)
-
-    def toward_camera(self, world_points, amount: float) -> np.ndarray:
-        """Points moved ``amount`` (world units) along their rays toward the camera.
-
-        Their pixels do not move, but surfaces through them no longer hide them: control
-        points stay visible through the semi-transparent patches, as in matplotlib.
-        """
-        P = np.atleast_2d(world_points)
-        if self.view.parallel:
-            return P + amount * self.direction
-        ray = self.position - P
-        return P + amount * ray / np.linalg.norm(ray, axis=1, keepdims=True)
-
-    def apply(self, plotter) -> None:
-        plotter.camera_position = [tuple(self.position), tuple(self.target), tuple(self.up)]
-        cam = plotter.camera
-        cam.view_angle = self.view_angle
-        if self.view.parallel:
-            cam.parallel_projection = True
-            cam.parallel_scale = self.parallel_scale
-        cam.clipping_range = (max(self.distance - 2.0, 0.01), self.distance + 2.0)
 
 
 def _to_display(plotter, world_point) -> tuple[float, float]:
@@ -498,7 +416,7 @@ def _draw_axes_3d(plotter, frame: Frame3D, draw: bool = True) -> list:
             labels.append(label)
         # the title goes between two ticks (the gap nearest the axis's middle), never beside
         # a tick label where it would read as one text with it ("z 0.5")
-        f = _title_fraction(fractions)
+        f = title_fraction(fractions)
         anchor = a_px + f * (b_px - a_px)
         size = np.array(text_extent(names[k], TITLE_FONT))
         title = AxisText(k, True, names[k], anchor, size, TITLE_FONT)
@@ -506,7 +424,7 @@ def _draw_axes_3d(plotter, frame: Frame3D, draw: bool = True) -> list:
         title.half = abs(out[0]) * size[0] / 2 + abs(out[1]) * size[1] / 2
         titles.append((title, anchor, out))
     discs = _obstacles(plotter, frame)
-    labels = _relaxed(labels, discs)
+    labels = relaxed(labels, discs)
     for title, anchor, out in titles:
         mine = [lab for lab in labels if lab.axis == title.axis]
         # the furthest extent of this axis's tick labels from the axis line (pixels)
@@ -517,7 +435,7 @@ def _draw_axes_3d(plotter, frame: Frame3D, draw: bool = True) -> list:
         dist = reach + TITLE_GAP + title.half
         for _ in range(MAX_PUSH // 2):  # off any control point ring
             title.centre = anchor + dist * out
-            if not any(_hits_disc(title, c, r) for c, r in discs):
+            if not any(hits_disc(title, c, r) for c, r in discs):
                 break
             dist += 2.0
         labels.append(title)
@@ -538,38 +456,6 @@ def _draw_axes_3d(plotter, frame: Frame3D, draw: bool = True) -> list:
     return kept
 
 
-@dataclasses.dataclass(eq=False)
-class AxisText:
-    """A tick label or axis title of the 3-D furniture, placed in display pixels."""
-
-    axis: int
-    title: bool
-    text: str
-    centre: np.ndarray
-    size: np.ndarray  # width, height (pixels)
-    font: int
-    at_end: bool = False  # the first or last tick of its axis (where axes share corners)
-    out: np.ndarray | None = None  # unit screen direction away from the box
-    half: float = 0.0  # the text's half extent along ``out``
-    anchor: np.ndarray | None = None  # a tick label's tick, on the axis line (pixels)
-
-    def __post_init__(self):
-        self.base = np.asarray(self.centre, dtype=float).copy()  # where it was first placed
-
-
-def _title_fraction(fractions: list[float]) -> float:
-    """Where along its axis (0–1) a title goes: the middle, or if a tick lies within a fifth of
-    a tick gap of it, the middle of the tick gap nearest the axis's middle."""
-    fs = sorted(fractions)
-    if len(fs) < 2:
-        return 0.5
-    gap = min(b - a for a, b in zip(fs, fs[1:], strict=False))
-    if min(abs(f - 0.5) for f in fs) > 0.2 * gap:
-        return 0.5
-    mids = [(a + b) / 2 for a, b in zip(fs, fs[1:], strict=False)]
-    return min(mids, key=lambda m: (abs(m - 0.5), -m))
-
-
 def _obstacles(plotter, frame: Frame3D) -> list[tuple[np.ndarray, float]]:
     """The marker circles (display centre, radius in pixels) axis texts must keep clear of."""
     discs = []
@@ -577,62 +463,6 @@ def _obstacles(plotter, frame: Frame3D) -> list[tuple[np.ndarray, float]]:
         for c in project(plotter, frame.world(points)):
             discs.append((c, float(radius)))
     return discs
-
-
-def _hits_disc(label: AxisText, centre, radius: float, pad: float = RING_PAD) -> bool:
-    """Whether the text's box comes within ``pad`` pixels of the circle."""
-    half = np.asarray(label.size) / 2
-    nearest = np.clip(np.asarray(centre), label.centre - half, label.centre + half)
-    return bool(np.linalg.norm(np.asarray(centre) - nearest) < radius + pad)
-
-
-def _relaxed(labels: list[AxisText], discs) -> list[AxisText]:
-    """Tick labels moved outward (at most ``MAX_PUSH`` pixels, along their axis's ``out``) off
-    the control-point circles and apart where labels of two axes nearly meet at a corner with
-    different texts ("1 0" would read "10"); coincident equal texts ("0 0") keep one label,
-    and a pile-up pushing cannot clear is left to :func:`unpiled`."""
-    labels = list(labels)
-    for _ in range(MAX_PUSH // 2):
-        moved = False
-        for lab in labels:
-            if any(_hits_disc(lab, c, r) for c, r in discs) and _push(lab, 2.0):
-                moved = True
-        for i, p in enumerate(labels):
-            for q in labels[i + 1 :]:
-                if p.axis == q.axis or p.text == q.text or not _overlap(p, q, CORNER_PAD):
-                    continue
-                moved |= _push(p, 2.0) | _push(q, 2.0)
-        if not moved:
-            break
-    return unpiled(labels, CORNER_PAD)
-
-
-def _push(label: AxisText, step: float) -> bool:
-    if np.linalg.norm(label.centre + step * label.out - label.base) > MAX_PUSH:
-        return False
-    label.centre = label.centre + step * label.out
-    return True
-
-
-def _overlap(p: AxisText, q: AxisText, pad=6.0) -> bool:
-    """Whether the boxes of two texts come closer than ``pad`` pixels (one value, or (x, y))."""
-    d = np.abs(np.asarray(p.centre) - np.asarray(q.centre))
-    return bool(np.all(d < (np.asarray(p.size) + np.asarray(q.size)) / 2 + np.asarray(pad)))
-
-
-def unpiled(labels: list[AxisText], pad=6.0) -> list[AxisText]:
-    """The axis labels without pile-ups: where two labels of different axes overlap (at a
-    corner the axes share), the tick label is dropped (z's before y's before x's, an end tick
-    before an inner one), so "0 0" at a corner becomes one "0"; titles are always kept."""
-    kept = list(labels)
-    # candidates for dropping, in order: z end ticks, y end ticks, x end ticks, then inner ticks
-    ticks_only = [lab for lab in labels if not lab.title]
-    order = sorted(ticks_only, key=lambda lab: (not lab.at_end, -lab.axis))
-    for lab in order:
-        others = [o for o in kept if o is not lab and o.axis != lab.axis]
-        if any(_overlap(lab, o, pad) for o in others):
-            kept.remove(lab)
-    return kept
 
 
 def content_box(plotter, frame: Frame3D, axes: bool) -> np.ndarray:

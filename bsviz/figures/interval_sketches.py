@@ -1,0 +1,133 @@
+"""Drawing helpers of Sederberg's knot-interval figures (Figs. 5.21–5.25): degree elevation
+panels with their interval texts, split intervals side by side, closed-form constructions with
+their ratio formulas."""
+
+from __future__ import annotations
+
+from collections import Counter
+
+import numpy as np
+
+from bsviz.figures.polar import (
+    PANEL,
+    curve_with_ticks,
+    d_name,
+    interval_label_edges,
+    interval_labels,
+    interval_texts,
+    intervals_data,
+    p_i,
+    ratio_text,
+    view,
+)
+from bsviz.figures.sketch import Sketch
+from bsviz.figures.style import KNOT, RESULT
+from bsviz.geometry.blossom import polar_curve
+from bsviz.geometry.intervals import (
+    KnotIntervals,
+    curve_points,
+    elevate_degree_intervals,
+    expand_split_interval,
+    interval_curve,
+    unwrap,
+)
+from bsviz.geometry.knots import format_number as fmt
+
+SPLIT = (680, None)  # Figures 5.23, 5.24: three panels in a row, about 2000 px in all
+KNOT_NAMES = ["kᵢ₋₂", "kᵢ₋₁", "kᵢ", "kᵢ₊₁", "kᵢ₊₂", "kᵢ₊₃"]  # knots[1:7] for piece i = 2
+
+
+def elevation_sketch(P, iv, title, v, closed, texts=None) -> Sketch:
+    """A curve with its polygon and knot intervals, before or after degree elevation."""
+    sk = Sketch(v, PANEL, title)
+    curve_with_ticks(sk, interval_curve(P, iv))
+    sk.polygon(P, closed=closed)
+    interval_labels(sk, P, iv, texts or interval_texts(iv), size=13)
+    return sk
+
+
+def elevation_scene(P, iv, title, v, closed, texts=None):
+    """:func:`elevation_sketch`, finished."""
+    return elevation_sketch(P, iv, title, v, closed, texts).scene()
+
+
+def elevated_texts(iv: KnotIntervals, e: KnotIntervals) -> list[str]:
+    """The elevated intervals named after the ones they came from (d₀, 0, d₁, 0, … for an odd
+    degree, 0, d₀, 0, d₁, … for degree 2 → 3): the text's names, never renumbered."""
+    names = iter(interval_texts(iv))
+    first = 0 if iv.degree == 2 else 1  # where the old intervals sit in the new list
+    return [next(names) if k % 2 == first else fmt(x) for k, x in enumerate(e.d)]
+
+
+def elevated_scene(P, iv, title, v, closed):
+    """The elevated curve of ``P``, ``iv`` with intervals named as before elevation."""
+    Q, e = elevate_degree_intervals(P, iv)
+    return elevation_scene(Q, e, title, v, closed, elevated_texts(iv, e))
+
+
+def split_scenes(parts, j=0):
+    """(a) the curve, (b) interval j written as ``parts`` with the knots they add marked on the
+    curve, (c) the expanded form: the parts as bare numbers, the other intervals keep their
+    names, the new control points marked in the result colour."""
+    P, iv = square_data()
+    v = view((-2.2, 10.2), (-1.6, 7.8))
+    texts = interval_texts(iv)
+    written = ", ".join(fmt(p) for p in parts)
+    a = Sketch(v, SPLIT, f"(a) top edge interval {d_name(j)} = {fmt(iv.d[j])}")
+    curve_with_ticks(a, interval_curve(P, iv), size=13)
+    a.polygon(P, closed=True)
+    interval_label_edges(a, P, texts)
+    b = Sketch(v, SPLIT, f"(b) {d_name(j)} written {written}")
+    c_b = interval_curve(P, iv)
+    curve_with_ticks(b, c_b, size=13)
+    b.polygon(P, closed=True)
+    interval_label_edges(b, P, texts[:j] + [f"{d_name(j)} = {written}"] + texts[j + 1 :])
+    s, _ = unwrap(P, iv)
+    sums = np.cumsum(parts)[:-1]
+    new_knots = sorted({float(s[iv.offset + j] + x) for x in sums})
+    where = curve_points(P, iv, new_knots)
+    b.points(where, RESULT, size=14, role="new_knot")
+    E, e = expand_split_interval(P, iv, j, parts)
+    m = len(parts)
+    c = Sketch(v, SPLIT, f"(c) expanded: {d_name(j)} → {written}")
+    curve_with_ticks(c, interval_curve(E, e), size=13)
+    c.polygon(E, closed=True)
+    names = iter(texts[:j] + texts[j + 1 :])
+    labels = [fmt(x) if j <= k < j + m else next(names) for k, x in enumerate(e.d)]
+    interval_label_edges(c, E, labels, size=14)
+    fresh = [k for k, q in enumerate(E) if not np.any(np.all(np.isclose(P, q), axis=1))]
+    c.points(E[fresh], RESULT, size=13, role="new_points")
+    return [a, b, c], (P, iv), (E, e, fresh, where)
+
+
+def closed_form_sketch(knots, P, title, size=(1400, None)) -> Sketch:
+    """The cubic of Figures 5.25, 5.26 with its polygon labelled P_{i-1} … P_{i+4} and its
+    knots k_{i-1} … k_{i+2} marked on the curve with their values."""
+    sk = Sketch(view((-1.5, 16.5), (-1.5, 10.5)), size, title)
+    c = polar_curve(knots, 3, P)
+    sk.curve(c(c.sample(96)), width=3.0)
+    sk.polygon(P)
+    sk.labels_outward(P, [p_i(k) for k in range(-1, 5)], size=17)
+    a, b = c.domain
+    inner = [k for k in np.unique(knots) if a <= k <= b]
+    where = c(np.array(inner, float))
+    sk.points(where, KNOT, size=12, hollow=True, role="knots")
+    center = P.mean(axis=0)
+    for k, q in zip(inner, where, strict=True):
+        sk.label(q, f"t={fmt(k)}", KNOT, 14, prefer=center - q, role="knot")
+    return sk
+
+
+def ratio_formula(step) -> str:
+    """(u − a)/(b − a) = r: the ratio of a polar-form step from the knots that differ."""
+    left, right = (Counter(p.args) for p in step.parents)
+    common = left & right
+    ((a,),), ((b,),) = [(tuple((left - common).elements()),), (tuple((right - common).elements()),)]
+    (u,) = tuple((Counter(step.label.args) - common).elements())
+    return f"({fmt(u)}−{fmt(a)})/({fmt(b)}−{fmt(a)}) = {ratio_text(step)}"
+
+
+def square_data():
+    """The square polygon of Figures 5.23 and 5.24 and its periodic knot intervals."""
+    d = intervals_data("square")
+    return np.array(d["control_points"], float), KnotIntervals(3, d["intervals"], periodic=True)

@@ -1,0 +1,101 @@
+"""Axis texts of a 3-D view as boxes in pixels: tick labels pushed outward off control-point
+circles and apart where two axes meet, piled labels dropped, axis titles between two ticks."""
+
+from __future__ import annotations
+
+import dataclasses
+
+import numpy as np
+
+RING_PAD = 6.0  # pixels kept between an axis text and a control-point circle
+CORNER_PAD = (22.0, 8.0)
+MAX_PUSH = 30  # pixels an axis text may move outward to clear a circle or another label
+
+
+@dataclasses.dataclass(eq=False)
+class AxisText:
+    """A tick label or axis title of the 3-D furniture, placed in display pixels."""
+
+    axis: int
+    title: bool
+    text: str
+    centre: np.ndarray
+    size: np.ndarray  # width, height (pixels)
+    font: int
+    at_end: bool = False  # the first or last tick of its axis (where axes share corners)
+    out: np.ndarray | None = None  # unit screen direction away from the box
+    half: float = 0.0  # the text's half extent along ``out``
+    anchor: np.ndarray | None = None  # a tick label's tick, on the axis line (pixels)
+
+    def __post_init__(self):
+        self.base = np.asarray(self.centre, dtype=float).copy()  # where it was first placed
+
+
+def title_fraction(fractions: list[float]) -> float:
+    """Where along its axis (0–1) a title goes: the middle, or if a tick lies within a fifth of
+    a tick gap of it, the middle of the tick gap nearest the axis's middle."""
+    fs = sorted(fractions)
+    if len(fs) < 2:
+        return 0.5
+    gap = min(b - a for a, b in zip(fs, fs[1:], strict=False))
+    if min(abs(f - 0.5) for f in fs) > 0.2 * gap:
+        return 0.5
+    mids = [(a + b) / 2 for a, b in zip(fs, fs[1:], strict=False)]
+    return min(mids, key=lambda m: (abs(m - 0.5), -m))
+
+
+def hits_disc(label: AxisText, centre, radius: float, pad: float = RING_PAD) -> bool:
+    """Whether the text's box comes within ``pad`` pixels of the circle."""
+    half = np.asarray(label.size) / 2
+    nearest = np.clip(np.asarray(centre), label.centre - half, label.centre + half)
+    return bool(np.linalg.norm(np.asarray(centre) - nearest) < radius + pad)
+
+
+def relaxed(labels: list[AxisText], discs) -> list[AxisText]:
+    """Tick labels moved outward (at most ``MAX_PUSH`` pixels, along their axis's ``out``) off
+    the control-point circles and apart where labels of two axes nearly meet at a corner with
+    different texts ("1 0" would read "10"); coincident equal texts ("0 0") keep one label,
+    and a pile-up pushing cannot clear is left to :func:`unpiled`."""
+    labels = list(labels)
+    for _ in range(MAX_PUSH // 2):
+        moved = False
+        for lab in labels:
+            if any(hits_disc(lab, c, r) for c, r in discs) and push(lab, 2.0):
+                moved = True
+        for i, p in enumerate(labels):
+            for q in labels[i + 1 :]:
+                if p.axis == q.axis or p.text == q.text or not overlap(p, q, CORNER_PAD):
+                    continue
+                moved |= push(p, 2.0) | push(q, 2.0)
+        if not moved:
+            break
+    return unpiled(labels, CORNER_PAD)
+
+
+def push(label: AxisText, step: float) -> bool:
+    """Move ``label`` outward by ``step`` pixels unless that takes it past ``MAX_PUSH``."""
+    if np.linalg.norm(label.centre + step * label.out - label.base) > MAX_PUSH:
+        return False
+    label.centre = label.centre + step * label.out
+    return True
+
+
+def overlap(p: AxisText, q: AxisText, pad=6.0) -> bool:
+    """Whether the boxes of two texts come closer than ``pad`` pixels (one value, or (x, y))."""
+    d = np.abs(np.asarray(p.centre) - np.asarray(q.centre))
+    return bool(np.all(d < (np.asarray(p.size) + np.asarray(q.size)) / 2 + np.asarray(pad)))
+
+
+def unpiled(labels: list[AxisText], pad=6.0) -> list[AxisText]:
+    """The axis labels without pile-ups: where two labels of different axes overlap (at a
+    corner the axes share), the tick label is dropped (z's before y's before x's, an end tick
+    before an inner one), so "0 0" at a corner becomes one "0"; titles are always kept."""
+    kept = list(labels)
+    # candidates for dropping, in order: z end ticks, y end ticks, x end ticks, then inner ticks
+    ticks_only = [lab for lab in labels if not lab.title]
+    order = sorted(ticks_only, key=lambda lab: (not lab.at_end, -lab.axis))
+    for lab in order:
+        others = [o for o in kept if o is not lab and o.axis != lab.axis]
+        if any(overlap(lab, o, pad) for o in others):
+            kept.remove(lab)
+    return kept
