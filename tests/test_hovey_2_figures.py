@@ -137,7 +137,9 @@ def test_the_live_window_edits_an_explicit_curve_object():
     scene = content("hovey-2.2")
     assert isinstance(scene.editable, EditableCurve)
     assert scene.editable.degree == scene.editable.curve.degree
-    moved = scene.editable.moved(0, (1.0, 2.0))
+    from bsviz.figures.placement import prepare_scene
+
+    moved = prepare_scene(scene.editable.moved(0, (1.0, 2.0)))  # as the renderer prepares it
     assert moved.view == scene.view and moved.size == scene.size  # the look is kept
     assert np.array_equal(moved.editable.knots, scene.editable.knots)
     with pytest.raises(BsvizError, match="does not exist"):

@@ -65,7 +65,10 @@ def test_every_walk_has_its_steps_and_a_frame_per_step(figure_id):
         f = frame(w, s)
         title = f.scenes[0].title if hasattr(f, "scenes") else f.title
         assert title.startswith(f"Step {s}/{w.count}:")
-        assert all(len(line) <= 110 for line in title.splitlines())  # wrapped, not clipped
+        if hasattr(f, "scenes") or hasattr(f, "layers"):  # scenes: wrapped where described
+            assert all(len(line) <= 110 for line in title.splitlines())  # wrapped, not clipped
+        else:  # graphs, diagrams, tables: wrapped by the renderer to the figure's width
+            assert "_{" not in title and "^{" not in title  # notation shown as Unicode
 
 
 def test_walk_list_names_every_walk_with_its_count():

@@ -249,10 +249,10 @@ def _shares_x(graph: Graph) -> bool:
 
 def wrap_title(text: str, width_in: float, fontsize: float) -> str:
     """``text`` wrapped to lines that fit ``width_in`` inches at ``fontsize`` points (DejaVu
-    Sans averages 0.6 em a character; a margin of half an inch is kept)."""
+    Sans averages about 0.55 em a character; a margin of half an inch is kept)."""
     import textwrap
 
-    chars = max(20, int((width_in - 0.5) * 72 / (0.6 * fontsize)))
+    chars = max(20, int((width_in - 0.5) * 72 / (0.55 * fontsize)))
     lines = [w for line in text.splitlines() for w in (textwrap.wrap(line, chars) or [""])]
     return "\n".join(lines)
 
