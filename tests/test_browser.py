@@ -390,8 +390,8 @@ def test_presenter_keys_steps_and_hash(classroom, browser):
     assert "Fig. 1.9" in now["text"] and "_{" not in now["text"] and "^{" not in now["text"]
     browser.press("ArrowLeft")
     assert state(browser)["hash"] == f"#{first.id}"
-    browser.press("PageDown")
-    browser.press("PageDown")
+    browser.press("ArrowDown")  # a whole figure on (hovey-1.9 has walk steps of its own)
+    browser.press("ArrowDown")
     now = state(browser)
     assert now["hash"] == "#hovey-5.9" and now["src"] == "hovey-5.9.gif"  # the animation plays
     # End: the last step of the last figure; one more → stays there; ← from a figure's first
@@ -404,7 +404,8 @@ def test_presenter_keys_steps_and_hash(classroom, browser):
     assert state(browser)["hash"] == "#sederberg-5.5"
     browser.press("ArrowLeft")
     steps_55 = len(list((classroom / "sederberg-5.5").glob("step-*.png")))
-    assert state(browser)["hash"] == "#hovey-5.9"
+    steps_59 = len(list((classroom / "hovey-5.9").glob("step-*.png")))
+    assert state(browser)["hash"] == (f"#hovey-5.9/{steps_59}" if steps_59 else "#hovey-5.9")
     browser.press("ArrowRight")
     browser.press("ArrowRight")
     assert state(browser)["hash"] == "#sederberg-5.5/1" and steps_55 > 1

@@ -11,6 +11,7 @@ import pytest
 from bsviz.app.lessons import select
 from bsviz.figures import load_json
 from bsviz.figures.description import Label, Panels, Scene, Table
+from bsviz.figures.interval_sketches import square_data
 from bsviz.figures.sketch import pixel_map, text_box
 from bsviz.geometry.blossom import control_point_labels, with_dummy_knots
 from bsviz.geometry.casteljau import bezier_curve
@@ -418,8 +419,7 @@ def test_5_21_5_22_elevation_same_curve():
 
 
 def test_5_23_5_24_expanded_form_same_curve():
-    L = lesson("sederberg-5.14")
-    P, iv = L.square_data()
+    P, iv = square_data()
     for parts in ([1, 2], [1, 0, 0, 2]):
         E, e = expand_split_interval(P, iv, 0, parts)
         _same_periodic_curve(P, iv, E, e)
@@ -543,8 +543,7 @@ def test_5_23_5_24_split_names_new_points_and_de_boor_levels():
     assert len(new.points) == 3  # one knot inserted: two points replaced by three
     assert "new knot: C∞ there" in texts(b, "knot")
     (knot,) = b.of_role("new_knot")
-    L = lesson("sederberg-5.14")
-    P, iv = L.square_data()
+    P, iv = square_data()
     assert np.allclose(knot.points[0], curve_points(P, iv, [1.0])[0], atol=1e-12)
     a, b, c = scenes("sederberg-5.24")
     assert texts(c, "interval") == ["1", "0", "0", "2", "d₁=1", "d₂=1", "d₃=1"]
@@ -616,7 +615,7 @@ def test_captions_state_the_figures_numbers():
     k = iv.knot_vector()
     assert np.allclose(np.diff(k)[:4], np.diff(k)[-4:])  # the condition the caption states
     L = lesson("sederberg-5.14")
-    Ps, ivs = L.square_data()
+    Ps, ivs = square_data()
     assert ivs.d[0] == 3 and "interval 3 is written as 1, 2" in cap["sederberg-5.23"]
     assert L.intervals_data("fig_5_24")["parts"] == [1, 0, 0, 2]
     assert "1, 0, 0, 2 inserts a triple knot" in cap["sederberg-5.24"]
