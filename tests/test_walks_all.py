@@ -26,6 +26,7 @@ COUNTS = {
     "hovey-1.18": 3,
     "hovey-1.19": 4,
     "hovey-1.20": 5,
+    "hovey-2.4": 7,
     "hovey-2.6": 8,
     "hovey-2.7": 8,
     "hovey-3.1": 6,
@@ -116,6 +117,30 @@ def test_interpolation_narrates_chord_parameters_and_averaged_knot():
     table = w.frames[3]
     assert table.rows[1][0] == "τ1 = 5/17"
     assert sum(float(v) for v in table.rows[1][1:6]) == pytest.approx(1.0, abs=1e-3)
+
+
+def test_bezier_extraction_walk_of_the_quartic():
+    """Hovey Fig. 2.4: every interior knot raised to multiplicity p = 4 gives 9 + 4·3 = 21
+    control points and five Bézier elements; de Casteljau on one gives the B-spline's point."""
+    from bsviz.geometry.casteljau import bezier_curve
+    from bsviz.geometry.curve import BSplineCurve
+
+    w = walk("hovey-2.4")
+    assert "T = {0×5, 0.2, 0.4, 0.6, 0.8, 1×5}, 5 elements" in w.narration[0]
+    assert "9 → 12 control points" in w.narration[1] and "18 → 21" in w.narration[4]
+    assert "[0.6, 0.8], [0.8, 1]" in w.narration[4]
+    P = [(5, 10), (15, 25), (30, 30), (45, 5), (55, 5), (70, 40), (60, 60), (35, 60), (20, 40)]
+    curve = BSplineCurve([0] * 5 + [0.2, 0.4, 0.6, 0.8] + [1] * 5, 4, P)
+    x, y = curve(np.array([0.9]))[0]
+    assert f"({x:.2f}, {y:.2f}) = C(0.9)" in w.narration[5]
+    pieces = [layer for layer in w.scene.layers if getattr(layer, "role", None) == "bezier_piece"]
+    assert len(pieces) == 5
+    # the drawn pieces are Bézier curves of the extracted points, checked against C(t) here
+    s = np.linspace(0, 1, 161)
+    for (t0, t1, Q), drawn in zip(curve.bezier_segments(), pieces, strict=True):
+        assert np.allclose(drawn.points, bezier_curve(Q, s), atol=1e-9)
+        assert np.allclose(bezier_curve(Q, s), curve(t0 + s * (t1 - t0)), atol=1e-9)
+    assert "by at most" in w.narration[-1] and float(w.narration[-1].split()[-1]) < 1e-9
 
 
 def test_recursion_narrates_eq_1_8_with_numbers():

@@ -39,6 +39,7 @@ _MODULES = (
     "casteljau",
     "elevation",
     "sederberg",
+    "extraction",
 )
 _loaded = False
 

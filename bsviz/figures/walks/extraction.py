@@ -1,0 +1,129 @@
+"""Bézier extraction of Hovey's quartic (Fig. 2.4) as a walk: knot insertion, then de Casteljau.
+
+Hovey §2.3 states that the curve "equals the sum of its Bézier pieces"; the walk shows why. Each
+interior knot is inserted until its multiplicity is p = 4 (Boehm's algorithm, one knot a step;
+Sederberg §5.8 gives the polar form), after which the control points of each element are the
+Bézier points of that element (Sederberg §5.3). De Casteljau's algorithm (Cao eq. 1.3, Sederberg
+§5.2) on one element's five points then gives the B-spline's own point. Every number a narration
+states is computed here.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from bsviz.figures.description import FigureSpec, Walk
+from bsviz.figures.recipe import load_json
+from bsviz.figures.sketch import Sketch
+from bsviz.figures.style import CONTROL, CURVE, KNOT, LEVEL_COLORS, RESULT, basis_color
+from bsviz.figures.walks import walk_for
+from bsviz.geometry.casteljau import bezier_curve, de_casteljau
+from bsviz.geometry.curve import BSplineCurve
+
+_SUPER = "⁰¹²³⁴⁵⁶⁷⁸⁹"
+_COUNT = {5: "five"}
+_WORDS = {1: "once", 2: "twice", 3: "three times", 4: "four times"}
+
+
+def _num(x: float) -> str:
+    return f"{float(x):.4g}"
+
+
+def _pt(p) -> str:
+    return "(" + ", ".join(f"{float(v):.2f}" for v in p) + ")"
+
+
+def _knots_text(T) -> str:
+    values, counts = np.unique(np.asarray(T, float), return_counts=True)
+    parts = [_num(v) + (f"×{c}" if c > 1 else "") for v, c in zip(values, counts, strict=True)]
+    return "{" + ", ".join(parts) + "}"
+
+
+@walk_for("hovey-2.4")
+def extraction_walk(spec: FigureSpec) -> Walk:
+    """The quartic's five Bézier elements by knot insertion, one interior knot a step, then
+    de Casteljau on the middle element (s = 1/2) and all five pieces over the curve."""
+    figure = spec.make()
+    cfg = load_json("Bingol_2D_curve.json")
+    p = int(cfg["degree_t"])
+    T0 = np.asarray(cfg["knot_vector_t"], float)
+    curve = BSplineCurve(T0, p, np.asarray(cfg["coefficients"], float))
+    a, b = curve.domain
+    inner = [float(u) for u in np.unique(T0) if a < u < b]
+    t = np.linspace(a, b, 801)
+    C = curve(t)
+
+    sk = Sketch(figure.view, (1000, None))
+    sk.begin_step(
+        f"The quartic (p = {p}) of Fig. 2.4: {len(curve.control_points)} control points, "
+        f"T = {_knots_text(T0)}, {len(inner) + 1} elements; at each interior knot it is "
+        f"C{_SUPER[p - 1]}, one polynomial piece per element"
+    )
+    sk.curve(C, CURVE, 3.0)
+    sk.polygon(curve.control_points, CONTROL, width=1.8, size=13.0)
+    sk.points(curve(np.array(inner + [a, b])), KNOT, 15.0, role="knots")
+    for u in [a, *inner, b]:
+        sk.label(curve(np.array([u]))[0], f"t = {_num(u)}", KNOT, 15, role="knot_label")
+
+    pieces = []
+    for j, u in enumerate(inner):
+        before = len(curve.control_points)
+        m = int(np.count_nonzero(curve.knots == u))
+        curve = curve.insert_knots([u] * (p - m))
+        segments = curve.bezier_segments()
+        done = [s for s in segments if s[1] <= u + 1e-12 and s[0] >= (inner[j - 1] if j else a)]
+        last = j == len(inner) - 1
+        new = [s for s in segments if s[0] >= u - 1e-12] if last else []
+        finished = done + new
+        names = ", ".join(f"[{_num(s[0])}, {_num(s[1])}]" for s in finished)
+        sk.begin_step(
+            f"Insert t = {_num(u)} {_WORDS.get(p - m, f'{p - m} times')} "
+            f"(multiplicity {m} → {p} = p, Boehm): "
+            f"{before} → {len(curve.control_points)} control points; the five points over "
+            + (f"{names} are the Bézier points of those two elements" if last else
+               f"{names} are that element's Bézier points")
+        )  # fmt: skip
+        sk.polygon(curve.control_points, "#808080", width=1.4, size=10.0, role="refined_polygon")
+        for s in finished:
+            k = len(pieces)
+            pieces.append(s)
+            sk.polygon(s[2], basis_color(k), dashed=False, width=2.6, size=13.0,
+                       role="bezier_polygon")  # fmt: skip
+            sk.label(s[2].mean(axis=0), f"element {k}", basis_color(k), 15,
+                     prefer=s[2].mean(axis=0) - C.mean(axis=0), role="element_label")  # fmt: skip
+
+    # the element whose Bézier polygon is largest: its de Casteljau levels are readable
+    mid = int(np.argmax([np.ptp(piece[2], axis=0).prod() for piece in pieces]))
+    t0, t1, Q = pieces[mid][:3]
+    s_half = 0.5
+    levels = de_casteljau(Q, s_half)
+    point = levels[-1][0]
+    t_mid = t0 + s_half * (t1 - t0)
+    sk.begin_step(
+        f"De Casteljau on element {mid} (t from {_num(t0)} to {_num(t1)}) at s = 1/2: "
+        f"{p} levels, each point halfway along its segment, end at {_pt(point)} = "
+        f"C({_num(t_mid)}), the B-spline's own point"
+    )
+    for r, level in enumerate(levels[1:], start=1):
+        color = LEVEL_COLORS[(r - 1) % len(LEVEL_COLORS)]
+        if len(level) > 1:
+            sk.polygon(level, color, dashed=False, markers=False, width=1.6,
+                       role="construction_line")  # fmt: skip
+        sk.points(level, color, 10.0)
+    sk.points(point, RESULT, 16.0, role="result")
+    sk.label(point, f"C({_num(t_mid)})", RESULT, 17, role="result_label")
+
+    s = np.linspace(0.0, 1.0, 161)
+    error = 0.0
+    sk.begin_step("")
+    for k, (u0, u1, P) in enumerate(piece[:3] for piece in pieces):
+        B = bezier_curve(P, s)
+        error = max(error, float(np.abs(B - curve(u0 + s * (u1 - u0))).max()))
+        sk.curve(B, basis_color(k), 4.0, role="bezier_piece")
+    sk.narration[-1] = (
+        f"The {_COUNT.get(len(pieces), len(pieces))} Bézier pieces, each drawn by de Casteljau from its five points, "
+        f"are the curve: they differ from C(t) by at most {error:.1e}"
+    )
+    walk = sk.walk()
+    walk.results = [[], [], [], [], [], [f"C({_num(t_mid)})"], []]
+    return walk
