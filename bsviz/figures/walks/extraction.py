@@ -121,8 +121,8 @@ def extraction_walk(spec: FigureSpec) -> Walk:
         error = max(error, float(np.abs(B - curve(u0 + s * (u1 - u0))).max()))
         sk.curve(B, basis_color(k), 4.0, role="bezier_piece")
     sk.narration[-1] = (
-        f"The {_COUNT.get(len(pieces), len(pieces))} Bézier pieces, each drawn by de Casteljau from its five points, "
-        f"are the curve: they differ from C(t) by at most {error:.1e}"
+        f"The {_COUNT.get(len(pieces), len(pieces))} Bézier pieces, each drawn by de Casteljau "
+        f"from its five points, are the curve: they differ from C(t) by at most {error:.1e}"
     )
     walk = sk.walk()
     walk.results = [[], [], [], [], [], [f"C({_num(t_mid)})"], []]
