@@ -42,13 +42,14 @@ lint: $(VENV)/.installed
 	$(BIN)/ruff check bsviz lessons tests benchmarks
 	$(BIN)/ruff format --check bsviz lessons tests benchmarks
 
-# Translations (bsviz/figures/i18n.py): extract the msgids of the Cao lessons and of the gallery,
+# Translations (bsviz/figures/i18n.py): extract the msgids of the Cao lessons, walks, gallery,
 # merge them into every bsviz/locale/<lang>/LC_MESSAGES/*.po, compile the .mo files (commit both;
 # tests/test_i18n.py fails on an untranslated msgid or a .mo that does not match its .po).
 # A new language: `$(BIN)/pybabel init -i bsviz/locale/cao.pot -d bsviz/locale -D cao -l de`.
 locale: $(VENV)/.installed
 	$(BIN)/pybabel extract --no-location --omit-header --sort-output -o bsviz/locale/cao.pot \
-		lessons/cao_courbes.py lessons/cao_approximation.py
+		lessons/cao_courbes.py lessons/cao_approximation.py \
+		bsviz/figures/walks/casteljau.py bsviz/figures/walks/approximation.py
 	$(BIN)/pybabel extract --no-location --omit-header --sort-output -o bsviz/locale/bsviz.pot \
 		bsviz/app/gallery.py
 	for d in cao bsviz; do \

@@ -18,7 +18,12 @@ from bsviz.figures.description import Graph, Label, Panels, Scene
 ROOT = Path(__file__).resolve().parent.parent
 LOCALE = ROOT / "bsviz" / "locale"
 SOURCES = {
-    "cao": [ROOT / "lessons" / "cao_courbes.py", ROOT / "lessons" / "cao_approximation.py"],
+    "cao": [
+        ROOT / "lessons" / "cao_courbes.py",
+        ROOT / "lessons" / "cao_approximation.py",
+        ROOT / "bsviz" / "figures" / "walks" / "casteljau.py",
+        ROOT / "bsviz" / "figures" / "walks" / "approximation.py",
+    ],
     "bsviz": [ROOT / "bsviz" / "app" / "gallery.py"],
 }
 CATALOGUES = sorted(LOCALE.glob("*/LC_MESSAGES/*.po"))
@@ -71,6 +76,7 @@ def test_shipped_mo_matches_its_po(po):
 def texts(content):
     """Every string a figure description shows: legends, axis labels, titles, scene labels."""
     if isinstance(content, Graph):
+        yield content.title
         for p in content.panels:
             yield from (p.xlabel, p.ylabel, p.title)
             yield from (s.label for s in p.series)
@@ -284,3 +290,102 @@ def test_cli_build_lang_en_gives_an_english_gallery_and_cao(tmp_path):
     assert stop.value.code == 0  # rebuilt (the key follows the language), in French
     page = (tmp_path / "index.html").read_text(encoding="utf-8")
     assert "pour les nœuds" in page  # the caption in French
+
+
+# -- every text a cao figure or walk shows, through a catalogue that marks what it translates ----
+
+DONE, END, LACKS = "\ue000", "\ue002", "\ue001"  # private use: no figure text holds them
+SEGMENT = re.compile(f"{DONE}[^{DONE}{END}]*{END}")
+
+
+class MarkingCatalogue(gettext.NullTranslations):
+    """The French cao catalogue, each translation it gives wrapped in DONE…END and each msgid
+    it lacks shown as LACKS msgid LACKS: scanning what the figures show then finds both a msgid
+    without translation and a text that never went through the catalogue."""
+
+    def __init__(self, real):
+        super().__init__()
+        self.real = real
+
+    def gettext(self, message):
+        if message in self.real:
+            return DONE + self.real[message] + END
+        return LACKS + message + LACKS
+
+
+@pytest.fixture
+def marked(monkeypatch):
+    """Translations of the cao domain in French come from :class:`MarkingCatalogue`."""
+    with open(LOCALE / "fr" / "LC_MESSAGES" / "cao.mo", "rb") as fh:
+        real = {k: v for k, v in gettext.GNUTranslations(fh)._catalog.items() if k}
+    original = i18n._catalogue
+
+    def catalogue_of(domain, lang):
+        if (domain, lang) == ("cao", "fr"):
+            return MarkingCatalogue(real)
+        return original(domain, lang)
+
+    monkeypatch.setattr(i18n, "_catalogue", catalogue_of)
+
+
+def shown_texts(spec):
+    """Every text of a figure: title, caption, its content's texts, and for a figure with a
+    walk every narration, frame heading and text a frame shows (legends, labels, titles)."""
+    from bsviz.app.walk import walk_of
+    from bsviz.figures.walks import visible_texts
+
+    out = [spec.title, spec.caption, *texts(spec.make())]
+    if spec.steps is not None:
+        walk = walk_of(spec)
+        out += walk.narration + [walk.heading(s) for s in range(1, walk.count + 1)]
+        for content in walk.frames or [walk.scene]:
+            out += [*texts(content), *visible_texts(content)]
+    return [t for t in out if t]
+
+
+def untranslated(text: str) -> list[str]:
+    """The words of ``text`` outside every translated segment and outside mathematics."""
+    while SEGMENT.search(text):  # innermost first: a heading holds its narration's segments
+        text = SEGMENT.sub(" ", text)
+    text = re.sub(r"\$[^$]*\$", " ", text)
+    return re.findall(r"[A-Za-zÀ-ÿœŒ]{2,}", text)  # P₀, t₃ = t₈, S_f: symbols, not words
+
+
+@pytest.mark.parametrize("figure_id", CAO)
+def test_every_text_of_a_cao_figure_and_its_walk_goes_through_the_catalogue(figure_id, marked):
+    (spec,) = select([figure_id])
+    shown = shown_texts(spec)
+    assert shown, figure_id
+    for text in shown:
+        assert LACKS not in text, f"{figure_id}: no French for {text.split(LACKS)[1]!r}"
+        assert not untranslated(text), f"{figure_id}: shown but never translated: {text!r}"
+        plain = text.replace(DONE, "").replace(END, "")
+        assert not re.search(r"\d\.\d", plain), f"{figure_id}: decimal point in French: {plain!r}"
+        assert not re.search(r" [:;!?]", plain), f"{figure_id}: no-break space before : ; ! ?"
+        assert not re.search(r"«(?!\u00a0)|(?<!\u00a0)»", plain), f"{figure_id}: « text »"
+
+
+@pytest.mark.parametrize("figure_id", CAO)
+def test_cao_walks_are_french_by_default_and_english_with_lang_en(figure_id):
+    from bsviz.app.walk import walk_of
+
+    (spec,) = select([figure_id])
+    if spec.steps is None:
+        pytest.skip("no walk")
+    fr = walk_of(spec)
+    for text in [fr.heading(s) for s in range(1, fr.count + 1)]:
+        assert text.startswith("Étape "), text
+        words = set(re.findall(r"[A-Za-z']+", text))
+        assert not words & ENGLISH, (figure_id, text)
+        assert not re.search(r"\d\.\d", text), f"decimal point in French: {text!r}"
+    if isinstance(fr.frames[0] if fr.frames else fr.scene, Graph):
+        assert all(p.decimal == "," for g in fr.frames for p in g.panels)
+    with i18n.choose("en"):
+        en = walk_of(spec)
+    french = {"le", "la", "les", "du", "des", "niveau", "étape", "maille", "majoration", "point"}
+    french.discard("point")  # an English word too
+    for text in [en.heading(s) for s in range(1, en.count + 1)]:
+        assert text.startswith("Step "), text
+        assert not set(re.findall(r"\w+", text.lower())) & french, (figure_id, text)
+        numbers = re.sub(r"P\([^)]*\)", " ", text)  # polar labels P(0,0,t) are no numbers
+        assert not re.search(r"\d,\d", numbers), f"decimal comma in English: {text!r}"

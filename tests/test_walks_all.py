@@ -64,7 +64,8 @@ def test_every_walk_has_its_steps_and_a_frame_per_step(figure_id):
     for s in range(1, w.count + 1):
         f = frame(w, s)
         title = f.scenes[0].title if hasattr(f, "scenes") else f.title
-        assert title.startswith(f"Step {s}/{w.count}:")
+        word = "Étape" if figure_id.startswith("cao-") else "Step"  # Cao's walks: French
+        assert title.startswith(f"{word} {s}/{w.count}")
         if hasattr(f, "scenes") or hasattr(f, "layers"):  # scenes: wrapped where described
             assert all(len(line) <= 110 for line in title.splitlines())  # wrapped, not clipped
         else:  # graphs, diagrams, tables: wrapped by the renderer to the figure's width
@@ -179,14 +180,19 @@ def test_sederberg_results_are_announced_and_numbered():
 
 
 def test_approximation_steps_state_error_and_bounds():
+    from bsviz.figures import i18n
     from bsviz.figures.walks.approximation import refinement
 
-    w = walk("cao-11")
-    for text, n in zip(w.narration, [10, 20, 40, 80], strict=True):
+    with i18n.choose("en"):
+        w = walk("cao-11")
+    french = walk("cao-11")  # Cao's own language
+    for text, fr, n in zip(w.narration, french.narration, [10, 20, 40, 80], strict=True):
         s, _x, err, valid, printed = refinement(n)
         assert err <= valid and err > printed  # the valid bound holds, the text's does not
         assert f"n = {n}, h = 1/{n - 3}" in text
         assert f"= {err:.3g} ≤" in text and f"= {valid:.3g}" in text
+        assert f"n = {n}, maille h = 1/{n - 3}" in fr and "est dépassée" in fr
+        assert f"= {err:.3g} ≤".replace(".", ",") in fr
 
 
 def test_morph_steps_are_one_per_s():
@@ -214,9 +220,16 @@ def test_de_casteljau_levels_end_at_the_curve_point():
 
     P = np.array(load_json("cao_bezier_cubic.json")["control_points"], float)
     S = bezier_curve(P, np.array([0.4]))[0]
-    w = walk("cao-1")
+    from bsviz.figures import i18n
+
+    with i18n.choose("en"):
+        w = walk("cao-1")
     assert f"({S[0]:.3g}, {S[1]:.3g}) is the curve point S(2/5)" in w.narration[-1]
     assert [t.split(":")[0] for t in w.narration] == ["Level 1", "Level 2", "Level 3"]
+    french = walk("cao-1")  # Cao's own language: the decimal comma, coordinates split by « ; »
+    x, y = (f"{v:.3g}".replace(".", ",") for v in S)
+    assert f"({x}\u00a0; {y}) est le point S(2/5) de la courbe" in french.narration[-1]
+    assert [t.split("\u00a0:")[0] for t in french.narration] == ["Niveau 1", "Niveau 2", "Niveau 3"]
 
 
 def test_degree_elevation_interleaves_zero_intervals_and_keeps_the_curve():

@@ -80,7 +80,7 @@ def frame(walk: Walk, s: int) -> Scene:
         raise BsvizError(f"step {s} does not exist; this walk has steps 1..{walk.count}")
     if walk.frames is not None:
         content = walk.frames[s - 1]
-        return _titled(content, f"Step {s}/{walk.count}: {walk.narration[s - 1]}")
+        return _titled(content, walk.heading(s))
     layers = []
     for layer, k in zip(walk.scene.layers, walk.step_of, strict=True):
         if k > s:
@@ -100,7 +100,7 @@ def frame(walk: Walk, s: int) -> Scene:
     scene = copy.copy(walk.scene)
     scene.layers = layers
     scene.legend = False
-    return _titled(scene, f"Step {s}/{walk.count}: {walk.narration[s - 1]}")
+    return _titled(scene, walk.heading(s))
 
 
 def _titled_scene(scene: Scene, title: str) -> Scene:

@@ -107,6 +107,7 @@ class Panel:
     equal_aspect: bool = False  # one unit is as long in x as in y (geometry, not a graph)
     minor: float | None = None  # minor grid step on linear axes; None: quarters or automatic
     legend_inside: bool = False  # the legend inside the axes instead of the legend column
+    legend_loc: str = "best"  # where inside (matplotlib's loc): a place the data leaves empty
     note: str | None = None  # a short remark printed in the plot (e.g. a departure from the text)
     # texts in data coordinates, (x, y, text) or (x, y, text, ha), e.g. multiplicities over knots
     texts: list[tuple] = field(default_factory=list)
@@ -375,7 +376,8 @@ class Walk:
     :class:`Table`), already drawn with earlier steps faint and the new one highlighted; then
     ``scene`` is the last frame and ``step_of`` is empty. ``narration[s - 1]`` is the sentence
     of step s. ``results[s - 1]`` (optional) names the texts step s computes: no earlier frame
-    shows them (tests check the descriptions).
+    shows them (tests check the descriptions). ``step_title`` heads each frame, filled with
+    ``s``, ``count`` and ``text`` (the narration): a walk in French gives its own.
     """
 
     scene: Content
@@ -383,6 +385,11 @@ class Walk:
     narration: list[str]
     frames: list | None = None
     results: list[list[str]] = field(default_factory=list)
+    step_title: str = "Step {s}/{count}: {text}"
+
+    def heading(self, s: int) -> str:
+        """The title of step ``s``'s frame: its number and its narration."""
+        return self.step_title.format(s=s, count=self.count, text=self.narration[s - 1])
 
     @property
     def count(self) -> int:

@@ -2,7 +2,8 @@
 
 f(x) = cos(2πx), the function of the lesson ``cao_approximation``; k = 3. Each step draws f and
 S_f for one n (earlier n faint) and states the measured error beside the valid bound
-(k+1)h²‖f''‖∞/24 and the text's h²/(2k²)‖f''‖∞, which is false for k = 3.
+(k+1)h²‖f''‖∞/24 (k ≥ 2) and the text's h²‖f''‖∞/(2k²), which fails for k = 3. Narrated in the
+document's French by default (catalogue ``cao``), numbers with the decimal comma.
 """
 
 from __future__ import annotations
@@ -11,6 +12,7 @@ import numpy as np
 
 from bsviz.figures import style
 from bsviz.figures.description import FigureSpec, Graph, Panel, Series, Walk
+from bsviz.figures.i18n import Texts, fixed, speaking
 from bsviz.figures.walks import fraction_text, graph_frames, walk_for
 from bsviz.geometry.fit import spline_approximation
 from bsviz.geometry.knots import span_samples
@@ -18,6 +20,7 @@ from bsviz.geometry.knots import span_samples
 DEGREE = 3
 STEPS_N = [10, 20, 40, 80]  # n ≥ 7, as the lesson's convergence figures
 F2_SUP = 4 * np.pi**2  # ‖f''‖∞ of cos(2πx) on [0, 1]
+_ = Texts("cao")
 
 
 def f(x):
@@ -35,7 +38,13 @@ def refinement(n: int):
 
 @walk_for("cao-11", "cao-12", "cao-13", "cao-14")
 def approximation_walk(spec: FigureSpec) -> Walk:
-    """n = 10, 20, 40, 80: S_f closes on f, the error falls as h² (ratio ≈ 4 a halving)."""
+    """n = 10, 20, 40, 80: S_f closes on f, the error falls as h² (ratio ≈ 4 a halving); Cao's
+    bound ‖f − S_f‖∞ ≤ h²‖f''‖∞/(2k²) against the valid (k+1)h²‖f''‖∞/24."""
+    with speaking(spec.source.document):
+        return _approximation_walk()
+
+
+def _approximation_walk() -> Walk:
     fine = np.linspace(0.0, 1.0, 401)
     top = [Series(fine, f(fine), label=r"$f(x) = \cos 2\pi x$", color=style.SUM,
                   linestyle=":", linewidth=2.2, role="f")]  # fmt: skip
@@ -51,12 +60,21 @@ def approximation_walk(spec: FigureSpec) -> Walk:
         step_of_top.append(step)
         step_of_bottom.append(step)
         h = fraction_text(s.mesh)
-        text = (
-            f"n = {n}, h = {h}: max |f − S_f| = {err:.3g} ≤ (k+1)h²‖f''‖∞/24 = {valid:.3g}; "
-            f"the text's h²/(2k²)‖f''‖∞ = {printed:.3g}" + (" is exceeded" if err > printed else "")
-        )
+        values = {"n": n, "h": h, "err": err, "valid": valid, "printed": printed}
+        if err > printed:
+            text = _(
+                "n = {n}, h = {h}: max |f − S_f| = {err} ≤ (k+1)h²‖f''‖∞/24 = {valid} (k ≥ 2); "
+                "the text's h²‖f''‖∞/(2k²) = {printed} is exceeded",
+                **values,
+            )
+        else:
+            text = _(
+                "n = {n}, h = {h}: max |f − S_f| = {err} ≤ (k+1)h²‖f''‖∞/24 = {valid} (k ≥ 2); "
+                "the text's h²‖f''‖∞/(2k²) = {printed} holds",
+                **values,
+            )
         if previous is not None:
-            text += f"; the error fell {previous / err:.2f}×"
+            text += _("; the error fell {ratio}×", ratio=fixed(previous / err, 2))
         narration.append(text)
         previous = err
     graph = Graph(
@@ -69,4 +87,5 @@ def approximation_walk(spec: FigureSpec) -> Walk:
     )
     frames = graph_frames(graph, step_of_top + step_of_bottom, len(STEPS_N))
     results = [[rf"$S_f$, $n = {n}$"] for n in STEPS_N]
-    return Walk(frames[-1], [], narration, frames=frames, results=results)
+    return Walk(frames[-1], [], narration, frames=frames, results=results,
+                step_title=_("Step {s}/{count}: {text}"))  # fmt: skip

@@ -2,15 +2,19 @@
 
 Cao's control points (``data/cao_*.json``), t = 2/5: each new point lies t of the way along its
 parent segment (levels in the construction colours); the last level is the curve point S(t).
+Narrated in the document's French by default (catalogue ``cao``, :mod:`bsviz.figures.i18n`),
+coordinates with the decimal comma.
 """
 
 from __future__ import annotations
 
+import dataclasses
 from fractions import Fraction
 
 import numpy as np
 
 from bsviz.figures.description import FigureSpec, Walk
+from bsviz.figures.i18n import Texts, speaking
 from bsviz.figures.polar import bezier_samples, draw_control, draw_steps, view
 from bsviz.figures.recipe import load_json
 from bsviz.figures.sketch import Sketch
@@ -21,15 +25,23 @@ from bsviz.geometry.constructions import de_casteljau_steps
 
 T = Fraction(2, 5)
 DATA = {"cao-1": "cao_bezier_cubic", "cao-2": "cao_polygon10"}
+_ = Texts("cao")
 
 
 def _pt(p) -> str:
-    return "(" + ", ".join(f"{float(v):.3g}" for v in p) + ")"
+    """A plane point as the active language writes it: (1.2, 3.4), in French (1,2 ; 3,4)."""
+    return _("({x}, {y})", x=float(p[0]), y=float(p[1]))
 
 
 @walk_for("cao-1", "cao-2")
 def casteljau_walk(spec: FigureSpec) -> Walk:
-    """One step per level r = 1..n: every point P_i^r = (1 − t) P_i^(r−1) + t P_(i+1)^(r−1)."""
+    """One step per level r = 1..n: every point P_i^r = (1 − t) P_i^(r−1) + t P_(i+1)^(r−1)
+    (Cao, de Casteljau's algorithm), narrated in the document's language."""
+    with speaking(spec.source.document):
+        return _casteljau_walk(spec)
+
+
+def _casteljau_walk(spec: FigureSpec) -> Walk:
     P = np.asarray(load_json(f"{DATA[spec.id]}.json")["control_points"], float)
     n = len(P) - 1
     con = de_casteljau_steps(P, T, symbol="t")
@@ -43,11 +55,20 @@ def casteljau_walk(spec: FigureSpec) -> Walk:
     for level, steps in sorted(by_level.items()):
         last = level == n
         first = steps[0]
-        sk.begin_step(
-            f"Level {level}: {len(steps)} point{'s' if len(steps) > 1 else ''}, each t = {T} "
-            f"of the way along its segment; {first.label if n <= 3 else f'P₀^{level}'} = "
-            f"{_pt(first.point)}" + (f" is the curve point S({T})" if last else "")
-        )
+        name, point = first.label if n <= 3 else f"P₀^{level}", _pt(first.point)
+        if last:
+            text = _(
+                "Level {level}: one point, t = {t} of the way along its segment; "
+                "{name} = {point} is the curve point S({t})",
+                level=level, t=str(T), name=name, point=point,
+            )  # fmt: skip
+        else:
+            text = _(
+                "Level {level}: {count} points, each t = {t} of the way along its segment; "
+                "{name} = {point}",
+                level=level, count=len(steps), t=str(T), name=name, point=point,
+            )  # fmt: skip
+        sk.begin_step(text)
         if n <= 3:
             draw_steps(sk, con, steps, narrate=False, label_size=14)
         else:  # degree 9: 45 polar labels would hide the construction; the levels' colours
@@ -60,4 +81,4 @@ def casteljau_walk(spec: FigureSpec) -> Walk:
             sk.label(first.point, f"P₀^{level}", color, 13)
         if last:
             sk.points(first.point, RESULT, size=16, role="curve_point")
-    return sk.walk()
+    return dataclasses.replace(sk.walk(), step_title=_("Step {s}/{count}: {text}"))
