@@ -210,6 +210,7 @@ def convergence_graph(norm: str) -> Graph:
         yscale="log",
         ylim=(1e-7, 3.0),  # room under the lines for the legend
         title=title,
+        legend_loc="lower right",
         **common,
     )
     ratios = Panel(
@@ -246,6 +247,7 @@ def convergence_graph(norm: str) -> Graph:
         ylabel=r"$\|f - S_f\|_\infty$ / " + _("bound"),
         ylim=(0.0, 3.4),
         yticks=[0, 0.5, 1, 1.5, 2, 2.5, 3],
+        legend_loc="center right",  # between the ratios near 1 and those near 3: nothing there
         **common,
     )
     return Graph([top, ratios], rows=2, size=(10.0, 8.6))

@@ -25,6 +25,7 @@ from bsviz.figures import (
     style,
 )
 from bsviz.figures.i18n import N_, Texts
+from bsviz.figures.layout import text_size
 from bsviz.figures.plane import (
     PER_SPAN,
     basis_panel,
@@ -246,19 +247,20 @@ def fig_8():
     extra = [
         Polyline(bezier, color=HULL, width=2.2, role="compare_bezier"),
         Polyline(uniform(uniform.sample(PER_SPAN)), color=green, width=2.2, role="compare_uniform"),
-        *key_entry((3.9, 5.55), _("Bézier curve (FIG. 2)"), HULL),
-        *key_entry((3.9, 5.0), _("uniform knots (FIG. 7)"), green),
+        *key_entry((-0.8, 5.65), _("Bézier curve (FIG. 2)"), HULL, 0.6),  # a row above the data
+        *key_entry((5.9, 5.65), _("uniform knots (FIG. 7)"), green, 0.6),
     ]
     return spline_scene(curve, plane_view((-1.0, 13.0), (-1.5, 6.0)), size=(1000, 620), extra=extra)
 
 
 def key_entry(at, text: str, color: str, length: float = 0.8):
-    """A key line: a sample of the line (``length`` data units) and its text to the right."""
+    """A key line: a sample of the line (``length`` data units) and its text to the right, kept
+    where it is put (in a row clear of the data; tests check nothing lies under it)."""
     x, y = at
     sample = Polyline(np.array([[x, y], [x + length, y]]), color=color, width=2.2, role="key")
-    half = 5.8 * len(text) + 14  # pixels: a label is centred on its point; 14 px ≈ 11 px a char
+    half = text_size(text, 14)[0] / 2 + 6  # pixels: a label is centred on its point
     return [sample, Label(np.array([x + length + 0.15, y]), text, color=color, size=14,
-                          offset=(half, 0.0), role="key_label")]  # fmt: skip
+                          offset=(half, 0.0), role="key_label", placed=True)]  # fmt: skip
 
 
 # -- Courbe spline fermée -----------------------------------------------------------------------

@@ -430,3 +430,107 @@ def test_every_decimal_number_of_the_captions_is_the_figures():
     for fid, wanted in expected.items():
         assert _numbers(english[fid]) == wanted, fid
         assert _numbers(french[fid]) == {w.replace(".", ",") for w in wanted}, fid
+
+
+# -- keys and legends hide nothing (issue #10) ---------------------------------------------------
+
+GRAPHS = ["cao-3", "cao-4", "cao-11", "cao-12", "cao-13", "cao-14", "cao-15"]
+CLEAR = 8.0  # pixels kept free around a legend (lines 2.2 px wide, markers 6 px)
+
+
+def _densified(px: np.ndarray, joined: bool, step: float = 2.0) -> np.ndarray:
+    """The pixels of a drawn line: its vertices and, when they are joined, points every
+    ``step`` pixels along each segment (a segment can cross a box between two vertices)."""
+    if not joined or len(px) < 2:
+        return px
+    out = [px[:1]]
+    for a, b in zip(px[:-1], px[1:], strict=True):
+        if not np.all(np.isfinite([a, b])):
+            continue
+        k = max(int(np.hypot(*(b - a)) / step), 1)
+        out.append(a + (b - a) * np.linspace(0.0, 1.0, k + 1)[1:, None])
+    return np.vstack(out)
+
+
+@pytest.mark.render
+@pytest.mark.parametrize("figure_id", GRAPHS)
+def test_graph_legends_cover_no_plotted_line(figure_id):
+    """Every legend inside a plot sits where no line, marker or segment of the data is."""
+    from matplotlib import rc_context
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+    from bsviz.figures import style
+    from bsviz.render.graphs import graph_figure
+
+    with rc_context(style.MPL_RC):
+        fig = graph_figure(content(figure_id))
+        FigureCanvasAgg(fig).draw()
+        renderer = fig.canvas.get_renderer()
+        checked = 0
+        for ax in fig.axes:
+            legend = ax.get_legend()
+            if legend is None or not ax.lines:
+                continue
+            box = legend.get_window_extent(renderer).padded(CLEAR)
+            frame = ax.get_window_extent(renderer)
+            for line in ax.lines:
+                px = ax.transData.transform(np.asarray(line.get_xydata(), dtype=float))
+                px = _densified(px, line.get_linestyle() not in ("None", "none", ""))
+                px = px[np.all(np.isfinite(px), axis=1)]
+                seen = px[_within(frame, px)]  # what the axes clip away is not drawn
+                hidden = seen[_within(box, seen)]
+                assert not len(hidden), f"{figure_id}: legend over {line.get_label()!r}"
+            checked += 1
+    assert checked, f"{figure_id}: no legend inside a plot to check"
+
+
+def _within(box, px: np.ndarray) -> np.ndarray:
+    return (px[:, 0] > box.x0) & (px[:, 0] < box.x1) & (px[:, 1] > box.y0) & (px[:, 1] < box.y1)
+
+
+@pytest.mark.parametrize("figure_id", ["cao-8", "cao-10"])
+def test_scene_keys_cover_no_plotted_line(figure_id):
+    """A scene's key (its line samples and their texts) is drawn where no curve, polygon,
+    marker or other label is: CLEAR pixels around it stay free."""
+    from bsviz.figures.description import Label, Markers, Polyline
+    from bsviz.figures.layout import Frame2D, label_box
+
+    scene = content(figure_id)
+    frame = Frame2D.fit(scene.view, scene.size, scene.title)
+
+    def px(points):
+        P = np.asarray(points, dtype=float)[:, :2]
+        return np.column_stack(frame.to_px(P[:, 0], P[:, 1]))
+
+    keys, data = [], []
+    for la in scene.layers:
+        if isinstance(la, Label):
+            c = px([la.position])[0] + np.asarray(la.offset, dtype=float)
+            h = np.asarray(label_box(la)) / 2
+            box = (c - h, c + h)
+            (keys if la.role == "key_label" else data).append(("box", box, la.text))
+        elif isinstance(la, Polyline | Markers) and len(la.points):
+            P = px(la.points)
+            if isinstance(la, Polyline) and la.closed:
+                P = np.vstack([P, P[:1]])
+            if la.role == "key":
+                keys.append(("box", (P.min(axis=0), P.max(axis=0)), "key sample"))
+            else:
+                joined = isinstance(la, Polyline)
+                data.append(("points", _densified(P, joined), la.role))
+    assert len(keys) >= 2, figure_id
+    for i, (_k, (lo, hi), what) in enumerate(keys):  # entries (sample, text) apart
+        for j, (_k2, (lo2, hi2), what2) in enumerate(keys):
+            if i // 2 != j // 2:
+                apart = np.any(hi + 4 <= lo2) or np.any(hi2 + 4 <= lo)
+                assert apart, f"{figure_id}: key {what!r} runs into {what2!r}"
+    for _kind, (lo, hi), what in keys:
+        lo, hi = lo - CLEAR, hi + CLEAR
+        for kind, item, name in data:
+            if kind == "points":
+                inside = np.all((item > lo) & (item < hi), axis=1)
+                assert not inside.any(), f"{figure_id}: {what!r} over the {name}"
+            else:
+                a, b = item
+                apart = np.any(b <= lo) or np.any(a >= hi)
+                assert apart, f"{figure_id}: {what!r} over the label {name!r}"

@@ -269,7 +269,8 @@ def _legend(target, ax, panel: Panel, inside: bool):
         return None
     labels = [legible(label) for label in labels]
     if inside:
-        return ax.legend(handles, labels, loc="best", ncols=panel.legend_columns, frameon=True)
+        loc = panel.legend_loc
+        return ax.legend(handles, labels, loc=loc, ncols=panel.legend_columns, frameon=True)
     return target.legend(
         handles, labels, loc="upper left", bbox_to_anchor=(0.0, 1.0), ncols=panel.legend_columns,
         frameon=True, borderaxespad=0.0,
