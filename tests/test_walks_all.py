@@ -228,8 +228,11 @@ def test_de_casteljau_levels_end_at_the_curve_point():
     assert [t.split(":")[0] for t in w.narration] == ["Level 1", "Level 2", "Level 3"]
     french = walk("cao-1")  # Cao's own language: the decimal comma, coordinates split by « ; »
     x, y = (f"{v:.3g}".replace(".", ",") for v in S)
-    assert f"({x}\u00a0; {y}) est le point S(2/5) de la courbe" in french.narration[-1]
+    assert f"({x}\u00a0;\u00a0{y}) est le point S(2/5) de la courbe" in french.narration[-1]
     assert [t.split("\u00a0:")[0] for t in french.narration] == ["Niveau 1", "Niveau 2", "Niveau 3"]
+    shown = visible_texts(frame(french, 3))  # Cao's names P_i^r, no polar label P(0,0,t)
+    assert {"P₀", "P₃", "P₀¹", "P₂¹", "P₁²", "P₀³"} <= set(shown)
+    assert not [t for t in shown if t.startswith("P(")]
 
 
 def test_degree_elevation_interleaves_zero_intervals_and_keeps_the_curve():

@@ -80,7 +80,15 @@ def _approximation_walk() -> Walk:
     graph = Graph(
         [
             Panel(top, xlabel="$x$", ylabel="$y$", ylim=(-1.25, 1.25), legend=True),
-            Panel(bottom, xlabel="$x$", ylabel=r"$|f - S_f|$", yscale="log", legend=True),
+            # |f − S_f| vanishes where S_f crosses f: the log axis stops at 10⁻⁶, not at 10⁻¹⁶
+            Panel(
+                bottom,
+                xlabel="$x$",
+                ylabel=r"$|f - S_f|$",
+                yscale="log",
+                ylim=(1e-6, 1.0),
+                legend=True,
+            ),  # fmt: skip
         ],
         rows=2,
         size=(10.0, 7.0),

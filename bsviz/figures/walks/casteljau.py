@@ -15,17 +15,18 @@ import numpy as np
 
 from bsviz.figures.description import FigureSpec, Walk
 from bsviz.figures.i18n import Texts, speaking
-from bsviz.figures.polar import bezier_samples, draw_control, draw_steps, view
+from bsviz.figures.layout import subscript
+from bsviz.figures.polar import bezier_samples, draw_control, view
 from bsviz.figures.recipe import load_json
 from bsviz.figures.sketch import Sketch
 from bsviz.figures.style import LEVEL_COLORS, RESULT
 from bsviz.figures.walks import walk_for
-from bsviz.geometry.blossom import bezier_labels
 from bsviz.geometry.constructions import de_casteljau_steps
 
 T = Fraction(2, 5)
 DATA = {"cao-1": "cao_bezier_cubic", "cao-2": "cao_polygon10"}
 _ = Texts("cao")
+SUPERSCRIPTS = str.maketrans("0123456789", "⁰¹²³⁴⁵⁶⁷⁸⁹")
 
 
 def _pt(p) -> str:
@@ -41,6 +42,12 @@ def casteljau_walk(spec: FigureSpec) -> Walk:
         return _casteljau_walk(spec)
 
 
+def cao_name(i: int, r: int) -> str:
+    """The name of de Casteljau's point P_i^r in Cao's notation of control points, ``P₀³``:
+    no polar label P(0,0,t), which the decimal comma of the French text would make ambiguous."""
+    return f"P{subscript(i)}{str(r).translate(SUPERSCRIPTS)}"
+
+
 def _casteljau_walk(spec: FigureSpec) -> Walk:
     P = np.asarray(load_json(f"{DATA[spec.id]}.json")["control_points"], float)
     n = len(P) - 1
@@ -48,14 +55,14 @@ def _casteljau_walk(spec: FigureSpec) -> Walk:
     lo, hi = P.min(axis=0) - 1.0, P.max(axis=0) + 1.0
     sk = Sketch(view((lo[0], hi[0]), (lo[1], hi[1])), (1000, None))
     sk.curve(bezier_samples(P), width=2.0)
-    draw_control(sk, P, bezier_labels(n) if n <= 3 else None)
+    draw_control(sk, P, [f"P{subscript(i)}" for i in range(n + 1)] if n <= 3 else None)
     by_level: dict[int, list] = {}
     for st in con.steps:
         by_level.setdefault(st.level, []).append(st)
     for level, steps in sorted(by_level.items()):
         last = level == n
         first = steps[0]
-        name, point = first.label if n <= 3 else f"P₀^{level}", _pt(first.point)
+        name, point = cao_name(0, level), _pt(first.point)
         if last:
             text = _(
                 "Level {level}: one point, t = {t} of the way along its segment; "
@@ -69,16 +76,18 @@ def _casteljau_walk(spec: FigureSpec) -> Walk:
                 level=level, count=len(steps), t=str(T), name=name, point=point,
             )  # fmt: skip
         sk.begin_step(text)
-        if n <= 3:
-            draw_steps(sk, con, steps, narrate=False, label_size=14)
-        else:  # degree 9: 45 polar labels would hide the construction; the levels' colours
-            color = LEVEL_COLORS[level % len(LEVEL_COLORS)]
-            points = np.array([st.point for st in steps], float)
-            if len(points) > 1:
-                sk.polygon(points, color=color, dashed=False, markers=False, width=1.6,
-                           role="construction_line")  # fmt: skip
-            sk.points(points, color, size=11)
-            sk.label(first.point, f"P₀^{level}", color, 13)
+        # the level's points in its colour, joined: the segments the next level divides
+        color = LEVEL_COLORS[level % len(LEVEL_COLORS)]
+        points = np.array([st.point for st in steps], float)
+        if len(points) > 1:
+            sk.polygon(points, color=color, dashed=False, markers=False, width=1.6,
+                       role="construction_line")  # fmt: skip
+        sk.points(points, color, size=12 if n <= 3 else 11)
+        if n <= 3:  # every point named; degree 9 (45 points) names the first of each level
+            for i, q in enumerate(points):
+                sk.label(q, cao_name(i, level), color, 15)
+        else:
+            sk.label(first.point, name, color, 13)
         if last:
             sk.points(first.point, RESULT, size=16, role="curve_point")
     return dataclasses.replace(sk.walk(), step_title=_("Step {s}/{count}: {text}"))
