@@ -51,7 +51,7 @@ locale: $(VENV)/.installed
 		lessons/cao_courbes.py lessons/cao_approximation.py \
 		bsviz/figures/walks/casteljau.py bsviz/figures/walks/approximation.py
 	$(BIN)/pybabel extract --no-location --omit-header --sort-output -o bsviz/locale/bsviz.pot \
-		bsviz/app/gallery.py
+		bsviz/app/gallery.py bsviz/app/present.py
 	for d in cao bsviz; do \
 		$(BIN)/pybabel update --no-fuzzy-matching --ignore-obsolete -w 100 \
 			-i bsviz/locale/$$d.pot -d bsviz/locale -D $$d; \

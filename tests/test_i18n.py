@@ -24,7 +24,7 @@ SOURCES = {
         ROOT / "bsviz" / "figures" / "walks" / "casteljau.py",
         ROOT / "bsviz" / "figures" / "walks" / "approximation.py",
     ],
-    "bsviz": [ROOT / "bsviz" / "app" / "gallery.py"],
+    "bsviz": [ROOT / "bsviz" / "app" / "gallery.py", ROOT / "bsviz" / "app" / "present.py"],
 }
 CATALOGUES = sorted(LOCALE.glob("*/LC_MESSAGES/*.po"))
 
@@ -389,3 +389,34 @@ def test_cao_walks_are_french_by_default_and_english_with_lang_en(figure_id):
         assert not set(re.findall(r"\w+", text.lower())) & french, (figure_id, text)
         numbers = re.sub(r"P\([^)]*\)", " ", text)  # polar labels P(0,0,t) are no numbers
         assert not re.search(r"\d,\d", numbers), f"decimal comma in English: {text!r}"
+
+
+def test_presenter_strings_follow_lang_and_cao_steps_are_french(tmp_path):
+    """The presenter's own words follow --lang (domain bsviz); each step screen is labelled in
+    its figure's language: « Étape 2/4 » for Cao's walks by default, "Step" under --lang en."""
+    import json
+
+    from bsviz.app.present import presenter_html, slides
+
+    specs = select(["cao-11", "hovey-1.9"])
+    for spec in specs:
+        (tmp_path / f"{spec.id}.png").write_bytes(b"")
+        (tmp_path / spec.id).mkdir()
+        for s in (1, 2):
+            (tmp_path / spec.id / f"step-{s:02d}.png").write_bytes(b"")
+    cao, hovey = slides(specs, tmp_path)
+    assert [st["label"] for st in cao["steps"]] == ["Étape 1/4", "Étape 2/4"]  # of its 4
+    assert [st["label"] for st in hovey["steps"]] == ["Step 1/11", "Step 2/11"]
+    assert "maille h" in cao["steps"][0]["text"]
+    with i18n.choose("en"):
+        (cao,) = slides(specs[:1], tmp_path)
+    assert cao["steps"][1]["label"] == "Step 2/4" and "mesh" not in cao["steps"][1]["text"]
+    page = presenter_html(specs, tmp_path)
+    assert "<html lang='en'>" in page and ">gallery</a>" in page
+    with i18n.choose("fr"):
+        page = presenter_html(specs, tmp_path)
+    assert "<html lang='fr'>" in page and ">galerie</a>" in page and "précédent" in page
+    ui = page[page.index('id="ui">') + len('id="ui">') :]
+    words = json.loads(ui[: ui.index("</script>")])
+    assert words["step"] == "étape" and "lancez" in words["empty"]
+    assert "'Step '" not in page and "' step '" not in page  # no English left in the script

@@ -22,7 +22,10 @@ import json
 from pathlib import Path
 
 from bsviz.figures.description import FigureSpec
+from bsviz.figures.i18n import Texts, language_of
 from bsviz.figures.notation import to_mathml, to_unicode
+
+_ = Texts("bsviz")  # the presenter's own strings, as the gallery's (bsviz/locale/*/bsviz.po)
 
 STYLE = """
 *{box-sizing:border-box}
@@ -47,6 +50,7 @@ math{font-size:1em}
 SCRIPT = r"""
 (() => {
   const slides = JSON.parse(document.getElementById('slides').textContent);
+  const ui = JSON.parse(document.getElementById('ui').textContent);  // in the page's language
   const img = document.getElementById('figure'), heading = document.getElementById('heading');
   const text = document.getElementById('text'), where = document.getElementById('where');
   let f = 0, s = 0;  // figure index; step (0: the figure itself, 1..n: its walkthrough)
@@ -64,15 +68,15 @@ SCRIPT = r"""
   function show() {
     const x = slides[f], step = s ? x.steps[s - 1] : null;
     img.src = step ? step.src : x.src;
-    img.alt = x.alt + (step ? ', step ' + s : '');
+    img.alt = x.alt + (step ? ', ' + ui.step + ' ' + s : '');
     heading.innerHTML = x.heading;
     text.className = step ? 'step' : '';
     text.innerHTML = step
-      ? '<b>Step ' + s + '/' + last(f) + '.</b> ' + step.html
+      ? '<b>' + step.label + '.</b> ' + step.html
       : x.caption + '<div id="source">' + x.source + '</div>';
     where.textContent = (f + 1) + '/' + slides.length
-      + (last(f) ? ' · step ' + s + '/' + last(f) : '');
-    document.title = x.id + (step ? ' step ' + s : '') + ' — bsviz presenter';
+      + (last(f) ? ' · ' + ui.step + ' ' + s + '/' + last(f) : '');
+    document.title = x.id + (step ? ' ' + ui.step + ' ' + s : '') + ' — ' + ui.title;
     const hash = '#' + x.id + (s ? '/' + s : '');
     if (location.hash !== hash) history.replaceState(null, '', hash);
     const next = s < last(f) ? x.steps[s].src : (slides[f + 1] || {}).src;
@@ -106,22 +110,27 @@ SCRIPT = r"""
     ev.preventDefault();
   });
   window.addEventListener('hashchange', () => { if (fromHash()) show(); });
-  if (!slides.length) { text.textContent = 'No figures built yet: run bsviz build.'; return; }
+  if (!slides.length) { text.textContent = ui.empty; return; }
   fromHash();
   show();
 })();
 """
 
 
-def _narration(spec: FigureSpec, count: int) -> list[str]:
-    """The sentences of the figure's walk (as ``bsviz walk`` prints them), ``count`` of them."""
+def _narration(spec: FigureSpec, count: int) -> tuple[list[str], list[str]]:
+    """The sentences of the figure's walk (as ``bsviz walk`` prints them), ``count`` of them,
+    and each step's label in the figure's language ("Step 2/4", "Étape 2/4": its frame heading
+    without the sentence)."""
     from bsviz.app.walk import walk_of
 
     try:
-        sentences = list(walk_of(spec).narration)
+        walk = walk_of(spec)
+        sentences = list(walk.narration)
+        heads = [walk.label(s) for s in range(1, min(count, walk.count) + 1)]
     except Exception:  # a walk that fails to compute still shows its images
-        sentences = []
-    return (sentences + [""] * count)[:count]
+        sentences, heads = [], []
+    heads += [f"{s}/{count}" for s in range(len(heads) + 1, count + 1)]
+    return (sentences + [""] * count)[:count], heads[:count]
 
 
 def slides(figures: list[FigureSpec], out: Path) -> list[dict]:
@@ -135,7 +144,7 @@ def slides(figures: list[FigureSpec], out: Path) -> list[dict]:
         gif = out / f"{spec.id}.gif"
         folder = out / spec.id
         steps = sorted(folder.glob("step-*.png")) if spec.steps and folder.is_dir() else []
-        sentences = _narration(spec, len(steps)) if steps else []
+        sentences, heads = _narration(spec, len(steps)) if steps else ([], [])
         result.append(
             {
                 "id": spec.id,
@@ -145,8 +154,13 @@ def slides(figures: list[FigureSpec], out: Path) -> list[dict]:
                 "caption": to_mathml(spec.caption),
                 "source": e(str(spec.source)),
                 "steps": [
-                    {"src": f"{spec.id}/{p.name}", "html": to_mathml(text), "text": text}
-                    for p, text in zip(steps, sentences, strict=True)
+                    {
+                        "src": f"{spec.id}/{p.name}",
+                        "html": to_mathml(text),
+                        "text": text,
+                        "label": head,
+                    }
+                    for p, text, head in zip(steps, sentences, heads, strict=True)
                 ],
             }
         )
@@ -157,14 +171,20 @@ def presenter_html(figures: list[FigureSpec], out: Path) -> str:
     """The presenter page for the figures built in ``out``."""
     data = json.dumps(slides(figures, out), ensure_ascii=False)
     data = data.replace("<", "\\u003c")  # nothing in the data can close the script element
+    title = _("bsviz presenter")
+    ui = {"step": _("step"), "title": title, "empty": _("No figures built yet: run bsviz build.")}
+    words = json.dumps(ui, ensure_ascii=False).replace("<", "\\u003c")
+    keys = _("→ / PageDown next · ← / PageUp back · ↓ ↑ figure · Home End · F")
+    back = _("gallery")  # not inside an f-string: pybabel does not extract from those
     return (
-        "<!DOCTYPE html><html lang='en'><head><meta charset='utf-8'>"
+        f"<!DOCTYPE html><html lang='{language_of('bsviz')}'><head><meta charset='utf-8'>"
         "<meta name='viewport' content='width=device-width, initial-scale=1'>"
-        f"<title>bsviz presenter</title><style>{STYLE}</style></head><body>"
+        f"<title>{html.escape(title)}</title><style>{STYLE}</style></head><body>"
         '<div id="top"><span id="heading"></span><span id="where"></span>'
-        '<a href="index.html">gallery</a></div>'
+        f'<a href="index.html">{html.escape(back)}</a></div>'
         '<div id="stage"><img id="figure" alt=""></div><div id="text"></div>'
-        '<div id="help">→ / PageDown next · ← / PageUp back · ↓ ↑ figure · Home End · F</div>'
+        f'<div id="help">{html.escape(keys)}</div>'
+        f'<script type="application/json" id="ui">{words}</script>'
         f'<script type="application/json" id="slides">{data}</script>'
         f"<script>{SCRIPT}</script></body></html>\n"
     )

@@ -126,7 +126,7 @@ def narration_panel(walk: Walk, s: int, figure_id: str):
     """A rich Panel with the sentence of step ``s``."""
     from rich.panel import Panel
 
-    return Panel(walk.narration[s - 1], title=f"{figure_id} — step {s}/{walk.count}", expand=False)
+    return Panel(walk.narration[s - 1], title=f"{figure_id} — {walk.label(s)}", expand=False)
 
 
 def is_scene_walk(walk: Walk) -> bool:

@@ -391,6 +391,10 @@ class Walk:
         """The title of step ``s``'s frame: its number and its narration."""
         return self.step_title.format(s=s, count=self.count, text=self.narration[s - 1])
 
+    def label(self, s: int) -> str:
+        """Step ``s``'s number in the walk's language, without its sentence (``Étape 2/4``)."""
+        return self.step_title.format(s=s, count=self.count, text="").rstrip(" :\u00a0")
+
     @property
     def count(self) -> int:
         """How many steps the walk has."""
