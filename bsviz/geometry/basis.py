@@ -52,6 +52,10 @@ def find_spans(knots, t) -> np.ndarray:
     return np.where((x < T[0]) | (x > T[-1]), -1, j)
 
 
+_OFFSETS: dict[int, np.ndarray] = {}  # p → the knot offsets 1 − p .. p of a span's triangle
+_min, _max = np.minimum.reduce, np.maximum.reduce  # no Python wrapper: small arrays are common
+
+
 def _local_values(T: np.ndarray, p: int, x: np.ndarray, j: np.ndarray, out: np.ndarray) -> None:
     """The p + 1 non-zero values N_{j−p..j}^p(x) on span j, for every x at once, into ``out``.
 
@@ -61,19 +65,20 @@ def _local_values(T: np.ndarray, p: int, x: np.ndarray, j: np.ndarray, out: np.n
     ``j`` indexes it, so j − p ≥ 0 and j + p < len(T). ``out`` has shape (p + 1, len(x)); row r
     receives N_{j−p+r}^p. On a non-empty span no denominator T_{j+s+1} − T_{j+1−r+s} is 0.
     """
-    r = np.arange(1, p + 1)[:, None]
-    left = np.empty((p + 1, x.size))  # left[r] = x − T_{j+1−r}, right[r] = T_{j+r} − x
-    right = np.empty((p + 1, x.size))
-    np.subtract(x, T[j + 1 - r], out=left[1:])
-    np.subtract(T[j + r], x, out=right[1:])
+    offsets = _OFFSETS.get(p)
+    if offsets is None:
+        offsets = _OFFSETS[p] = np.arange(1 - p, p + 1)[:, None]
+    W = T[j + offsets]  # the knots T_{j+1−p} .. T_{j+p} of each x's span, in one gather
+    left = x - W[p - 1 :: -1]  # left[r − 1] = x − T_{j+1−r}, r = 1..p
+    right = W[p:] - x  # right[r − 1] = T_{j+r} − x
     N = out
-    np.add(right[1], left[1], out=N[0])  # degree 1: N_{j−1} = right / (left + right), ...
-    np.divide(left[1], N[0], out=N[1])
+    np.add(right[0], left[0], out=N[0])  # degree 1: N_{j−1} = right / (left + right), ...
+    np.divide(left[0], N[0], out=N[1])
     np.subtract(1.0, N[1], out=N[0])
     for q in range(2, p + 1):
-        temp = N[:q] / (right[1 : q + 1] + left[q:0:-1])
-        saved = left[q:0:-1] * temp
-        np.multiply(right[1 : q + 1], temp, out=N[:q])
+        temp = N[:q] / (right[:q] + left[q - 1 :: -1])
+        saved = left[q - 1 :: -1] * temp
+        np.multiply(right[:q], temp, out=N[:q])
         N[q] = saved[q - 1]
         N[1:q] += saved[: q - 1]
 
@@ -103,9 +108,9 @@ def compact_basis(T: np.ndarray, p: int, x: np.ndarray) -> tuple[np.ndarray, np.
     """
     n = T.size - p - 1
     # the non-empty spans run from lo to hi; t = T_I belongs to the last (its closed right end)
-    lo = int(np.searchsorted(T, T[0], side="right")) - 1
-    hi = int(np.searchsorted(T, T[-1], side="left")) - 1
-    j = np.searchsorted(T, x, side="right")
+    lo = int(T.searchsorted(T[0], "right")) - 1
+    hi = int(T.searchsorted(T[-1], "left")) - 1
+    j = T.searchsorted(x, "right")
     j -= 1
     np.maximum(j, lo, out=j)
     np.minimum(j, hi, out=j)
@@ -113,6 +118,8 @@ def compact_basis(T: np.ndarray, p: int, x: np.ndarray) -> tuple[np.ndarray, np.
     values = np.empty((p + 1, x.size))
     if p == 0:
         values.fill(1.0)
+    elif x.size <= _CHUNK and clamped:  # the usual case: one pass, nothing padded
+        _local_values(T, p, x, j, values)
     else:
         padded, jp = (T, j) if clamped else (padded_knots(T, p), j + p)
         for s in range(0, x.size, _CHUNK):
@@ -123,7 +130,7 @@ def compact_basis(T: np.ndarray, p: int, x: np.ndarray) -> tuple[np.ndarray, np.
     if not clamped:  # spans whose functions run off the vector
         cols = first[:, None] + np.arange(p + 1)
         values[(cols < 0) | (cols >= n)] = 0.0
-    if x.size and (x.min() < T[0] or x.max() > T[-1]):
+    if x.size and (_min(x) < T[0] or _max(x) > T[-1]):
         values[(x < T[0]) | (x > T[-1])] = 0.0
     return first, values
 

@@ -80,6 +80,9 @@ def real_array(values, what: str, expected: str) -> np.ndarray:
 
 def _check_points(P: np.ndarray, item: str, of: str = "") -> None:
     """Every coordinate finite and within ±MAX_COORDINATE; the first bad point named."""
+    # the usual case in one pass: the largest |coordinate| is NaN or beyond the limit otherwise
+    if not P.size or np.abs(P).max() <= MAX_COORDINATE:
+        return
     coords = P.reshape(-1, P.shape[-1]) if P.ndim > 1 else P.reshape(-1, 1)
     bad_finite = ~np.all(np.isfinite(coords), axis=1)
     with np.errstate(invalid="ignore"):

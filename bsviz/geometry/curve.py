@@ -45,6 +45,15 @@ def _as_weights(weights, n: int) -> np.ndarray | None:
     return None if weights is None else weight_array(weights, (n,))
 
 
+@cache
+def _columns(p: int) -> np.ndarray:
+    """0..p: the offsets of the p + 1 functions alive on a span from the first one."""
+    r = np.arange(p + 1)
+    r.setflags(write=False)
+    return r
+
+
+_min, _max = np.minimum.reduce, np.maximum.reduce  # no Python wrapper: small arrays are common
 _CHUNK = 8192  # points per block in evaluation: keeps the temporaries in cache
 _SMALL = 1024  # up to this many points: one binary search and one gather of the coefficients
 
@@ -64,10 +73,12 @@ def _direct(T: np.ndarray, p: int, A: np.ndarray, x: np.ndarray) -> np.ndarray:
     span polynomials would take. t = T_I belongs to the last non-empty span.
     """
     first, values = compact_basis(T, p, x)
-    idx = first[:, None] + np.arange(p + 1)
-    np.maximum(idx, 0, out=idx)  # functions beyond either end of the vector: their values are 0
-    np.minimum(idx, A.shape[0] - 1, out=idx)
-    return (values[:, None, :] @ A[idx])[:, 0]
+    idx = first[:, None] + _columns(p)
+    if T[p] != T[0] or T[A.shape[0]] != T[-1]:  # a vector that is not clamped: functions beyond
+        np.maximum(idx, 0, out=idx)  # either end have the value 0
+        np.minimum(idx, A.shape[0] - 1, out=idx)
+    # take(axis=0) gathers whole rows, several times faster than the fancy index A[idx]
+    return (values[:, None, :] @ A.take(idx, axis=0))[:, 0]
 
 
 class _Pieces:
@@ -142,8 +153,8 @@ class _Pieces:
             j = self.inner_breaks.searchsorted(x, "right")
             if self.fix_end:
                 j[x == self.domain_end] = self.end_span
-            s = ((x - self.mid[j]) * self.inv_half[j])[:, None]
-            C, w = self.block[j], self.width
+            s = ((x - self.mid.take(j)) * self.inv_half.take(j))[:, None]
+            C, w = self.block.take(j, axis=0), self.width  # rows: faster than block[j]
             if self.p == 0:
                 return C
             out = C[:, self.p * w :] * s
@@ -298,14 +309,17 @@ class BSplineCurve:
 
     # -- evaluation ------------------------------------------------------------------------
     def _parameters(self, t, lo: float, hi: float, where: str) -> np.ndarray:
-        x = np.atleast_1d(real_array(t, "parameter values t", "a flat list"))
-        if x.ndim != 1:
-            if x.ndim:
-                raise BsvizError(f"parameter values t must be a flat list, got shape {x.shape}")
-            x = x.reshape(1)
+        if type(t) is np.ndarray and t.dtype == np.float64 and t.ndim == 1:
+            x = t  # the usual case: read, never written or kept, so not copied
+        else:
+            x = np.atleast_1d(real_array(t, "parameter values t", "a flat list"))
+            if x.ndim != 1:
+                if x.ndim:
+                    raise BsvizError(f"parameter values t must be a flat list, got shape {x.shape}")
+                x = x.reshape(1)
         if x.size == 0:
             return x
-        low, high = x.min(), x.max()
+        low, high = _min(x), _max(x)
         if low >= lo and high <= hi:  # also false for NaN: one test for the usual case
             return x
         if not np.all(np.isfinite(x)):

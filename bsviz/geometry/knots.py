@@ -80,6 +80,8 @@ def validate_knots(knots, degree=None, n_control: int | None = None) -> np.ndarr
         raise BsvizError(f"knot vector must be a flat list of numbers, got shape {T.shape}")
     if T.size < 2:
         raise BsvizError(f"knot vector needs at least two knots, got {T.size}")
+    if _plain_knots(T, degree, n_control):
+        return T
     if not np.isfinite(T).all():
         i = int(np.flatnonzero(~np.isfinite(T))[0])
         raise BsvizError(f"knot {i} is {float(T[i])}: every knot must be a finite number")
@@ -130,6 +132,38 @@ def validate_knots(knots, degree=None, n_control: int | None = None) -> np.ndarr
                     f"degree {p} allows at most {p + 1}"
                 )
     return T
+
+
+_min = np.minimum.reduce  # without the Python wrapper of ndarray.min: small arrays are common
+
+
+def _plain_knots(T: np.ndarray, degree, n_control) -> bool:
+    """True if ``T`` (flat, floats, ≥ 2 knots) passes every rule of :func:`validate_knots`.
+
+    The usual case in a few array operations; False sends the vector through the checks one
+    by one, which find the rule it breaks and name it. Non-decreasing finite end knots make
+    every knot finite; a NaN fails the comparisons.
+    """
+    if degree is not None and (type(degree) is not int or degree < 0):
+        return False
+    width = T[-1] - T[0]
+    if not (0.0 < width < np.inf):
+        return False
+    gaps = T[1:] - T[:-1]
+    if not _min(gaps) >= 0.0:
+        return False
+    if _min(gaps, where=gaps > 0.0, initial=np.inf) < 1e-12 * width:
+        return False
+    if degree is None:
+        return True
+    p = degree
+    if n_control is None:
+        if T.size < p + 2:
+            return False
+    elif type(n_control) is not int or T.size != p + 1 + n_control:
+        return False
+    inner = T[1:-1]
+    return not (inner.size > p + 1 and (inner[p + 1 :] == inner[: -p - 1]).any())
 
 
 def multiplicity(knots, value: float) -> int:
