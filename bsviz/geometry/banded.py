@@ -25,23 +25,42 @@ import numpy as np
 
 from bsviz.errors import BsvizError
 
-__all__ = ["solve_collocation", "normal_equations", "solve_positive_definite"]
+__all__ = [
+    "collocation_band",
+    "solve_band",
+    "solve_collocation",
+    "normal_equations",
+    "solve_positive_definite",
+]
+
+_min, _max = np.minimum.reduce, np.maximum.reduce  # no Python wrapper: small arrays are common
+_ROUTINES: dict[str, object] = {}
 
 
-def solve_collocation(first: np.ndarray, values: np.ndarray, rhs: np.ndarray, what: str):
-    """Solve A x = rhs for the n × n matrix whose row k is ``values[k]`` at columns first[k] + r.
+def _lapack(name: str):
+    """A routine of ``scipy.linalg.lapack``, imported on its first use (see the module)."""
+    routine = _ROUTINES.get(name)
+    if routine is None:
+        from scipy.linalg import lapack
+
+        routine = _ROUTINES[name] = getattr(lapack, name)
+    return routine
+
+
+def collocation_band(first: np.ndarray, values: np.ndarray) -> tuple[np.ndarray, int, int]:
+    """The n × n matrix whose row k is ``values[k]`` at columns first[k] + r, in band storage.
 
     ``first`` has shape (n,), ``values`` (n, p + 1) (entries for columns outside 0..n − 1 must
-    be 0), ``rhs`` (n,) or (n, d). The band widths kl, ku are read from ``first``; A[k, j] is
-    written to ``ab[kl + ku + k − j, j]``, ``dgbsv``'s storage (kl rows on top are its work
-    space for the pivoting). Raises :class:`BsvizError` naming ``what`` if A is singular.
+    be 0). Returns ``(ab, kl, ku)``: the band widths read from ``first`` and A[k, j] at
+    ``ab[kl + ku + k − j, j]``, ``dgbsv``'s storage (kl rows on top are its work space for the
+    pivoting), so ``ab[kl + ku]`` is the diagonal A[k, k].
     """
     n, width = values.shape
     p = width - 1
     k = np.arange(n)
     offset = k - first  # row minus first column: kl = max offset, ku = max(p − offset)
-    kl = max(int(offset.max()), 0)
-    ku = max(p - int(offset.min()), 0)
+    kl = max(int(_max(offset)), 0)
+    ku = max(p - int(_min(offset)), 0)
     rows = 2 * kl + ku + 1
     # buf[j + p, kl + ku + k − j] = A[k, j]; its rows p..p + n − 1, transposed, are the band
     buf = np.zeros((n + 2 * p, rows))
@@ -50,14 +69,31 @@ def solve_collocation(first: np.ndarray, values: np.ndarray, rhs: np.ndarray, wh
     for r in range(width):  # A[k, first_k + r] is rows − 1 further on
         flat[index] = values[:, r]
         index += rows - 1
-    ab = buf[p : p + n].T
-    b = np.array(np.reshape(rhs, (n, -1)), dtype=float, order="F")  # a copy: dgbsv overwrites it
-    from scipy.linalg.lapack import dgbsv
+    return buf[p : p + n].T, kl, ku
 
-    _, _, x, info = dgbsv(kl, ku, ab, b, overwrite_ab=1, overwrite_b=1)
+
+def solve_band(ab: np.ndarray, kl: int, ku: int, rhs, what: str):
+    """Solve A x = rhs for A in ``dgbsv``'s band storage (:func:`collocation_band`), by LU.
+
+    ``ab`` is overwritten. Raises :class:`BsvizError` naming ``what`` if A is singular.
+    """
+    n = ab.shape[1]
+    b = np.array(np.reshape(rhs, (n, -1)), dtype=float, order="F")  # a copy: dgbsv overwrites it
+    _, _, x, info = _lapack("dgbsv")(kl, ku, ab, b, overwrite_ab=1, overwrite_b=1)
     if info != 0 or not np.isfinite(x).all():
         raise BsvizError(f"the {what} is singular; check for repeated parameters or knots")
     return x[:, 0] if np.ndim(rhs) == 1 else x
+
+
+def solve_collocation(first: np.ndarray, values: np.ndarray, rhs: np.ndarray, what: str):
+    """Solve A x = rhs for the n × n matrix whose row k is ``values[k]`` at columns first[k] + r.
+
+    ``first`` has shape (n,), ``values`` (n, p + 1) (entries for columns outside 0..n − 1 must
+    be 0), ``rhs`` (n,) or (n, d): :func:`collocation_band` then :func:`solve_band`. Raises
+    :class:`BsvizError` naming ``what`` if A is singular.
+    """
+    ab, kl, ku = collocation_band(first, values)
+    return solve_band(ab, kl, ku, rhs, what)
 
 
 def normal_equations(first: np.ndarray, values: np.ndarray, R: np.ndarray, n: int):
@@ -92,9 +128,7 @@ def solve_positive_definite(band: np.ndarray, rhs: np.ndarray, what: str) -> np.
     """
     ab = np.array(band, order="F")  # copies: dpbsv overwrites both
     b = np.array(rhs, dtype=float, order="F")
-    from scipy.linalg.lapack import dpbsv
-
-    _, x, info = dpbsv(ab, b, lower=1, overwrite_ab=1, overwrite_b=1)
+    _, x, info = _lapack("dpbsv")(ab, b, lower=1, overwrite_ab=1, overwrite_b=1)
     if info != 0 or not np.isfinite(x).all():
         raise BsvizError(f"the {what} is singular; use fewer control points or knots='average'")
     return x

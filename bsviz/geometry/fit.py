@@ -15,8 +15,9 @@ import numpy as np
 
 from bsviz.errors import BsvizError
 from bsviz.geometry.banded import (
+    collocation_band,
     normal_equations,
-    solve_collocation,
+    solve_band,
     solve_positive_definite,
 )
 from bsviz.geometry.basis import basis_nonzero, compact_basis
@@ -38,6 +39,7 @@ __all__ = [
     "spline_approximation",
 ]
 
+_min = np.minimum.reduce  # no Python wrapper: small arrays are common
 _PARAMETER_METHODS = ("uniform", "chord", "centripetal")
 _KNOT_METHODS = ("equal", "average")
 
@@ -130,8 +132,8 @@ def fit_knots(params, degree: int, n_control: int, method: str = "average") -> n
     return np.concatenate([np.full(p + 1, a), inner, np.full(p + 1, b)])
 
 
-def _setup(points, degree, n_control, parameters, knots):
-    Q = _as_samples(points)
+def _setup(Q, degree, n_control, parameters, knots):
+    """Degree, parameters and knots of a fit to the sample points Q (checked by the caller)."""
     p = check_degree(degree)
     if p < 1:
         raise BsvizError("curve fitting needs degree >= 1")
@@ -158,17 +160,16 @@ def interpolate(points, degree: int = 3, parameters="chord", knots="average") ->
     n = Q0.shape[0]
     Q, p, tau, T = _setup(Q0, degree, n, parameters, knots)
     first, values = compact_basis(T, p, tau)
-    k = np.arange(n)
-    offset = np.minimum(np.maximum(k - first, 0), p)  # N_k(τ_k): column k − first_k, if in 0..p
-    diagonal = np.where(first + offset == k, values[k, offset], 0.0)
-    if diagonal.min() <= 1e-14:
+    ab, kl, ku = collocation_band(first, values)
+    diagonal = ab[kl + ku]  # N_k(τ_k), k = 0..n − 1 (0 where τ_k is outside its support)
+    if _min(diagonal) <= 1e-14:
         k = int(np.flatnonzero(diagonal <= 1e-14)[0])
         raise BsvizError(
             f"sample point {k} (τ = {tau[k]:g}) lies outside the support of basis function N_{k}: "
             f"the knots fail the Schoenberg–Whitney condition T_{k} < τ_{k} < T_{k + p + 1}; "
             "use knots='average'"
         )
-    P = solve_collocation(first, values, Q, "interpolation system")
+    P = solve_band(ab, kl, ku, Q, "interpolation system")
     return BSplineCurve.from_checked(T, p, P)
 
 
