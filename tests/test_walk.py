@@ -148,3 +148,27 @@ def test_window_keys_step_forward_and_back_offscreen():
         assert view.step == walk.count
     finally:
         plotter.close()
+
+
+def test_sketch_walks_and_framed_walks_fade_by_one_rule():
+    """bsviz walk's frames of a sketch and the framed walks' scene steps are one function, and
+    its ``faint`` is the opacity of earlier lines and sets how much colour earlier labels keep."""
+    from bsviz.figures.description import Label, Markers, Polyline, Scene, View2D
+    from bsviz.figures.walks import layered_frame, scene_frames
+
+    layers = [
+        Polyline([[0, 0], [1, 1]], color="#ff0000", width=2.0),
+        Label([0, 0], "P", color="#000000"),
+        Markers([[1, 1]], color="#0000ff", size=6.0),
+    ]
+    scene = Scene(layers, View2D((0, 1), (0, 1)), (200, 200))
+    step_of = [1, 1, 2]
+    walk = Walk(scene, step_of, ["one", "two"])
+    assert frame(walk, 2).layers[0].opacity == layered_frame(scene, step_of, 2).layers[0].opacity
+    assert scene_frames(scene, step_of, 2)[1].layers[0].opacity == 0.25
+    f = layered_frame(scene, step_of, 2, faint=0.5)
+    line, label, markers = f.layers
+    assert line.opacity == 0.5 and line.width == 2.0
+    assert label.color == "#4c4c4c"  # keeps 0.5 + 0.2 of black: 255 − 0.7 · 255 = 76.5 → 76
+    assert markers.size == 6.0 * 1.3 and markers.opacity == layers[2].opacity
+    assert len(layered_frame(scene, step_of, 1).layers) == 2 and not f.legend

@@ -20,24 +20,13 @@ from bsviz.figures.description import (
     Diagram,
     FigureSpec,
     Graph,
-    Label,
-    Markers,
     Panels,
-    Polyline,
     Scene,
     Table,
     Walk,
 )
 from bsviz.figures.notation import to_unicode
-
-FAINT = 0.25
-
-
-def _faint_color(color: str) -> str:
-    """``color`` mixed with white (labels have no opacity); no drawing library needed."""
-    from bsviz.figures.walks import faint_color
-
-    return faint_color(color, keep=1 - (1 - FAINT - 0.2))
+from bsviz.figures.walks import layered_frame
 
 
 def walk_of(spec: FigureSpec) -> Walk:
@@ -81,25 +70,7 @@ def frame(walk: Walk, s: int) -> Scene:
     if walk.frames is not None:
         content = walk.frames[s - 1]
         return _titled(content, f"Step {s}/{walk.count}: {walk.narration[s - 1]}")
-    layers = []
-    for layer, k in zip(walk.scene.layers, walk.step_of, strict=True):
-        if k > s:
-            continue
-        layer = copy.copy(layer)
-        if 0 < k < s:
-            if isinstance(layer, Polyline | Markers):
-                layer.opacity = FAINT
-            elif isinstance(layer, Label):
-                layer.color = _faint_color(layer.color)
-        elif k == s:
-            if isinstance(layer, Polyline):
-                layer.width *= 1.7
-            elif isinstance(layer, Markers):
-                layer.size *= 1.3
-        layers.append(layer)
-    scene = copy.copy(walk.scene)
-    scene.layers = layers
-    scene.legend = False
+    scene = layered_frame(walk.scene, walk.step_of, s)
     return _titled(scene, f"Step {s}/{walk.count}: {walk.narration[s - 1]}")
 
 

@@ -27,7 +27,15 @@ from bsviz.figures.description import (
     Walk,
 )
 
-__all__ = ["fraction_text", "registered", "visible_texts", "walk_for"]
+__all__ = [
+    "faint_color",
+    "fraction_text",
+    "layered_frame",
+    "registered",
+    "scene_frames",
+    "visible_texts",
+    "walk_for",
+]
 
 _WALKS: dict[str, Callable[[FigureSpec], Walk]] = {}
 _MODULES = (
@@ -96,41 +104,48 @@ def visible_texts(content) -> list[str]:
 
 
 FAINT_TEXT = "#b8b8b8"  # labels of earlier steps (a label has no opacity)
-FAINT = 0.25
+FAINT = 0.25  # opacity of the lines and markers of earlier steps
+LABEL_KEEP = 0.2  # a faint label keeps ``faint + LABEL_KEEP`` of its colour (text needs more)
 
 
-def scene_frames(scene: Scene, step_of: list[int], count: int) -> list[Scene]:
-    """The frames of a layered walk: step s shows layers of steps ≤ s, earlier ones faint.
+def layered_frame(scene: Scene, step_of: list[int], s: int, faint: float = FAINT) -> Scene:
+    """Step ``s`` (1-based) of a layered walk: ``step_of[k]`` is the step of layer k.
 
-    The same rule as ``bsviz walk``'s frames of a sketch; framed walks use it for their scene
-    steps so a walk can mix scenes with tables or graphs.
+    Layers of later steps are left out; those of earlier steps are faint (lines and markers at
+    opacity ``faint``, labels mixed with white keeping ``faint + LABEL_KEEP`` of their colour);
+    those of step s are highlighted (lines 1.7 × wider, markers 1.3 × larger); step 0 is the
+    background, drawn as it is. The rule of ``bsviz walk`` for sketches and of the framed walks'
+    scene steps alike.
     """
     import copy
 
     from bsviz.figures.description import Markers, Polyline
 
-    frames = []
-    for s in range(1, count + 1):
-        layers = []
-        for layer, k in zip(scene.layers, step_of, strict=True):
-            if k > s:
-                continue
-            layer = copy.copy(layer)
-            if 0 < k < s:
-                if isinstance(layer, Polyline | Markers):
-                    layer.opacity = FAINT
-                elif isinstance(layer, Label):
-                    layer.color = faint_color(layer.color, keep=0.45)
-            elif k == s:
-                if isinstance(layer, Polyline):
-                    layer.width *= 1.7
-                elif isinstance(layer, Markers):
-                    layer.size *= 1.3
-            layers.append(layer)
-        frame = copy.copy(scene)
-        frame.layers, frame.legend = layers, False
-        frames.append(frame)
-    return frames
+    layers = []
+    for layer, k in zip(scene.layers, step_of, strict=True):
+        if k > s:
+            continue
+        layer = copy.copy(layer)
+        if 0 < k < s:
+            if isinstance(layer, Polyline | Markers):
+                layer.opacity = faint
+            elif isinstance(layer, Label):
+                layer.color = faint_color(layer.color, keep=faint + LABEL_KEEP)
+        elif k == s:
+            if isinstance(layer, Polyline):
+                layer.width *= 1.7
+            elif isinstance(layer, Markers):
+                layer.size *= 1.3
+        layers.append(layer)
+    frame = copy.copy(scene)
+    frame.layers, frame.legend = layers, False
+    return frame
+
+
+def scene_frames(scene: Scene, step_of: list[int], count: int, faint: float = FAINT) -> list[Scene]:
+    """The ``count`` frames of a layered walk (:func:`layered_frame` of each step), so a framed
+    walk can mix scene steps with tables or graphs."""
+    return [layered_frame(scene, step_of, s, faint) for s in range(1, count + 1)]
 
 
 _NAMED = {"black": "#000000", "navy": "#000080", "red": "#ff0000", "orange": "#ffa500",
