@@ -18,7 +18,7 @@ KINDS = {  # one figure of each kind of content, and the text it must carry as t
     "sederberg-5.11": ("table", "P(0,1,3)"),
     "hovey-5.9": ("animation sheet", "y"),
 }
-SCENES = {"sederberg-5.6", "sederberg-5.14", "hovey-5.4", "hovey-5.9"}
+RASTER = {"hovey-5.4", "hovey-5.9"}  # 3-D: GL2PS geometry raster, texts as text
 SVG = "{http://www.w3.org/2000/svg}"
 
 pytestmark = pytest.mark.render
@@ -53,9 +53,9 @@ def test_svg_keeps_text_as_text(formats_out, figure_id):
     assert texts, f"{kind}: no <text> in the SVG"
     assert any(expected in t for t in texts), (kind, texts[:20])
     images = list(root.iter(f"{SVG}image"))
-    if figure_id in SCENES:  # GL2PS: the geometry is one raster, embedded as PNG
+    if figure_id in RASTER:  # GL2PS: the geometry is one raster, embedded as PNG
         assert images and all("data:image/png;base64," in str(i.attrib) for i in images)
-    else:  # matplotlib: all vector
+    else:  # matplotlib, plane scenes included: all vector
         assert not images and list(root.iter(f"{SVG}path"))
 
 
@@ -68,8 +68,10 @@ def test_pdf_keeps_text_as_text(formats_out, figure_id):
     assert b"/ToUnicode" in data, f"{kind}: text would not be extractable"
     streams = pdf_streams(data)
     assert b"Tj" in streams or b"TJ" in streams, f"{kind}: no text-showing operator"
-    if figure_id in SCENES:
+    if figure_id in RASTER:
         assert b"/Subtype /Image" in data, f"{kind}: the raster is missing"
+    else:
+        assert b"/Subtype /Image" not in data, f"{kind}: a raster in a vector figure"
 
 
 def test_png_is_always_written_and_unchanged_by_formats(formats_out, tmp_path):

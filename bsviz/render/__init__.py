@@ -54,9 +54,13 @@ def write_extras(content, png_path: str | Path, extras=()) -> None:
     """Files beside a figure's PNG: an animation's GIF (and its MP4 with ``"movie"`` in
     ``extras``); a 3-D scene's interactive page with ``"html"``; the figure as SVG and PDF with
     ``"svg"`` and ``"pdf"`` (``bsviz build --format``)."""
-    for fmt in ("svg", "pdf"):
-        if fmt in extras:
-            render_file(content, Path(png_path).with_suffix(f".{fmt}"), fmt)
+    vector = [fmt for fmt in ("svg", "pdf") if fmt in extras]
+    if vector:
+        from bsviz.render.vector import sharing_sheet
+
+        with sharing_sheet(content):  # one drawing of the scenes for both formats
+            for fmt in vector:
+                render_file(content, Path(png_path).with_suffix(f".{fmt}"), fmt)
     if isinstance(content, Animation):
         from bsviz.render.animate import write_animation_files
 
