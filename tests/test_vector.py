@@ -199,3 +199,39 @@ def test_two_builds_write_identical_bytes(plane_out, tmp_path):
     for suffix in ("svg", "pdf"):
         again = (tmp_path / f"sederberg-5.14.{suffix}").read_bytes()
         assert again == (plane_out / f"sederberg-5.14.{suffix}").read_bytes(), suffix
+
+
+def scenes_of(content) -> list:
+    return list(getattr(content, "scenes", None) or getattr(content, "frames", None) or [content])
+
+
+@pytest.mark.slow
+def test_every_figure_is_written_as_well_formed_svg_and_pdf(built):
+    """The session's build of every figure (``--format svg --format pdf``, conftest ``built``):
+    each SVG parses and holds text, each PDF opens as one page with extractable text; a figure
+    with no 3-D scene has no raster in either; a scene's page is its PNG's size in points."""
+    import pypdfium2 as pdfium
+    from PIL import Image
+
+    from bsviz.app.lessons import all_figures
+    from bsviz.figures.description import Animation, Panels, Scene, View3D
+
+    _, out = built
+    for spec in all_figures():
+        root = ET.parse(out / f"{spec.id}.svg").getroot()
+        assert root.tag == f"{SVG}svg", spec.id
+        assert any(t.strip() for t in svg_texts(root)), f"{spec.id}.svg: no text"
+        pdf = pdfium.PdfDocument(str(out / f"{spec.id}.pdf"))
+        assert len(pdf) == 1, spec.id
+        assert pdf[0].get_textpage().get_text_range().strip(), f"{spec.id}.pdf: no text"
+        content = spec.make()
+        raster = any(
+            isinstance(s, Scene) and isinstance(s.view, View3D) for s in scenes_of(content)
+        )
+        images = list(root.iter(f"{SVG}image"))
+        assert bool(images) == raster, (spec.id, len(images))
+        if isinstance(content, Scene | Panels | Animation):
+            width, height = Image.open(out / f"{spec.id}.png").size
+            box = [float(v) for v in root.get("viewBox").split()]
+            assert box == pytest.approx([0, 0, width, height], abs=0.01), spec.id
+            assert pdf[0].get_size() == pytest.approx((width, height), abs=0.01), spec.id

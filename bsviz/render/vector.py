@@ -8,11 +8,9 @@
   (:mod:`bsviz.render.vector2d`) on a page of one point per PNG pixel, through the same
   data-to-pixel map as the PNG's camera: curves, polygons, markers, knot ticks, frame and grid
   are paths, labels, ticks and titles are texts, at the PNG's places, colours and widths.
-- 3-D scenes: VTK's GL2PS exporter (``Plotter.save_graphic``). Under VTK's OpenGL2 back end
-  GL2PS writes every text actor (labels, ticks, titles) as text but captures the 3-D props, which
-  is all the geometry, as one raster image at the scene's pixel size; the raster is the same
-  picture as the PNG. Its image is embedded (PNG in SVG, an image XObject in PDF) and its texts
-  are placed as text where GL2PS put them.
+- 3-D scenes: the PNG's picture without its texts, embedded as one raster (PNG in SVG, an image
+  XObject in PDF), and every text (title, axis names, ticks, labels) as text at its pixel
+  (:mod:`bsviz.render.raster3d`, which reads the texts back from VTK's text actors).
 - Several scenes side by side (:class:`Panels`) and animation flip-book sheets are laid out as in
   their PNGs (:mod:`bsviz.render.scene`, :mod:`bsviz.render.animate`: cells as large as the
   largest, flip-book cells cut to the box of the drawing of every frame, grey gaps), each cell as
@@ -23,96 +21,27 @@ Output is deterministic: no dates (``metadata``), fixed SVG ids (``svg.hashsalt`
 
 from __future__ import annotations
 
-import base64
-import io
-import re
-import tempfile
-import xml.etree.ElementTree as ET
 from contextlib import contextmanager
-from dataclasses import dataclass, field
-from pathlib import Path
+from dataclasses import dataclass
 
-import numpy as np
-
-from bsviz.figures.description import Animation, Diagram, Graph, Panels, Scene, Table, View2D
+from bsviz.figures.description import (
+    Animation,
+    Diagram,
+    Graph,
+    Panels,
+    Scene,
+    Table,
+    View2D,
+    View3D,
+)
+from bsviz.render.raster3d import Graphic, frame_graphics, scene_graphic
 
 VECTOR_RC = {"svg.fonttype": "none", "svg.hashsalt": "bsviz", "pdf.fonttype": 42}
-SVG_NS = "{http://www.w3.org/2000/svg}"
-XLINK_HREF = "{http://www.w3.org/1999/xlink}href"
-
-
-@dataclass
-class Text:
-    """One text of a GL2PS export, in its pixel coordinates (y down)."""
-
-    x: float
-    y: float
-    text: str
-    size: float
-    color: str
-    anchor: str = "middle"  # SVG text-anchor: start, middle, end
-    dy: float = 0.0  # baseline below y
-    angle: float = 0.0  # SVG rotation about (x, y), degrees clockwise
-
-
-@dataclass
-class Graphic:
-    """A scene as GL2PS exported it: its size in pixels, the raster of its geometry, its texts."""
-
-    width: int
-    height: int
-    image: np.ndarray | None = None  # (h, w, 3 or 4) uint8
-    texts: list[Text] = field(default_factory=list)
-
-
-def scene_graphic(scene: Scene) -> Graphic:
-    """Draw ``scene`` offscreen and export it through GL2PS."""
-    from bsviz.render.scene import draw_scene, make_plotter
-
-    plotter = make_plotter(scene.size)
-    try:
-        draw_scene(scene, plotter)
-        with tempfile.TemporaryDirectory(prefix="bsviz-gl2ps-") as folder:
-            path = Path(folder) / "scene.svg"
-            plotter.save_graphic(path, title="bsviz", raster=True, painter=True)
-            return parse_gl2ps_svg(path.read_text(encoding="utf-8"))
-    finally:
-        plotter.close()
-
-
-def parse_gl2ps_svg(svg: str) -> Graphic:
-    """The raster image and the texts of an SVG written by GL2PS."""
-    from PIL import Image
-
-    root = ET.fromstring(svg)
-    _, _, width, height = (float(v) for v in root.get("viewBox").split())
-    graphic = Graphic(int(round(width)), int(round(height)))
-    for node in root.iter():
-        if node.tag == f"{SVG_NS}image":
-            href = node.get(XLINK_HREF) or node.get("href") or ""
-            if href.startswith("data:image/png;base64,"):
-                data = base64.b64decode(href.split(",", 1)[1])
-                graphic.image = np.asarray(Image.open(io.BytesIO(data)).convert("RGB"))
-        elif node.tag == f"{SVG_NS}text" and (node.text or "").strip():
-            rotate = re.match(r"rotate\(\s*([-\d.e]+)", node.get("transform") or "")
-            graphic.texts.append(
-                Text(
-                    x=float(node.get("x", 0)),
-                    y=float(node.get("y", 0)),
-                    text=node.text,
-                    size=float(node.get("font-size", 12)),
-                    color=node.get("fill", "#000000"),
-                    anchor=node.get("text-anchor", "start"),
-                    dy=float(node.get("dy", 0)),
-                    angle=float(rotate.group(1)) if rotate else 0.0,
-                )
-            )
-    return graphic
 
 
 @dataclass
 class Cell:
-    """One cell of a page: a 3-D scene's GL2PS ``graphic`` or a plane ``scene`` drawn as vector.
+    """One cell of a page: a 3-D scene's ``graphic`` (raster, texts) or a plane ``scene``.
 
     ``(x, y)`` is the cell's top-left corner on the page (pixels, y down); ``window`` = (left,
     bottom, width, height) is the part of the scene's own pixels (y up) the cell shows.
@@ -137,7 +66,7 @@ class Sheet:
 
 def scene_cell(scene: Scene) -> tuple[Graphic | None, Scene | None, tuple[int, int]]:
     """What a scene's cell holds, and the scene's PNG size: a prepared plane scene (vector), or
-    a 3-D scene's GL2PS graphic (raster geometry, texts)."""
+    a 3-D scene's graphic (raster geometry, texts)."""
     if isinstance(scene.view, View2D):
         from bsviz.figures.placement import prepare_scene
 
@@ -163,29 +92,33 @@ def grid_sheet(items, cols: int, gap: int = 0, background="#ffffff", windows=Non
 
 
 def _graphic_into(ax, g: Graphic) -> None:
-    """A GL2PS graphic in an axes whose data coordinates are its pixels (y up)."""
+    """A 3-D scene's graphic in an axes whose data coordinates are its pixels (y up): the
+    raster of its geometry, and its texts where VTK put them."""
+    from bsviz.figures.layout import EM_PER_SIZE
+
     if g.image is not None:
-        h, w = g.image.shape[:2]
-        ax.imshow(g.image, extent=(0, w, 0, h), origin="upper", interpolation="none", zorder=1)
+        ax.imshow(
+            g.image,
+            extent=(0, g.width, 0, g.height),
+            origin="upper",
+            interpolation="none",
+            zorder=1,
+        )
     for t in g.texts:
-        ha = {"start": "left", "middle": "center", "end": "right"}.get(t.anchor, "left")
-        va = "baseline"
-        if abs(t.dy - t.size / 2) < 0.26 * t.size:
-            va = "center"
-        elif t.dy > 0.75 * t.size:
-            va = "top"
         ax.text(
             t.x,
-            g.height - t.y,
+            t.y,
             t.text,
-            fontsize=t.size,
+            fontsize=t.size * EM_PER_SIZE / 2,  # VTK's size is twice PyVista's font_size
             color=t.color,
-            ha=ha,
-            va=va,
-            rotation=-t.angle,
+            alpha=t.opacity,
+            ha=t.halign,
+            va=t.valign,
+            rotation=t.angle,
             rotation_mode="anchor",
             family="DejaVu Sans",
             parse_math=False,
+            linespacing=t.line_spacing,
             zorder=2,
             clip_on=True,
         )
@@ -257,6 +190,9 @@ def _scenes_sheet(content) -> Sheet:
     from bsviz.render.animate import SHEET_GAP
 
     made: dict[int, tuple] = {}
+    if all(isinstance(f.view, View3D) for f in content.frames):  # as the PNG's frames
+        for k, graphic in frame_graphics(list(content.frames), content.sheet).items():
+            made[k] = (graphic, None, (graphic.width, graphic.height))
     for k in content.sheet:
         if k not in made:
             made[k] = scene_cell(content.frames[k])
@@ -270,8 +206,8 @@ _KEPT: dict[int, tuple] = {}
 
 @contextmanager
 def sharing_sheet(content):
-    """Within the block, the SVG and the PDF of ``content`` share one sheet: each 3-D scene is
-    exported through GL2PS once (≈10 s each under load), not once per format."""
+    """Within the block, the SVG and the PDF of ``content`` share one sheet: each scene is
+    prepared and each 3-D scene rendered once, not once per format."""
     _KEPT[id(content)] = (content, None)
     try:
         yield
