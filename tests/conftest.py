@@ -67,7 +67,7 @@ def _build(ids, out, **extras):
 
 @pytest.fixture(scope="session")
 def built(tmp_path_factory):
-    """Every figure built once, in parallel, with its extras and the gallery page.
+    """Every figure built once, in parallel, with its extras (SVG and PDF too) and the gallery.
 
     Returns ({id: png path}, folder). The browser tests use it, and the image tests when they
     run in the same session.
@@ -78,7 +78,7 @@ def built(tmp_path_factory):
 
     out = tmp_path_factory.mktemp("gallery")
     html = importlib.util.find_spec("trame_pyvista") is not None
-    _build([], out, html=html, walks=True)
+    _build([], out, html=html, walks=True, formats=("svg", "pdf"))
     return {f.id: out / f"{f.id}.png" for f in all_figures()}, out
 
 
