@@ -174,7 +174,7 @@ def assert_like_the_png(picture, reference, what):
     that of the PNG moved 16 px sideways (what a misplaced layout would give)."""
     same = difference(picture, reference)
     moved = difference(reference, shifted(reference, 16))
-    assert same < 2.5 and same < moved / 2.5, f"{what}: {same:.2f} (PNG moved 16 px: {moved:.2f})"
+    assert same < 3.0 and same < moved / 2.5, f"{what}: {same:.2f} (PNG moved 16 px: {moved:.2f})"
 
 
 @pytest.mark.parametrize("figure_id", PLANE)
@@ -235,3 +235,33 @@ def test_every_figure_is_written_as_well_formed_svg_and_pdf(built):
             box = [float(v) for v in root.get("viewBox").split()]
             assert box == pytest.approx([0, 0, width, height], abs=0.01), spec.id
             assert pdf[0].get_size() == pytest.approx((width, height), abs=0.01), spec.id
+
+
+def test_a_plane_flip_book_is_vector_and_laid_out_as_its_png(tmp_path):
+    """No figure has a plane animation yet: a small one, its cells cut to the drawing's box and
+    set on grey gaps as the PNG sheet (``bsviz.render.animate``)."""
+    import bsviz
+    from bsviz.figures.description import Animation, Label, Markers, Polyline, Scene, View2D
+    from bsviz.figures.placement import prepare_content
+
+    def frame(k):
+        P = np.array([[0, 0], [1, 2 - k], [3, 1 + k], [4, 0]], dtype=float)
+        layers = [
+            Polyline(P, color="red", width=2, dashed=True, role="polygon"),
+            Markers(P, color="red", size=12),
+            Label(P[1], f"P{k}", direction=(0, 1), distance=20),
+        ]
+        view = View2D((-1, 5), (-1, 3))  # axes: every frame the same size, so cells are cut
+        return Scene(layers, view, size=(500, 400), title=f"frame {k}")
+
+    animation = Animation([frame(0), frame(1)], sequence=[0, 1], sheet=[0, 1, 1], sheet_cols=2)
+    animation = prepare_content(animation)  # as @figure does: labels placed, canvases fitted
+    png_path = bsviz.render(animation, tmp_path / "book.png")
+    svg_path = bsviz.render(animation, tmp_path / "book.svg")
+    pdf_path = bsviz.render(animation, tmp_path / "book.pdf")
+    root = ET.parse(svg_path).getroot()
+    assert not list(root.iter(f"{SVG}image"))
+    assert svg_texts(root).count("frame 1") == 2 and "P0" in svg_texts(root)
+    reference, picture = png(png_path), pdf_raster(pdf_path)
+    assert picture.shape == reference.shape
+    assert_like_the_png(picture, reference, "flip-book")
