@@ -103,15 +103,16 @@ class _Pieces:
         coef = (inverse @ samples).transpose(1, 0, 2)
         self.width = coef.shape[2]
         self.flat = [np.ascontiguousarray(c).ravel() for c in coef]
-        # block[j] = coefficients of span j, powers then coordinates: one gather for few points
-        self.block = np.ascontiguousarray(coef.transpose(1, 0, 2)).reshape(spans.size, -1)
+        self.coef = coef
+        self.columns: np.ndarray | None = None  # for few points; made by their first call
         self.p = p
         self.domain_end = domain_end
         # a parameter equal to the domain end is evaluated on the last span inside the domain
         self.end_span = int(np.searchsorted(self.breaks, domain_end, side="left")) - 1
         self.fix_end = self.end_span != spans.size - 1
         self.inner_breaks = self.breaks[1:-1]
-        self.steps = 0  # the lookup grid is built on the first large call
+        self.steps = 0  # the lookup grid is built on the second large call
+        self.large_calls = 0
 
     def _build_lookup(self) -> None:
         """A uniform grid over [T_0, T_I] that tells each cell the first span it can meet.
@@ -133,9 +134,9 @@ class _Pieces:
 
     def locate(self, x: np.ndarray) -> np.ndarray:
         """Index of the non-empty span holding each x (the last span is closed on the right)."""
-        if not self.steps and x.size > _SMALL:
-            self._build_lookup()
-        if self.steps > 4 or x.size <= _SMALL:
+        if not self.steps and self.large_calls > 1 and x.size > _SMALL:
+            self._build_lookup()  # not for one call: a binary search is as fast on sorted x
+        if not self.steps or self.steps > 4 or x.size <= _SMALL:
             j = np.searchsorted(self.inner_breaks, x, side="right")
         else:
             cell = ((x - self.breaks[0]) * self.scale).astype(np.intp)
@@ -153,25 +154,38 @@ class _Pieces:
             j = self.inner_breaks.searchsorted(x, "right")
             if self.fix_end:
                 j[x == self.domain_end] = self.end_span
-            s = ((x - self.mid.take(j)) * self.inv_half.take(j))[:, None]
-            C, w = self.block.take(j, axis=0), self.width  # rows: faster than block[j]
-            if self.p == 0:
-                return C
-            out = C[:, self.p * w :] * s
-            for k in range(self.p - 1, 0, -1):
-                out += C[:, k * w : (k + 1) * w]
-                out *= s
-            out += C[:, :w]
+            if self.columns is None:
+                self._build_columns()
+            C, w, p = self.columns.take(j, axis=1), self.width, self.p
+            # rows of C: mid, 1 / half-width, then the coefficients of s^k, coordinate by
+            # coordinate; each operation runs along the points (a long inner loop)
+            out = np.empty((x.size, w))
+            if p == 0:
+                out.T[...] = C[2:]
+                return out
+            s = (x - C[0]) * C[1]
+            H = C[2 + p * w :] * s
+            for k in range(p - 1, 0, -1):
+                H += C[2 + k * w : 2 + (k + 1) * w]
+                H *= s
+            np.add(H, C[2 : 2 + w], out=out.T)
             return out
+        self.large_calls += 1
         out = np.empty((x.size, self.width))
         for start in range(0, x.size, _CHUNK):
             self._horner(x[start : start + _CHUNK], out[start : start + _CHUNK].ravel())
         return out
 
+    def _build_columns(self) -> None:
+        """columns[:, j]: mid, 1 / half-width and the coefficients of span j, one column a span."""
+        p1, nspans, w = self.coef.shape
+        coefs = self.coef.transpose(0, 2, 1).reshape(p1 * w, nspans)  # row k·w + d: s^k, coord d
+        self.columns = np.vstack([self.mid, self.inv_half, coefs])
+
     def _horner(self, x: np.ndarray, out: np.ndarray) -> None:
         """Horner's rule on all coordinates at once, in flat arrays of len(x) × width."""
         j = self.locate(x)
-        s = (x - self.mid[j]) * self.inv_half[j]
+        s = (x - self.mid.take(j)) * self.inv_half.take(j)
         w = self.width
         if w > 1:
             idx = (j[:, None] * w + np.arange(w)).ravel()
