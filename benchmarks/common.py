@@ -67,7 +67,7 @@ def row(label: str, ours: float, ref: float, target: float | None = None, width:
     ratio = ours / ref
     text = f"{label:<{width}} {fmt_time(ours)} {fmt_time(ref)} {ratio:7.2f}×"
     if target is not None:
-        text += f"   target ≤ {target:g}× {'met' if ratio <= target else 'MISSED'}"
+        text += f"   target ≤ {target:g}× {'MET' if ratio <= target else 'MISSED'}"
     return text
 
 

@@ -99,10 +99,11 @@ class _Pieces:
         nodes, inverse = _chebyshev_inverse(p)
         x = (self.mid[:, None] + nodes[None, :] / self.inv_half[:, None]).ravel()
         samples = _direct(T, p, A, x).reshape(spans.size, p + 1, -1)
-        # flat[k][j * width + d]: coefficient of s^k on span j for coordinate d
+        # coef[k, j, d]: coefficient of s^k on span j for coordinate d
         coef = (inverse @ samples).transpose(1, 0, 2)
         self.width = coef.shape[2]
-        self.flat = [np.ascontiguousarray(c).ravel() for c in coef]
+        # by_coord[d][k][j]: coefficient of s^k on span j for coordinate d (contiguous in j)
+        self.by_coord = np.ascontiguousarray(coef.transpose(2, 0, 1))
         self.coef = coef
         self.columns: np.ndarray | None = None  # for few points; made by their first call
         self.p = p
@@ -173,7 +174,7 @@ class _Pieces:
         self.large_calls += 1
         out = np.empty((x.size, self.width))
         for start in range(0, x.size, _CHUNK):
-            self._horner(x[start : start + _CHUNK], out[start : start + _CHUNK].ravel())
+            self._horner(x[start : start + _CHUNK], out[start : start + _CHUNK])
         return out
 
     def _build_columns(self) -> None:
@@ -183,20 +184,16 @@ class _Pieces:
         self.columns = np.vstack([self.mid, self.inv_half, coefs])
 
     def _horner(self, x: np.ndarray, out: np.ndarray) -> None:
-        """Horner's rule on all coordinates at once, in flat arrays of len(x) × width."""
+        """Horner's rule, one coordinate at a time on 1-D arrays along x, into out (len(x), w)."""
         j = self.locate(x)
         s = (x - self.mid.take(j)) * self.inv_half.take(j)
-        w = self.width
-        if w > 1:
-            idx = (j[:, None] * w + np.arange(w)).ravel()
-            s = np.repeat(s, w)
-        else:
-            idx = j
-        c = self.flat
-        np.take(c[self.p], idx, out=out)
-        for k in range(self.p - 1, -1, -1):
-            out *= s
-            out += c[k][idx]
+        p = self.p
+        for d, c in enumerate(self.by_coord):
+            h = c[p].take(j)
+            for k in range(p - 1, -1, -1):
+                h *= s
+                h += c[k].take(j)
+            out[:, d] = h
 
 
 def _hodograph(T: np.ndarray, p: int, A: np.ndarray) -> tuple[np.ndarray, np.ndarray]:

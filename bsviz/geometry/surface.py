@@ -99,19 +99,22 @@ def _parameters(name: str, values, T: np.ndarray, p: int, n: int) -> np.ndarray:
     When the domain ends before the last knot (a knot vector that is not open), the right end
     is nudged one ulp to the left so the basis there is the left limit and still sums to one.
     """
-    x = np.atleast_1d(real_array(values, f"parameter values {name}", "a flat list"))
-    if x.ndim != 1:
-        raise BsvizError(f"parameter values {name} must be a flat list, got shape {x.shape}")
-    if not np.all(np.isfinite(x)):
-        raise BsvizError(f"parameter values {name} must be finite numbers")
     lo, hi = T[p], T[n]
-    out = np.flatnonzero((x < lo) | (x > hi))
-    if out.size:
-        v = x[out[0]]
-        raise BsvizError(
-            f"{name} = {_fmt(v)} is outside the parameter domain [{_fmt(lo)}, {_fmt(hi)}]; "
-            f"use {_fmt(lo)} <= {name} <= {_fmt(hi)}"
-        )
+    x = values  # the usual case, floats inside the domain, in two reductions (False for NaN)
+    plain = type(x) is np.ndarray and x.dtype == np.float64 and x.ndim == 1 and x.size > 0
+    if not (plain and _min(x) >= lo and _max(x) <= hi):
+        x = np.atleast_1d(real_array(values, f"parameter values {name}", "a flat list"))
+        if x.ndim != 1:
+            raise BsvizError(f"parameter values {name} must be a flat list, got shape {x.shape}")
+        if not np.all(np.isfinite(x)):
+            raise BsvizError(f"parameter values {name} must be finite numbers")
+        out = np.flatnonzero((x < lo) | (x > hi))
+        if out.size:
+            v = x[out[0]]
+            raise BsvizError(
+                f"{name} = {_fmt(v)} is outside the parameter domain [{_fmt(lo)}, {_fmt(hi)}]; "
+                f"use {_fmt(lo)} <= {name} <= {_fmt(hi)}"
+            )
     if hi < T[-1]:
         x = np.where(x == hi, np.nextafter(hi, -np.inf), x)
     return x
@@ -141,6 +144,7 @@ class _Compact:
 
 
 _DENSE = 4096  # basis matrices up to this many entries are used dense
+_min, _max = np.minimum.reduce, np.maximum.reduce  # no Python wrapper: small arrays are common
 
 
 def _blocks(first: np.ndarray) -> np.ndarray | None:
@@ -186,16 +190,17 @@ def _contract_rows(b: _Compact, M: np.ndarray) -> np.ndarray:
     return R
 
 
-def _grid_contract(bt: _Compact, bu: _Compact, coeffs: np.ndarray) -> np.ndarray:
+def _grid_contract(bt: _Compact, bu: _Compact, coeffs: np.ndarray, rows_u) -> np.ndarray:
     """S[a, b] = Σ_r Σ_s Nt[a, r] Nu[b, s] P[it[a, r], iu[b, s]] on the grid (Hovey eq. 5.8).
 
     First along u, on the net as rows P[:, j] (n_u × n_t·dim): C[b] = Σ_s Nu[b, s] P[:, iu[b, s]];
     then, C turned to rows C[i] (n_t × len(u)·dim), along t. Every array operation runs along a
     long last axis; the dense product Nt · P · Nuᵀ would do n / (p + 1) times the work.
+    ``rows_u`` is the net as those rows, contiguous, made once per patch.
     """
     n_t, n_u, d = coeffs.shape
     mu = bu.values.shape[0]
-    C = _contract_rows(bu, coeffs.transpose(1, 0, 2).reshape(n_u, n_t * d))
+    C = _contract_rows(bu, rows_u)
     C = np.ascontiguousarray(C.reshape(mu, n_t, d).transpose(1, 0, 2)).reshape(n_t, mu * d)
     return _contract_rows(bt, C).reshape(-1, mu, d)
 
@@ -327,6 +332,7 @@ class BSplineSurface:
             w = self.weights[..., None]
             self._coeffs = np.concatenate([P * w, w], axis=-1)
         _freeze(self.knots_t, self.knots_u, self.net, self.weights, self._coeffs)
+        self._rows_u: np.ndarray | None = None  # _coeffs as rows along u, made on first use
 
     # -- description -------------------------------------------------------------------------
 
@@ -381,8 +387,14 @@ class BSplineSurface:
             for a, b in list(need):
                 need |= {(i, j) for i in range(a + 1) for j in range(b + 1)}
         Nt, Nu = self._compact_bases(t, u, {k[0] for k in need}, {k[1] for k in need})
-        contract = _point_contract if pointwise else _grid_contract
-        H = {k: contract(Nt[k[0]], Nu[k[1]], self._coeffs) for k in need}
+        P = self._coeffs
+        if not pointwise and self._rows_u is None:  # the net u-major, once (it is immutable)
+            self._rows_u = np.ascontiguousarray(P.transpose(1, 0, 2)).reshape(P.shape[1], -1)
+        rows = self._rows_u
+        if pointwise:
+            H = {k: _point_contract(Nt[k[0]], Nu[k[1]], P) for k in need}
+        else:
+            H = {k: _grid_contract(Nt[k[0]], Nu[k[1]], P, rows) for k in need}
         if self.is_rational:
             H = _rational(H)
         return {k: H[k] for k in orders}
