@@ -48,7 +48,7 @@ def _lapack(name: str):
 
 
 def collocation_band(first: np.ndarray, values: np.ndarray) -> tuple[np.ndarray, int, int]:
-    """The n × n matrix whose row k is ``values[k]`` at columns first[k] + r, in band storage.
+    """The matrix of Hovey eq. 3.3–3.5, row k ``values[k]`` at columns first[k] + r, as a band.
 
     ``first`` has shape (n,), ``values`` (n, p + 1) (entries for columns outside 0..n − 1 must
     be 0). Returns ``(ab, kl, ku)``: the band widths read from ``first`` and A[k, j] at
@@ -73,7 +73,7 @@ def collocation_band(first: np.ndarray, values: np.ndarray) -> tuple[np.ndarray,
 
 
 def solve_band(ab: np.ndarray, kl: int, ku: int, rhs, what: str):
-    """Solve A x = rhs for A in ``dgbsv``'s band storage (:func:`collocation_band`), by LU.
+    """Solve A x = rhs (Hovey eq. 3.5) for A in ``dgbsv``'s band storage, by LU with pivoting.
 
     ``ab`` is overwritten. Raises :class:`BsvizError` naming ``what`` if A is singular.
     """

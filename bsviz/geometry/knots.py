@@ -140,16 +140,19 @@ _min = np.minimum.reduce  # without the Python wrapper of ndarray.min: small arr
 def _plain_knots(T: np.ndarray, degree, n_control) -> bool:
     """True if ``T`` (flat, floats, ≥ 2 knots) passes every rule of :func:`validate_knots`.
 
+    Those rules are Hovey §1.2 (finite, non-decreasing) and eq. 2.2 (the knot count).
+
     The usual case in a few array operations; False sends the vector through the checks one
     by one, which find the rule it breaks and name it. Non-decreasing finite end knots make
     every knot finite; a NaN fails the comparisons.
     """
     if degree is not None and (type(degree) is not int or degree < 0):
         return False
-    width = T[-1] - T[0]
+    width = float(T[-1]) - float(T[0])  # Python floats: an overflow is inf, with no warning
     if not (0.0 < width < np.inf):
         return False
-    gaps = T[1:] - T[:-1]
+    with np.errstate(over="ignore"):  # knots out of order near ±1e308: a difference may overflow
+        gaps = T[1:] - T[:-1]
     if not _min(gaps) >= 0.0:
         return False
     if _min(gaps, where=gaps > 0.0, initial=np.inf) < 1e-12 * width:
