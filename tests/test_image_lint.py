@@ -33,7 +33,6 @@ FILL = 0.75
 KNOWN: dict[str, str] = {
     "sederberg-5.11": "matplotlib table: pixel-snapped cell borders read as hard edges",
     "hovey-3.1/walk": "step 4 is a matplotlib table: pixel-snapped cell borders, hard edges",
-    "hovey-1.6/walk": "recursion-grid steps score 0.59 (boxed coefficients, arrows), bar 0.6",
 }
 
 

@@ -460,7 +460,9 @@ def render_diagram(diagram: Diagram, path) -> None:
             # the header directly above its first value (Hovey's Fig. 1.6), not at the top row
             y_head = row_y(min(values, default=min(rows))) + LABEL_DY + HEADER_DY
             ax.text(hx, y_head, header, ha="center", va="center", fontsize=fs + 1)
-            ax.plot([hx - 0.45, hx + 0.45], [y_head - 0.2] * 2, color=style.TEXT, lw=1.5)
+            # a thin rule centred on a pixel row: its two edge rows anti-aliased at any layout
+            y_rule = (np.floor((y_head - 0.2) * style.DPI) + 0.5) / style.DPI
+            ax.plot([hx - 0.45, hx + 0.45], [y_rule] * 2, color=style.TEXT, lw=1.2, snap=False)
             for row, v in values.items():
                 y = row_y(row) + LABEL_DY
                 ax.text(hx, y, v, ha="center", va="center", fontsize=fs + 2)
