@@ -19,7 +19,7 @@ BASIS_COLORS = [
     "#2ca02c",  # 2 green
     "#d62728",  # 3 red
     "#9467bd",  # 4 purple
-    "#a0522d",  # 5 sienna
+    "#cc7c56",  # 5 light sienna (L* 60; sienna #a0522d, L* 44, read dark when projected)
     "#e7298a",  # 6 magenta
     "#00897b",  # 7 teal
     "#b8860b",  # 8 dark goldenrod
