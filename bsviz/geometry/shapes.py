@@ -178,9 +178,11 @@ def square_to_triangle(s: float) -> list[BSplineSurface]:
 
 
 def quarter_cylinder() -> list[BSplineSurface]:
-    """hovey-5.10/5.11: quarter cylinder of radius ≈ 1 along x ∈ [0, 3]: cap, cylinder, cap.
+    """hovey-5.10/5.11: quarter cylinder along x ∈ [0, 3]: cap, cylinder, cap.
 
-    Non-rational, so the arc is not exactly circular (see :func:`quarter_circle_comparison`).
+    Non-rational, so the arc is not exactly circular (see :func:`quarter_circle_comparison`):
+    its radius is 1 at the arc's ends and 3√2/4 ≈ 1.061 at its middle (u = 1/2, eq. 1.28 with
+    the control arc (1, 0), (1, 1), (0, 1)), on the cylinder and on the caps' rims alike.
     """
     cylinder = [
         [(0, 1, 0), (0, 1, 1), (0, 0, 1)],
@@ -193,8 +195,10 @@ def quarter_cylinder() -> list[BSplineSurface]:
 def quarter_cylinder_to_sphere() -> list[BSplineSurface]:
     """hovey-5.12/5.13: the quarter cylinder morphed toward a sphere by pole coalescence.
 
-    The caps (radius 0.5, at x = 0 and x = 2) keep the column u = 0 coalesced at (x, 0, 0);
-    the middle patch bulges to radius ≈ 1 at x = 1.
+    The caps (at x = 0 and x = 2, radius 0.5 at the arc's ends and 0.5 · 3√2/4 ≈ 0.530 at its
+    middle) keep the column u = 0 coalesced at (x, 0, 0); the middle patch bulges to radius
+    0.75 at the arc's ends and 0.75 · 3√2/4 ≈ 0.795 at its middle at x = 1 (t = 1/2: the rows
+    of radius 0.5, 1, 0.5 weighted 1/4, 1/2, 1/4), never to the middle row's radius 1.
     """
     cap = 0.5 * triangle_net(0)
     middle = [
