@@ -180,8 +180,8 @@ def test_a_label_on_a_control_point_circle_moves_outward_until_clear():
     assert moved.centre[0] >= 110 - 8.5 - RING_PAD - 6 - 2.0 - 1e-9  # no further than needed
 
 
-def test_side_by_side_labels_of_two_axes_are_pushed_apart_equal_ones_merged():
-    from bsviz.render.axis_texts import CORNER_PAD, overlap, relaxed
+def test_side_by_side_labels_of_two_axes_are_pushed_apart_equal_ones_too():
+    from bsviz.render.axis_texts import CORNER_PAD, MAX_PUSH, overlap, relaxed
 
     one, zero = _label(0, 100, 100), _label(1, 125, 100)
     one.text, zero.text = "1", "0"
@@ -189,9 +189,39 @@ def test_side_by_side_labels_of_two_axes_are_pushed_apart_equal_ones_merged():
     assert overlap(one, zero, CORNER_PAD)
     kept = relaxed([one, zero], [])
     assert kept == [one, zero] and not overlap(one, zero, CORNER_PAD)
+    # "0" and "0" of two axes at one corner, pushed the same way: both kept, apart (Hovey 5.1)
     a, b = _label(0, 100, 100), _label(2, 104, 100)
     a.out = b.out = np.array([0.0, -1.0])
-    assert len(relaxed([a, b], [])) == 1  # "0 0" at a corner: one "0"
+    kept = relaxed([a, b], [])
+    assert kept == [a, b] and not overlap(a, b, CORNER_PAD)
+    for lab in kept:
+        assert np.linalg.norm(lab.centre - lab.base) <= MAX_PUSH
+    c, d = _label(0, 100, 100), _label(2, 100, 100)  # coincident, same out
+    c.out = d.out = np.array([0.0, -1.0])
+    assert relaxed([c, d], []) == [c, d] and not overlap(c, d, CORNER_PAD)
+
+
+@pytest.mark.parametrize("figure_id", ["hovey-5.1", "hovey-5.5", "hovey-5.13"])
+def test_every_tick_of_the_documents_3d_views_keeps_its_label(figure_id, monkeypatch, tmp_path):
+    """The corners where two axes meet (5.1: y 0 with x 0, z −2 with y 8; 5.5: y 1 with x 1;
+    5.13: z 0 with y 0) keep both labels, as Hovey's figures do: nothing is dropped."""
+    import bsviz.render.axis_texts as axis_texts
+    import bsviz.render.scene3d as scene3d
+    from bsviz.app.lessons import select
+    from bsviz.render import render_png
+
+    dropped, real = [], axis_texts.unpiled
+
+    def spy(labels, pad=6.0):
+        kept = real(labels, pad)
+        dropped.extend(lab.text for lab in labels if lab not in kept)
+        return kept
+
+    monkeypatch.setattr(axis_texts, "unpiled", spy)
+    monkeypatch.setattr(scene3d, "unpiled", spy)
+    (spec,) = select([figure_id])
+    render_png(spec.make(), tmp_path / "f.png")
+    assert (tmp_path / "f.png").exists() and dropped == []
 
 
 def test_a_title_goes_between_two_ticks_not_beside_the_middle_one():

@@ -1,5 +1,6 @@
 """Axis texts of a 3-D view as boxes in pixels: tick labels pushed outward off control-point
-circles and apart where two axes meet, piled labels dropped, axis titles between two ticks."""
+circles and apart where two axes meet (every tick keeps its label), axis titles between two
+ticks; a pile-up that no move clears is the last resort, dropped."""
 
 from __future__ import annotations
 
@@ -52,31 +53,58 @@ def hits_disc(label: AxisText, centre, radius: float, pad: float = RING_PAD) -> 
 
 
 def relaxed(labels: list[AxisText], discs) -> list[AxisText]:
-    """Tick labels moved outward (at most ``MAX_PUSH`` pixels, along their axis's ``out``) off
-    the control-point circles and apart where labels of two axes nearly meet at a corner with
-    different texts ("1 0" would read "10"); coincident equal texts ("0 0") keep one label,
-    and a pile-up pushing cannot clear is left to :func:`unpiled`."""
+    """Tick labels moved (at most ``MAX_PUSH`` pixels) off the control-point circles, outward
+    along their axis's ``out``, and apart where labels of two axes meet at a corner the axes
+    share: each of the two moves outward and away from the other (:func:`apart`), equal texts
+    too, so a corner keeps both its "0"s as the documents' figures do and "1 0" never reads
+    "10". A pile-up that moving cannot clear is left to :func:`unpiled`."""
     labels = list(labels)
-    for _ in range(MAX_PUSH // 2):
+    for _ in range(MAX_PUSH):
         moved = False
         for lab in labels:
             if any(hits_disc(lab, c, r) for c, r in discs) and push(lab, 2.0):
                 moved = True
         for i, p in enumerate(labels):
             for q in labels[i + 1 :]:
-                if p.axis == q.axis or p.text == q.text or not overlap(p, q, CORNER_PAD):
+                if p.axis == q.axis or not overlap(p, q, CORNER_PAD):
                     continue
-                moved |= push(p, 2.0) | push(q, 2.0)
+                dp, dq = apart(p, q)
+                moved |= push(p, 2.0, dp) | push(q, 2.0, dq)
         if not moved:
             break
     return unpiled(labels, CORNER_PAD)
 
 
-def push(label: AxisText, step: float) -> bool:
-    """Move ``label`` outward by ``step`` pixels unless that takes it past ``MAX_PUSH``."""
-    if np.linalg.norm(label.centre + step * label.out - label.base) > MAX_PUSH:
+def apart(p: AxisText, q: AxisText) -> tuple[np.ndarray, np.ndarray]:
+    """Unit screen directions that take two colliding labels apart: each its own ``out`` plus
+    the direction away from the other (from their centres; for coincident centres, from their
+    ``out``; for equal ``out``, across it, the lower axis first)."""
+    away = np.asarray(p.centre, float) - np.asarray(q.centre, float)
+    if np.linalg.norm(away) < 1e-6:
+        away = _out(p) - _out(q)
+    if np.linalg.norm(away) < 1e-6:
+        o = _out(p)
+        away = np.array([-o[1], o[0]]) * (1.0 if p.axis < q.axis else -1.0)
+    away = away / np.linalg.norm(away)
+
+    def unit(v):
+        n = np.linalg.norm(v)
+        return v / n if n > 1e-9 else away
+
+    return unit(_out(p) + away), unit(_out(q) - away)
+
+
+def _out(label: AxisText) -> np.ndarray:
+    return np.zeros(2) if label.out is None else np.asarray(label.out, float)
+
+
+def push(label: AxisText, step: float, direction=None) -> bool:
+    """Move ``label`` by ``step`` pixels along ``direction`` (default its ``out``) unless that
+    takes it further than ``MAX_PUSH`` from where it was first placed."""
+    d = label.out if direction is None else direction
+    if np.linalg.norm(label.centre + step * d - label.base) > MAX_PUSH:
         return False
-    label.centre = label.centre + step * label.out
+    label.centre = label.centre + step * d
     return True
 
 

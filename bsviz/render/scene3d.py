@@ -83,6 +83,7 @@ EVAL_COLOR = "#0b0b3b"
 RING_WIDTH = 2.0  # pixels: the stroke of a hollow control-point circle
 # final-image line widths (pixels); VTK lines are drawn LINE_SCALE wider under SSAA
 AXIS_WIDTH = MIN_WIDTH  # the axis lines and tick marks
+AXIS_LIFT = 1.5  # pixels the axis lines and ticks sit outside the box edge that carries them
 PANE_WIDTH = 1.2  # pane edges and grid lines: background, lighter than any content line
 ISOLINE_WIDTH = 1.2  # the white isoparametric lines on a patch
 PEELS = 8  # depth peeling layers for translucent patches
@@ -383,7 +384,6 @@ def _draw_axes_3d(plotter, frame: Frame3D, draw: bool = True) -> list:
         a = np.array([0.0 if f is None else f for f in fixed])
         b = a.copy()
         a[k], b[k] = 0.0, B[k]
-        axis_lines.append(np.array([a, b]))
         a_px, b_px = project(plotter, [a, b])
         mid_px = (a_px + b_px) / 2
         along = (b_px - a_px) / max(np.linalg.norm(b_px - a_px), 1e-9)
@@ -397,6 +397,10 @@ def _draw_axes_3d(plotter, frame: Frame3D, draw: bool = True) -> list:
         )
         outward = outward / np.linalg.norm(outward)
         px = float(frame.pixel((a + b) / 2)[0])
+        # the line and its ticks sit AXIS_LIFT pixels outside the box, so a patch lying on a
+        # face of the box (the cubes of 5.6, 5.7, the caps) cannot hide them at the shared edge
+        lift = AXIS_LIFT * px * outward
+        axis_lines.append(np.array([a, b]) + lift)
         values = [v for v in ticks[k] if -1e-9 <= (v - frame.lo[k]) * frame.scale[k] <= B[k] + 1e-9]
         fractions = []
         for v in values:
@@ -404,7 +408,7 @@ def _draw_axes_3d(plotter, frame: Frame3D, draw: bool = True) -> list:
             p[k] = (v - frame.lo[k]) * frame.scale[k]
             fractions.append(p[k] / B[k])
             inner, outer = p - TICK_IN * px * outward, p + TICK_OUT * px * outward
-            tick_marks.append(np.array([inner, outer]))
+            tick_marks.append(np.array([inner, outer]) + lift)
             p_px, tip_px = project(plotter, [p, outer])
             text = tick_text(v)
             size = np.array(text_extent(text, TICK_FONT))
