@@ -13,7 +13,7 @@ import matplotlib
 matplotlib.use("Agg")
 
 import numpy as np  # noqa: E402
-from matplotlib import rc_context  # noqa: E402
+from matplotlib import patheffects, rc_context  # noqa: E402
 from matplotlib.backends.backend_agg import FigureCanvasAgg  # noqa: E402
 from matplotlib.figure import Figure  # noqa: E402
 from matplotlib.patches import FancyArrowPatch  # noqa: E402
@@ -31,6 +31,8 @@ KNOT_SIZE, KNOT_STEP = 7.0, 8.0  # knot circles under the axis: size and stackin
 JUMP_SIZE = 7.5  # the filled and hollow dots at the jumps of a piecewise constant (pt)
 LEGEND_WIDTH = 1.3  # inches per legend column: a fixed column, so plot areas do not jump
 BERNSTEIN_MARKS = 11  # hollow markers per Bernstein overlay curve
+# direct labels (peak indices, notes) keep a white rim: a curve crossing one cannot strike it out
+HALO = [patheffects.withStroke(linewidth=3.0, foreground="white")]
 
 
 def save_figure(fig: Figure, path) -> None:
@@ -219,7 +221,7 @@ def _draw_panel(ax, panel: Panel, show_x: bool = True) -> None:
     for x, y, text, *ha in panel.texts:  # direct labels, at tick-label size
         ax.text(
             x, y, text, ha=ha[0] if ha else "center", va="center", color=style.TEXT, zorder=7,
-            fontsize=style.MPL_RC["xtick.labelsize"],
+            fontsize=style.MPL_RC["xtick.labelsize"], path_effects=HALO,
         )  # fmt: skip
     if panel.note:  # inside the plot, top left, as large as the tick labels
         ax.text(
