@@ -47,6 +47,7 @@ _MODULES = (
     "casteljau",
     "elevation",
     "sederberg",
+    "extraction",
 )
 _loaded = False
 
