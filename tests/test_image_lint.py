@@ -30,8 +30,7 @@ SOFTNESS = 0.6
 FILL = 0.75
 
 # id (or "id/step-NN") -> why it still fails; owned by other parts of issue #10.
-KNOWN: dict[str, str] = {
-}
+KNOWN: dict[str, str] = {}
 
 
 def _image(path) -> np.ndarray:
