@@ -30,9 +30,7 @@ SOFTNESS = 0.6
 FILL = 0.75
 
 # id (or "id/step-NN") -> why it still fails; owned by other parts of issue #10.
-KNOWN: dict[str, str] = {
-    "hovey-1.6/walk": "recursion-grid steps score 0.59 (boxed coefficients, arrows), bar 0.6",
-}
+KNOWN: dict[str, str] = {}
 
 
 def _image(path) -> np.ndarray:
