@@ -208,7 +208,7 @@ def convergence_graph(norm: str) -> Graph:
         [bound, *series, text],
         ylabel=_("$L^\\infty$ error"),
         yscale="log",
-        ylim=(1e-7, 3.0),  # room under the lines for the legend
+        ylim=(1e-8, 3.0),  # room under the lines for the legend
         title=title,
         legend_loc="lower right",
         **common,

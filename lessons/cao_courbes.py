@@ -247,8 +247,8 @@ def fig_8():
     extra = [
         Polyline(bezier, color=HULL, width=2.2, role="compare_bezier"),
         Polyline(uniform(uniform.sample(PER_SPAN)), color=green, width=2.2, role="compare_uniform"),
-        *key_entry((-0.8, 5.65), _("Bézier curve (FIG. 2)"), HULL, 0.6),  # a row above the data
-        *key_entry((5.9, 5.65), _("uniform knots (FIG. 7)"), green, 0.6),
+        *key_entry((-0.8, 5.75), _("Bézier curve (FIG. 2)"), HULL, 0.6),  # a row above the data
+        *key_entry((5.9, 5.75), _("uniform knots (FIG. 7)"), green, 0.6),
     ]
     return spline_scene(curve, plane_view((-1.0, 13.0), (-1.5, 6.0)), size=(1000, 620), extra=extra)
 

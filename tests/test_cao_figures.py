@@ -435,7 +435,7 @@ def test_every_decimal_number_of_the_captions_is_the_figures():
 # -- keys and legends hide nothing (issue #10) ---------------------------------------------------
 
 GRAPHS = ["cao-3", "cao-4", "cao-11", "cao-12", "cao-13", "cao-14", "cao-15"]
-CLEAR = 8.0  # pixels kept free around a legend (lines 2.2 px wide, markers 6 px)
+CLEAR = 12.0  # pixels kept free around a legend or key (lines 2.2 px wide, markers 6 px)
 
 
 def _densified(px: np.ndarray, joined: bool, step: float = 2.0) -> np.ndarray:
