@@ -420,3 +420,13 @@ def test_presenter_strings_follow_lang_and_cao_steps_are_french(tmp_path):
     words = json.loads(ui[: ui.index("</script>")])
     assert words["step"] == "étape" and "lancez" in words["empty"]
     assert "'Step '" not in page and "' step '" not in page  # no English left in the script
+
+
+def test_scene_titles_never_break_at_a_french_no_break_space():
+    from bsviz.figures.layout import text_size, wrap_text
+
+    text = "Niveau 1\u00a0: P₀¹ = (0,48\u00a0;\u00a01,2) " * 4
+    lines = wrap_text(text, 300).splitlines()
+    assert len(lines) > 1 and all("(0,48\u00a0;\u00a01,2)" in ln or "(" not in ln for ln in lines)
+    assert not any(ln.startswith((";", ":")) for ln in lines)
+    assert text_size("a\u00a0b", 16) == text_size("a b", 16)  # a space, not an unknown glyph

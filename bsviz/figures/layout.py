@@ -19,9 +19,12 @@ TITLE_SIZE = 18  # font size of a scene's title
 
 def wrap_text(text: str, width: float, size: float = TITLE_SIZE) -> str:
     """``text`` broken at spaces into lines no wider than ``width`` pixels at font ``size``
-    (a single word wider than that stays whole on its line)."""
+    (a single word wider than that stays whole on its line). A no-break space (French « ; »,
+    ``(0,48 ; 1,2)``) is no break: only ASCII spaces are."""
     lines: list[str] = []
-    for word in str(text).split():
+    for word in str(text).replace("\n", " ").replace("\t", " ").split(" "):
+        if not word:
+            continue
         if lines and text_size(f"{lines[-1]} {word}", size)[0] <= width:
             lines[-1] = f"{lines[-1]} {word}"
         else:
@@ -194,7 +197,7 @@ _ADVANCE = {
     0.27: "'",
     0.28: "ijlî",
     0.29: "IJ",
-    0.32: " ,.·",
+    0.32: " \u00a0,.·",  # the no-break space of French typography is a space
     0.34: "/:;\\|",
     0.35: "f",
     0.36: "-",
