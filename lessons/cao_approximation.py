@@ -14,7 +14,7 @@ from __future__ import annotations
 import numpy as np
 
 from bsviz.figures import Graph, Panel, Series, Source, figure, style
-from bsviz.figures.i18n import N_, Texts, fixed
+from bsviz.figures.i18n import N_, Texts, fixed, number
 from bsviz.geometry.fit import spline_approximation
 from bsviz.geometry.knots import span_samples
 
@@ -160,6 +160,24 @@ def approximation_graph(n: int) -> Graph:
     return Graph([top, bottom], rows=2, size=(10.0, 7.6))
 
 
+def slope_triangle(h, e, slope: float, color: str, factor: float):
+    """A reference triangle of ``slope`` on log-log axes, one octave wide (h to 2h) at the
+    middle of the ``h`` range: its vertical side rises by 2^slope. ``factor`` < 1 puts it that
+    many times under the errors ``e`` (right angle bottom right), > 1 over them (top left).
+    Returns the series (no legend entry) and the text (x, y, slope, ha) beside that side."""
+    h0 = float(np.sqrt(h.min() * h.max())) / 1.4
+    h1 = 2.0 * h0
+    c = factor * float(np.exp(np.interp(np.log(h0), np.log(h[::-1]), np.log(e[::-1])))) / h0**slope
+    lo, hi = c * h0**slope, c * h1**slope
+    if factor < 1:
+        x, y, side, ha = [h0, h1, h1, h0], [lo, lo, hi, lo], h1 * 1.08, "left"
+    else:
+        x, y, side, ha = [h0, h1, h0, h0], [lo, hi, hi, lo], h0 / 1.08, "right"
+    tri = Series(np.array(x), np.array(y), color=color, linewidth=1.4, role="slope_triangle",
+                 meta={"slope": slope})  # fmt: skip
+    return tri, (side, float(np.sqrt(lo * hi)), number(slope), ha)
+
+
 def convergence_graph(norm: str) -> Graph:
     """Errors of S_f and S_f' against h on log-log axes with fitted slopes (norm: linf or l2);
     for L∞ the two bounds, and below the ratio of the error to each bound."""
@@ -192,7 +210,16 @@ def convergence_graph(norm: str) -> Graph:
     xlabel = _("mesh $h$")
     common = {"xlabel": xlabel, "xscale": "log", "legend": True, "legend_inside": True}
     if norm != "linf":
-        panel = Panel(series, ylabel=_("$L^2$ error"), yscale="log", title=title, **common)
+        triangles, texts = [], []
+        for y, slope, color, factor in (
+            (e_f, 2.0, style.CURVE, 1 / 3),  # under the error of S_f
+            (e_d, 1.5, style.basis_color(2), 3.0),  # over that of S_f', clear of the other
+        ):
+            t, at = slope_triangle(h, y, slope, color, factor)
+            triangles.append(t)
+            texts.append(at)
+        panel = Panel(series + triangles, ylabel=_("$L^2$ error"), yscale="log", title=title,
+                      texts=texts, **common)  # fmt: skip
         return Graph([panel], size=(10.0, 5.6))
     valid = np.array([s.error_bound(F2_SUP) for s in runs])
     printed = np.array([s.printed_error_bound(F2_SUP) for s in runs])

@@ -332,6 +332,18 @@ def test_cao_15_l2_slopes():
     # L2 on [0, 1] never exceeds L∞
     linf = series(content("cao-14"), "error_f")[0]
     assert np.all(ef.y <= linf.y)
+    # the reference triangles rise by 2^slope over one octave of h, under their error line
+    triangles = series(graph, "slope_triangle")
+    assert sorted(t.meta["slope"] for t in triangles) == [1.5, 2.0]
+    for t, line in zip(sorted(triangles, key=lambda t: -t.meta["slope"]), (ef, ed), strict=True):
+        rise = np.log(t.y.max() / t.y.min()) / np.log(t.x.max() / t.x.min())
+        assert abs(rise - t.meta["slope"]) < 1e-12 and t.label is None
+        under = t.y < np.interp(t.x, line.x[::-1], line.y[::-1])
+        assert under.all() or not under.any()  # wholly on one side of its line
+    (tf, td) = sorted(triangles, key=lambda t: -t.meta["slope"])
+    assert np.all(tf.y < np.interp(tf.x, ef.x[::-1], ef.y[::-1]))  # S_f's under its line
+    assert np.all(td.y > np.interp(td.x, ed.x[::-1], ed.y[::-1]))  # S_f''s over, away from S_f
+    assert sorted(text for _x, _y, text, _ha in graph.panels[0].texts) == ["1,5", "2"]
 
 
 def test_cao_notes_state_the_departures_in_the_image():

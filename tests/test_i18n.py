@@ -78,8 +78,9 @@ def texts(content):
     if isinstance(content, Graph):
         yield content.title
         for p in content.panels:
-            yield from (p.xlabel, p.ylabel, p.title)
+            yield from (p.xlabel, p.ylabel, p.title, p.note)
             yield from (s.label for s in p.series)
+            yield from (str(t[2]) for t in p.texts)  # direct labels: slopes, multiplicities
     elif isinstance(content, Scene):
         yield content.title
         yield from (v.xlabel, v.ylabel) if (v := content.view) else ()
