@@ -3,19 +3,35 @@
 The mathematics (this package above ``bsviz.render``) imports numpy, and scipy for LAPACK's
 banded solvers and sparse products (imported on first use). ``bsviz.figure(id)``,
 ``bsviz.render(description, path)`` and ``bsviz.curve_scene(curve)`` come from :mod:`bsviz.api`,
-loaded on first use, so that ``import bsviz`` draws in nothing.
+loaded on first use, so that ``import bsviz`` draws in nothing. The mathematics' names
+(``bsviz.BSplineCurve``, ...) load on first use too: ``bsviz build`` of nothing changed
+(:mod:`bsviz.app.cache`) starts without numpy.
 """
 
 import sys
+from importlib import import_module
 
 from bsviz.errors import BsvizError
-from bsviz.geometry.basis import basis_functions, basis_nonzero, basis_table
-from bsviz.geometry.bezier import bernstein
-from bsviz.geometry.casteljau import bezier_curve, de_casteljau, subdivide
-from bsviz.geometry.curve import BSplineCurve
-from bsviz.geometry.fit import approximate, interpolate, sample_parameters, spline_approximation
-from bsviz.geometry.periodic import periodic_curve, periodic_modified_bezier_elements
-from bsviz.geometry.surface import BSplineSurface, BSplineVolume
+
+#: The public names of bsviz.geometry and the module each comes from (imported on first use).
+GEOMETRY = {
+    "basis_functions": "basis",
+    "basis_nonzero": "basis",
+    "basis_table": "basis",
+    "bernstein": "bezier",
+    "bezier_curve": "casteljau",
+    "de_casteljau": "casteljau",
+    "subdivide": "casteljau",
+    "BSplineCurve": "curve",
+    "approximate": "fit",
+    "interpolate": "fit",
+    "sample_parameters": "fit",
+    "spline_approximation": "fit",
+    "periodic_curve": "periodic",
+    "periodic_modified_bezier_elements": "periodic",
+    "BSplineSurface": "surface",
+    "BSplineVolume": "surface",
+}
 
 __version__ = "0.1.0"
 
@@ -47,13 +63,23 @@ FACADE = ("curve_scene", "figure", "render")
 
 
 def __getattr__(name: str):
-    """``bsviz.figure``, ``bsviz.render`` and ``bsviz.curve_scene``, imported on first use.
+    """``bsviz.figure``, ``bsviz.render``, ``bsviz.curve_scene`` and the mathematics' names,
+    imported on first use.
 
     ``bsviz.render`` is the subpackage :mod:`bsviz.render`, which is callable: once imported it is
     an attribute of this package and this function is no longer asked for it.
     """
+    if name in GEOMETRY:
+        value = getattr(import_module(f"bsviz.geometry.{GEOMETRY[name]}"), name)
+        globals()[name] = value  # asked once
+        return value
     if name in FACADE:
         import bsviz.api
 
         return sys.modules["bsviz.render"] if name == "render" else getattr(bsviz.api, name)
     raise AttributeError(f"module 'bsviz' has no attribute {name!r}")
+
+
+def __dir__() -> list[str]:
+    """The module's names, those loaded on first use included."""
+    return sorted(set(globals()) | set(__all__))

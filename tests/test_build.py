@@ -271,3 +271,80 @@ def test_a_worker_that_dies_fails_its_figure_only(tmp_path):
     assert by_id["hovey-1.1"].ok and by_id["hovey-1.2"].ok
     assert cache.failures(out) == {"extra-crash": by_id["extra-crash"].error}
     assert temporary_files(out) == []
+
+
+WARM = (
+    "import sys\n"
+    "from bsviz.app.cli import main\n"
+    "try:\n"
+    "    main(sys.argv[1:])\n"
+    "except SystemExit as stop:\n"
+    "    heavy = [m for m in ('numpy', 'vtkmodules', 'matplotlib', 'PIL') if m in sys.modules]\n"
+    "    print('loaded:', ','.join(heavy) or '-', 'lessons:',\n"
+    "          any(m.startswith('bsviz_lesson_') for m in sys.modules))\n"
+    "    raise\n"
+)
+
+
+def test_a_build_of_nothing_changed_loads_no_lesson_nor_drawing_code(tmp_path):
+    out = tmp_path / "o"
+    args = ["build", "hovey-1.1", "hovey-1.17", "--out", str(out), "--jobs", "1"]
+    first = subprocess.run(bsviz_args(*args), capture_output=True, text=True, timeout=300)
+    assert first.returncode == 0, first.stderr
+    assert (out / cache.STAMP_NAME).is_file()
+    warm = subprocess.run(
+        [sys.executable, "-c", WARM, *args], capture_output=True, text=True, timeout=60
+    )
+    assert warm.returncode == 0, warm.stderr
+    assert "built 0 of 2 figures" in warm.stdout and "2 unchanged" in warm.stdout
+    assert "loaded: - lessons: False" in warm.stdout, warm.stdout
+    # another request (one figure of the two) is checked figure by figure, still unchanged
+    one = subprocess.run(
+        [sys.executable, "-c", WARM, *args[:2], *args[3:]],
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
+    assert "built 0 of 1 figures" in one.stdout and "lessons: True" in one.stdout, one.stdout
+    # an output changed in place, same size: the stamp no longer holds, the figure is rebuilt
+    png = out / "hovey-1.17.png"
+    good = png.read_bytes()
+    png.write_bytes(good[:-20] + bytes([good[-20] ^ 0xFF]) + good[-19:])
+    again = subprocess.run(bsviz_args(*args), capture_output=True, text=True, timeout=300)
+    assert again.returncode == 0, again.stderr
+    assert "built 1 of 2 figures" in again.stdout, again.stdout
+    assert png.read_bytes() == good
+
+
+def test_an_output_touched_but_unchanged_is_not_rebuilt(tmp_path):
+    (spec,) = select(["hovey-1.1"])
+    build_mod.build([spec], tmp_path)
+    png = tmp_path / "hovey-1.1.png"
+    stat = png.stat()
+    os.utime(png, ns=(stat.st_atime_ns, stat.st_mtime_ns + 10**9))  # touched: hashed again
+    (again,) = build_mod.build([spec], tmp_path)
+    assert again.cached
+    assert cache_entries(tmp_path)["hovey-1.1"]["reads"] == []
+
+
+def test_the_stamp_follows_every_file_it_lists(tmp_path):
+    source = tmp_path / "lesson.py"
+    source.write_text("x = 1\n")
+    out = tmp_path / "o"
+    out.mkdir()
+    (out / "a.png").write_bytes(b"png")
+    cache.update(out, {"a": {"failed": "x"}})
+    request = {"patterns": ["a"], "lang": None}
+    cache.write_stamp(out, request, 1, {str(source): cache._stat(str(source))}, ["a.png"])
+    assert cache.unchanged_build(out, request) == 1
+    assert cache.unchanged_build(out, {**request, "lang": "fr"}) is None  # another request
+    source.write_text("x = 2\n")  # an input edited
+    assert cache.unchanged_build(out, request) is None
+    cache.write_stamp(out, request, 1, {str(source): cache._stat(str(source))}, ["a.png"])
+    cache.update(out, {"b": {"failed": "y"}})  # another build wrote the cache
+    assert cache.unchanged_build(out, request) is None
+    cache.write_stamp(out, request, 1, {str(source): cache._stat(str(source))}, ["a.png"])
+    (out / "a.png").unlink()  # an output removed
+    assert cache.unchanged_build(out, request) is None
+    (out / cache.STAMP_NAME).write_text("{not json")
+    assert cache.unchanged_build(out, request) is None

@@ -22,8 +22,9 @@ def bsviz(*args, cwd=None):
 
 
 def figure_files(folder):
-    """The figure files in a build folder (not the gallery and presenter pages or the cache)."""
-    pages = ("index.html", "present.html", ".bsviz-cache.json")
+    """The figure files in a build folder (not the gallery and presenter pages, the cache or the
+    warm-build stamp)."""
+    pages = ("index.html", "present.html", ".bsviz-cache.json", ".bsviz-warm.json")
     return sorted(p.name for p in folder.iterdir() if p.name not in pages)
 
 

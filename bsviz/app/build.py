@@ -14,6 +14,7 @@ figure, so everything finished before Ctrl-C is kept.
 from __future__ import annotations
 
 import contextlib
+import json
 import multiprocessing as mp
 import multiprocessing.connection
 import os
@@ -23,10 +24,13 @@ import time
 import traceback
 from dataclasses import dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 from bsviz.errors import BsvizError
-from bsviz.figures.description import FigureSpec
 from bsviz.files import prepare_out_dir, printable, remove_temporary_files, write_atomically
+
+if TYPE_CHECKING:
+    from bsviz.figures.description import FigureSpec
 
 
 @dataclass
@@ -38,6 +42,7 @@ class Result:
     error: str | None = None
     cached: bool = False
     lang: str | None = None  # the language chosen while it was built (``--lang``; None: its own)
+    reads: tuple[str, ...] | None = None  # the data files it read (names under ``data/``)
 
 
 def build_one(spec: FigureSpec, out: Path, extras=()) -> Result:
@@ -62,7 +67,8 @@ def build_one(spec: FigureSpec, out: Path, extras=()) -> Result:
     except Exception as exc:  # a failing figure is reported, the others go on
         detail = "".join(traceback.format_exception_only(type(exc), exc)).strip()
         return Result(spec.id, False, time.perf_counter() - start, error=detail)
-    return Result(spec.id, True, time.perf_counter() - start, path=str(path), lang=chosen())
+    seconds = time.perf_counter() - start
+    return Result(spec.id, True, seconds, path=str(path), lang=chosen(), reads=spec.reads)
 
 
 class BuildInterrupted(KeyboardInterrupt):
@@ -299,11 +305,20 @@ def build(
             warn(message)
 
     entries = cache.load(out, warn_once)
-    keys = {s.id: cache.figure_key(s) for s in specs}
+    by_id = {s.id: s for s in specs}
+    # a figure's key from the data files its last build read: no figure runs to find them (an
+    # entry of an older bsviz, without them, runs its figure once here)
+    recorded = {s.id: cache.recorded_reads(entries.get(s.id)) for s in specs}
+    keys = {
+        s.id: cache.figure_key(s, recorded[s.id])
+        for s in specs
+        if not force and "key" in entries.get(s.id, {})
+    }
     results: list[Result] = []
     todo = []
     for spec in specs:
-        if not force and cache.is_fresh(entries.get(spec.id), keys[spec.id], out, extras):
+        fresh = spec.id in keys and cache.is_fresh(entries.get(spec.id), keys[spec.id], out, extras)
+        if not force and fresh:
             result = Result(spec.id, True, 0.0, path=str(out / f"{spec.id}.png"), cached=True)
             results.append(result)
             if on_done:
@@ -315,8 +330,14 @@ def build(
     def finished(result: Result) -> None:
         results.append(result)
         if result.ok:
+            reads = result.reads
+            if reads is None:  # not reported: found by running the figure here
+                reads = by_id[result.id].data_files
+            if result.id not in keys or list(reads) != recorded[result.id]:
+                keys[result.id] = cache.figure_key(by_id[result.id], reads)
             entry = {
                 "key": keys[result.id],
+                "reads": list(reads),
                 "files": cache.outputs_record(out, _outputs(out, result.id)),
                 "extras": sorted(extras),
                 "seconds": round(result.seconds, 3),
@@ -342,8 +363,36 @@ def build(
     return sorted(results, key=lambda r: order[r.id])
 
 
-def build_cli(*args, lang: str | None = None, **kwargs) -> int:
-    """The ``build`` command in the language ``lang`` (``--lang``; None: each document's own)."""
+def _request(patterns, lang, options: dict) -> dict | None:
+    """What a build asks for, as JSON data (compared with the last complete build's); None
+    when it cannot be skipped whole: ``--force``, a list of figures, options that are not data."""
+    if options.get("force") or options.get("figures") is not None:
+        return None
+    asked = {k: v for k, v in options.items() if k not in ("quiet", "figures")}
+    try:
+        return json.loads(json.dumps({"patterns": list(patterns or []), "lang": lang, **asked}))
+    except (TypeError, ValueError):
+        return None
+
+
+def build_cli(patterns, out, jobs, *, lang: str | None = None, **options) -> int:
+    """The ``build`` command in the language ``lang`` (``--lang``; None: each document's own).
+
+    When the last complete build into ``out`` asked for the same and no file it read or wrote
+    has changed (:func:`bsviz.app.cache.unchanged_build`), nothing is loaded or checked further:
+    the summary says every figure is unchanged."""
+    from bsviz.app import cache
+
+    request = _request(patterns, lang, options)
+    if request is not None and (jobs is None or jobs >= 1):
+        count = cache.unchanged_build(out, request)
+        if count is not None:
+            if not options.get("quiet"):
+                print(
+                    f"built 0 of {count} figures into {Path(out)}, {count} unchanged "
+                    f"(0.0 s of figure time, jobs={jobs or os.cpu_count() or 1})"
+                )
+            return 0
     from bsviz.figures.i18n import check_language, choose
 
     try:
@@ -352,8 +401,32 @@ def build_cli(*args, lang: str | None = None, **kwargs) -> int:
     except BsvizError as exc:
         print(f"bsviz: error: {exc}", file=sys.stderr)
         return 2
+    inputs = cache.input_stats() if request is not None else None
     with choose(lang):
-        return _build_cli(*args, **kwargs)
+        code = _build_cli(patterns, out, jobs, **options)
+    if code == 0 and request is not None:
+        _stamp(out, request, inputs)
+    return code
+
+
+def _stamp(out, request: dict, inputs: dict) -> None:
+    """After a complete build: the stamp that lets the same build, unchanged, skip everything."""
+    from bsviz.app import cache
+
+    entries = cache.load(out)
+    ids = [s.id for s in _selected(request)]
+    if not all(i in entries and "files" in entries[i] for i in ids):
+        return
+    names = [n for i in ids for n in entries[i]["files"]]
+    names += [n for n in ("index.html", "present.html") if (Path(out) / n).exists()]
+    with contextlib.suppress(OSError):
+        cache.write_stamp(out, request, len(ids), inputs, names)
+
+
+def _selected(request: dict) -> list[FigureSpec]:
+    from bsviz.app.lessons import select
+
+    return select(request["patterns"])
 
 
 def _build_cli(
