@@ -138,6 +138,8 @@ def build(
 
 def checked_formats(formats: list[str]) -> tuple[str, ...]:
     """The ``--format`` values, lowercase, each png, svg or pdf (else a one-line error)."""
+    if not formats:
+        return ()  # bsviz.render not loaded: a build of nothing changed needs no drawing code
     from bsviz.render import FORMATS
 
     chosen = tuple(dict.fromkeys(f.lower().lstrip(".") for f in formats))

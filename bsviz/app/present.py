@@ -134,7 +134,7 @@ def slides(figures: list[FigureSpec], out: Path) -> list[dict]:
             continue
         gif = out / f"{spec.id}.gif"
         folder = out / spec.id
-        steps = sorted(folder.glob("step-*.png")) if spec.steps and folder.is_dir() else []
+        steps = sorted(folder.glob("step-*.png")) if folder.is_dir() and spec.steps else []
         sentences = _narration(spec, len(steps)) if steps else []
         result.append(
             {
