@@ -46,6 +46,15 @@ def title_fraction(fractions: list[float]) -> float:
 
 def hits_disc(label: AxisText, centre, radius: float, pad: float = RING_PAD) -> bool:
     """Whether the text's box comes within ``pad`` pixels of the circle."""
+    # the distance is at least the larger gap along x or y: most discs are decided here, in
+    # plain floats (this test runs ~10^5 times for an animation's axes); the margin keeps the
+    # answer that of the exact test below
+    gap = max(
+        abs(float(centre[0]) - float(label.centre[0])) - float(label.size[0]) / 2,
+        abs(float(centre[1]) - float(label.centre[1])) - float(label.size[1]) / 2,
+    )
+    if gap > (radius + pad) * (1 + 1e-9) + 1e-9:
+        return False
     half = np.asarray(label.size) / 2
     nearest = np.clip(np.asarray(centre), label.centre - half, label.centre + half)
     return bool(np.linalg.norm(np.asarray(centre) - nearest) < radius + pad)
