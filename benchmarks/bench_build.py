@@ -2,10 +2,12 @@
 
 Each build runs ``bsviz build`` in a subprocess into a fresh folder (cold) and then again into the
 same folder (warm: nothing changed, nothing rendered). Printed: wall time, the peak resident
-memory of the build and its workers (``ru_maxrss`` of the children), and the ten slowest figures
-with the seconds the build cache recorded for each. With ``--profile`` a ``--jobs 1`` build runs
-under cProfile and the shares of its time are printed by where it went (rendering by VTK,
-matplotlib, PNG encoding, label placement, mathematics, ...).
+memory of the build and its workers (``ru_maxrss`` of the children), the CPU seconds of the
+figures (what each worker process spent building its figures, llvmpipe's rendering threads
+included: the number to compare on a shared machine), and the ten slowest figures with the
+seconds and CPU seconds the build cache recorded for each. With ``--profile`` a ``--jobs 1``
+build runs under cProfile and the shares of its time are printed by where it went (rendering by
+VTK, matplotlib, PNG encoding, label placement, mathematics, ...).
 
     python benchmarks/bench_build.py [--profile] [ID ...]
 
@@ -42,11 +44,19 @@ def run_build(out: Path, jobs: int, ids: list[str]) -> float:
     return seconds
 
 
-def slowest(out: Path, n: int = 10) -> list[tuple[str, float]]:
-    """The ``n`` figures the cache recorded as slowest."""
+def recorded(out: Path) -> list[tuple[str, float, float]]:
+    """(id, seconds, CPU seconds) of every figure, as the build cache recorded them."""
     entries = json.loads((out / ".bsviz-cache.json").read_text())  # {id: entry}
-    times = [(k, float(v.get("seconds", 0.0))) for k, v in entries.items() if isinstance(v, dict)]
-    return sorted(times, key=lambda kv: -kv[1])[:n]
+    return [
+        (k, float(v.get("seconds", 0.0)), float(v.get("cpu", 0.0)))
+        for k, v in entries.items()
+        if isinstance(v, dict)
+    ]
+
+
+def slowest(out: Path, n: int = 10) -> list[tuple[str, float, float]]:
+    """The ``n`` figures the cache recorded as slowest."""
+    return sorted(recorded(out), key=lambda r: -r[1])[:n]
 
 
 SHARES = [  # (label, substrings of a function's file path)
@@ -95,23 +105,27 @@ def main() -> None:
     parser.add_argument("--profile", action="store_true", help="also profile a --jobs 1 build")
     args = parser.parse_args()
     os.environ.setdefault("VTK_DEFAULT_OPENGL_WINDOW", "vtkEGLRenderWindow")
+    print(f"load average {os.getloadavg()[0]:.1f} on {os.cpu_count()} cores")
     print(f"{'build':>14s} {'seconds':>9s} {'target':>8s}")
     for jobs in (1, 2):
         with tempfile.TemporaryDirectory() as tmp:
             out = Path(tmp)
             cold = run_build(out, jobs, args.ids)
+            figures = recorded(out)
             warm = run_build(out, jobs, args.ids)
             for kind, t in (("cold", cold), ("warm", warm)):
                 target = TARGETS.get((kind, jobs))
                 mark = f"< {target:g}" if target else ""
                 print(f"{kind + f' --jobs {jobs}':>14s} {t:9.2f} {mark:>8s}")
+            figure_s, cpu_s = sum(r[1] for r in figures), sum(r[2] for r in figures)
+            print(f"{'':>14s} figures: {figure_s:.1f} s, {cpu_s:.1f} s CPU")
             if jobs == 1:
                 top = slowest(out)
     peak = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024
     print(f"\npeak memory of one build process: {peak:.0f} MB")
-    print("\nthe ten slowest figures (--jobs 1, seconds as the cache recorded them):")
-    for figure_id, seconds in top:
-        print(f"  {figure_id:22s} {seconds:6.2f}")
+    print("\nthe ten slowest figures (--jobs 1, seconds and CPU seconds the cache recorded):")
+    for figure_id, seconds, cpu in top:
+        print(f"  {figure_id:22s} {seconds:6.2f} {cpu:6.2f}")
     if args.profile:
         profile_shares(args.ids)
 

@@ -43,6 +43,7 @@ class Result:
     cached: bool = False
     lang: str | None = None  # the language chosen while it was built (``--lang``; None: its own)
     reads: tuple[str, ...] | None = None  # the data files it read (names under ``data/``)
+    cpu: float = 0.0  # CPU seconds of the process that built it (its threads, llvmpipe's too)
 
 
 def build_one(spec: FigureSpec, out: Path, extras=()) -> Result:
@@ -54,7 +55,7 @@ def build_one(spec: FigureSpec, out: Path, extras=()) -> Result:
     from bsviz.figures.i18n import chosen
     from bsviz.render import render_png, write_extras
 
-    start = time.perf_counter()
+    start, cpu = time.perf_counter(), time.process_time()
     path = Path(out) / f"{spec.id}.png"
     try:
         content = spec.make()
@@ -67,8 +68,8 @@ def build_one(spec: FigureSpec, out: Path, extras=()) -> Result:
     except Exception as exc:  # a failing figure is reported, the others go on
         detail = "".join(traceback.format_exception_only(type(exc), exc)).strip()
         return Result(spec.id, False, time.perf_counter() - start, error=detail)
-    seconds = time.perf_counter() - start
-    return Result(spec.id, True, seconds, path=str(path), lang=chosen(), reads=spec.reads)
+    seconds, cpu = time.perf_counter() - start, time.process_time() - cpu
+    return Result(spec.id, True, seconds, path=str(path), lang=chosen(), reads=spec.reads, cpu=cpu)
 
 
 class BuildInterrupted(KeyboardInterrupt):
@@ -163,14 +164,28 @@ class _Worker:
     started: bool = False  # it said it took that figure
 
 
+#: What the fork server imports once for every worker (about 1.5 s of CPU per worker here).
+PRELOAD = [
+    "bsviz.app.build",
+    "bsviz.app.lessons",
+    "bsviz.render",
+    "bsviz.render.scene",
+    "bsviz.render.scene3d",
+    "bsviz.render.graphs",
+    "PIL.PngImagePlugin",
+]
+
+
 def _context():
     """Workers come from a fork server, never a fork of this process: a fork copies the locks
     other threads hold (VTK's, OpenBLAS's, a browser test's), and a worker forked while one was
-    held waited forever (seen in the test suite). The server preloads the build module only."""
+    held waited forever (seen in the test suite). The server preloads the build module, the
+    lessons' modules and the renderers' libraries (:data:`PRELOAD`; importing them starts no
+    thread and opens no window), so each worker starts without importing them again."""
     if "forkserver" not in mp.get_all_start_methods():
         return mp.get_context("spawn")
     ctx = mp.get_context("forkserver")
-    ctx.set_forkserver_preload(["bsviz.app.build"])
+    ctx.set_forkserver_preload(PRELOAD)
     return ctx
 
 
@@ -341,6 +356,7 @@ def build(
                 "files": cache.outputs_record(out, _outputs(out, result.id)),
                 "extras": sorted(extras),
                 "seconds": round(result.seconds, 3),
+                "cpu": round(result.cpu, 3),
             }
             if not entry["files"]:  # the PNG vanished at once: nothing to trust
                 entry = None
