@@ -87,9 +87,10 @@ def profile_shares(ids: list[str]) -> None:
     stats = pstats.Stats(prof)
     total = sum(v[2] for v in stats.stats.values())
     shares = dict.fromkeys([label for label, _ in SHARES] + ["other"], 0.0)
-    for (path, _, _), (_, _, tt, _, _) in stats.stats.items():
+    for (path, _, name), (_, _, tt, _, _) in stats.stats.items():
+        where = name if path == "~" else path  # a C method: "<method 'Render' of 'vtkmodules..."
         for label, keys in SHARES:
-            if any(k in path for k in keys):
+            if any(k in where for k in keys):
                 shares[label] += tt
                 break
         else:
