@@ -316,6 +316,48 @@ def test_a_build_of_nothing_changed_loads_no_lesson_nor_drawing_code(tmp_path):
     assert png.read_bytes() == good
 
 
+ENTRY = (
+    "import sys\n"
+    "from bsviz.app.entry import main\n"
+    "try:\n"
+    "    main(sys.argv[1:])\n"
+    "except SystemExit as stop:\n"
+    "    print('parser:', 'typer' in sys.modules)\n"
+    "    raise\n"
+)
+
+
+def test_the_same_command_again_returns_before_the_parser_is_loaded(tmp_path):
+    out = tmp_path / "o"
+    args = ["build", "hovey-1.1", "--out", str(out), "--jobs", "1"]
+    env = {**os.environ, "BSVIZ_TEST_MARK": "a"}
+
+    def run(*argv, **extra):
+        return subprocess.run(
+            [sys.executable, "-c", ENTRY, *argv],
+            capture_output=True, text=True, timeout=300, env={**env, **extra},
+        )  # fmt: skip
+
+    first = run(*args)
+    assert first.returncode == 0, first.stderr
+    assert "built 1 of 1 figures" in first.stdout and "parser: True" in first.stdout
+    again = run(*args)
+    assert again.returncode == 0, again.stderr
+    assert "built 0 of 1 figures" in again.stdout and "1 unchanged" in again.stdout
+    assert "parser: False" in again.stdout, again.stdout
+    # the same request written otherwise, or another environment: parsed and checked as usual
+    other = run("build", "hovey-1.1", f"--out={out}", "--jobs", "1")
+    assert "1 unchanged" in other.stdout and "parser: True" in other.stdout, other.stdout
+    assert "parser: True" in run(*args, BSVIZ_TEST_MARK="b").stdout
+    # an input or output changed: the shortcut no longer holds, the figure is rebuilt
+    png = out / "hovey-1.1.png"
+    good = png.read_bytes()
+    png.write_bytes(good[:-20] + bytes([good[-20] ^ 0xFF]) + good[-19:])
+    fixed = run(*args)
+    assert "built 1 of 1 figures" in fixed.stdout and "parser: True" in fixed.stdout
+    assert png.read_bytes() == good
+
+
 def test_an_output_touched_but_unchanged_is_not_rebuilt(tmp_path):
     (spec,) = select(["hovey-1.1"])
     build_mod.build([spec], tmp_path)

@@ -404,10 +404,7 @@ def build_cli(patterns, out, jobs, *, lang: str | None = None, **options) -> int
         count = cache.unchanged_build(out, request)
         if count is not None:
             if not options.get("quiet"):
-                print(
-                    f"built 0 of {count} figures into {Path(out)}, {count} unchanged "
-                    f"(0.0 s of figure time, jobs={jobs or os.cpu_count() or 1})"
-                )
+                print(_unchanged_summary(out, count, jobs))
             return 0
     from bsviz.figures.i18n import check_language, choose
 
@@ -421,11 +418,18 @@ def build_cli(patterns, out, jobs, *, lang: str | None = None, **options) -> int
     with choose(lang):
         code = _build_cli(patterns, out, jobs, **options)
     if code == 0 and request is not None:
-        _stamp(out, request, inputs)
+        _stamp(out, request, inputs, jobs)
     return code
 
 
-def _stamp(out, request: dict, inputs: dict) -> None:
+def _unchanged_summary(out, count: int, jobs) -> str:
+    return (
+        f"built 0 of {count} figures into {Path(out)}, {count} unchanged "
+        f"(0.0 s of figure time, jobs={jobs or os.cpu_count() or 1})"
+    )
+
+
+def _stamp(out, request: dict, inputs: dict, jobs=None) -> None:
     """After a complete build: the stamp that lets the same build, unchanged, skip everything."""
     from bsviz.app import cache
 
@@ -436,7 +440,8 @@ def _stamp(out, request: dict, inputs: dict) -> None:
     names = [n for i in ids for n in entries[i]["files"]]
     names += [n for n in ("index.html", "present.html") if (Path(out) / n).exists()]
     with contextlib.suppress(OSError):
-        cache.write_stamp(out, request, len(ids), inputs, names)
+        summary = _unchanged_summary(out, len(ids), jobs)
+        cache.write_stamp(out, request, len(ids), inputs, names, summary)
 
 
 def _selected(request: dict) -> list[FigureSpec]:

@@ -48,6 +48,10 @@ MAX_CACHE_BYTES = 4 * 1024 * 1024
 
 Warn = Callable[[str], None] | None
 
+#: The ``bsviz`` command line being run (set by :func:`bsviz.app.cli.main`; None when bsviz is
+#: used as a library): recorded in the stamp for :func:`unchanged_command`.
+COMMAND_LINE: list[str] | None = None
+
 
 _DIGESTS: dict = {}  # (path, size, mtime_ns, inode) -> SHA-256 of the file's bytes
 
@@ -319,7 +323,16 @@ def input_stats() -> dict:
     return {p: _stat(p) for p in paths}
 
 
-def write_stamp(out, request: dict, count: int, inputs: dict, outputs) -> None:
+def _command(args: list[str]) -> dict:
+    """What, besides the files, decides what a command line builds: its arguments, the working
+    directory (relative paths) and bsviz's environment variables."""
+    env = {k: v for k, v in os.environ.items() if k.startswith(("BSVIZ_", "VTK_"))}
+    return {"argv": list(args), "cwd": os.getcwd(), "env": env}
+
+
+def write_stamp(
+    out, request: dict, count: int, inputs: dict, outputs, summary: str | None = None
+) -> None:
     """Record that the build ``request`` of ``count`` figures into ``out`` succeeded: the stat
     of its ``inputs`` (:func:`input_stats` when it started), of every output file (``outputs``,
     names in ``out``) and of the cache file, so that :func:`unchanged_build` can tell that
@@ -329,7 +342,10 @@ def write_stamp(out, request: dict, count: int, inputs: dict, outputs) -> None:
     out = Path(out)
     files = dict(inputs)
     files.update((str(out / n), _stat(str(out / n))) for n in [*outputs, CACHE_NAME])
-    text = json.dumps({"request": request, "count": count, "files": files}, sort_keys=True)
+    stamp = {"request": request, "count": count, "files": files}
+    if COMMAND_LINE is not None and summary is not None:
+        stamp["command"] = {**_command(COMMAND_LINE), "summary": summary}
+    text = json.dumps(stamp, sort_keys=True)
     write_atomically(out / STAMP_NAME, lambda tmp: Path(tmp).write_text(text))
 
 
@@ -337,6 +353,37 @@ def drop_stamp(out) -> None:
     """Forget the last complete build into ``out`` (the next one checks every figure)."""
     with contextlib.suppress(OSError):
         (Path(out) / STAMP_NAME).unlink()
+
+
+def _unchanged_stamp(out) -> dict | None:
+    """The stamp of the last complete build into ``out`` if no file it lists has changed."""
+    path = Path(out) / STAMP_NAME
+    try:
+        if os.lstat(path).st_size > MAX_CACHE_BYTES:
+            return None
+        stamp = json.loads(path.read_text(encoding="utf-8"))
+        if not isinstance(stamp["count"], int):
+            return None
+        if not stamp["files"] or any(_stat(p) != st for p, st in stamp["files"].items()):
+            return None
+    except (OSError, ValueError, RecursionError, KeyError, TypeError, AttributeError):
+        return None
+    return stamp
+
+
+def unchanged_command(out, args: list[str]) -> str | None:
+    """The summary line of the last complete build into ``out`` when it was run by the same
+    command line ``args``, from the same directory with the same ``BSVIZ_*``/``VTK_*``
+    environment, and no file it depended on or wrote has changed: that command would do
+    nothing. None otherwise (the command line is then parsed and checked as usual)."""
+    stamp = _unchanged_stamp(out)
+    try:
+        command = stamp["command"]
+        if {k: command[k] for k in ("argv", "cwd", "env")} != _command(args):
+            return None
+        return str(command["summary"])
+    except (KeyError, TypeError):
+        return None
 
 
 def unchanged_build(out, request: dict) -> int | None:
@@ -349,15 +396,7 @@ def unchanged_build(out, request: dict) -> int | None:
     libraries. A file rewritten with its old time and size and inode is the one change missed,
     as by ``make``.
     """
-    path = Path(out) / STAMP_NAME
-    try:
-        if os.lstat(path).st_size > MAX_CACHE_BYTES:
-            return None
-        stamp = json.loads(path.read_text(encoding="utf-8"))
-        if stamp["request"] != request or not isinstance(stamp["count"], int):
-            return None
-        if not stamp["files"] or any(_stat(p) != st for p, st in stamp["files"].items()):
-            return None
-    except (OSError, ValueError, RecursionError, KeyError, TypeError, AttributeError):
+    stamp = _unchanged_stamp(out)
+    if stamp is None or stamp.get("request") != request:
         return None
     return stamp["count"]

@@ -319,6 +319,9 @@ def doctor() -> None:
 def main(argv: list[str] | None = None) -> None:
     """Entry point: run the app, turning user errors into one line and exit status 2."""
     args = sys.argv[1:] if argv is None else list(argv)
+    from bsviz.app import cache
+
+    cache.COMMAND_LINE = args  # recorded by a complete build for bsviz.app.entry's shortcut
     try:
         code = app(args or ["--help"], prog_name="bsviz", standalone_mode=False)
     except BsvizError as exc:
