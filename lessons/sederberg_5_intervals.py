@@ -33,6 +33,8 @@ from bsviz.figures.polar import (
     SIZE,
     bezier_samples,
     clip_polyline,
+    close_label,
+    corner_label,
     curve_with_ticks,
     d_name,
     draw_control,
@@ -168,13 +170,16 @@ def fig_5_17() -> Sketch:
     P = np.array(intervals_data("fig_5_17")["control_points"], float)
     iv = KnotIntervals(3, [1, 1, 1, 1], periodic=True)
     title = "Knot intervals on the edges, polar labels at the vertices (origin at P₀)"
-    sk = Sketch(view((-1.6, 9.6), (-1.0, 7.4)), (1300, None), title)
+    x0, y0 = P.min(axis=0)
+    x1, y1 = P.max(axis=0)
+    sk = Sketch(view((x0 - 1.2, x1 + 1.2), (y0 - 1.0, y1 + 1.0)), (1500, None), title)
     sk.polygon(P, closed=True)
     interval_label_edges(sk, P, [d_name(i) for i in range(4)], size=20)
     labels = [interval_text(x) for x in interval_polar_labels(iv)]
     center = P.mean(axis=0)
+    # each polar label inside the polygon at its corner, where the long sums have room
     for i, (p, lab) in enumerate(zip(P, labels, strict=True)):
-        sk.label(p, f"{p_name(i)} = {lab}", TEXT, 19, prefer=(0, p[1] - center[1]))
+        corner_label(sk, p, f"{p_name(i)} = {lab}", center - p, TEXT, 17, gap=10.0)
     return sk
 
 
@@ -322,12 +327,16 @@ def fig_5_20() -> Sketch:
     Q, _ = halve_intervals(P, iv)
     N = len(P)
     title = "Interval halving, periodic cubic (eq. 5.4, 5.5)"
-    sk = Sketch(view((-2, 13), (-2, 10.5)), (1300, None), title)
+    sk = Sketch(view((-2, 13), (-2, 10.5)), (1700, None), title)
     curve_with_ticks(sk, interval_curve(P, iv))
     sk.polygon(P, closed=True)
     sk.labels_outward(P, [p_name(i) for i in range(N)], size=17)
-    interval_label_edges(sk, P, interval_texts(iv), size=14)
     center = P.mean(axis=0)
+    for i, text in enumerate(interval_texts(iv)):  # on the edge, clear of its new point Q₂ᵢ₊₁
+        a, b = P[i], P[(i + 1) % N]
+        f = np.linalg.norm(Q[2 * i + 1] - a) / np.linalg.norm(b - a)
+        m = a + (0.25 if f > 0.5 else 0.75) * (b - a)
+        sk.label(m, text, INTERVAL, 14, prefer=m - center, role="interval")
     edge, vertex = LEVEL_COLORS[1], LEVEL_COLORS[2]
     for i in range(N):  # edge points, eq. 5.4
         q = Q[2 * i + 1]
@@ -338,7 +347,8 @@ def fig_5_20() -> Sketch:
             f"{p_name(i)} to {p_name((i + 1) % N)} (eq. 5.4)"
         )
         sk.points(q, edge, size=13)
-        sk.label(q, "Q" + subscript(2 * i + 1), edge, 16, prefer=center - q, distance=6.0)
+        sk.label(q, "Q" + subscript(2 * i + 1), edge, 16, prefer=q - center, distance=6.0)
+    corners = []
     for i in range(N):  # vertex points, eq. 5.5
         q = Q[2 * i]
         left, right = Q[(2 * i - 1) % (2 * N)], Q[2 * i + 1]
@@ -354,9 +364,11 @@ def fig_5_20() -> Sketch:
         sk.points(m, vertex, size=10, hollow=True, role="auxiliary")
         sk.label(m, "M" + subscript(i), vertex, 13, prefer=center - m, distance=6.0)
         sk.points(q, vertex, size=13)
-        sk.label(q, "Q" + subscript(2 * i), vertex, 16, prefer=P[i] - center, distance=6.0)
+        corners.append((q, "Q" + subscript(2 * i), sk.step))
     sk.begin_step("The new polygon Q₀…Q₁₁ (pink) defines the same curve, every interval halved")
     sk.polygon(Q, color=RESULT, closed=True, **NEW)
+    for q, text, step in corners:  # each in its corner of the red and pink polygons
+        close_label(sk, q, text, vertex, 16, q - center, step, ignore={"knots"})
     return sk
 
 
@@ -377,9 +389,9 @@ def fig_5_21():
     return Panels(
         [
             elevation_scene(P1, iv1, "(a) degree 1 (curve = polygon)", va, False),
-            elevated_scene(P1, iv1, "(b) elevated to 2: same line", va, False),
+            elevated_scene(P1, iv1, "(b) elevated to 2: pink midpoints added", va, False),
             elevation_scene(P2, iv2, "(c) degree 2, periodic", vc, True),
-            elevated_scene(P2, iv2, "(d) elevated to degree 3 (eq. 5.9)", vc, True),
+            elevated_scene(P2, iv2, "(d) elevated to 3: pink points by eq. 5.9", vc, True),
         ],
         cols=2,
     )
@@ -417,7 +429,7 @@ def fig_5_22():
 def fig_5_23():
     sketches, _, (E, _e, fresh, where) = split_scenes([1, 2], 0)
     a, b, c = sketches
-    b.label(where[0], "new knot: C∞ there", RESULT, 14, prefer=(0, -1), role="knot")
+    b.label(where[0], "new knot:\nC∞ there", RESULT, 14, prefer=(0, -1), role="knot")
     center = E.mean(axis=0)
     for name, k in zip("ABC", fresh, strict=True):
         c.label(E[k], name, RESULT, 17, prefer=E[k] - center)
@@ -505,10 +517,12 @@ def fig_5_25() -> Sketch:
     zoom(sk, (x0, x1), (y0, y1))
     for near, far, name in ((P[i], P[i - 1], p_i(0)), (P[i + 1], P[i + 2], p_i(3))):
         (piece,) = clip_polyline(np.array([near, far]), (x0, y0), (x1, y1))
-        sk.label(piece[-1], f"to {name}", TEXT, 15, prefer=near - far)  # where the edge leaves
+        close_label(sk, piece[-1], f"to {name}", TEXT, 15, near - far, step=0)  # edge leaves
     knots_line = ", ".join(f"{n}={fmt(k)}" for n, k in zip(KNOT_NAMES, knots[1:7], strict=True))
     rows = [(TEXT, knots_line)] + [(c, t) for c, t in lines]
-    for r, (color, text) in enumerate(rows):
+    last = sk.step
+    for r, (color, text) in enumerate(rows):  # the knots from the start, each ratio in its step
+        sk.step = r
         sk.label(
             ((x0 + x1) / 2, y0 + 0.3 + 0.26 * (len(rows) - 1 - r)),
             text,
@@ -517,6 +531,7 @@ def fig_5_25() -> Sketch:
             role="ratio",
             distance=0.0,
         )
+    sk.step = last
     return sk
 
 
@@ -568,8 +583,11 @@ def fig_5_26() -> Sketch:
     sk.begin_step(f"A, B, C replace {p_i(1)} and {p_i(2)}: the new polygon, the same curve")
     sk.polygon(newP, color=RESULT, **NEW)
     knots_line = ", ".join(f"{n}={fmt(x)}" for n, x in zip(KNOT_NAMES, knots[1:7], strict=True))
+    last = sk.step
     for r, (col, text) in enumerate([(TEXT, knots_line)] + [(color, t) for t in lines]):
+        sk.step = r  # the knots from the start, each ratio in its step
         sk.label((8.0, 3.6 - 0.55 * r), text, col, 15, role="ratio", distance=0.0)
+    sk.step = last
     return sk
 
 

@@ -115,7 +115,7 @@ def fig_5_1() -> Sketch:
 )
 def fig_5_2() -> Sketch:
     d = load_json("sederberg_bezier.json")["fig_5_2"]
-    sk = Sketch(view((-1.5, 13.5), (-1.8, 6.5)), SIZE)
+    sk = Sketch(view((-1.5, 13.5), (-1.8, 6.5)), (1300, None))
     P1, P2 = (np.array(d[part]["control_points"], float) for part in ("first", "second"))
     for P in (P1, P2):
         sk.curve(bezier_samples(P))
@@ -123,13 +123,15 @@ def fig_5_2() -> Sketch:
     first = bezier_labels(3, tuple(d["first"]["interval"]))
     second = bezier_labels(3, tuple(d["second"]["interval"]))
     center = np.concatenate([P1, P2]).mean(axis=0)
+    # the curve points first, inside the hump they sit on (under the first, over the second),
+    # so the control points' labels, with room outside the polygon, make way for them
+    for t, P, iv, side in ((1, P1, (0, 2), -1), (Fraction(5, 2), P2, (2, 3), 1)):
+        q = bezier_polar_value(P, [t, t, t], iv)
+        sk.points(q, LEVEL_COLORS[3], size=14)
+        sk.label(q, str(PolarLabel.of(t, t, t)), LEVEL_COLORS[3], 15, prefer=(0, side))
     sk.labels_outward(
         np.concatenate([P1, P2[1:]]), [str(x) for x in first + second[1:]], center=center
     )
-    for t, P, iv in ((1, P1, (0, 2)), (Fraction(5, 2), P2, (2, 3))):
-        q = bezier_polar_value(P, [t, t, t], iv)
-        sk.points(q, LEVEL_COLORS[3], size=14)
-        sk.label(q, str(PolarLabel.of(t, t, t)), LEVEL_COLORS[3], 15, prefer=(0, -1))
     return sk
 
 
@@ -446,11 +448,15 @@ def fig_5_13() -> Sketch:
     con = de_boor_steps(knots, n, P, DE_BOOR_T, symbol="t")
     draw_steps(sk, con, ratios=False, label_size=18)
     zoom(sk, ZOOM_5_13[0], ZOOM_5_13[1])
+    last = sk.step
     for level in (1, 2, 3):  # the ratios, one line per level, stacked like the construction
         line = "   ".join(
             f"{st.label}: {ratio_text(st, True)}" for st in con.steps if st.level == level
         )
+        # in the walk, with the level's last point (step k + 1 draws con.steps[k])
+        sk.step = 1 + max(k for k, st in enumerate(con.steps) if st.level == level)
         sk.label((11, 9.1 + 0.45 * level), line, LEVEL_COLORS[level], 15, role="ratio", distance=0)
+    sk.step = 0  # the note from the start
     sk.label(
         (11, 9.0),
         "enlarged: P(2,3,4) and P(5,6,7) lie further down the cut edges",
@@ -460,6 +466,7 @@ def fig_5_13() -> Sketch:
         role="note",
         distance=0.0,
     )
+    sk.step = last
     return sk
 
 

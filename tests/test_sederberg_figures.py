@@ -541,7 +541,7 @@ def test_5_23_5_24_split_names_new_points_and_de_boor_levels():
     assert {"A", "B", "C"} <= set(texts(c))
     (new,) = c.of_role("new_points")
     assert len(new.points) == 3  # one knot inserted: two points replaced by three
-    assert "new knot: C∞ there" in texts(b, "knot")
+    assert "new knot:\nC∞ there" in texts(b, "knot")
     (knot,) = b.of_role("new_knot")
     P, iv = square_data()
     assert np.allclose(knot.points[0], curve_points(P, iv, [1.0])[0], atol=1e-12)
@@ -620,3 +620,23 @@ def test_captions_state_the_figures_numbers():
     assert L.intervals_data("fig_5_24")["parts"] == [1, 0, 0, 2]
     assert "1, 0, 0, 2 inserts a triple knot" in cap["sederberg-5.24"]
     assert "(1/3 of the way, where the book prints 2/3)" in cap["sederberg-5.7"]
+
+
+# Sederberg figures that still need a leader line from a label to its point (not yet reworked;
+# Q₁₀ of 5.20 sits in a corner of the red, pink and dashed lines, no free place within 48 px).
+LEADERS_LEFT = {"sederberg-5.3": 3, "sederberg-5.5": 1, "sederberg-5.7": 1, "sederberg-5.8": 5,
+                "sederberg-5.12": 2, "sederberg-5.16": 1, "sederberg-5.20": 1, "sederberg-5.24": 2,
+                "sederberg-5.26": 1}  # fmt: skip
+
+
+@pytest.mark.parametrize("figure_id", [f"sederberg-5.{n}" for n in range(1, 27) if n != 11])
+def test_labels_sit_next_to_their_points_without_leaders(figure_id):
+    """A label the placer had to put more than 40 px from its point gets a leader line; the
+    figures fixed so far have none, and the others no more than they had."""
+    leaders = [
+        layer
+        for scene in scenes(figure_id)
+        for layer in scene.layers
+        if getattr(layer, "role", None) == "leader"
+    ]
+    assert len(leaders) <= LEADERS_LEFT.get(figure_id, 0), figure_id

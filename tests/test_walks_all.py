@@ -167,8 +167,8 @@ def test_sederberg_results_are_announced_and_numbered():
     assert {k for lay, k in zip(w12.scene.layers, w12.step_of, strict=True)
             if getattr(lay, "role", None) == "new_polygon"} == {4}  # fmt: skip
     w13 = walk("sederberg-5.13")
-    assert "(t-2)/3 = 5/6" in w13.narration[0]  # (4.5 − 2)/3
-    assert "t-4 = 1/2" in w13.narration[-1] and "C(9/2)" in w13.narration[-1]
+    assert "(t−2)/3 = 5/6" in w13.narration[0]  # (4.5 − 2)/3
+    assert "t−4 = 1/2" in w13.narration[-1] and "C(9/2)" in w13.narration[-1]
     w20 = walk("sederberg-5.20")
     assert "M₁ lies 1/3 of the way from Q₁ to Q₃" in w20.narration[7]  # eq. 5.5's M, named
     assert "M₁" in visible_texts(frame(w20, 8))

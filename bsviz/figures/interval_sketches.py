@@ -60,9 +60,15 @@ def elevated_texts(iv: KnotIntervals, e: KnotIntervals) -> list[str]:
 
 
 def elevated_scene(P, iv, title, v, closed):
-    """The elevated curve of ``P``, ``iv`` with intervals named as before elevation."""
+    """The elevated curve of ``P``, ``iv`` with intervals named as before elevation, its new
+    control points (those not in ``P``) filled in the result colour."""
     Q, e = elevate_degree_intervals(P, iv)
-    return elevation_scene(Q, e, title, v, closed, elevated_texts(iv, e))
+    sk = elevation_sketch(Q, e, title, v, closed, elevated_texts(iv, e))
+    old = np.asarray(P, float)
+    new = [q for q in Q if not np.any(np.all(np.isclose(old, q, atol=1e-9), axis=1))]
+    if new:
+        sk.points(np.array(new), RESULT, size=11, role="new_points")
+    return sk.scene()
 
 
 def split_scenes(parts, j=0):

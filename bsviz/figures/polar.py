@@ -31,6 +31,8 @@ __all__ = [
     "bezier_samples",
     "bounds_view",
     "clip_polyline",
+    "close_label",
+    "corner_label",
     "curve_with_ticks",
     "d_name",
     "draw_control",
@@ -226,6 +228,74 @@ def bezier_polygons(sk: Sketch, pieces, width=2.2) -> None:
         Q = np.asarray(Q, float)
         sk.polygon(Q, color=GUIDE, dashed=False, markers=False, width=width, role="bezier_polygon")
         sk.points(Q, GUIDE, size=9, role="bezier_points")
+
+
+def corner_label(sk: Sketch, p, text, toward, color=TEXT, size=16, gap=8.0, role="label"):
+    """A label whose box sits in the quadrant ``toward`` (signs of x and y) of the point ``p``,
+    its nearest corner ``gap`` pixels from it on both axes: drawn exactly there (the placer
+    keeps the other labels clear of it), for long texts that fit only along one side."""
+    from bsviz.figures.description import Label
+    from bsviz.figures.layout import label_box
+
+    lab = Label(np.asarray(p, float)[:2], str(text), color, size, role=role)
+    w, h = label_box(lab)
+    sx, sy = (1.0 if v >= 0 else -1.0 for v in np.asarray(toward, float)[:2])
+    lab.offset = (sx * (0.52 * w + gap), sy * (h / 2 + gap))  # 4 % for measured widths
+    lab.placed = True
+    return sk.add(lab)
+
+
+def close_label(
+    sk: Sketch,
+    p,
+    text,
+    color=TEXT,
+    size=16,
+    prefer=(0, 1),
+    step=None,
+    clearance=1.5,
+    reach=38,
+    ignore=(),
+):
+    """A label for a point in a crowded corner, drawn within ``reach`` pixels of it: the first
+    place, nearest first and then closest to the ``prefer`` direction, whose box keeps
+    ``clearance`` pixels from every line and marker already in ``sk`` (the placer's own
+    clearance is 4 px and would send it further, with a leader). Call it after everything
+    near the point is drawn; ``step`` is the walk step it belongs to (default: the current);
+    layers of a role in ``ignore`` may be crossed. Falls back to the placer when no such place
+    exists."""
+    from bsviz.figures.description import Label
+    from bsviz.figures.layout import label_box
+    from bsviz.figures.placement import scene_obstacles
+    from bsviz.figures.sketch import pixel_map
+
+    to_px, _scale, _rect = pixel_map(sk.view, sk.size, bool(sk.title))
+    lab = Label(np.asarray(p, float)[:2], str(text), color, size)
+    half = np.asarray(label_box(lab), float) / 2
+    layers = [la for la in sk.layers if getattr(la, "role", None) not in ignore]
+    obs = scene_obstacles(layers, lambda q: to_px(np.asarray(q, float).reshape(-1, 2)))
+    a = to_px(lab.position)
+    u = np.asarray(prefer, float)[:2]
+    u = u / (np.linalg.norm(u) or 1.0)
+    ang = np.linspace(0.0, 2 * np.pi, 48, endpoint=False)
+    dirs = np.column_stack([np.cos(ang), np.sin(ang)])
+    dirs = dirs[np.argsort(-(dirs @ u), kind="stable")]
+    for r in np.arange(2.0, reach + 0.1, 2.0):
+        for d in dirs:
+            along = min(
+                half[0] / abs(d[0]) if abs(d[0]) > 1e-9 else np.inf,
+                half[1] / abs(d[1]) if abs(d[1]) > 1e-9 else np.inf,
+            )
+            c = a + d * (along + r)
+            dx = np.maximum(np.abs(obs[:, 0] - c[0]) - half[0], 0.0)
+            dy = np.maximum(np.abs(obs[:, 1] - c[1]) - half[1], 0.0)
+            if (dx * dx + dy * dy >= (obs[:, 2] + clearance) ** 2).all():
+                lab.offset, lab.placed = (float(c[0] - a[0]), float(c[1] - a[1])), True
+                sk.layers.append(lab)
+                sk.step_of.append(sk.step if step is None else step)
+                return lab
+    sk.label(p, text, color, size, prefer=prefer)
+    return None
 
 
 def interval_label_edges(sk: Sketch, P, texts, center=None, size=15) -> None:

@@ -58,7 +58,8 @@ def de_boor_walk(spec: FigureSpec) -> Walk:
     for sym, num in zip(symbolic.steps, numeric.steps, strict=True):
         a, b = sym.parents
         narration.append(
-            f"{sym.label} = {num.label} lies {sym.ratio_text} = {fraction_text(num.ratio)} of the "
+            f"{sym.label} = {num.label} lies {sym.ratio_text.replace('-', '−')} = "
+            f"{fraction_text(num.ratio)} of the "
             f"way from {a} to {b}: {_pt(num.point)}"
         )
     narration[-1] += f", the curve point C({fraction_text(t)})"
