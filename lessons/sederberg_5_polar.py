@@ -305,7 +305,7 @@ def fig_5_8():
     left, right = (polar_value(DOUBLE_KNOTS, n, P, lab) for lab in ([3, 5, 5], [5, 5, 6]))
     b.segment(left, right, RESULT, width=3.0, role="c1_edge")  # why C¹: P(5,5,5) lies on it
     b.points(q, RESULT, size=14, role="degenerate")
-    b.label((12.0, 4.6), "C¹: 2/3 along the pink edge", RESULT, 14, role="note", distance=0.0)
+    b.label((12.0, 1.4), "C¹: 2/3 along the pink edge", RESULT, 14, role="note", distance=0.0)
     return Panels([a.scene(), b.scene()], cols=2)
 
 

@@ -256,6 +256,7 @@ def close_label(
     clearance=1.5,
     reach=38,
     ignore=(),
+    role="label",
 ):
     """A label for a point in a crowded corner, drawn within ``reach`` pixels of it: the first
     place, nearest first and then closest to the ``prefer`` direction, whose box keeps
@@ -270,11 +271,16 @@ def close_label(
     from bsviz.figures.sketch import pixel_map
 
     to_px, _scale, _rect = pixel_map(sk.view, sk.size, bool(sk.title))
-    lab = Label(np.asarray(p, float)[:2], str(text), color, size)
+    lab = Label(np.asarray(p, float)[:2], str(text), color, size, role=role)
     half = np.asarray(label_box(lab), float) / 2
     layers = [la for la in sk.layers if getattr(la, "role", None) not in ignore]
     obs = scene_obstacles(layers, lambda q: to_px(np.asarray(q, float).reshape(-1, 2)))
     a = to_px(lab.position)
+    drawn = [  # labels already fixed in place: kept apart as the placer keeps them
+        (to_px(la.position) + np.asarray(la.offset), np.asarray(label_box(la)) / 2 + 2.0)
+        for la in sk.layers
+        if isinstance(la, Label) and la.placed
+    ]
     u = np.asarray(prefer, float)[:2]
     u = u / (np.linalg.norm(u) or 1.0)
     ang = np.linspace(0.0, 2 * np.pi, 48, endpoint=False)
@@ -289,12 +295,13 @@ def close_label(
             c = a + d * (along + r)
             dx = np.maximum(np.abs(obs[:, 0] - c[0]) - half[0], 0.0)
             dy = np.maximum(np.abs(obs[:, 1] - c[1]) - half[1], 0.0)
-            if (dx * dx + dy * dy >= (obs[:, 2] + clearance) ** 2).all():
+            apart = all(np.any(np.abs(c - c2) >= half + h2) for c2, h2 in drawn)
+            if apart and (dx * dx + dy * dy >= (obs[:, 2] + clearance) ** 2).all():
                 lab.offset, lab.placed = (float(c[0] - a[0]), float(c[1] - a[1])), True
                 sk.layers.append(lab)
                 sk.step_of.append(sk.step if step is None else step)
                 return lab
-    sk.label(p, text, color, size, prefer=prefer)
+    sk.label(p, text, color, size, prefer=prefer, role=role)
     return None
 
 
