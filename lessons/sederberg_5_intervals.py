@@ -447,11 +447,10 @@ def fig_5_24():
     sketches, (P, iv), (E, _e, fresh, where) = split_scenes(d["parts"], d["split"])
     point = where[0]  # the triple knot t: 1 into the top interval
     b, c = sketches[1], sketches[2]
-    b.label(point, "t (triple knot)", RESULT, 14, prefer=(0, -1), role="knot")
+    b.label(point, "triple\nknot t", RESULT, 14, prefer=(0, -1), role="knot")
     label = str(PolarLabel.of("t", "t", "t"))
     (k,) = [k for k in fresh if np.allclose(E[k], point)]
     c.points(point, LEVEL_COLORS[3], size=15, role="de_boor_point")
-    c.label(point, label, LEVEL_COLORS[3], 16, prefer=(0, -1))
     # the de Boor construction the expanded form performs: one insertion of t puts three
     # level-1 points on the old edges, the second two level-2 points, the third P(t,t,t)
     j, parts = d["split"], d["parts"]
@@ -465,6 +464,7 @@ def fig_5_24():
     c.points(np.array(level1), LEVEL_COLORS[1], size=12, role="construction")
     c.segment(level2[0], level2[-1], LEVEL_COLORS[2], width=1.8, role="construction_line")
     c.points(np.array(level2), LEVEL_COLORS[2], size=12, role="construction")
+    close_label(c, point, label, LEVEL_COLORS[3], 16, (0, -1))  # inside, under the construction
     return Panels([s.scene() for s in sketches], cols=3)
 
 
