@@ -152,7 +152,7 @@ def fig_5_16():
     a = periodic_interval_sketch(P, double, "(a) d₀ = 0: double knot", v=v)
     b = periodic_interval_sketch(P, triple, "(b) d₀ = d₁ = 0: triple knot", v=v)
     center = P.mean(axis=0)
-    for sk, iv, text in ((a, double, "double knot: C¹"), (b, triple, "triple knot: C⁰")):
+    for sk, iv, text in ((a, double, "double knot: C¹"), (b, triple, "triple knot:\nC⁰")):
         sk.labels_outward(P, [p_name(i) for i in range(len(P))], size=15)
         q = curve_points(P, iv, [0.0])[0]  # the multiple knot, at the origin of d₀
         sk.points(q, RESULT, size=14, role="multiple_knot")
@@ -552,7 +552,7 @@ def fig_5_26() -> Sketch:
     c = polar_curve(knots, 3, P)
     q_new = c(np.array([u]))[0]
     sk.points(q_new, RESULT, size=14, role="new_knot")
-    sk.label(q_new, f"new knot t={fmt(u)}", RESULT, 15, prefer=center - q_new, role="knot")
+    sk.label(q_new, f"new knot\nt={fmt(u)}", RESULT, 15, prefer=center - q_new, role="knot")
 
     def k(j):  # Sederberg's k_j (his numbering starts at k_{-1})
         return knots[j + 1]

@@ -348,7 +348,9 @@ def test_5_16_zero_intervals_are_multiple_knots():
     iv = KnotIntervals(3, [0, 0, 1, 1], periodic=True)
     assert np.allclose(curve_points(P, iv, [0.0])[0], P[1], atol=1e-12)  # triple knot: C^0
     (knot,) = b.of_role("multiple_knot")
-    assert np.allclose(knot.points[0], P[1], atol=1e-12) and texts(b, "note") == ["triple knot: C⁰"]
+    assert np.allclose(knot.points[0], P[1], atol=1e-12) and texts(b, "note") == [
+        "triple knot:\nC⁰"
+    ]
     double = KnotIntervals(3, [0, 1, 1, 1], periodic=True)
     h = 1e-6
     f = curve_points(P, double, [-h, 0.0, h])
@@ -461,7 +463,7 @@ def test_5_26_closed_form_insertion_same_curve():
     assert rows[3].startswith("C (eq. 5.17): (4.4−4)/(8−4) = 0.1 of Pᵢ₊₂→Pᵢ₊₃")
     for name, j, f in (("A", i, 0.85), ("B", i + 1, 0.48), ("C", i + 2, 0.1)):
         assert np.allclose(pts[name], P[j - 1] + f * (P[j] - P[j - 1]), atol=1e-12)
-    assert "new knot t=4.4" in texts(sc, "knot")
+    assert "new knot\nt=4.4" in texts(sc, "knot")
 
 
 def test_5_13_ratios_at_t_written_with_their_values():
@@ -625,8 +627,7 @@ def test_captions_state_the_figures_numbers():
 # Sederberg figures that still need a leader line from a label to its point (not yet reworked;
 # Q₁₀ of 5.20 sits in a corner of the red, pink and dashed lines, no free place within 48 px).
 LEADERS_LEFT = {"sederberg-5.3": 3, "sederberg-5.5": 1, "sederberg-5.7": 1, "sederberg-5.8": 4,
-                "sederberg-5.12": 2, "sederberg-5.16": 1, "sederberg-5.20": 1, "sederberg-5.24": 1,
-                "sederberg-5.26": 1}  # fmt: skip
+                "sederberg-5.12": 2, "sederberg-5.20": 1, "sederberg-5.24": 1}  # fmt: skip
 
 
 @pytest.mark.parametrize("figure_id", [f"sederberg-5.{n}" for n in range(1, 27) if n != 11])
