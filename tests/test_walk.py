@@ -96,6 +96,20 @@ def test_walk_writes_step_files_and_gif(tmp_path):
     assert not list(folder.glob(".*tmp*"))  # atomic writes leave nothing behind
 
 
+@pytest.mark.render
+def test_gif_frames_of_different_sizes_are_centred_not_stretched():
+    from PIL import Image
+
+    from bsviz.app.walk import _centred
+
+    table = Image.new("RGB", (40, 20), "white")
+    table.paste((200, 0, 0), (10, 5, 30, 15))  # a 20 × 10 red block in the middle
+    framed = _centred(table, (60, 50))
+    assert framed.size == (60, 50) and framed.getpixel((0, 0)) == (255, 255, 255)
+    box = Image.eval(framed, lambda v: 255 - v).getbbox()  # where it is not white
+    assert box == (20, 20, 40, 30)  # unscaled: still 20 × 10, centred
+
+
 def test_figure_without_steps_is_one_line_exit_2():
     proc = bsviz("walk", "sederberg-5.3")
     assert proc.returncode == 2

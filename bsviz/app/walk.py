@@ -115,6 +115,15 @@ def listing(specs) -> list[tuple[str, int, str]]:
     return rows
 
 
+def _centred(image, size):
+    """``image`` centred on a canvas of ``size`` filled with its background (corner) colour."""
+    from PIL import Image
+
+    canvas = Image.new("RGB", size, image.getpixel((0, 0)))
+    canvas.paste(image, ((size[0] - image.width) // 2, (size[1] - image.height) // 2))
+    return canvas
+
+
 def write_frames(spec: FigureSpec, out, gif: bool = False, console=None) -> list[Path]:
     """Render every step of ``spec``'s walk into ``out/<id>/step-NN.png`` (and ``walk.gif``)."""
     from bsviz.files import prepare_out_dir, write_atomically
@@ -134,8 +143,10 @@ def write_frames(spec: FigureSpec, out, gif: bool = False, console=None) -> list
         from PIL import Image
 
         images = [Image.open(p).convert("RGB") for p in paths]
-        size = images[0].size  # frames of a framed walk may differ in size
-        images = [im if im.size == size else im.resize(size) for im in images]
+        # frames of a framed walk may differ in size: each is centred, unscaled, on a canvas
+        # of the largest width and height, in its own background colour (its corner pixel)
+        size = (max(im.width for im in images), max(im.height for im in images))
+        images = [im if im.size == size else _centred(im, size) for im in images]
         gif_path = folder / f"{spec.id}.gif"
 
         def save(tmp):
