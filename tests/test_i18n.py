@@ -92,6 +92,7 @@ def texts(content):
 
 
 CAO = [s.id for s in select(["cao-*"])]
+CAO_WALKED = [s.id for s in select(["cao-*"]) if s.steps is not None]
 # English words that no French text of these figures contains (whole words)
 ENGLISH = {
     "the", "and", "of", "bound", "valid", "text's", "false", "fails", "slope", "mesh", "error",
@@ -366,13 +367,15 @@ def test_every_text_of_a_cao_figure_and_its_walk_goes_through_the_catalogue(figu
         assert not re.search(r"«(?!\u00a0)|(?<!\u00a0)»", plain), f"{figure_id}: « text »"
 
 
-@pytest.mark.parametrize("figure_id", CAO)
+def test_the_cao_walks_are_those_of_the_process_figures():
+    assert CAO_WALKED == ["cao-1", "cao-2", "cao-11", "cao-12", "cao-13", "cao-14"]
+
+
+@pytest.mark.parametrize("figure_id", CAO_WALKED)
 def test_cao_walks_are_french_by_default_and_english_with_lang_en(figure_id):
     from bsviz.app.walk import walk_of
 
     (spec,) = select([figure_id])
-    if spec.steps is None:
-        pytest.skip("no walk")
     fr = walk_of(spec)
     for text in [fr.heading(s) for s in range(1, fr.count + 1)]:
         assert text.startswith("Étape "), text
