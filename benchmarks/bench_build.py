@@ -26,7 +26,7 @@ import tempfile
 import time
 from pathlib import Path
 
-BSVIZ = [sys.executable, "-m", "bsviz.app.cli"]
+BSVIZ = [sys.executable, "-m", "bsviz.app.entry"]  # the `bsviz` script's own entry point
 TARGETS = {("cold", 2): 10.0, ("warm", 2): 0.3}
 
 

@@ -49,3 +49,7 @@ def main(argv: list[str] | None = None) -> None:
     from bsviz.app.cli import main as cli_main
 
     cli_main(args)
+
+
+if __name__ == "__main__":
+    main()
