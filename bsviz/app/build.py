@@ -101,15 +101,18 @@ def _stop(signum, frame):
     os._exit(0)
 
 
-def _worker(conn, out: str, extras, lang=None) -> None:
+def _worker(conn, out: str, extras, lang=None, look=("light", 1.0)) -> None:
     """A build worker: receives (lesson, id) tasks on ``conn`` until None, sends back Results.
 
     Ctrl-C is the parent's to handle (ignored here); SIGTERM from the parent unwinds the figure
     in progress, so :func:`write_atomically` removes its temporary file, and ends the worker.
-    ``lang`` is the parent's ``--lang``, chosen around each figure only.
+    ``lang`` is the parent's ``--lang``, chosen around each figure only; ``look`` its
+    (``--theme``, ``--scale``), set for the worker's life.
     """
+    from bsviz.figures import style
     from bsviz.figures.i18n import choose
 
+    style.set_look(*look)
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     signal.signal(signal.SIGTERM, _stop)
     signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGINT, signal.SIGTERM})
@@ -169,7 +172,7 @@ def _context():
 
 
 def _run_parallel(
-    todo: list[FigureSpec], out: Path, jobs: int, extras, finished, lang=None
+    todo: list[FigureSpec], out: Path, jobs: int, extras, finished, lang=None, look=None
 ) -> None:
     """Build ``todo`` (already ordered) in ``jobs`` worker processes that start once.
 
@@ -189,7 +192,9 @@ def _run_parallel(
         old = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT, signal.SIGTERM})
         try:
             process = ctx.Process(
-                target=_worker, args=(child_end, str(out), extras, lang), daemon=True
+                target=_worker,
+                args=(child_end, str(out), extras, lang, look or ("light", 1.0)),
+                daemon=True,
             )
             process.start()
         finally:
@@ -287,9 +292,10 @@ def build(
     ``warn(message)`` receives cache problems.
     """
     from bsviz.app import cache
+    from bsviz.figures import style
     from bsviz.figures.i18n import chosen
 
-    lang = chosen()
+    lang, look = chosen(), style.current_look()
     out = prepare_out_dir(out)
     said: set[str] = set()
 
@@ -335,25 +341,34 @@ def build(
             for spec in todo:
                 finished(build_one(spec, out, extras))
         else:
-            _run_parallel(todo, out, jobs, extras, finished, lang)
+            _run_parallel(todo, out, jobs, extras, finished, lang, look)
     except KeyboardInterrupt:
         raise BuildInterrupted(results, len(specs)) from None
     order = {s.id: k for k, s in enumerate(specs)}
     return sorted(results, key=lambda r: order[r.id])
 
 
-def build_cli(*args, lang: str | None = None, **kwargs) -> int:
-    """The ``build`` command in the language ``lang`` (``--lang``; None: each document's own)."""
+def build_cli(
+    *args, lang: str | None = None, theme: str = "light", scale: float = 1.0, **kwargs
+) -> int:
+    """The ``build`` command in the language ``lang`` (``--lang``; None: each document's own),
+    the theme ``theme`` (``--theme``) and the pixel scale ``scale`` (``--scale``/``--dpi``)."""
+    from bsviz.figures import style
     from bsviz.figures.i18n import check_language, choose
 
     try:
         if lang:
             check_language(lang)
+        look = style.look(theme, scale)
+        look.__enter__()
     except BsvizError as exc:
         print(f"bsviz: error: {exc}", file=sys.stderr)
         return 2
-    with choose(lang):
-        return _build_cli(*args, **kwargs)
+    try:
+        with choose(lang):
+            return _build_cli(*args, **kwargs)
+    finally:
+        look.__exit__(None, None, None)
 
 
 def _build_cli(

@@ -56,11 +56,13 @@ def code_hash() -> str:
 
 def figure_key(spec: FigureSpec) -> str:
     """The content hash that decides whether ``spec`` must be rebuilt."""
+    from bsviz.figures import style
     from bsviz.figures.i18n import LOCALE_DIR, language_of
     from bsviz.figures.recipe import data_dir
 
     h = hashlib.sha256(code_hash().encode())
     h.update(spec.id.encode())
+    h.update("theme={} scale={!r}".format(*style.current_look()).encode())  # --theme, --scale
     lang = language_of(spec.source.document)  # its texts: the language and its catalogue
     h.update(lang.encode())
     catalogue = LOCALE_DIR / lang / "LC_MESSAGES" / f"{spec.source.document}.mo"

@@ -88,6 +88,24 @@ def _list_figures(patterns, as_json: bool) -> None:
     Console().print(table)
 
 
+THEME_HELP = "light (default) or dark (a near-black background for dim rooms)."
+SCALE_HELP = "Pixels × N with the same layout (0.5 to 4; e.g. 2 for print or a 4K projector)."
+DPI_HELP = "The same as --scale D/100: 100 is the default size, 200 twice the pixels."
+
+
+def checked_look(theme: str | None, scale: float | None, dpi: float | None) -> tuple[str, float]:
+    """(theme, scale) from ``--theme``, ``--scale`` and ``--dpi``, else a one-line error."""
+    from bsviz.figures import style
+
+    if scale is not None and dpi is not None:
+        raise BsvizError("--scale and --dpi say the same thing: give one of them")
+    theme = (theme or "light").lower()
+    if theme not in style.THEMES:
+        raise BsvizError(f"--theme {theme}: choose light or dark")
+    value = style.scale_of_dpi(dpi) if dpi is not None else style.check_scale(scale or 1.0)
+    return theme, value
+
+
 @app.command()
 def build(
     patterns: list[str] = typer.Argument(None, help="Figure ids or glob patterns; default all."),
@@ -116,11 +134,15 @@ def build(
         help="Language of the figures' texts and the gallery (en, fr); default: each "
         "document's own (Cao in French), where a catalogue exists.",
     ),
+    theme: str = typer.Option(None, "--theme", help=THEME_HELP),
+    scale: float = typer.Option(None, "--scale", help=SCALE_HELP),
+    dpi: float = typer.Option(None, "--dpi", help=DPI_HELP),
 ) -> None:
     """Build figures into OUT/<id>.png (animations also as OUT/<id>.gif)."""
     from bsviz.app.build import build_cli
 
     formats = checked_formats(formats or [])
+    theme, scale = checked_look(theme, scale, dpi)
     raise typer.Exit(
         build_cli(
             patterns or [],
@@ -132,6 +154,8 @@ def build(
             walks=walks,
             formats=formats,
             lang=lang,
+            theme=theme,
+            scale=scale,
         )
     )
 
@@ -160,15 +184,19 @@ def walk(
         False, "--list", help="List the figures that have a walkthrough, with their step counts."
     ),
     lang: str = typer.Option(None, "--lang", help="Language of the narration (en, fr)."),
+    theme: str = typer.Option(None, "--theme", help=THEME_HELP),
+    scale: float = typer.Option(None, "--scale", help=SCALE_HELP),
+    dpi: float = typer.Option(None, "--dpi", help=DPI_HELP),
 ) -> None:
     """Walk through a figure's construction step by step, each step narrated.
 
     With a display and no --out/--gif: a window (→ or n next, ← or p previous). Otherwise the
     steps are written as OUT/<id>/step-NN.png, earlier steps faint and the new one highlighted.
     """
+    from bsviz.figures import style
     from bsviz.figures.i18n import choose
 
-    with choose(lang):
+    with choose(lang), style.look(*checked_look(theme, scale, dpi)):
         _walk(figure_id, out, gif, list_walks)
 
 
@@ -223,8 +251,18 @@ def view(
     out: str = typer.Option(
         None, "--out", "-o", help="Output PNG (default: out/<name>.png, name from the file)."
     ),
+    theme: str = typer.Option(None, "--theme", help=THEME_HELP),
+    scale: float = typer.Option(None, "--scale", help=SCALE_HELP),
+    dpi: float = typer.Option(None, "--dpi", help=DPI_HELP),
 ) -> None:
     """Render a figure from a JSON file of Hovey's view_bspline tool (schema: README)."""
+    from bsviz.figures import style
+
+    with style.look(*checked_look(theme, scale, dpi)):
+        _view(file, out)
+
+
+def _view(file: str, out) -> None:
     from bsviz.figures.config import read_config
     from bsviz.figures.curves import config_content
     from bsviz.files import prepare_out_dir, printable
@@ -287,13 +325,16 @@ def _write_view(content, path) -> None:
 @app.command()
 def show(
     figure_id: str = typer.Argument(..., help="A figure id, e.g. hovey-2.2."),
+    theme: str = typer.Option(None, "--theme", help=THEME_HELP),
 ) -> None:
     """Open a figure in a window whose control points can be dragged (needs a display)."""
     from bsviz.app.lessons import select
+    from bsviz.figures import style
     from bsviz.render.live import show as show_scene
 
-    (spec,) = select([figure_id])[:1]
-    show_scene(spec.make())
+    with style.look(*checked_look(theme, None, None)):
+        (spec,) = select([figure_id])[:1]
+        show_scene(spec.make())
 
 
 @app.command()
@@ -357,6 +398,12 @@ def run_lesson_main(path: str) -> None:
     parser.add_argument("--out", default="out", help="output folder (default: out)")
     parser.add_argument("--jobs", type=int, default=1)
     parser.add_argument("--lang", default=None, help="en or fr (default: the document's own)")
+    parser.add_argument("--theme", default="light", help="light or dark")
+    parser.add_argument("--scale", type=float, default=1.0, help="pixels × N, same layout")
     args = parser.parse_args()
     figures = load_lesson(Path(path).resolve())
-    raise SystemExit(build_cli(args.ids, args.out, args.jobs, figures=figures, lang=args.lang))
+    code = build_cli(
+        args.ids, args.out, args.jobs, figures=figures, lang=args.lang, theme=args.theme,
+        scale=args.scale,
+    )  # fmt: skip
+    raise SystemExit(code)

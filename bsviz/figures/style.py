@@ -112,3 +112,262 @@ def basis_linestyle(i: int) -> str:
 def degree_color(p: int) -> str:
     """The colour of degree p where the degree varies (Hovey Fig. 1.10)."""
     return DEGREE_COLORS[min(p, len(DEGREE_COLORS) - 1)]
+
+
+# -- themes and scale (issue #13) -----------------------------------------------------------------
+# Two palettes: "light" is every constant above, exactly; "dark" (dim rooms; Hovey's own PDF pages
+# are #232323 with light text) re-chooses each colour for contrast on the dark background, with
+# the same hue per role and per index (N_i's colour keeps its hue in both). One switch selects
+# them: :func:`look` (a context manager) or :func:`set_look`, which rebind this module's names so
+# that ``style.X`` reads follow; :func:`themed` translates any colour of the light palette (and
+# the few names the figures use) into the current theme, for descriptions that captured a light
+# colour at import time; the renderers draw descriptions through
+# :func:`bsviz.figures.theming.themed_content` and their own colours through :func:`themed`.
+
+THEMES = ("light", "dark")
+#: ``--scale`` bounds: a 1000 × 800 scene at 4× is 4000 × 3200 pixels (SSAA renders twice that).
+SCALE_RANGE = (0.5, 4.0)
+
+BACKGROUND = "white"  # the figure's background
+FRAME = "#303030"  # the frame, ticks and axes of a plane scene
+AXES_EDGE = "#404040"  # matplotlib spines
+FAINT_INK = "#b8b8b8"  # text of earlier walk steps
+
+_ROLES = (
+    "BASIS_COLORS", "DEGREE_COLORS", "CURVE", "CONTROL", "KNOT", "SUM", "GRID", "TEXT",
+    "LEVEL_COLORS", "GUIDE", "INTERVAL", "NOTE", "COMB", "COMB_TOOTH", "COMPARE", "BOUND",
+    "SAMPLE", "PATCH_COLORS", "NET", "EVALUATION", "RESULT", "BACKGROUND", "FRAME", "AXES_EDGE",
+    "FAINT_INK", "MPL_RC",
+)  # fmt: skip
+LIGHT = {name: globals()[name] for name in _ROLES}
+
+DARK_BACKGROUND = "#232323"  # Hovey's PDF page
+# N_i on dark: the light palette's hue per index, lighter (CIELAB L 62–84), WCAG contrast ≥ 5:1
+# against the background; same-dash pairs ΔE > 30, all pairs ΔE > 10 (tests/test_style.py).
+DARK_BASIS_COLORS = [
+    "#5aa9ff",  # 0 blue
+    "#ffa040",  # 1 orange
+    "#5fd35f",  # 2 green
+    "#ff6f6f",  # 3 red
+    "#c59cff",  # 4 purple
+    "#e49660",  # 5 sienna
+    "#ff6ac8",  # 6 magenta
+    "#2fd0b5",  # 7 teal
+    "#f2cc3a",  # 8 goldenrod
+    "#a9d46a",  # 9 olive drab
+    "#e88a8a",  # 10 brown-red
+    "#8fa2ff",  # 11 indigo
+    "#cfae90",  # 12 umber
+    "#d4d45a",  # 13 dark olive
+    "#58d6ea",  # 14 dark cyan
+    "#e792ff",  # 15 violet
+]
+DARK = {
+    "BASIS_COLORS": DARK_BASIS_COLORS,
+    # one hue, growing lighter (more contrast on dark) with the degree
+    "DEGREE_COLORS": ["#2f5f8f", "#3f7fbf", "#5ea3e6", "#93c4f5", "#cfe6ff"],
+    "CURVE": "#9ec5ff",
+    "CONTROL": "#ff5c5c",
+    "KNOT": "#3fe0d0",
+    "SUM": "#f0f0f0",
+    "GRID": "#4a4a4a",
+    "TEXT": "#e8e8e8",
+    "LEVEL_COLORS": ["#ff6f6f", "#5fd35f", "#c59cff", "#ffa040", "#cfae90"],
+    "GUIDE": "#8a8a8a",
+    "INTERVAL": "#7fb8e6",
+    "NOTE": "#c4c4c4",
+    "COMB": "#ffa040",
+    "COMB_TOOTH": "#6a6a6a",
+    "COMPARE": "#ffa040",
+    "BOUND": "#5a5a5a",
+    "SAMPLE": "#ffb347",
+    "PATCH_COLORS": ["#5aa9ff", "#ffa040", "#5fd35f", "#ff6f6f", "#c59cff", "#58d6ea"],
+    "NET": "#ff7a7a",
+    "EVALUATION": "#9ec5ff",
+    "RESULT": "#ff4fb4",
+    "BACKGROUND": DARK_BACKGROUND,
+    "FRAME": "#c8c8c8",
+    "AXES_EDGE": "#b0b0b0",
+    "FAINT_INK": "#5c5c5c",
+}
+DARK["MPL_RC"] = {
+    **MPL_RC,
+    "grid.color": DARK["GRID"],
+    "axes.edgecolor": DARK["AXES_EDGE"],
+    "axes.facecolor": DARK_BACKGROUND,
+    "axes.labelcolor": DARK["TEXT"],
+    "text.color": DARK["TEXT"],
+    "xtick.color": DARK["AXES_EDGE"],
+    "ytick.color": DARK["AXES_EDGE"],
+    "xtick.labelcolor": DARK["TEXT"],
+    "ytick.labelcolor": DARK["TEXT"],
+    "legend.facecolor": "#2c2c2c",
+    "legend.edgecolor": "#6a6a6a",
+    "savefig.facecolor": DARK_BACKGROUND,
+    "figure.facecolor": DARK_BACKGROUND,
+}
+PALETTES = {"light": LIGHT, "dark": DARK}
+
+THEME = "light"
+SCALE = 1.0
+
+# the colour names the figures and renderers use, as #rrggbb
+NAMED = {
+    "white": "#ffffff", "black": "#000000", "navy": "#000080", "red": "#ff0000",
+    "orange": "#ffa500", "darkcyan": "#008b8b", "blue": "#0000ff", "green": "#008000",
+    "gray": "#808080", "grey": "#808080",
+}  # fmt: skip
+
+
+def _hex(color) -> str | None:
+    """``color`` as lowercase ``#rrggbb``, or None when it is not a name of :data:`NAMED` or hex."""
+    if not isinstance(color, str):
+        return None
+    c = NAMED.get(color.lower(), color.lower())
+    if c.startswith("#") and len(c) == 4:
+        c = "#" + "".join(ch * 2 for ch in c[1:])
+    if c.startswith("#") and len(c) == 7:
+        try:
+            int(c[1:], 16)
+        except ValueError:
+            return None
+        return c
+    return None
+
+
+def _pairs(light, dark) -> list[tuple[str, str]]:
+    if isinstance(light, list):
+        return [p for a, b in zip(light, dark, strict=True) for p in _pairs(a, b)]
+    return [(_hex(light), _hex(dark))]
+
+
+def _dark_map() -> dict[str, str]:
+    """Every colour of the light palette → its dark counterpart (one answer per colour)."""
+    out: dict[str, str] = {}
+    for name in _ROLES:
+        if name == "MPL_RC":
+            continue
+        for a, b in _pairs(LIGHT[name], DARK[name]):
+            out.setdefault(a, b)
+    return out
+
+
+DARK_MAP = _dark_map()
+DARK_VALUES = frozenset(
+    v for name in _ROLES if name != "MPL_RC" for _, v in _pairs(DARK[name], DARK[name])
+)
+
+
+def relative_luminance(color) -> float:
+    """WCAG 2 relative luminance of ``#rrggbb`` (sRGB linearised)."""
+    c = _hex(color)
+    rgb = [int(c[k : k + 2], 16) / 255 for k in (1, 3, 5)]
+    lin = [v / 12.92 if v <= 0.04045 else ((v + 0.055) / 1.055) ** 2.4 for v in rgb]
+    return 0.2126 * lin[0] + 0.7152 * lin[1] + 0.0722 * lin[2]
+
+
+def contrast(a, b) -> float:
+    """WCAG 2 contrast ratio of two colours (1 to 21)."""
+    la, lb = sorted((relative_luminance(a), relative_luminance(b)), reverse=True)
+    return (la + 0.05) / (lb + 0.05)
+
+
+def _on_dark(c: str) -> str:
+    """A colour outside the palette, for the dark background: its HLS lightness mirrored between
+    the background's and the text's (white → background, black → text, a faint tint stays faint),
+    hue and saturation kept; ink that was legible on white (contrast ≥ 3) stays ≥ 3 on dark."""
+    import colorsys
+
+    r, g, b = (int(c[k : k + 2], 16) / 255 for k in (1, 3, 5))
+    h, lum, s = colorsys.rgb_to_hls(r, g, b)
+    lo, hi = 0x23 / 255, 0xF0 / 255
+    light = hi - lum * (hi - lo)
+
+    def rgb(lightness):
+        return "#" + "".join(f"{round(v * 255):02x}" for v in colorsys.hls_to_rgb(h, lightness, s))
+
+    out = rgb(light)
+    if contrast(c, "#ffffff") >= 3:
+        while contrast(out, DARK_BACKGROUND) < 3 and light < 0.95:
+            light += 0.02
+            out = rgb(light)
+    return out
+
+
+def themed(color):
+    """``color`` in the current theme: unchanged in the light one; in the dark one the light
+    palette's counterpart, a dark-palette colour kept, any other colour mirrored
+    (:func:`_on_dark`)."""
+    if THEME == "light" or color is None:
+        return color
+    c = _hex(color)
+    if c is None:
+        return color  # "none", matplotlib names: left to the renderer
+    if c in DARK_VALUES:
+        return c
+    if c in DARK_MAP:
+        return DARK_MAP[c]
+    return _on_dark(c)
+
+
+def set_look(theme: str = "light", scale: float = 1.0) -> None:
+    """Select the palette (``light`` or ``dark``) and the pixel scale for what is drawn next."""
+    from bsviz.errors import BsvizError
+
+    if theme not in PALETTES:
+        raise BsvizError(f"--theme {theme}: choose light or dark")
+    scale = check_scale(scale)
+    global THEME, SCALE
+    globals().update(PALETTES[theme])
+    THEME, SCALE = theme, scale
+
+
+def check_scale(scale) -> float:
+    """``scale`` as a float within :data:`SCALE_RANGE`, else a one-line error."""
+    from bsviz.errors import BsvizError
+
+    lo, hi = SCALE_RANGE
+    try:
+        value = float(scale)
+    except (TypeError, ValueError):
+        raise BsvizError(f"--scale {scale}: not a number; use e.g. 1, 1.5 or 2") from None
+    if not lo <= value <= hi:  # also refuses nan
+        raise BsvizError(f"--scale {scale}: choose a number from {lo:g} to {hi:g}")
+    return value
+
+
+def scale_of_dpi(dpi) -> float:
+    """The scale of ``--dpi D``: D / :data:`DPI` (100 dpi is today's 1×)."""
+    from bsviz.errors import BsvizError
+
+    try:
+        value = float(dpi)
+    except (TypeError, ValueError):
+        raise BsvizError(f"--dpi {dpi}: not a number; use e.g. 100, 150 or 200") from None
+    lo, hi = (DPI * v for v in SCALE_RANGE)
+    if not lo <= value <= hi:
+        raise BsvizError(f"--dpi {dpi}: choose a number from {lo:g} to {hi:g}")
+    return value / DPI
+
+
+def current_look() -> tuple[str, float]:
+    """(theme, scale) now selected."""
+    return THEME, SCALE
+
+
+class look:
+    """``with style.look("dark", 2):`` draws in that theme and scale, then restores the former."""
+
+    def __init__(self, theme: str | None = "light", scale: float | None = 1.0):
+        self.theme, self.scale = theme, scale
+
+    def __enter__(self):
+        self.saved = current_look()
+        theme = self.saved[0] if self.theme is None else self.theme
+        scale = self.saved[1] if self.scale is None else self.scale
+        set_look(theme, scale)
+        return self
+
+    def __exit__(self, *exc):
+        set_look(*self.saved)
+        return False

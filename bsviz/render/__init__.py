@@ -21,7 +21,11 @@ FORMATS = ("png", "svg", "pdf")
 
 
 def render_png(content, path: str | Path) -> None:
-    """Render one figure description into the PNG file ``path``."""
+    """Render one figure description into the PNG file ``path``, in the current theme and scale
+    (:func:`bsviz.figures.style.look`)."""
+    from bsviz.figures.theming import themed_content
+
+    content = themed_content(content)
     if isinstance(content, Graph):
         from bsviz.render.graphs import render_graph
 
@@ -54,6 +58,9 @@ def write_extras(content, png_path: str | Path, extras=()) -> None:
     """Files beside a figure's PNG: an animation's GIF (and its MP4 with ``"movie"`` in
     ``extras``); a 3-D scene's interactive page with ``"html"``; the figure as SVG and PDF with
     ``"svg"`` and ``"pdf"`` (``bsviz build --format``)."""
+    from bsviz.figures.theming import themed_content
+
+    content = themed_content(content)
     for fmt in ("svg", "pdf"):
         if fmt in extras:
             render_file(content, Path(png_path).with_suffix(f".{fmt}"), fmt)
@@ -103,6 +110,9 @@ def render_file(content, path: str | Path, format: str | None = None) -> Path:
         raise BsvizError(f"{path}: a {name} file must end in .{name}; rename it")
     if not path.parent.is_dir():
         raise BsvizError(f"{path}: folder {path.parent} does not exist; create it first")
+    from bsviz.figures.theming import themed_content
+
+    content = themed_content(content)  # the SVG/PDF writer reads the description's colours
     if name == "png":
         draw = render_png
     else:

@@ -25,7 +25,11 @@ CELL_PAD = 10  # white pixels kept around the drawing in each flip-book cell
 
 
 def frame_images(animation: Animation) -> list[np.ndarray]:
-    """RGB images (h, w, 3) of every distinct frame, rendered once per animation object."""
+    """RGB images (h, w, 3) of every distinct frame, rendered once per animation object (in the
+    current theme: the themed copy is kept on the original, so the sheet and GIF share it)."""
+    from bsviz.figures.theming import themed_content
+
+    animation = themed_content(animation)
     cached = getattr(animation, "_images", None)
     if cached is not None and len(cached) == len(animation.frames):
         return cached
@@ -43,13 +47,26 @@ def frame_images(animation: Animation) -> list[np.ndarray]:
     return images
 
 
-def content_box(images, pad: int = CELL_PAD) -> tuple[int, int, int, int]:
-    """(top, bottom, left, right) of the union of the images' non-white pixels, ``pad`` wider
-    (clipped to the image): one box for every panel, so the panels stay aligned frame to frame."""
+def _px(n: float) -> int:
+    """``n`` logical pixels at the current ``--scale``."""
+    from bsviz.figures import style
+
+    return int(round(n * style.SCALE))
+
+
+def content_box(images, pad: int | None = None) -> tuple[int, int, int, int]:
+    """(top, bottom, left, right) of the union of the images' pixels that differ from the
+    background (white, or the dark theme's), ``pad`` wider (default :data:`CELL_PAD` at the
+    current scale; clipped to the image): one box for every panel, so the panels stay aligned
+    frame to frame."""
+    from bsviz.render.scene import background_rgb
+
+    pad = _px(CELL_PAD) if pad is None else pad
+    bg = np.array(background_rgb(), dtype=np.int16)
     h, w = images[0].shape[:2]
     ink = np.zeros((h, w), dtype=bool)
     for img in images:
-        ink |= np.any(img[..., :3] < 250, axis=-1)
+        ink |= np.any(np.abs(img[..., :3].astype(np.int16) - bg) > 5, axis=-1)
     rows, cols = np.flatnonzero(ink.any(axis=1)), np.flatnonzero(ink.any(axis=0))
     if not len(rows):
         return 0, h, 0, w
@@ -61,7 +78,7 @@ def content_box(images, pad: int = CELL_PAD) -> tuple[int, int, int, int]:
     )
 
 
-def cropped(images: list[np.ndarray], pad: int = CELL_PAD) -> list[np.ndarray]:
+def cropped(images: list[np.ndarray], pad: int | None = None) -> list[np.ndarray]:
     """The images cut to the one box holding the drawing of all of them (:func:`content_box`),
     so they stay aligned; images of different sizes are returned as they are."""
     if len({i.shape for i in images}) != 1:
@@ -76,14 +93,17 @@ def sheet_image(animation: Animation) -> np.ndarray:
     Each frame is cropped to the box that holds the drawing of every chosen frame (plus
     ``CELL_PAD``), so the panels fill their cells instead of half their width being margin.
     """
+    from bsviz.figures import style
+
     images = frame_images(animation)
     chosen = cropped([images[k] for k in animation.sheet])
     h = max(i.shape[0] for i in chosen)
     w = max(i.shape[1] for i in chosen)
     cols = animation.sheet_cols
     rows = -(-len(chosen) // cols)
-    g = SHEET_GAP
-    sheet = np.full((rows * h + (rows + 1) * g, cols * w + (cols + 1) * g, 3), 200, np.uint8)
+    g = _px(SHEET_GAP)
+    gap = 200 if style.THEME == "light" else 80  # thin grey gaps, a step off the background
+    sheet = np.full((rows * h + (rows + 1) * g, cols * w + (cols + 1) * g, 3), gap, np.uint8)
     for k, img in enumerate(chosen):
         r, c = divmod(k, cols)
         y, x = g + r * (h + g), g + c * (w + g)

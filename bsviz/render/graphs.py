@@ -38,7 +38,7 @@ def save_figure(fig: Figure, path) -> None:
     FigureCanvasAgg(fig)
     fmt = Path(path).suffix.lstrip(".").lower()
     fmt = fmt if fmt in METADATA else "png"
-    fig.savefig(path, format=fmt, dpi=style.DPI, metadata=METADATA[fmt])
+    fig.savefig(path, format=fmt, dpi=style.DPI * style.SCALE, metadata=METADATA[fmt])
 
 
 def tick_label(v: float, _pos=None) -> str:
@@ -110,7 +110,7 @@ def _draw_steps(ax, s: Series, color, ls, lw, zeros: bool, dot: float = JUMP_SIZ
     if filled:
         ax.plot(*np.transpose(filled), mfc=color, zorder=4, **common)
     if hollow:
-        ax.plot(*np.transpose(hollow), mfc="white", zorder=4, **common)
+        ax.plot(*np.transpose(hollow), mfc=style.BACKGROUND, zorder=4, **common)
 
 
 def _draw_series(ax, s: Series, many: bool, k: int = 0) -> None:
@@ -164,7 +164,7 @@ def _draw_knots(ax, knots) -> int:
         shift = ScaledTranslation(0, -down, ax.figure.dpi_scale_trans)
         ax.plot(
             xs, np.zeros(len(xs)), transform=base + shift, ls="none", marker="o", ms=KNOT_SIZE,
-            mfc="white", mec=style.KNOT, mew=1.6, clip_on=False, zorder=6,
+            mfc=style.BACKGROUND, mec=style.KNOT, mew=1.6, clip_on=False, zorder=6,
         )  # fmt: skip
     return len(rows)
 
@@ -225,7 +225,8 @@ def _draw_panel(ax, panel: Panel, show_x: bool = True) -> None:
         ax.text(
             0.01, 0.97, panel.note, transform=ax.transAxes, ha="left", va="top",
             fontsize=style.MPL_RC["xtick.labelsize"], color=style.TEXT, zorder=7,
-            bbox={"boxstyle": "round,pad=0.3", "fc": "white", "ec": style.GRID, "alpha": 0.9},
+            bbox={"boxstyle": "round,pad=0.3", "fc": style.BACKGROUND, "ec": style.GRID,
+                  "alpha": 0.9},
         )  # fmt: skip
     if panel.decimal != ".":
         for axis in (ax.xaxis, ax.yaxis):
@@ -379,7 +380,8 @@ def row_offsets(nodes, row_pitch: float) -> dict:
 
 def _coef_box() -> dict:
     # not snapped to whole pixels: the thin frame is anti-aliased like the rest of the figure
-    return {"boxstyle": "square,pad=0.25", "fc": "white", "ec": "#707070", "lw": 1.0, "snap": False}
+    fc, ec = style.BACKGROUND, style.themed("#707070")
+    return {"boxstyle": "square,pad=0.25", "fc": fc, "ec": ec, "lw": 1.0, "snap": False}
 
 
 def _new_cell(cx: float, cy: float):
@@ -392,7 +394,7 @@ def _new_cell(cx: float, cy: float):
         w,
         top - bottom,
         boxstyle="round,pad=0.05",
-        fc="#fff4fa",
+        fc=style.themed("#fff4fa"),
         ec=style.RESULT,
         lw=2.5,
         zorder=0,
@@ -444,7 +446,11 @@ def render_diagram(diagram: Diagram, path) -> None:
                 ha="center",
                 va="center",
                 fontsize=fs + 3,
-                bbox={"boxstyle": "round,pad=0.4", "fc": "#eeeeee", "ec": "#999999"},
+                bbox={
+                    "boxstyle": "round,pad=0.4",
+                    "fc": style.themed("#eeeeee"),
+                    "ec": style.themed("#999999"),
+                },
             )
         if diagram.note:  # in a corner the cells leave empty
             below_top = 0.3 + (1.1 if diagram.banner else 0.0)
@@ -453,7 +459,7 @@ def render_diagram(diagram: Diagram, path) -> None:
                 width - 0.25, height - below_top if at_top else 0.25, diagram.note, ha="right",
                 va="top" if at_top else "bottom", multialignment="left", fontsize=fs,
                 color=style.TEXT, linespacing=1.4,
-                bbox={"boxstyle": "round,pad=0.4", "fc": "white", "ec": style.GRID},
+                bbox={"boxstyle": "round,pad=0.4", "fc": style.BACKGROUND, "ec": style.GRID},
             )  # fmt: skip
         for h, (header, values) in enumerate(diagram.columns):
             hx = 0.3 + HEADER_W * (h + 0.5)
@@ -506,13 +512,14 @@ def render_diagram(diagram: Diagram, path) -> None:
             inset.tick_params(labelsize=style.MPL_RC["xtick.labelsize"], length=2, pad=1)
             inset.grid(True, lw=0.4)
             for spine in inset.spines.values():
-                spine.set_color("#909090")
+                spine.set_color(style.themed("#909090"))
 
         for link in diagram.links:
             if link.emphasis == "hidden":
                 continue
             child, parent = diagram.nodes[link.child], diagram.nodes[link.parent]
             link_color = {"faint": "#d0d0d0", "new": style.RESULT}.get(link.emphasis, "#404040")
+            link_color = style.themed(link_color)
             (cx, cy), (px, py) = centre(child), centre(parent)
             label_top = cy + LABEL_DY + 0.22
             if parent.degree is None:
@@ -524,7 +531,7 @@ def render_diagram(diagram: Diagram, path) -> None:
                     [px, cx],
                     [parent_bottom, label_top],
                     linestyle=(0, (1, 3)),
-                    color="#606060" if link.emphasis is None else link_color,
+                    color=style.themed("#606060") if link.emphasis is None else link_color,
                     lw=3.0 if link.emphasis == "new" else 2.0,
                 )
                 continue

@@ -51,7 +51,7 @@ def make_plotter(size, off_screen: bool = True) -> pv.Plotter:
     theme.anti_aliasing = None
     theme.lighting = True
     plotter = pv.Plotter(off_screen=off_screen, window_size=list(size), theme=theme)
-    plotter.set_background("white")
+    plotter.set_background(style.BACKGROUND)
     if off_screen:
         plotter.enable_anti_aliasing(ANTI_ALIASING)
     return plotter
@@ -68,7 +68,7 @@ def shared_plotter(size) -> pv.Plotter:
     figure with a side over :data:`MAX_WINDOW` gets a plotter of its exact size. Actors, legend
     and camera state are cleared; rendering is suppressed until :func:`snapshot`.
     """
-    w, h = int(size[0]), int(size[1])
+    w, h = scaled_size(size)
     plotter = _SHARED.get("plotter")
     if _pow2(w) > MAX_WINDOW or _pow2(h) > MAX_WINDOW:  # a huge figure: its own exact window
         if plotter is not None and not plotter._closed:
@@ -90,6 +90,9 @@ def shared_plotter(size) -> pv.Plotter:
             plotter = make_plotter((W, H))
             _SHARED.update(plotter=plotter, window=(W, H), exact=False)
     W, H = _SHARED["window"]
+    if _SHARED.get("background") != style.BACKGROUND:  # the theme changed since the last figure
+        plotter.set_background(style.BACKGROUND)
+        _SHARED["background"] = style.BACKGROUND
     # once rendered, a plotter re-renders on every added actor: not while a figure is drawn
     plotter.suppress_rendering = True
     plotter.clear_actors()
@@ -102,6 +105,34 @@ def shared_plotter(size) -> pv.Plotter:
     return plotter
 
 
+def scaled_size(size) -> tuple[int, int]:
+    """The pixels of an image of logical ``size`` at the current ``--scale``
+    (:data:`bsviz.figures.style.SCALE`): every pixel quantity of a figure is in logical pixels,
+    the window is this size, and world geometry sized from logical pixels scales with it."""
+    k = style.SCALE
+    if k == 1.0:
+        return int(size[0]), int(size[1])
+    return int(round(size[0] * k)), int(round(size[1] * k))
+
+
+def _scale_widths(plotter) -> None:
+    """At ``--scale`` k ≠ 1, VTK line widths and point sizes (screen pixels) × k, once per actor."""
+    k = style.SCALE
+    if k == 1.0:
+        return
+    for actor in list(plotter.renderer.actors.values()):
+        if getattr(actor, "_bsviz_scaled", False) or not hasattr(actor, "GetProperty"):
+            continue
+        prop = actor.GetProperty()
+        if hasattr(prop, "SetLineWidth"):
+            prop.SetLineWidth(prop.GetLineWidth() * k)
+            prop.SetPointSize(prop.GetPointSize() * k)
+        try:
+            actor._bsviz_scaled = True
+        except AttributeError:
+            pass
+
+
 def _pow2(n: int) -> int:
     """The power of two ≥ ``n``: with such a window every viewport fraction ``w / W`` is exact in
     binary, so a figure renders the same pixels whatever the window's earlier figures made it
@@ -112,6 +143,7 @@ def _pow2(n: int) -> int:
 def snapshot(plotter) -> np.ndarray:
     """Render ``plotter`` once and return its RGB image (height, width, 3); a shared plotter's
     image is cropped to the size it was set up for."""
+    _scale_widths(plotter)
     plotter.suppress_rendering = False
     plotter.render()
     image = plotter.screenshot(return_img=True)
@@ -260,10 +292,15 @@ def ring_mesh(centers, radius, inner=0.0, axes=None, n: int = 40) -> pv.PolyData
 
 
 def screen_text(plotter, text, px, py, size, color, halign="center", valign="center", angle=0.0):
+    """Text at logical pixel (``px``, ``py``) of font ``size``; at ``--scale`` k both × k."""
+    k = style.SCALE
+    px, py = px * k, py * k
     actor = plotter.add_text(
         text, position=(px, py), font_size=size, color=color, font_file=FONT_FILE
     )
     prop = actor.GetTextProperty()
+    if k != 1.0:  # PyVista sets the VTK size to twice font_size
+        prop.SetFontSize(int(round(2 * size * k)))
     {
         "center": prop.SetJustificationToCentered,
         "left": prop.SetJustificationToLeft,

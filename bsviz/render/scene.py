@@ -20,6 +20,7 @@ from bsviz.figures import style  # noqa: E402
 from bsviz.figures.description import Label, Markers, Polyline, Scene, View2D  # noqa: E402
 from bsviz.figures.layout import MARGIN, TITLE_SIZE, Frame2D, ring_radius  # noqa: E402, F401
 from bsviz.figures.placement import prepare_scene  # noqa: E402
+from bsviz.figures.theming import themed_content  # noqa: E402
 from bsviz.render.primitives import (  # noqa: E402
     add_stroke,
     lift,
@@ -55,23 +56,23 @@ def _draw_axes_2d(plotter, frame: Frame2D, view: View2D) -> None:
     tick = 7 * s
     marks = [np.array([[x, y0, 0.5], [x, y0 - tick, 0.5]]) for x in xs]
     marks += [np.array([[x0, y, 0.5], [x0 - tick, y, 0.5]]) for y in ys]
-    plotter.add_mesh(stroke_mesh([*box, *marks], 1.0 * s), color="#303030", lighting=False)
+    plotter.add_mesh(stroke_mesh([*box, *marks], 1.0 * s), color=style.FRAME, lighting=False)
     fs = 13
     for x in xs:
         px, py = frame.to_px(x, y0)
-        screen_text(plotter, tick_text(x), px, py - 12, fs, "#202020", valign="top")
+        screen_text(plotter, tick_text(x), px, py - 12, fs, style.TEXT, valign="top")
     corner = bool(xs) and abs(xs[0] - x0) < 1e-9 * max(1.0, abs(x0))
     for y in ys:
         px, py = frame.to_px(x0, y)
         if corner and abs(y - y0) < 1e-9 * max(1.0, abs(y0)):
             # the corner's y label sits above the corner, clear of the x label below it
-            screen_text(plotter, tick_text(y), px - 12, py + 1, fs, "#202020", "right", "bottom")
+            screen_text(plotter, tick_text(y), px - 12, py + 1, fs, style.TEXT, "right", "bottom")
             continue
-        screen_text(plotter, tick_text(y), px - 12, py, fs, "#202020", halign="right")
+        screen_text(plotter, tick_text(y), px - 12, py, fs, style.TEXT, halign="right")
     cx, _ = frame.to_px(sum(view.xlim) / 2, y0)
-    screen_text(plotter, view.xlabel, cx, frame.y0 - 45, 15, "#202020", valign="top")
+    screen_text(plotter, view.xlabel, cx, frame.y0 - 45, 15, style.TEXT, valign="top")
     _, cy = frame.to_px(x0, sum(view.ylim) / 2)
-    screen_text(plotter, view.ylabel, frame.x0 - 62, cy, 15, "#202020", angle=90)
+    screen_text(plotter, view.ylabel, frame.x0 - 62, cy, 15, style.TEXT, angle=90)
 
 
 def _draw_layer_2d(plotter, frame: Frame2D, layer, z: float) -> None:
@@ -91,7 +92,7 @@ def _draw_layer_2d(plotter, frame: Frame2D, layer, z: float) -> None:
         if layer.circled or layer.boxed:
             center = (*frame.to_data(px, py), z)
             r = ring_radius(layer) * s
-            plotter.add_mesh(ring_mesh([center], r, 0.0), color="white", lighting=False)
+            plotter.add_mesh(ring_mesh([center], r, 0.0), color=style.BACKGROUND, lighting=False)
             ring = ring_mesh([center], r, r - 2 * s)
             plotter.add_mesh(ring, color=layer.color, lighting=False)
         screen_text(plotter, layer.text, px, py, layer.size, layer.color)
@@ -105,7 +106,7 @@ def draw_title(plotter, scene: Scene) -> None:
         scene.size[0] / 2,
         scene.size[1] - 10,
         TITLE_SIZE,
-        "#202020",
+        style.TEXT,
         valign="top",
     )
 
@@ -126,7 +127,7 @@ def _draw_legend(plotter, scene: Scene) -> None:
         return
     plotter.add_legend(
         entries,
-        bcolor="white",
+        bcolor=style.BACKGROUND,
         border=True,
         size=(0.24, 0.05 * len(entries)),
         loc="upper right",
@@ -157,7 +158,9 @@ def render_scene_2d(scene: Scene, plotter: pv.Plotter) -> Frame2D:
 
 
 def draw_scene(scene: Scene, plotter: pv.Plotter):
-    """Draw ``scene`` into ``plotter`` (used by the PNG writer and by live windows)."""
+    """Draw ``scene`` into ``plotter`` (used by the PNG writer and by live windows), in the
+    current theme (:func:`~bsviz.figures.theming.themed_content`)."""
+    scene = themed_content(scene)
     if isinstance(scene.view, View2D):
         return render_scene_2d(scene, plotter)
     from bsviz.render.scene3d import render_scene_3d
@@ -182,6 +185,12 @@ def render_scene(scene: Scene, path) -> None:
     Image.fromarray(scene_image(scene)).save(path, format="PNG")
 
 
+def background_rgb() -> tuple[int, int, int]:
+    """The theme's background colour as 0–255 RGB (the fill of sheets and gaps)."""
+    c = style.NAMED.get(style.BACKGROUND, style.BACKGROUND)
+    return tuple(int(c[k : k + 2], 16) for k in (1, 3, 5))
+
+
 def render_panels(panels, path) -> None:
     """Several scenes side by side in one PNG (rows of ``panels.cols``)."""
     from PIL import Image
@@ -191,7 +200,7 @@ def render_panels(panels, path) -> None:
     w = max(i.shape[1] for i in images)
     cols = panels.cols
     rows = -(-len(images) // cols)
-    sheet = np.full((rows * h, cols * w, 3), 255, dtype=np.uint8)
+    sheet = np.full((rows * h, cols * w, 3), background_rgb(), dtype=np.uint8)
     for k, img in enumerate(images):
         r, c = divmod(k, cols)
         sheet[r * h : r * h + img.shape[0], c * w : c * w + img.shape[1]] = img

@@ -180,7 +180,8 @@ def _to_display(plotter, world_point) -> tuple[float, float]:
     ren.SetWorldPoint(*world_point, 1.0)
     ren.WorldToDisplay()
     x, y, _ = ren.GetDisplayPoint()
-    return float(x), float(y)
+    k = style.SCALE  # logical pixels at --scale k (the window is k times larger)
+    return float(x) / k, float(y) / k
 
 
 def _rings(frame: Frame3D, centers, radii, inner=0.0) -> pv.PolyData:
@@ -192,7 +193,8 @@ def _clip(plotter, world_points) -> tuple[np.ndarray, np.ndarray]:
     """Display pixels (x right, y up) and the homogeneous w of world points (current camera).
 
     The renderer's viewport, not the window, gives the pixels: the shared plotter draws a
-    figure in the lower-left corner of a larger window.
+    figure in the lower-left corner of a larger window. Pixels are logical: at ``--scale`` k the
+    viewport is k times larger and the result is divided by k.
     """
     P = np.atleast_2d(np.asarray(world_points, dtype=float))
     w, h = plotter.renderer.GetSize()
@@ -200,6 +202,7 @@ def _clip(plotter, world_points) -> tuple[np.ndarray, np.ndarray]:
     A = np.array([[M.GetElement(i, j) for j in range(4)] for i in range(4)])
     Q = np.column_stack([P, np.ones(len(P))]) @ A.T
     ndc = Q[:, :2] / Q[:, 3:4]
+    w, h = w / style.SCALE, h / style.SCALE
     return np.column_stack([(ndc[:, 0] + 1) * w / 2, (ndc[:, 1] + 1) * h / 2]), Q[:, 3]
 
 
@@ -282,9 +285,9 @@ def _draw_surface(plotter, layer: Surface, frame: Frame3D) -> None:
         px = frame.pixel(pts)
         radius, rim = (EVAL_RADIUS, EVAL_RIM) if max(P.shape[:2]) <= 5 else DENSE_EVAL
         rim = _rings(frame, pts, (radius + rim) * px)
-        plotter.add_mesh(rim, color="white", lighting=False)
+        plotter.add_mesh(rim, color=style.BACKGROUND, lighting=False)
         dots = _rings(frame, frame.toward_camera(pts, 0.002), radius * px)
-        plotter.add_mesh(dots, color=EVAL_COLOR, lighting=False)
+        plotter.add_mesh(dots, color=style.themed(EVAL_COLOR), lighting=False)
 
 
 def _draw_layer_3d(plotter, layer, frame: Frame3D) -> None:
@@ -350,17 +353,18 @@ def _draw_axes_3d(plotter, frame: Frame3D, draw: bool = True) -> list:
                 seg[:, other] = [0, B[other]]
                 grid.append(seg)
     faces = np.concatenate([[4, 4 * k, 4 * k + 1, 4 * k + 2, 4 * k + 3] for k in range(3)])
+    pane, edge, grey = (style.themed(c) for c in (PANE, PANE_EDGE, GRID_3D))  # in the theme
     if draw:
         plotter.add_mesh(
-            pv.PolyData(np.concatenate(panes), faces=faces), color=PANE, lighting=False
+            pv.PolyData(np.concatenate(panes), faces=faces), color=pane, lighting=False
         )
         edges = [np.vstack([c, c[:1]]) for c in panes]
         plotter.add_mesh(
-            lines_mesh(edges), color=PANE_EDGE, line_width=PANE_WIDTH * LINE_SCALE, lighting=False
+            lines_mesh(edges), color=edge, line_width=PANE_WIDTH * LINE_SCALE, lighting=False
         )
         if grid:
             plotter.add_mesh(
-                lines_mesh(grid), color=GRID_3D, line_width=PANE_WIDTH * LINE_SCALE, lighting=False
+                lines_mesh(grid), color=grey, line_width=PANE_WIDTH * LINE_SCALE, lighting=False
             )
 
     frame.apply(plotter)
@@ -442,13 +446,14 @@ def _draw_axes_3d(plotter, frame: Frame3D, draw: bool = True) -> list:
     kept = unpiled(labels)
     if not draw:
         return kept
+    axis = style.themed(AXIS)
     if axis_lines:
         plotter.add_mesh(
-            lines_mesh(axis_lines), color=AXIS, line_width=AXIS_WIDTH * LINE_SCALE, lighting=False
+            lines_mesh(axis_lines), color=axis, line_width=AXIS_WIDTH * LINE_SCALE, lighting=False
         )
     if tick_marks:
         plotter.add_mesh(
-            lines_mesh(tick_marks), color=AXIS, line_width=AXIS_WIDTH * LINE_SCALE, lighting=False
+            lines_mesh(tick_marks), color=axis, line_width=AXIS_WIDTH * LINE_SCALE, lighting=False
         )
     for label in kept:
         x, y = label.centre

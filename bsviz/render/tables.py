@@ -44,13 +44,13 @@ def render_table(table, path) -> None:
         xs = [x0]
         for w in col_w:
             xs.append(xs[-1] + w)
-        ax.fill_between([xs[0], xs[-1]], top - row_h, top, color="#e8e8e8", lw=0)
+        ax.fill_between([xs[0], xs[-1]], top - row_h, top, color=style.themed("#e8e8e8"), lw=0)
         for r in range(nrows + 2):
             y = top - r * row_h
             lw = 1.4 if r in (0, 1, nrows + 1) else 0.5
-            ax.plot([xs[0], xs[-1]], [y, y], color="#404040", lw=lw)
+            ax.plot([xs[0], xs[-1]], [y, y], color=style.themed("#404040"), lw=lw)
         for x in xs:
-            ax.plot([x, x], [top, top - (nrows + 1) * row_h], color="#404040", lw=0.8)
+            ax.plot([x, x], [top, top - (nrows + 1) * row_h], color=style.themed("#404040"), lw=0.8)
         for r, row in enumerate([table.header, *table.rows]):
             y = top - (r + 0.5) * row_h
             for j, text in enumerate(row):
