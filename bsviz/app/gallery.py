@@ -13,6 +13,7 @@ from __future__ import annotations
 import html
 from pathlib import Path
 
+from bsviz.app.present import page_style
 from bsviz.figures.description import FigureSpec
 from bsviz.figures.i18n import N_, Texts, language_of
 from bsviz.figures.notation import plain_text, to_mathml, to_unicode
@@ -68,6 +69,21 @@ math{font-size:1em}
   main{padding:0 .6rem 1rem}
   .grid{grid-template-columns:minmax(0,1fr)}
 }
+"""
+
+#: After :data:`STYLE` when the figures were built with ``--theme dark``: the page as dark as
+#: its images (the figures' background, #232323), text and links light.
+DARK_STYLE = """
+body{background:#1a1a1a;color:#e8e8e8}
+header,nav.toc{background:#0d1b33;color:#e8e8e8}
+h2{border-bottom-color:#5aa9ff}
+figure{border-color:#555;background:#232323}
+figure.failed{border-color:#ff6f6f;background:#3a1f1f}
+figure img{background:#232323;border-color:#444}
+.src{color:#bbb}
+a{color:#8fc1ff}
+nav.toc{border-bottom-color:#5aa9ff}
+.filter input{background:#2a2a2a;color:#e8e8e8;border-color:#888}
 """
 
 
@@ -197,7 +213,7 @@ def gallery_html(figures: list[FigureSpec], out: Path, failed: dict | None = Non
     return (
         f"<!DOCTYPE html><html lang='{language_of('bsviz')}'><head><meta charset='utf-8'>"
         "<meta name='viewport' content='width=device-width, initial-scale=1'>"
-        f"<title>{e(page_title)}</title><style>{STYLE}</style></head><body>"
+        f"<title>{e(page_title)}</title><style>{page_style(STYLE, DARK_STYLE)}</style></head><body>"
         f"<header><h1>{e(heading)}</h1>"
         f"<p>{e(count)}{presenter}</p>"
         '<p class="filter"><label for="filter">Filter</label>'

@@ -24,6 +24,14 @@ from pathlib import Path
 from bsviz.figures.description import FigureSpec
 from bsviz.figures.notation import to_mathml, to_unicode
 
+
+def page_style(base: str, dark: str) -> str:
+    """``base`` CSS, followed by ``dark`` when the current theme is dark (``--theme dark``)."""
+    from bsviz.figures import style
+
+    return base + (dark if style.THEME == "dark" else "")
+
+
 STYLE = """
 *{box-sizing:border-box}
 html,body{height:100%;margin:0}
@@ -42,6 +50,14 @@ body{font:22px/1.35 "DejaVu Sans",Verdana,sans-serif;background:#fff;color:#111;
 #source{font-size:.55em;color:#333;margin-top:.3rem}
 #help{position:fixed;right:.6rem;bottom:.3rem;font-size:14px;color:#555}
 math{font-size:1em}
+"""
+DARK_STYLE = """
+body{background:#1a1a1a;color:#e8e8e8}
+#top{background:#0d1b33}
+#text{border-top-color:#5aa9ff}
+#text.step{background:#2e2a1c}
+#source{color:#bbb}
+#help{color:#999}
 """
 
 SCRIPT = r"""
@@ -160,7 +176,7 @@ def presenter_html(figures: list[FigureSpec], out: Path) -> str:
     return (
         "<!DOCTYPE html><html lang='en'><head><meta charset='utf-8'>"
         "<meta name='viewport' content='width=device-width, initial-scale=1'>"
-        f"<title>bsviz presenter</title><style>{STYLE}</style></head><body>"
+        f"<title>bsviz presenter</title><style>{page_style(STYLE, DARK_STYLE)}</style></head><body>"
         '<div id="top"><span id="heading"></span><span id="where"></span>'
         '<a href="index.html">gallery</a></div>'
         '<div id="stage"><img id="figure" alt=""></div><div id="text"></div>'

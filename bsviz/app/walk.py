@@ -216,11 +216,13 @@ def show_live(spec: FigureSpec, console=None) -> None:
     """A PyVista window: → or n for the next step, ← or p for the previous one, q to quit."""
     import pyvista as pv
 
+    from bsviz.figures import style
+
     walk = walk_of(spec)
     if walk.frames is not None and not all(isinstance(f, Scene) for f in walk.frames):
         raise BsvizError(f"{spec.id}: its steps are graphs; write them with --out DIR")
     plotter = pv.Plotter(off_screen=False, window_size=list(walk.scene.size))
-    plotter.set_background("white")
+    plotter.set_background(style.BACKGROUND)
     view = WalkView(walk, plotter, spec.id, console)
     for key in ("Right", "n"):
         plotter.add_key_event(key, lambda: view.move(+1))

@@ -160,7 +160,7 @@ DARK_BASIS_COLORS = [
     "#cfae90",  # 12 umber
     "#d4d45a",  # 13 dark olive
     "#58d6ea",  # 14 dark cyan
-    "#e792ff",  # 15 violet
+    "#b070ff",  # 15 violet
 ]
 DARK = {
     "BASIS_COLORS": DARK_BASIS_COLORS,
@@ -171,7 +171,7 @@ DARK = {
     "KNOT": "#3fe0d0",
     "SUM": "#f0f0f0",
     "GRID": "#4a4a4a",
-    "TEXT": "#e8e8e8",
+    "TEXT": "#ebebeb",  # not #e8e8e8: a light-theme fill (a table's header) must not read as text
     "LEVEL_COLORS": ["#ff6f6f", "#5fd35f", "#c59cff", "#ffa040", "#cfae90"],
     "GUIDE": "#8a8a8a",
     "INTERVAL": "#7fb8e6",
@@ -186,8 +186,8 @@ DARK = {
     "EVALUATION": "#9ec5ff",
     "RESULT": "#ff4fb4",
     "BACKGROUND": DARK_BACKGROUND,
-    "FRAME": "#c8c8c8",
-    "AXES_EDGE": "#b0b0b0",
+    "FRAME": "#cacaca",
+    "AXES_EDGE": "#b4b4b4",
     "FAINT_INK": "#5c5c5c",
 }
 DARK["MPL_RC"] = {
@@ -294,6 +294,28 @@ def _on_dark(c: str) -> str:
     return out
 
 
+_FINAL: set[str] = set()
+
+
+def final(color: str) -> str:
+    """Mark ``color`` (made for the current dark theme, e.g. a faint mix with its background) as
+    already themed: :func:`themed` returns it unchanged."""
+    c = _hex(color)
+    if c is not None:
+        _FINAL.add(c)
+    return color
+
+
+def mix(color, other, keep: float) -> str:
+    """``keep`` of ``color`` and ``1 - keep`` of ``other``, as ``#rrggbb``; a colour that is
+    not hex or a known name gives :data:`FAINT_INK`."""
+    a, b = _hex(color), _hex(other)
+    if a is None or b is None:
+        return FAINT_INK
+    pa, pb = ([int(c[k : k + 2], 16) for k in (1, 3, 5)] for c in (a, b))
+    return "#" + "".join(f"{round(y + keep * (x - y)):02x}" for x, y in zip(pa, pb, strict=True))
+
+
 def themed(color):
     """``color`` in the current theme: unchanged in the light one; in the dark one the light
     palette's counterpart, a dark-palette colour kept, any other colour mirrored
@@ -303,7 +325,7 @@ def themed(color):
     c = _hex(color)
     if c is None:
         return color  # "none", matplotlib names: left to the renderer
-    if c in DARK_VALUES:
+    if c in DARK_VALUES or c in _FINAL:
         return c
     if c in DARK_MAP:
         return DARK_MAP[c]

@@ -138,7 +138,12 @@ _NAMED = {"black": "#000000", "navy": "#000080", "red": "#ff0000", "orange": "#f
 
 
 def faint_color(color: str, keep: float = 0.3) -> str:
-    """``color`` (``#rrggbb`` or one of the few names the figures use) mixed with white."""
+    """``color`` (``#rrggbb`` or one of the few names the figures use) mixed with white; in the
+    dark theme its dark counterpart mixed with the dark background (:func:`style.final`)."""
+    from bsviz.figures import style
+
+    if style.THEME != "light":
+        return style.final(style.mix(style.themed(color), style.BACKGROUND, keep))
     hexa = _NAMED.get(color, color)
     if not (isinstance(hexa, str) and hexa.startswith("#") and len(hexa) == 7):
         return FAINT_TEXT
