@@ -1,12 +1,13 @@
 """The pictures of ``--theme dark`` and ``--scale`` (issue #13).
 
-* every figure, and the walk strip of a construction, built dark (at ``--scale 0.5``: a quarter of
-  the pixels, so the whole gallery costs ≈1.5 min on 2 cores) is a dark picture: its commonest
-  colour is dark (the background, or the panes of a 3-D box), no 16 × 16 tile is mostly light (a light fill or panel left
-  over from the light theme), and it has ink of text contrast (≥ 4.5:1); the same lint fails on
-  the light baselines, so it can fail;
+* every figure, and the walk strip of a construction, built dark (at ``--scale 0.5``: a quarter
+  of the pixels, so the whole gallery costs ≈1.5 min on 2 cores) is a dark picture: its commonest
+  colour is dark (the background, or the panes of a 3-D box), no 16 × 16 tile is mostly light
+  (a light fill or panel left over from the light theme), and it has ink of text contrast
+  (≥ 4.5:1); the same lint fails on the light baselines, so it can fail;
 * ``--scale 2`` gives exactly twice the pixels of the baseline in each direction, and the image
-  averaged down 2 × 2 is the baseline's picture (same layout: text, widths, offsets scaled).
+  averaged down 2 × 2 is the baseline's picture, blurred 9 × 9 (same layout: text, widths,
+  offsets scaled), while the baseline moved by 4 pixels is not.
 """
 
 from __future__ import annotations
@@ -116,16 +117,22 @@ def test_scale_2_is_twice_the_pixels_with_the_same_layout(tmp_path, figure):
     h, w = small.shape[:2]
     down = big.reshape(h, 2, w, 2, 3).mean(axis=(1, 3))
 
-    def blur(a, k=3):  # a k × k box blur: strokes a pixel apart still count as the same place
-        p = np.pad(a, ((k // 2,) * 2, (k // 2,) * 2, (0, 0)), mode="edge")
-        return (
-            sum(p[i : i + a.shape[0], j : j + a.shape[1]] for i in range(k) for j in range(k))
-            / k**2
-        )
+    def far(a, b) -> tuple[float, float]:
+        """Mean and 99.5th percentile of the difference of ``a`` and ``b`` blurred 9 × 9: the
+        layout, not the pixel snapping (matplotlib snaps strokes to whole pixels, so a graph
+        at 2× sits up to half a 1× pixel off)."""
+        d = np.abs(blur(a) - blur(b))
+        return float(d.mean()), float(np.percentile(d.max(axis=2), 99.5))
 
-    diff = np.abs(blur(down) - blur(small))
-    assert diff.mean() < 3.0, diff.mean()
-    assert np.percentile(diff.max(axis=2), 99.5) < 60
-    # the same picture shifted by 4 pixels is far from it: the bound can fail
-    shifted = np.abs(blur(np.roll(small, 4, axis=1)) - blur(small))
-    assert shifted.mean() > 2 * diff.mean()
+    mean, top = far(down, small)
+    assert mean < 2.0 and top < 45, (mean, top)
+    mean, top = far(np.roll(small, 4, axis=1), small)  # 4 px off: beyond the bound
+    assert not (mean < 2.0 and top < 45), (mean, top)
+
+
+def blur(a: np.ndarray, k: int = 9) -> np.ndarray:
+    """``a`` averaged over k × k pixels (summed-area table; edges repeated)."""
+    p = np.pad(a, ((k // 2,) * 2, (k // 2,) * 2, (0, 0)), mode="edge")
+    c = np.pad(np.cumsum(np.cumsum(p, 0), 1), ((1, 0), (1, 0), (0, 0)))
+    h, w = a.shape[:2]
+    return (c[k : k + h, k : k + w] - c[:h, k : k + w] - c[k : k + h, :w] + c[:h, :w]) / k**2

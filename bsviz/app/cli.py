@@ -102,8 +102,10 @@ def checked_look(theme: str | None, scale: float | None, dpi: float | None) -> t
     theme = (theme or "light").lower()
     if theme not in style.THEMES:
         raise BsvizError(f"--theme {theme}: choose light or dark")
-    value = style.scale_of_dpi(dpi) if dpi is not None else style.check_scale(
-        1.0 if scale is None else scale
+    value = (
+        style.scale_of_dpi(dpi)
+        if dpi is not None
+        else style.check_scale(1.0 if scale is None else scale)
     )
     return theme, value
 
