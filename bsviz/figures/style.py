@@ -165,7 +165,7 @@ DARK_BASIS_COLORS = [
 DARK = {
     "BASIS_COLORS": DARK_BASIS_COLORS,
     # one hue, growing lighter (more contrast on dark) with the degree
-    "DEGREE_COLORS": ["#2f5f8f", "#3f7fbf", "#5ea3e6", "#93c4f5", "#cfe6ff"],
+    "DEGREE_COLORS": ["#3a70a8", "#3f7fbf", "#5ea3e6", "#93c4f5", "#cfe6ff"],
     "CURVE": "#9ec5ff",
     "CONTROL": "#ff5c5c",
     "KNOT": "#3fe0d0",
@@ -275,13 +275,16 @@ def contrast(a, b) -> float:
 def _on_dark(c: str) -> str:
     """A colour outside the palette, for the dark background: its HLS lightness mirrored between
     the background's and the text's (white → background, black → text, a faint tint stays faint),
-    hue and saturation kept; ink that was legible on white (contrast ≥ 3) stays ≥ 3 on dark."""
+    hue and saturation kept (a pale tint's saturation lowered); ink that was legible on white
+    (contrast ≥ 3) stays ≥ 3 on dark."""
     import colorsys
 
     r, g, b = (int(c[k : k + 2], 16) / 255 for k in (1, 3, 5))
     h, lum, s = colorsys.rgb_to_hls(r, g, b)
     lo, hi = 0x23 / 255, 0xF0 / 255
     light = hi - lum * (hi - lo)
+    if lum > 0.85:  # a pale tint (a highlighted cell's fill): a muted dark tint, not a vivid one
+        s *= 0.45
 
     def rgb(lightness):
         return "#" + "".join(f"{round(v * 255):02x}" for v in colorsys.hls_to_rgb(h, lightness, s))
