@@ -20,24 +20,13 @@ from bsviz.figures.description import (
     Diagram,
     FigureSpec,
     Graph,
-    Label,
-    Markers,
     Panels,
-    Polyline,
     Scene,
     Table,
     Walk,
 )
 from bsviz.figures.notation import to_unicode
-
-FAINT = 0.25
-
-
-def _faint_color(color: str) -> str:
-    """``color`` mixed with white (labels have no opacity); no drawing library needed."""
-    from bsviz.figures.walks import faint_color
-
-    return faint_color(color, keep=1 - (1 - FAINT - 0.2))
+from bsviz.figures.walks import layered_frame
 
 
 def walk_of(spec: FigureSpec) -> Walk:
@@ -80,27 +69,9 @@ def frame(walk: Walk, s: int) -> Scene:
         raise BsvizError(f"step {s} does not exist; this walk has steps 1..{walk.count}")
     if walk.frames is not None:
         content = walk.frames[s - 1]
-        return _titled(content, f"Step {s}/{walk.count}: {walk.narration[s - 1]}")
-    layers = []
-    for layer, k in zip(walk.scene.layers, walk.step_of, strict=True):
-        if k > s:
-            continue
-        layer = copy.copy(layer)
-        if 0 < k < s:
-            if isinstance(layer, Polyline | Markers):
-                layer.opacity = FAINT
-            elif isinstance(layer, Label):
-                layer.color = _faint_color(layer.color)
-        elif k == s:
-            if isinstance(layer, Polyline):
-                layer.width *= 1.7
-            elif isinstance(layer, Markers):
-                layer.size *= 1.3
-        layers.append(layer)
-    scene = copy.copy(walk.scene)
-    scene.layers = layers
-    scene.legend = False
-    return _titled(scene, f"Step {s}/{walk.count}: {walk.narration[s - 1]}")
+        return _titled(content, walk.heading(s))
+    scene = layered_frame(walk.scene, walk.step_of, s)
+    return _titled(scene, walk.heading(s))
 
 
 def _titled_scene(scene: Scene, title: str) -> Scene:
@@ -126,7 +97,7 @@ def narration_panel(walk: Walk, s: int, figure_id: str):
     """A rich Panel with the sentence of step ``s``."""
     from rich.panel import Panel
 
-    return Panel(walk.narration[s - 1], title=f"{figure_id} — step {s}/{walk.count}", expand=False)
+    return Panel(walk.narration[s - 1], title=f"{figure_id} — {walk.label(s)}", expand=False)
 
 
 def is_scene_walk(walk: Walk) -> bool:
