@@ -108,15 +108,18 @@ def _stop(signum, frame):
     os._exit(0)
 
 
-def _worker(conn, out: str, extras, lang=None) -> None:
+def _worker(conn, out: str, extras, lang=None, look=("light", 1.0)) -> None:
     """A build worker: receives (lesson, id) tasks on ``conn`` until None, sends back Results.
 
     Ctrl-C is the parent's to handle (ignored here); SIGTERM from the parent unwinds the figure
     in progress, so :func:`write_atomically` removes its temporary file, and ends the worker.
-    ``lang`` is the parent's ``--lang``, chosen around each figure only.
+    ``lang`` is the parent's ``--lang``, chosen around each figure only; ``look`` its
+    (``--theme``, ``--scale``), set for the worker's life.
     """
+    from bsviz.figures import style
     from bsviz.figures.i18n import choose
 
+    style.set_look(*look)
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     signal.signal(signal.SIGTERM, _stop)
     signal.pthread_sigmask(signal.SIG_UNBLOCK, {signal.SIGINT, signal.SIGTERM})
@@ -190,7 +193,7 @@ def _context():
 
 
 def _run_parallel(
-    todo: list[FigureSpec], out: Path, jobs: int, extras, finished, lang=None
+    todo: list[FigureSpec], out: Path, jobs: int, extras, finished, lang=None, look=None
 ) -> None:
     """Build ``todo`` (already ordered) in ``jobs`` worker processes that start once.
 
@@ -210,7 +213,9 @@ def _run_parallel(
         old = signal.pthread_sigmask(signal.SIG_BLOCK, {signal.SIGINT, signal.SIGTERM})
         try:
             process = ctx.Process(
-                target=_worker, args=(child_end, str(out), extras, lang), daemon=True
+                target=_worker,
+                args=(child_end, str(out), extras, lang, look or ("light", 1.0)),
+                daemon=True,
             )
             process.start()
         finally:
@@ -308,9 +313,10 @@ def build(
     ``warn(message)`` receives cache problems.
     """
     from bsviz.app import cache
+    from bsviz.figures import style
     from bsviz.figures.i18n import chosen
 
-    lang = chosen()
+    lang, look = chosen(), style.current_look()
     out = prepare_out_dir(out)
     said: set[str] = set()
 
@@ -372,7 +378,7 @@ def build(
             for spec in todo:
                 finished(build_one(spec, out, extras))
         else:
-            _run_parallel(todo, out, jobs, extras, finished, lang)
+            _run_parallel(todo, out, jobs, extras, finished, lang, look)
     except KeyboardInterrupt:
         raise BuildInterrupted(results, len(specs)) from None
     order = {s.id: k for k, s in enumerate(specs)}
@@ -391,32 +397,48 @@ def _request(patterns, lang, options: dict) -> dict | None:
         return None
 
 
-def build_cli(patterns, out, jobs, *, lang: str | None = None, **options) -> int:
-    """The ``build`` command in the language ``lang`` (``--lang``; None: each document's own).
+def build_cli(
+    patterns,
+    out,
+    jobs,
+    *,
+    lang: str | None = None,
+    theme: str = "light",
+    scale: float = 1.0,
+    **options,
+) -> int:
+    """The ``build`` command in the language ``lang`` (``--lang``; None: each document's own),
+    the theme ``theme`` (``--theme``) and the pixel scale ``scale`` (``--scale``/``--dpi``).
 
     When the last complete build into ``out`` asked for the same and no file it read or wrote
     has changed (:func:`bsviz.app.cache.unchanged_build`), nothing is loaded or checked further:
     the summary says every figure is unchanged."""
     from bsviz.app import cache
 
-    request = _request(patterns, lang, options)
+    request = _request(patterns, lang, {**options, "theme": theme, "scale": scale})
     if request is not None and (jobs is None or jobs >= 1):
         count = cache.unchanged_build(out, request)
         if count is not None:
             if not options.get("quiet"):
                 print(_unchanged_summary(out, count, jobs))
             return 0
+    from bsviz.figures import style
     from bsviz.figures.i18n import check_language, choose
 
     try:
         if lang:
             check_language(lang)
+        look = style.look(theme, scale)
+        look.__enter__()
     except BsvizError as exc:
         print(f"bsviz: error: {exc}", file=sys.stderr)
         return 2
     inputs = cache.input_stats() if request is not None else None
-    with choose(lang):
-        code = _build_cli(patterns, out, jobs, **options)
+    try:
+        with choose(lang):
+            code = _build_cli(patterns, out, jobs, **options)
+    finally:
+        look.__exit__(None, None, None)
     if code == 0 and request is not None:
         _stamp(out, request, inputs, jobs)
     return code

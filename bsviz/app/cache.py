@@ -99,12 +99,15 @@ def figure_key(spec: FigureSpec, reads=None) -> str:
 
     ``reads`` are the data files the figure read when it was last built (its cache entry's);
     without them they come from ``spec.data_files``, which runs the figure once if it has not
-    run in this process."""
+    run in this process. The theme and scale in effect (``--theme``, ``--scale``) are part of
+    the key."""
+    from bsviz.figures import style
     from bsviz.figures.i18n import LOCALE_DIR, language_of
     from bsviz.figures.recipe import data_dir
 
     h = hashlib.sha256(code_hash().encode())
     h.update(spec.id.encode())
+    h.update("theme={} scale={!r}".format(*style.current_look()).encode())  # --theme, --scale
     lang = language_of(spec.source.document)  # its texts: the language and its catalogue
     h.update(lang.encode())
     catalogue = file_digest(LOCALE_DIR / lang / "LC_MESSAGES" / f"{spec.source.document}.mo")

@@ -113,7 +113,8 @@ def render_table(table, path) -> None:
         xs = [x0]
         for w in col_w:
             xs.append(xs[-1] + w)
-        ax.fill_between([xs[0], xs[-1]], top - row_h, top, color=BAND, lw=0)
+        band, rule, hair = (style.themed(c) for c in (BAND, RULE, HAIRLINE))  # in the theme
+        ax.fill_between([xs[0], xs[-1]], top - row_h, top, color=band, lw=0)
         rule_lw, hair_lw = 0.11 * fs, 0.05 * fs  # points: rules thicken with the font
         for r in range(nrows + 2):
             y = top - r * row_h
@@ -121,7 +122,7 @@ def render_table(table, path) -> None:
             ax.plot(
                 [xs[0], xs[-1]],
                 [y, y],
-                color=RULE if heavy else HAIRLINE,
+                color=rule if heavy else hair,
                 lw=rule_lw if heavy else hair_lw,
                 solid_capstyle="butt",
             )
