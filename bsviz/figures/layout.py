@@ -32,12 +32,19 @@ def wrap_text(text: str, width: float, size: float = TITLE_SIZE) -> str:
     return "\n".join(lines)
 
 
+def title_drop(title) -> int:
+    """Pixels a title is moved down when its first line has an accented capital (« Étape »):
+    the accent rises above the font's ascent, where the title's top would otherwise be."""
+    first = title.split("\n", 1)[0] if isinstance(title, str) else ""
+    return 6 if any(c.isupper() and not c.isascii() for c in first) else 0
+
+
 def title_band(title) -> int:
     """Pixels a title adds above the plot: ``title`` is a bool or the title's text."""
     if not title:
         return 0
     lines = title.count("\n") + 1 if isinstance(title, str) else 1
-    return TITLE_BAND + TITLE_LINE * (lines - 1)
+    return TITLE_BAND + TITLE_LINE * (lines - 1) + title_drop(title)
 
 
 @dataclass

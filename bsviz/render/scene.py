@@ -18,7 +18,13 @@ import pyvista as pv  # noqa: E402
 
 from bsviz.figures import style  # noqa: E402
 from bsviz.figures.description import Label, Markers, Polyline, Scene, View2D  # noqa: E402
-from bsviz.figures.layout import MARGIN, TITLE_SIZE, Frame2D, ring_radius  # noqa: E402, F401
+from bsviz.figures.layout import (  # noqa: E402, F401
+    MARGIN,
+    TITLE_SIZE,
+    Frame2D,
+    ring_radius,
+    title_drop,
+)
 from bsviz.figures.placement import prepare_scene  # noqa: E402
 from bsviz.figures.theming import themed_content  # noqa: E402
 from bsviz.render.primitives import (  # noqa: E402
@@ -99,12 +105,13 @@ def _draw_layer_2d(plotter, frame: Frame2D, layer, z: float) -> None:
 
 
 def draw_title(plotter, scene: Scene) -> None:
-    r"""The title (one line per ``\n``), centred, its top 10 px below the image's top edge."""
+    r"""The title (one line per ``\n``), centred, its top 10 px below the image's top edge
+    (and :func:`~bsviz.figures.layout.title_drop` more under an accented capital)."""
     screen_text(
         plotter,
         scene.title,
         scene.size[0] / 2,
-        scene.size[1] - 10,
+        scene.size[1] - 10 - title_drop(scene.title),
         TITLE_SIZE,
         style.TEXT,
         valign="top",

@@ -31,7 +31,7 @@ from matplotlib.path import Path as MPath
 
 from bsviz.figures import style
 from bsviz.figures.description import Label, Markers, Polyline, Scene
-from bsviz.figures.layout import EM_PER_SIZE, TITLE_SIZE, Frame2D, ring_radius
+from bsviz.figures.layout import EM_PER_SIZE, TITLE_SIZE, Frame2D, ring_radius, title_drop
 from bsviz.figures.placement import prepare_scene
 from bsviz.render.primitives import MIN_WIDTH, dash_pattern, pattern_of, tick_text, ticks
 
@@ -188,7 +188,7 @@ def draw_scene_2d(ax, scene: Scene) -> tuple[int, int]:
         _layer(ax, frame, layer, z=10 + k)
     if scene.title:
         W, H = scene.size
-        _text(ax, W / 2, H - 10, scene.title, TITLE_SIZE, INK, va="top")
+        _text(ax, W / 2, H - 10 - title_drop(scene.title), scene.title, TITLE_SIZE, INK, va="top")
     if scene.legend:
         _legend(ax, scene)
     return tuple(int(v) for v in scene.size)
