@@ -225,3 +225,28 @@ def test_csv_points(tmp_path):
     bad.write_text("x,y\n1,2\n3,oops\n")
     with pytest.raises(BsvizError, match="line 3"):
         read_points_csv(bad)
+
+
+@pytest.mark.render
+def test_an_unprepared_scene_renders_at_its_prepared_size_not_stretched(tmp_path):
+    """``bsviz view`` draws a scene nobody prepared: the plotter takes the size the canvas is
+    fitted to, so the tick labels sit at their ticks (Piegl_Fig3p2 was drawn squeezed)."""
+    import numpy as np
+    from PIL import Image
+
+    from bsviz.figures.config import parse_config
+    from bsviz.figures.curves import config_content
+    from bsviz.figures.placement import prepare_scene
+    from bsviz.render import render_png
+
+    src = ROOT / "data" / "Piegl_Fig3p2.json"
+    raw = parse_config(json.loads(src.read_text()), str(src))
+    scene = config_content(raw)
+    prepared = prepare_scene(config_content(raw))
+    assert not scene.prepared and prepared.size != scene.size  # the case that went wrong
+    render_png(scene, tmp_path / "as-given.png")
+    render_png(prepared, tmp_path / "prepared.png")
+    a = np.asarray(Image.open(tmp_path / "as-given.png"))
+    b = np.asarray(Image.open(tmp_path / "prepared.png"))
+    assert a.shape[:2] == (prepared.size[1], prepared.size[0])
+    assert np.array_equal(a, b)

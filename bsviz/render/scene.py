@@ -178,8 +178,12 @@ def draw_scene(scene: Scene, plotter: pv.Plotter):
 def scene_image(scene: Scene) -> np.ndarray:
     """Render ``scene`` offscreen and return the RGB image (height, width, 3).
 
-    The process's one plotter is reused (:func:`bsviz.render.primitives.shared_plotter`).
+    The process's one plotter is reused (:func:`bsviz.render.primitives.shared_plotter`), at
+    the size of the scene as prepared: preparing a scene that was not (``bsviz view``, a scene
+    built by hand) fits its canvas to its content, which may change its size.
     """
+    if isinstance(scene.view, View2D):
+        scene = prepare_scene(themed_content(scene))
     plotter = shared_plotter(scene.size)
     draw_scene(scene, plotter)
     return snapshot(plotter)
