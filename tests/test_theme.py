@@ -219,3 +219,12 @@ def test_no_colour_of_the_code_is_taken_for_a_dark_one():
             }
     assert len(found) > 10  # the scan sees the renderers' own colours
     assert not found & style.DARK_VALUES
+
+
+def test_the_3d_page_bar_follows_the_theme(dark):
+    from bsviz.render.html3d import HEADING_STYLE, heading_html
+
+    bar = heading_html("hovey-5.3", "Eight patches")
+    assert "rgba(35,35,35" in bar and "color:#eeeeee" in bar and HEADING_STYLE not in bar
+    with style.look("light"):
+        assert HEADING_STYLE in heading_html("hovey-5.3")

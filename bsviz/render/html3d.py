@@ -34,17 +34,27 @@ HEADING_STYLE = (
     "background:rgba(255,255,255,.9);color:#111;border-bottom:2px solid #0b1f4d;"
     'font:18px/1.35 "DejaVu Sans",Verdana,sans-serif'
 )
+#: The bar under ``--theme dark``: Hovey's page colour, light text, a light link.
+DARK_HEADING_STYLE = HEADING_STYLE.replace(
+    "background:rgba(255,255,255,.9);color:#111;border-bottom:2px solid #0b1f4d;",
+    "background:rgba(35,35,35,.92);color:#eeeeee;border-bottom:2px solid #8fb4ff;",
+)
 _START, _END = "<!--bsviz-heading-->", "<!--/bsviz-heading-->"
 
 
 def heading_html(figure_id: str, title_html: str = "", caption_html: str = "") -> str:
     """The bar on top of a 3-D page: a link back to the gallery, the id, title and caption."""
+    from bsviz.figures import style
+
     e = html.escape
+    dark = style.THEME == "dark"
+    bar = DARK_HEADING_STYLE if dark else HEADING_STYLE
+    link = ' style="color:#9cc3ff"' if dark else ""
     title = f" — <b>{title_html}</b>" if title_html else ""
     caption = f'<br><span style="font-size:.85em">{caption_html}</span>' if caption_html else ""
     return (
-        f"<header id='bsviz-heading' style='{HEADING_STYLE}'>"
-        f'<a href="index.html#{e(figure_id)}">← gallery</a> '
+        f"<header id='bsviz-heading' style='{bar}'>"
+        f'<a href="index.html#{e(figure_id)}"{link}>← gallery</a> '
         f'<span style="font-family:monospace;font-weight:bold">{e(figure_id)}</span>{title}'
         f"{caption}</header>"
     )
