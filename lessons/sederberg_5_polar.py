@@ -19,7 +19,6 @@ import numpy as np
 
 from bsviz.figures import Panels, Source, Table, figure, load_json
 from bsviz.figures.polar import (
-    PANEL,
     SIZE,
     bezier_polygons,
     bezier_samples,
@@ -135,7 +134,12 @@ def fig_5_2() -> Sketch:
     return sk
 
 
-def polar_sketch(knots, title=None, size=SIZE, label_size=16) -> Sketch:
+#: Figure 5.3's cubic is drawn this wide (5.8: per panel) so that every junction label P(k,k,k)
+#: finds room beside its point, between the curve and the polygons, without a leader line.
+POLAR_SIZE, POLAR_PANEL = (1400, None), (1300, None)
+
+
+def polar_sketch(knots, title=None, size=POLAR_SIZE, label_size=16) -> Sketch:
     """Figure 5.3's cubic on ``knots``: polygon, grey Bézier polygons, curve, polar labels."""
     _, n, P = main_cubic()
     sk = Sketch(view((-1.5, 23.5), (-1.5, 13.5)), size, title)
@@ -143,14 +147,14 @@ def polar_sketch(knots, title=None, size=SIZE, label_size=16) -> Sketch:
     bezier_polygons(sk, bezier_pieces(knots, n, P))
     c = polar_curve(knots, n, P)
     curve_with_ticks(sk, c, size=13)
-    sk.labels_outward(P, [str(x) for x in control_point_labels(knots, n)], size=label_size)
     a, b = c.domain
     center = P.mean(axis=0)
-    for k in [k for k in sorted(set(knots)) if a <= k <= b]:  # the junctions P(k,k,k)
-        q = c(np.array([float(k)]))[0]
+    for k in [k for k in sorted(set(knots)) if a <= k <= b]:  # the junctions P(k,k,k) first:
+        q = c(np.array([float(k)]))[0]  # they sit where the lines crowd
         sk.label(
             q, str(PolarLabel.of(k, k, k)), KNOT, label_size - 1, prefer=q - center, role="knot"
         )
+    sk.labels_outward(P, [str(x) for x in control_point_labels(knots, n)], size=label_size)
     return sk
 
 
@@ -299,8 +303,9 @@ def fig_5_7() -> Sketch:
 )
 def fig_5_8():
     knots, n, P = main_cubic()
-    a = polar_sketch(knots, "(a) knots 1,2,3,4,5,6,7,8", PANEL, label_size=14)
-    b = polar_sketch(DOUBLE_KNOTS, "(b) knot 4 moved onto 5: 1,2,3,5,5,6,7,8", PANEL, label_size=14)
+    a = polar_sketch(knots, "(a) knots 1,2,3,4,5,6,7,8", POLAR_PANEL, label_size=14)
+    title = "(b) knot 4 moved onto 5: 1,2,3,5,5,6,7,8"
+    b = polar_sketch(DOUBLE_KNOTS, title, POLAR_PANEL, label_size=14)
     q = polar_value(DOUBLE_KNOTS, n, P, [5, 5, 5])
     left, right = (polar_value(DOUBLE_KNOTS, n, P, lab) for lab in ([3, 5, 5], [5, 5, 6]))
     b.segment(left, right, RESULT, width=3.0, role="c1_edge")  # why C¹: P(5,5,5) lies on it
