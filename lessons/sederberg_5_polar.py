@@ -353,7 +353,7 @@ def fig_5_9() -> Sketch:
 )
 def fig_5_10() -> Sketch:
     knots, n, P = end_cubic()
-    sk = Sketch(view((-1.5, 17.5), (-1.5, 7.5)), (1100, None), "Triple end knots: Bézier ends")
+    sk = Sketch(view((-1.5, 17.5), (-1.5, 7.5)), (1300, None), "Triple end knots: Bézier ends")
     pieces = bezier_pieces(knots, n, P)
     bezier_polygons(sk, [pieces[0], pieces[-1]])  # the end pieces' Bézier polygons
     curve_with_ticks(sk, polar_curve(knots, n, P), values=True, size=13)
@@ -419,7 +419,7 @@ def fig_5_11():
 )
 def fig_5_12() -> Sketch:
     knots, n, P, u, con = insertion()
-    sk = Sketch(view((-1.5, 17.5), (-1.5, 7.5)), (1100, None), f"Inserting the knot t = {u}")
+    sk = Sketch(view((-1.5, 17.5), (-1.5, 7.5)), (1300, None), f"Inserting the knot t = {u}")
     c = polar_curve(knots, n, P)
     curve_with_ticks(sk, c, values=True, size=13)
     q = c(np.array([float(u)]))[0]

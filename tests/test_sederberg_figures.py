@@ -627,7 +627,7 @@ def test_captions_state_the_figures_numbers():
 # Sederberg figures that still need a leader line from a label to its point (not yet reworked;
 # Q₁₀ of 5.20 sits in a corner of the red, pink and dashed lines, no free place within 48 px).
 LEADERS_LEFT = {"sederberg-5.5": 1, "sederberg-5.7": 1,
-                "sederberg-5.12": 2, "sederberg-5.20": 1, "sederberg-5.24": 1}  # fmt: skip
+                "sederberg-5.20": 1, "sederberg-5.24": 1}  # fmt: skip
 
 
 @pytest.mark.parametrize("figure_id", [f"sederberg-5.{n}" for n in range(1, 27) if n != 11])
