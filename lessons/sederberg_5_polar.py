@@ -353,7 +353,7 @@ def fig_5_9() -> Sketch:
 )
 def fig_5_10() -> Sketch:
     knots, n, P = end_cubic()
-    sk = Sketch(view((-1.5, 17.5), (-1.5, 7.5)), (1300, None), "Triple end knots: Bézier ends")
+    sk = Sketch(view((-1.5, 17.5), (-1.5, 7.5)), (1100, None), "Triple end knots: Bézier ends")
     pieces = bezier_pieces(knots, n, P)
     bezier_polygons(sk, [pieces[0], pieces[-1]])  # the end pieces' Bézier polygons
     curve_with_ticks(sk, polar_curve(knots, n, P), values=True, size=13)
