@@ -301,3 +301,27 @@ def test_recursion_constants_are_half_open(fid):
             j = n.index
             want = ((d.x >= j) & (d.x < j + 1)).astype(float)
             assert np.array_equal(n.curve, want), j
+
+
+def test_fig_1_22_peak_labels_clear_of_every_curve_and_near_their_own():
+    """Each index label keeps CLEARANCE_PX (measured in the plot's pixels) from every curve and
+    every other label, and is nearer its own N_i than any other function or right over its peak."""
+    from bsviz.figures.basis_graphs import CLEARANCE_PX, _boxes_gap, _gap, peak_label_boxes
+
+    panel = content("hovey-1.22").panels[0]
+    s = basis_series(content("hovey-1.22"))
+    t, N = s[0].x, np.column_stack([f.y for f in s])
+    xlim, ylim = (-0.25, 5.25), panel.ylim
+    boxes = peak_label_boxes(t, N, xlim, ylim)
+    sx, sy = 676.0 / (xlim[1] - xlim[0]), 270.0 / (ylim[1] - ylim[0])
+    X, Y = (t - xlim[0]) * sx, (N - ylim[0]) * sy
+    for i, box in enumerate(boxes):
+        gaps = [_gap(box, X, Y[:, j]) for j in range(N.shape[1])]
+        assert min(g for j, g in enumerate(gaps) if j != i) >= CLEARANCE_PX - 1e-9, i
+        centred = abs((box[0] + box[2]) / 2 - X[np.argmax(N[:, i])]) <= 2.0
+        # next to its own function, or (N_12, walled in by N_11 and N_13) straight over its peak
+        assert (gaps[i] == min(gaps) and gaps[i] < 12.0) or centred, (i, gaps[i])
+        for j, other in enumerate(boxes[:i]):
+            assert _boxes_gap(box, other) >= CLEARANCE_PX, (i, j)
+    colours = [tx[4] for tx in panel.texts if "r=" not in tx[2]]
+    assert colours == [style.basis_color(i) for i in range(15)]

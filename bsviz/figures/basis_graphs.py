@@ -25,6 +25,11 @@ __all__ = [
 ]
 
 PER_SPAN = 32  # evaluation points per knot span, as in Hovey's plots
+# The plot area of a 10 × 3.8 in graph with a two-column legend at 100 dpi (measured on
+# hovey-1.22), and the box of one tick-size digit: the scale on which peak labels keep clear.
+AXES_PX = (676.0, 270.0)
+DIGIT_PX = (9.0, 13.0)
+CLEARANCE_PX = 5.0  # white space between a peak label and any curve or other label
 
 
 def n_label(i: int, p: int, hat: str = "") -> str:
@@ -93,10 +98,10 @@ def all_functions(
             )
         )
     texts = list(texts or [])
+    xlim = (float(knots[0]), float(knots[-1]))
+    xlim = (xlim[0] - 0.05 * (xlim[1] - xlim[0]), xlim[1] + 0.05 * (xlim[1] - xlim[0]))
     if peak_labels:
-        for i in range(N.shape[1]):
-            k = int(np.argmax(N[:, i]))
-            texts.append((float(t[k]), float(N[k, i]) + 0.07, str(i)))
+        texts += peak_label_texts(t, N, xlim, (-0.06, ytop))
     panel = Panel(
         series,
         ylabel=rf"$N_i^{{{p}}}(t)$",
@@ -109,6 +114,79 @@ def all_functions(
         texts=texts,
     )
     return Graph([panel], size=(10.0, 3.8))
+
+
+def _gap(box, x, y) -> float:
+    """Distance in pixels from the box (x0, y0, x1, y1) to the nearest of the points (x, y)."""
+    dx = np.maximum(np.maximum(box[0] - x, x - box[2]), 0.0)
+    dy = np.maximum(np.maximum(box[1] - y, y - box[3]), 0.0)
+    return float(np.min(np.hypot(dx, dy))) if len(x) else np.inf
+
+
+def _boxes_gap(a, b) -> float:
+    """Distance in pixels between two boxes (0 when they overlap)."""
+    dx = max(a[0] - b[2], b[0] - a[2], 0.0)
+    dy = max(a[1] - b[3], b[1] - a[3], 0.0)
+    return float(np.hypot(dx, dy))
+
+
+def peak_label_boxes(t, N, xlim, ylim, axes_px=AXES_PX) -> list[tuple[float, ...]]:
+    """Pixel boxes (x0, y0, x1, y1), y up, of the index labels i over the peaks of N_i.
+
+    Each label sits over its own function, as near its peak (argmax of N_i, eq. 1.6) as it can
+    while it keeps ``CLEARANCE_PX`` from every curve and from the labels already placed: it
+    slides along its own function's crest first, then rises, preferring places where its own
+    function is the nearest curve; placed tallest peak first.
+    """
+    sx = axes_px[0] / (xlim[1] - xlim[0])
+    sy = axes_px[1] / (ylim[1] - ylim[0])
+    X, Y = (t - xlim[0]) * sx, (N - ylim[0]) * sy
+    count = N.shape[1]
+    placed: dict[int, tuple[float, ...]] = {}
+    for i in sorted(range(count), key=lambda i: -N[:, i].max()):
+        k = int(np.argmax(N[:, i]))
+        w, h = DIGIT_PX[0] * len(str(i)) + 2.0, DIGIT_PX[1]
+        others = np.arange(count) != i
+        ox, oy = np.repeat(X[:, None], count - 1, axis=1), Y[:, others]
+        ox, oy = ox.ravel(), oy.ravel()
+        best = None
+        for dx in sorted(np.arange(-40.0, 40.5, 2.0), key=abs):
+            cx = X[k] + dx
+            if not X[0] <= cx <= X[-1]:
+                continue
+            under = (X >= cx - w / 2 - CLEARANCE_PX) & (X <= cx + w / 2 + CLEARANCE_PX)
+            base = float(Y[under, i].max()) + CLEARANCE_PX
+            for lift in np.arange(0.0, 60.5, 2.0):
+                box = (cx - w / 2, base + lift, cx + w / 2, base + lift + h)
+                other = _gap(box, ox, oy)
+                clear = other >= CLEARANCE_PX and all(
+                    _boxes_gap(box, b) >= CLEARANCE_PX for b in placed.values()
+                )
+                if clear:
+                    cost = abs(dx) + 2.0 * abs(base + lift - Y[k, i])
+                    cost += 0.0 if _gap(box, X, Y[:, i]) <= other else 1000.0  # nearest its own
+                    if best is None or cost < best[0]:
+                        best = (cost, box)
+                    break
+        placed[i] = best[1] if best else (X[k] - w / 2, Y[k, i], X[k] + w / 2, Y[k, i] + h)
+    return [placed[i] for i in range(count)]
+
+
+def peak_label_texts(t, N, xlim, ylim, axes_px=AXES_PX) -> list[tuple]:
+    """The labels of :func:`peak_label_boxes` as panel texts (x, y, "i", "center", N_i colour)."""
+    sx = axes_px[0] / (xlim[1] - xlim[0])
+    sy = axes_px[1] / (ylim[1] - ylim[0])
+    boxes = peak_label_boxes(t, N, xlim, ylim, axes_px)
+    return [
+        (
+            xlim[0] + (b[0] + b[2]) / 2 / sx,
+            ylim[0] + (b[1] + b[3]) / 2 / sy,
+            str(i),
+            "center",
+            style.basis_color(i),
+        )
+        for i, b in enumerate(boxes)
+    ]
 
 
 def bernstein_comparison(knots, p: int) -> Graph:

@@ -109,7 +109,7 @@ class Panel:
     legend_inside: bool = False  # the legend inside the axes instead of the legend column
     legend_loc: str = "best"  # where inside (matplotlib's loc): a place the data leaves empty
     note: str | None = None  # a short remark printed in the plot (e.g. a departure from the text)
-    # texts in data coordinates, (x, y, text) or (x, y, text, ha), e.g. multiplicities over knots
+    # texts in data coordinates, (x, y, text[, ha[, colour]]), e.g. multiplicities over knots
     texts: list[tuple] = field(default_factory=list)
 
 

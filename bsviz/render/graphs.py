@@ -218,9 +218,10 @@ def _draw_panel(ax, panel: Panel, show_x: bool = True) -> None:
         ax.tick_params(axis="x", pad=3.0 + rows * KNOT_STEP)
     if not show_x:
         ax.tick_params(axis="x", which="both", labelbottom=False)
-    for x, y, text, *ha in panel.texts:  # direct labels, at tick-label size
+    for x, y, text, *rest in panel.texts:  # direct labels, at tick-label size
+        ha, color = (list(rest) + ["center", style.TEXT][len(rest) :])[:2]
         ax.text(
-            x, y, text, ha=ha[0] if ha else "center", va="center", color=style.TEXT, zorder=7,
+            x, y, text, ha=ha, va="center", color=color, zorder=7,
             fontsize=style.MPL_RC["xtick.labelsize"], path_effects=HALO,
         )  # fmt: skip
     if panel.note:  # inside the plot, top left, as large as the tick labels
