@@ -307,3 +307,27 @@ def test_caption_5_14_rows_1_and_2_move_and_row_2_ends_at_the_pole():
         assert np.abs(A[2, :, 1:]).max() == pytest.approx(1 - s)
     A = anim.frames[20].of_role("control_points")[0].points.reshape(3, 3, 3)
     assert np.allclose(A[2], [0.75, 0, 0])
+
+
+@pytest.mark.render
+@pytest.mark.parametrize("k", [0, 10, 18])
+def test_5_14_cell_tick_labels_of_different_axes_keep_apart(k):
+    """In a flip-book cell no tick label of one axis touches another axis's (z −1 sat right
+    over y −1, 9 px apart, and y 1 met x 2, 22 px apart): at least 30 px between their boxes."""
+    from bsviz.render.primitives import make_plotter
+    from bsviz.render.scene3d import _draw_axes_3d, render_scene_3d
+
+    scene = make("hovey-5.14").frames[k]
+    plotter = make_plotter(scene.size)
+    try:
+        frame = render_scene_3d(scene, plotter)
+        labels = [a for a in _draw_axes_3d(plotter, frame, draw=False) if not a.title]
+    finally:
+        plotter.close()
+    assert {a.axis for a in labels} == {0, 1, 2}
+    for i, a in enumerate(labels):
+        for b in labels[i + 1 :]:
+            if a.axis == b.axis:
+                continue
+            gap = np.abs(a.centre - b.centre) - (a.size + b.size) / 2
+            assert max(gap) >= 30.0, (a.text, b.text, gap)
