@@ -325,3 +325,36 @@ def test_fig_1_22_peak_labels_clear_of_every_curve_and_near_their_own():
             assert _boxes_gap(box, other) >= CLEARANCE_PX, (i, j)
     colours = [tx[4] for tx in panel.texts if "r=" not in tx[2]]
     assert colours == [style.basis_color(i) for i in range(15)]
+
+
+@pytest.mark.render
+def test_fig_1_22_drawn_peak_labels_clear_other_curves_in_the_rendered_pixels():
+    """The placement's assumed plot area (AXES_PX) is the drawn one, and every drawn index label
+    (its real text extent) keeps at least 3 px from every other function's line."""
+    from matplotlib import rc_context
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+    from bsviz.figures.basis_graphs import AXES_PX
+    from bsviz.render.graphs import graph_figure
+
+    graph = content("hovey-1.22")
+    with rc_context(style.MPL_RC):
+        fig = graph_figure(graph)
+        fig.set_dpi(style.DPI)
+        FigureCanvasAgg(fig).draw()
+    ax = fig.axes[0]
+    bbox = ax.get_window_extent()
+    assert abs(bbox.width - AXES_PX[0]) < 8 and abs(bbox.height - AXES_PX[1]) < 8
+    lines = {s.index: ax.transData.transform(np.column_stack([s.x, s.y]))
+             for s in basis_series(graph)}  # fmt: skip
+    labels = [t for t in ax.texts if t.get_text().isdigit()]
+    assert sorted(int(t.get_text()) for t in labels) == list(range(15))
+    for t in labels:
+        box = t.get_window_extent()
+        i = int(t.get_text())
+        for j, xy in lines.items():
+            if j == i:
+                continue
+            dx = np.maximum(np.maximum(box.x0 - xy[:, 0], xy[:, 0] - box.x1), 0)
+            dy = np.maximum(np.maximum(box.y0 - xy[:, 1], xy[:, 1] - box.y1), 0)
+            assert np.hypot(dx, dy).min() >= 3.0, (i, j)
