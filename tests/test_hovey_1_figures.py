@@ -301,3 +301,60 @@ def test_recursion_constants_are_half_open(fid):
             j = n.index
             want = ((d.x >= j) & (d.x < j + 1)).astype(float)
             assert np.array_equal(n.curve, want), j
+
+
+def test_fig_1_22_peak_labels_clear_of_every_curve_and_near_their_own():
+    """Each index label keeps CLEARANCE_PX (measured in the plot's pixels) from every curve and
+    every other label, and is nearer its own N_i than any other function or right over its peak."""
+    from bsviz.figures.basis_graphs import CLEARANCE_PX, _boxes_gap, _gap, peak_label_boxes
+
+    panel = content("hovey-1.22").panels[0]
+    s = basis_series(content("hovey-1.22"))
+    t, N = s[0].x, np.column_stack([f.y for f in s])
+    xlim, ylim = (-0.25, 5.25), panel.ylim
+    boxes = peak_label_boxes(t, N, xlim, ylim)
+    sx, sy = 676.0 / (xlim[1] - xlim[0]), 270.0 / (ylim[1] - ylim[0])
+    X, Y = (t - xlim[0]) * sx, (N - ylim[0]) * sy
+    for i, box in enumerate(boxes):
+        gaps = [_gap(box, X, Y[:, j]) for j in range(N.shape[1])]
+        assert min(g for j, g in enumerate(gaps) if j != i) >= CLEARANCE_PX - 1e-9, i
+        centred = abs((box[0] + box[2]) / 2 - X[np.argmax(N[:, i])]) <= 2.0
+        # next to its own function, or (N_12, walled in by N_11 and N_13) straight over its peak
+        assert (gaps[i] == min(gaps) and gaps[i] < 12.0) or centred, (i, gaps[i])
+        for j, other in enumerate(boxes[:i]):
+            assert _boxes_gap(box, other) >= CLEARANCE_PX, (i, j)
+    colours = [tx[4] for tx in panel.texts if "r=" not in tx[2]]
+    assert colours == [style.basis_color(i) for i in range(15)]
+
+
+@pytest.mark.render
+def test_fig_1_22_drawn_peak_labels_clear_other_curves_in_the_rendered_pixels():
+    """The placement's assumed plot area (AXES_PX) is the drawn one, and every drawn index label
+    (its real text extent) keeps at least 3 px from every other function's line."""
+    from matplotlib import rc_context
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+    from bsviz.figures.basis_graphs import AXES_PX
+    from bsviz.render.graphs import graph_figure
+
+    graph = content("hovey-1.22")
+    with rc_context(style.MPL_RC):
+        fig = graph_figure(graph)
+        fig.set_dpi(style.DPI)
+        FigureCanvasAgg(fig).draw()
+    ax = fig.axes[0]
+    bbox = ax.get_window_extent()
+    assert abs(bbox.width - AXES_PX[0]) < 8 and abs(bbox.height - AXES_PX[1]) < 8
+    lines = {s.index: ax.transData.transform(np.column_stack([s.x, s.y]))
+             for s in basis_series(graph)}  # fmt: skip
+    labels = [t for t in ax.texts if t.get_text().isdigit()]
+    assert sorted(int(t.get_text()) for t in labels) == list(range(15))
+    for t in labels:
+        box = t.get_window_extent()
+        i = int(t.get_text())
+        for j, xy in lines.items():
+            if j == i:
+                continue
+            dx = np.maximum(np.maximum(box.x0 - xy[:, 0], xy[:, 0] - box.x1), 0)
+            dy = np.maximum(np.maximum(box.y0 - xy[:, 1], xy[:, 1] - box.y1), 0)
+            assert np.hypot(dx, dy).min() >= 3.0, (i, j)
