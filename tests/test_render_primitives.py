@@ -59,13 +59,16 @@ def _scene(size, text):
 
 
 def test_the_shared_plotter_renders_the_same_pixels_in_any_order():
+    from bsviz.figures.placement import prepare_scene
     from bsviz.render.scene import scene_image
 
     a, b = _scene((500, 413), "4 the label"), _scene((611, 377), "other")
+    width, height = prepare_scene(_scene((500, 413), "4 the label")).size  # canvas fitted
     if P._SHARED.get("plotter") is not None:
         P._SHARED["plotter"].close()
     P._SHARED.clear()
     first = scene_image(a)
     scene_image(b)
     again = scene_image(a)
-    assert first.shape == (413, 500, 3) and (first == again).all()
+    assert (width, height) != (611, 377)  # a and b are drawn at two sizes
+    assert first.shape == (height, width, 3) and (first == again).all()
