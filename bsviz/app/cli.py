@@ -95,8 +95,6 @@ DPI_HELP = "The same as --scale D/100: 100 is the default size, 200 twice the pi
 
 def checked_look(theme: str | None, scale: float | None, dpi: float | None) -> tuple[str, float]:
     """(theme, scale) from ``--theme``, ``--scale`` and ``--dpi``, else a one-line error."""
-    if theme is None and scale is None and dpi is None:
-        return "light", 1.0  # the defaults: no need to load the figures' package (numpy)
     from bsviz.figures import style
 
     if scale is not None and dpi is not None:
