@@ -35,6 +35,17 @@ BERNSTEIN_MARKS = 11  # hollow markers per Bernstein overlay curve
 HALO = [patheffects.withStroke(linewidth=3.0, foreground="white")]
 
 
+def blank_page(width: float, height: float):
+    """A figure ``width`` × ``height`` inches with one axes filling it, no axis drawn, its data
+    coordinates in inches (diagrams and tables place everything themselves)."""
+    fig = Figure(figsize=(width, height))
+    ax = fig.add_axes((0, 0, 1, 1))
+    ax.set_axis_off()
+    ax.set_xlim(0, width)
+    ax.set_ylim(0, height)
+    return fig, ax
+
+
 def save_figure(fig: Figure, path) -> None:
     """Write ``fig`` in the format of ``path``'s suffix: png, or svg/pdf (bsviz.render.vector)."""
     FigureCanvasAgg(fig)
@@ -425,11 +436,7 @@ def render_diagram(diagram: Diagram, path) -> None:
         return left + (node.col - min(cols)) * cp, row_y(node.row)
 
     with rc_context(style.MPL_RC):
-        fig = Figure(figsize=(width, height))
-        ax = fig.add_axes((0, 0, 1, 1))
-        ax.set_axis_off()
-        ax.set_xlim(0, width)
-        ax.set_ylim(0, height)
+        fig, ax = blank_page(width, height)
         fs = style.FONT_SIZE
 
         if diagram.title:  # a walk step's narration, above the banner

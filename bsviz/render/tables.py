@@ -15,12 +15,11 @@ import matplotlib
 matplotlib.use("Agg")
 
 from matplotlib import rc_context  # noqa: E402
-from matplotlib.figure import Figure  # noqa: E402
 from matplotlib.font_manager import FontProperties  # noqa: E402
 from matplotlib.textpath import TextToPath  # noqa: E402
 
 from bsviz.figures import style  # noqa: E402
-from bsviz.render.graphs import save_figure  # noqa: E402
+from bsviz.render.graphs import blank_page, save_figure  # noqa: E402
 
 #: Rules and bands, in grey levels a projector shows without hard edges.
 RULE, HAIRLINE, BAND = "#8c8c8c", "#d4d4d4", "#ececec"
@@ -100,11 +99,7 @@ def render_table(table, path) -> None:
     fs, col_w, row_h, title, title_h, (width, height) = table_layout(table)
     nrows = len(table.rows)
     with rc_context(style.MPL_RC):
-        fig = Figure(figsize=(width, height))
-        ax = fig.add_axes((0, 0, 1, 1))
-        ax.set_axis_off()
-        ax.set_xlim(0, width)
-        ax.set_ylim(0, height)
+        fig, ax = blank_page(width, height)
         x0 = (width - sum(col_w)) / 2
         top = height - title_h
         if title:
