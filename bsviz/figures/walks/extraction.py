@@ -99,7 +99,7 @@ def extraction_walk(spec: FigureSpec) -> Walk:
     levels = de_casteljau(Q, s_half)
     point = levels[-1][0]
     t_mid = t0 + s_half * (t1 - t0)
-    sk.begin_step(
+    casteljau_step = sk.begin_step(
         f"De Casteljau on element {mid} (t from {_num(t0)} to {_num(t1)}) at s = 1/2: "
         f"{p} levels, each point halfway along its segment, end at {_pt(point)} = "
         f"C({_num(t_mid)}), the B-spline's own point"
@@ -125,5 +125,6 @@ def extraction_walk(spec: FigureSpec) -> Walk:
         f"from its five points, are the curve: they differ from C(t) by at most {error:.1e}"
     )
     walk = sk.walk()
-    walk.results = [[], [], [], [], [], [f"C({_num(t_mid)})"], []]
+    walk.results = [[] for _ in walk.narration]
+    walk.results[casteljau_step - 1] = [f"C({_num(t_mid)})"]  # no earlier step shows it
     return walk
