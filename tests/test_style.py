@@ -3,26 +3,12 @@
 import math
 from itertools import combinations
 
-import numpy as np
 import pytest
-from matplotlib.colors import to_rgb
+from colours import delta_e, lab  # tests/colours.py
 
 from bsviz.figures import style
 
 pytestmark = pytest.mark.render  # the whole module draws (not imported by make test-fast)
-
-
-def lab(color) -> np.ndarray:
-    rgb = np.array(to_rgb(color))
-    rgb = np.where(rgb > 0.04045, ((rgb + 0.055) / 1.055) ** 2.4, rgb / 12.92)
-    m = np.array([[0.4124, 0.3576, 0.1805], [0.2126, 0.7152, 0.0722], [0.0193, 0.1192, 0.9505]])
-    xyz = m @ rgb / np.array([0.95047, 1.0, 1.08883])
-    f = np.where(xyz > 0.008856, np.cbrt(xyz), 7.787 * xyz + 16 / 116)
-    return np.array([116 * f[1] - 16, 500 * (f[0] - f[1]), 200 * (f[1] - f[2])])
-
-
-def delta_e(a, b) -> float:
-    return float(np.linalg.norm(lab(a) - lab(b)))
 
 
 def test_fifteen_basis_functions_have_fifteen_projector_colours():
