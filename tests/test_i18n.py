@@ -161,6 +161,13 @@ def test_numbers_take_the_decimal_comma_in_french_only():
         assert i18n.number(0.5) == "0.5"
 
 
+def test_negative_numbers_take_the_minus_sign_not_a_hyphen():
+    with i18n.speaking("cao"):
+        assert i18n.number(-0.38655) == "\u22120,387" and i18n.fixed(-1.5, 2) == "\u22121,50"
+    with i18n.choose("en"), i18n.speaking("cao"):
+        assert i18n.number(-0.38655) == "\u22120.387"
+
+
 def test_hovey_stays_english_under_lang_fr_without_a_catalogue():
     with i18n.choose("fr"):
         assert i18n.language_of("hovey") == "en"

@@ -131,21 +131,25 @@ def translate(msgid: str, domain: str) -> str:
     return _catalogue(domain, language_of(domain)).gettext(msgid)
 
 
+MINUS = "\u2212"  # the minus sign of typeset mathematics (Babel writes a hyphen, -0,387)
+
+
 def number(value: float, digits: int = 3) -> str:
     """``value`` to ``digits`` significant digits (as ``%.3g``), with the active language's
-    decimal sign (Babel: 0,127 in French, 0.127 in English)."""
+    decimal sign (Babel: 0,127 in French, 0.127 in English) and a true minus sign (−0,387)."""
     from babel.numbers import format_decimal
 
     pattern = "@" + "#" * (digits - 1)
-    return format_decimal(float(value), format=pattern, locale=active())
+    return format_decimal(float(value), format=pattern, locale=active()).replace("-", MINUS)
 
 
 def fixed(value: float, decimals: int = 2) -> str:
-    """``value`` with exactly ``decimals`` decimals (as ``%.2f``) in the active language."""
+    """``value`` with exactly ``decimals`` decimals (as ``%.2f``) in the active language, and a
+    true minus sign."""
     from babel.numbers import format_decimal
 
     pattern = "0." + "0" * decimals if decimals else "0"
-    return format_decimal(float(value), format=pattern, locale=active())
+    return format_decimal(float(value), format=pattern, locale=active()).replace("-", MINUS)
 
 
 def decimal_sign() -> str:
