@@ -210,8 +210,9 @@ def test_approximation_steps_state_error_and_bounds():
 
     with i18n.choose("en"):
         w = walk("cao-11")
-    french = walk("cao-11")  # Cao's own language
-    for text, fr, n in zip(w.narration, french.narration, [10, 20, 40, 80], strict=True):
+    french = walk("cao-11")  # Cao's own language, no-break spaces around its signs
+    spaced = [text.replace("\u00a0", " ") for text in french.narration]
+    for text, fr, n in zip(w.narration, spaced, [10, 20, 40, 80], strict=True):
         s, _x, err, valid, printed = refinement(n)
         assert err <= valid and err > printed  # the valid bound holds, the text's does not
         assert f"n = {n}, h = 1/{n - 3}" in text
@@ -266,3 +267,46 @@ def test_degree_elevation_interleaves_zero_intervals_and_keeps_the_curve():
     assert "intervals 0, 1, 0, 2, 0, 1, 0, 1, 0, 2, 0, 1" in w.narration[1]
     distance = float(w.narration[1].split("largest distance ")[1].rstrip(")"))
     assert distance < 1e-9
+
+
+def test_derivative_walk_builds_s_f_prime_from_the_slopes_of_the_polygon():
+    """Cao FIG. 13 (n = 20, k = 3): the coefficients drawn in step 2 are the text's
+    k (f(t_i*) − f(t_{i−1}*))/(t_{i+k} − t_i), which are the slopes of the legs of S_f's control
+    polygon; the spline of degree k − 1 they make is S_f' (checked against a centred difference
+    of S_f); its error is largest at the clamped ends, |f''(0)| h/6 to a few per cent."""
+    from bsviz.figures import i18n
+    from bsviz.figures.walks.approximation import derivative_coefficients, df, f
+    from bsviz.geometry.basis import basis_functions
+    from bsviz.geometry.fit import spline_approximation
+
+    s = spline_approximation(f, degree=3, n=20, interval=(0.0, 1.0))
+    T, k, c = s.knots, s.degree, s.coefficients
+    at, slopes = derivative_coefficients(s)
+    i = np.arange(1, 20)
+    assert np.allclose(slopes, k * (c[i] - c[i - 1]) / (T[i + k] - T[i]), rtol=1e-12)
+    assert at[0] == 0 and at[-1] == 1 and np.all(np.diff(at) > 0)
+    x = np.linspace(0.01, 0.99, 197)
+    N = basis_functions(T, k - 1, x)[:, 1:20]  # B_{1,2} … B_{19,2}
+    assert np.allclose(N @ slopes, s.derivative(x), atol=1e-12)
+    step = 1e-6
+    assert np.allclose(s.derivative(x), (s(x + step) - s(x - step)) / (2 * step), atol=1e-6)
+    assert s.derivative(np.array([0.0]))[0] == pytest.approx(slopes[0])  # S_f'(0): first leg
+    h, worst = s.mesh, abs(df(0.0) - slopes[0])
+    assert worst == pytest.approx(4 * np.pi**2 * h / 6, rel=0.01)
+
+    with i18n.choose("en"):
+        w = walk("cao-13")
+    assert "n = 20, h = 1/17" in w.narration[0]
+    assert (
+        f"from {slopes[0]:.3g} (i = 1) to {slopes[-1]:.3g} (i = 19)".replace("-", "−")
+        in (w.narration[1])
+    )
+    exact = f"S_f′ = {s.derivative(np.array([0.25]))[0]:.3g} against f′ = −2π = −6.28"
+    assert exact.replace("-", "−") in w.narration[2]
+    assert f"{worst:.3g} at x = 0 and 1" in w.narration[3]
+    french = walk("cao-13")
+    assert "maille h\u00a0=\u00a01/17" in french.narration[0]
+    assert "de −0,387 (i\u00a0=\u00a01) à 0,387 (i\u00a0=\u00a019)" in french.narration[1]
+    roles = [[series.role for p in g.panels for series in p.series] for g in w.frames]
+    assert "S_f'" not in roles[0] + roles[1] and "error" not in roles[2]
+    assert "derivative_control" not in roles[0]

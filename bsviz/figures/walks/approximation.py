@@ -1,9 +1,11 @@
-"""Cao's approximation S_f as the mesh h is refined (FIG. 11–14): one n a step.
+"""Cao's approximation S_f as the mesh h is refined (FIG. 11, 12, 14), and its derivative (FIG. 13).
 
-f(x) = cos(2πx), the function of the lesson ``cao_approximation``; k = 3. Each step draws f and
-S_f for one n (earlier n faint) and states the measured error beside the valid bound
-(k+1)h²‖f''‖∞/24 (k ≥ 2) and the text's h²‖f''‖∞/(2k²), which fails for k = 3. Narrated in the
-document's French by default (catalogue ``cao``), numbers with the decimal comma.
+f(x) = cos(2πx), the function of the lesson ``cao_approximation``; k = 3. The refinement walk
+draws f and S_f for one n a step (earlier n faint) and states the measured error beside the valid
+bound (k+1)h²‖f″‖∞/24 (k ≥ 2) and the text's h²‖f″‖∞/(2k²), which fails for k = 3. The derivative
+walk (FIG. 13, n = 20) builds S_f' by the text's formula S_f' = Σ k (f(t_i*) − f(t_{i−1}*))/(t_{i+k}
+− t_i) B_{i,k−1}: its coefficients are the slopes of the legs of S_f's control polygon. Narrated
+in the document's French by default (catalogue ``cao``), numbers with the decimal comma.
 """
 
 from __future__ import annotations
@@ -36,7 +38,7 @@ def refinement(n: int):
     return s, x, err, s.error_bound(F2_SUP), s.printed_error_bound(F2_SUP)
 
 
-@walk_for("cao-11", "cao-12", "cao-13", "cao-14")
+@walk_for("cao-11", "cao-12", "cao-14")
 def approximation_walk(spec: FigureSpec) -> Walk:
     """n = 10, 20, 40, 80: S_f closes on f, the error falls as h² (ratio ≈ 4 a halving); Cao's
     bound ‖f − S_f‖∞ ≤ h²‖f''‖∞/(2k²) against the valid (k+1)h²‖f''‖∞/24."""
@@ -57,20 +59,23 @@ def _approximation_walk() -> Walk:
         top.append(Series(x, s(x), label=rf"$S_f$, $n = {n}$", color=color, role="S_f"))
         bottom.append(Series(x, np.abs(f(x) - s(x)), label=rf"$|f - S_f|$, $n = {n}$",
                              color=color, role="error"))  # fmt: skip
+        # the valid bound of this n: the error's maximum reaches it (the bound is sharp)
+        bottom.append(Series(x[[0, -1]], [valid, valid], label=_("valid bound, $n = {n}$", n=n),
+                             color=color, linestyle="--", linewidth=1.4, role="bound"))  # fmt: skip
         step_of_top.append(step)
-        step_of_bottom.append(step)
+        step_of_bottom += [step, step]
         h = fraction_text(s.mesh)
         values = {"n": n, "h": h, "err": err, "valid": valid, "printed": printed}
         if err > printed:
             text = _(
-                "n = {n}, h = {h}: max |f − S_f| = {err} ≤ (k+1)h²‖f''‖∞/24 = {valid} (k ≥ 2); "
-                "the text's h²‖f''‖∞/(2k²) = {printed} is exceeded",
+                "n = {n}, h = {h}: max |f − S_f| = {err} ≤ (k+1)h²‖f″‖∞/24 = {valid} (k ≥ 2); "
+                "the text's h²‖f″‖∞/(2k²) = {printed} is exceeded",
                 **values,
             )
         else:
             text = _(
-                "n = {n}, h = {h}: max |f − S_f| = {err} ≤ (k+1)h²‖f''‖∞/24 = {valid} (k ≥ 2); "
-                "the text's h²‖f''‖∞/(2k²) = {printed} holds",
+                "n = {n}, h = {h}: max |f − S_f| = {err} ≤ (k+1)h²‖f″‖∞/24 = {valid} (k ≥ 2); "
+                "the text's h²‖f″‖∞/(2k²) = {printed} holds",
                 **values,
             )
         if previous is not None:
@@ -79,7 +84,15 @@ def _approximation_walk() -> Walk:
         previous = err
     graph = Graph(
         [
-            Panel(top, xlabel="$x$", ylabel="$y$", ylim=(-1.25, 1.25), legend=True),
+            Panel(
+                top,
+                xlabel="$x$",
+                ylabel="$y$",
+                ylim=(-1.25, 1.25),
+                legend=True,
+                legend_inside=True,
+                legend_loc="upper center",
+            ),  # fmt: skip
             # |f − S_f| vanishes where S_f crosses f: the log axis stops at 10⁻⁶, not at 10⁻¹⁶
             Panel(
                 bottom,
@@ -88,6 +101,8 @@ def _approximation_walk() -> Walk:
                 yscale="log",
                 ylim=(1e-6, 1.0),
                 legend=True,
+                legend_inside=True,
+                legend_loc="lower center",  # under the dips at x = 1/4, 3/4: nothing there
             ),  # fmt: skip
         ],
         rows=2,
@@ -96,4 +111,119 @@ def _approximation_walk() -> Walk:
     frames = graph_frames(graph, step_of_top + step_of_bottom, len(STEPS_N))
     results = [[rf"$S_f$, $n = {n}$"] for n in STEPS_N]
     return Walk(frames[-1], [], narration, frames=frames, results=results,
+                step_title=_("Step {s}/{count}: {text}"))  # fmt: skip
+
+
+DERIVATIVE_N = 20  # FIG. 13's n
+
+
+def derivative_coefficients(s) -> tuple[np.ndarray, np.ndarray]:
+    """(abscissae, values) of the control polygon of S_f' (Cao, the derivative formula).
+
+    The values are the text's k (f(t_i*) − f(t_{i−1}*))/(t_{i+k} − t_i), i = 1..n − 1, written as
+    the slopes (f(t_i*) − f(t_{i−1}*))/(t_i* − t_{i−1}*) of the legs of S_f's control polygon:
+    the same numbers, since t_i* − t_{i−1}* = (t_{i+k} − t_i)/k. Each sits at the mean of the
+    k − 1 knots t_{i+1} … t_{i+k−1}, the t_i* of the degree k − 1 (so the polygon is drawn in the
+    plane of S_f' as that of S_f is in the plane of f).
+    """
+    T, k = s.knots, s.degree
+    slopes = np.diff(s.coefficients) / np.diff(s.greville)
+    i = np.arange(1, s.coefficients.size)
+    at = np.array([T[j + 1 : j + k].mean() for j in i])
+    return at, slopes
+
+
+@walk_for("cao-13")
+def derivative_walk(spec: FigureSpec) -> Walk:
+    """FIG. 13 built step by step for n = 20: S_f and its control polygon, the slopes of its
+    legs (the coefficients of the text's S_f' = Σ k (f(t_i*) − f(t_{i−1}*))/(t_{i+k} − t_i)
+    B_{i,k−1}), the quadratic spline S_f' against f', and the error f' − S_f', largest at the
+    clamped ends where S_f'(a) is the slope of the first leg."""
+    with speaking(spec.source.document):
+        return _derivative_walk()
+
+
+def df(x):
+    """f'(x) = −2π sin(2πx)."""
+    return -2 * np.pi * np.sin(2 * np.pi * x)
+
+
+def _derivative_walk() -> Walk:
+    n = DERIVATIVE_N
+    s = spline_approximation(f, degree=DEGREE, n=n, interval=(0.0, 1.0))
+    k, h = s.degree, s.mesh
+    x = span_samples(s.knots, 32)
+    at, slopes = derivative_coefficients(s)
+    ds = s.derivative(x)
+    err = df(x) - ds
+    worst = float(np.abs(err).max())
+    quarter = 0.25
+    ends = np.array([0.0, 1.0])
+
+    polygon = _("control polygon $(t_i^*, f(t_i^*))$")
+    slope_label = _("slopes of its legs: control polygon of $S_f'$")
+    s_label = rf"$S_f'$, $n = {n}$, $k = {k}$"
+    err_label = _("$f' - S_f'$ (maximum {err})", err=worst)
+    f_series = Series(x, f(x), label=r"$f(x) = \cos 2\pi x$", color=style.SUM, linestyle=":",
+                      linewidth=2.2, role="f")  # fmt: skip
+    df_series = Series(x, df(x), label=r"$f'(x) = -2\pi \sin 2\pi x$", color=style.SUM,
+                       linestyle=":", linewidth=2.2, role="f'")  # fmt: skip
+    control = Series(s.greville, s.coefficients, label=polygon, color=style.CONTROL, marker="o",
+                     linestyle="--", linewidth=1.2, role="control")  # fmt: skip
+    s_f = Series(x, s(x), label=rf"$S_f$, $n = {n}$, $k = {k}$", color=style.CURVE,
+                 linewidth=2.2, role="S_f")  # fmt: skip
+    legs = Series(at, slopes, label=slope_label, color=style.CONTROL, marker="o",
+                  linestyle="--", linewidth=1.2, role="derivative_control")  # fmt: skip
+    s_df = Series(x, ds, label=s_label, color=style.CURVE, linewidth=2.2, role="S_f'")
+    error = Series(x, err, label=err_label, color=style.CURVE, linewidth=2.2, role="error",
+                   meta={"max": worst})  # fmt: skip
+    end_marks = Series(ends, df(ends) - s.derivative(ends), color=style.RESULT, marker="o",
+                       linestyle="none", linewidth=2.0, role="end_error")  # fmt: skip
+    common = {"xlabel": "$x$", "xlim": (-0.02, 1.02), "xticks": [0, 0.2, 0.4, 0.6, 0.8, 1.0],
+              "legend": True, "legend_inside": True}  # fmt: skip
+    top = Panel([f_series, control, s_f], ylabel="$y$", ylim=(-1.25, 1.25),
+                yticks=[-1, -0.5, 0, 0.5, 1], legend_loc="upper center", **common)  # fmt: skip
+    derivative = Panel([df_series, legs, s_df], ylabel=r"$f'$, $S_f'$", ylim=(-7.5, 7.5),
+                       yticks=[-6, -3, 0, 3, 6], legend_loc="upper left", **common)  # fmt: skip
+    bottom = Panel([error, end_marks], ylabel=r"$f' - S_f'$", ylim=(-1.2 * worst, 1.6 * worst),
+                   legend_loc="upper right", **common)  # fmt: skip
+    size = (10.0, 7.4)
+    first = graph_frames(Graph([top, derivative], rows=2, size=size), [0, 1, 1, 0, 2, 3], 3)
+    # the last step is FIG. 13 itself: f' and S_f' over the error (S_f has done its part)
+    last = graph_frames(Graph([derivative, bottom], rows=2, size=size), [0, 3, 0, 4, 4], 4)[-1]
+
+    values = {"n": n, "h": fraction_text(h), "k": k}
+    narration = [
+        _(
+            "S_f = Σ f(tᵢ*) Bᵢ,₃, n = {n}, h = {h}: its control polygon joins the points "
+            "(tᵢ*, f(tᵢ*)), tᵢ* the mean of k = {k} knots; below, f′ = −2π sin 2πx, which "
+            "S_f′ is to approach",
+            **values,
+        ),
+        _(
+            "The coefficients of S_f′: k (f(tᵢ*) − f(tᵢ₋₁*))/(tᵢ₊ₖ − tᵢ) = (f(tᵢ*) − f(tᵢ₋₁*))/"
+            "(tᵢ* − tᵢ₋₁*), the slope of leg i of the polygon, since tᵢ* − tᵢ₋₁* = (tᵢ₊ₖ − tᵢ)/k; "
+            "placed at (tᵢ₊₁ + tᵢ₊₂)/2: from {first} (i = 1) to {last} (i = {i})",
+            first=float(slopes[0]),
+            last=float(slopes[-1]),
+            i=n - 1,
+        ),  # fmt: skip
+        _(
+            "S_f′ = Σ (those slopes) Bᵢ,₂: a quadratic spline, degree k − 1, on the same "
+            "knots; it follows f′ closely inside: at x = 1/4, S_f′ = {value} against "
+            "f′ = −2π = {exact}",
+            value=float(s.derivative(np.array([quarter]))[0]),
+            exact=float(df(quarter)),
+        ),  # fmt: skip
+        _(
+            "|f′ − S_f′| is largest at the clamped ends, {err} at x = 0 and 1: S_f′(0) = {start} "
+            "is the slope of the first leg, from t₀* = 0 to t₁* = h/3, close to f′(h/6), not to "
+            "f′(0) = 0; so the error ≈ |f″(0)| h/6 = {estimate} falls only like h (FIG. 14)",
+            err=worst,
+            start=float(slopes[0]),
+            estimate=float(F2_SUP * h / 6),
+        ),  # fmt: skip
+    ]
+    results = [[polygon], [slope_label], [s_label], [err_label]]
+    return Walk(last, [], narration, frames=[*first, last], results=results,
                 step_title=_("Step {s}/{count}: {text}"))  # fmt: skip
