@@ -310,3 +310,27 @@ def test_derivative_walk_builds_s_f_prime_from_the_slopes_of_the_polygon():
     roles = [[series.role for p in g.panels for series in p.series] for g in w.frames]
     assert "S_f'" not in roles[0] + roles[1] and "error" not in roles[2]
     assert "derivative_control" not in roles[0]
+
+
+def test_de_casteljau_of_degree_9_reads_two_levels_at_a_time():
+    """Cao FIG. 2's walk: step s names only levels s and s − 1, draws the levels before them at
+    OLD opacity, never uses the polygon's red for a level, and ends in the one result colour."""
+    from bsviz.figures.description import Label, Markers, Polyline
+    from bsviz.figures.style import CONTROL, LEVEL_COLORS, RESULT
+    from bsviz.figures.walks.casteljau import OLD, PREVIOUS, cao_name
+
+    w = walk("cao-2")
+    assert w.frames is not None and len(w.frames) == 9
+    for s, fr in enumerate(w.frames, start=1):
+        named = {lay.text for lay in fr.layers if isinstance(lay, Label) and len(lay.text) == 3}
+        assert named == {cao_name(0, s)} | ({cao_name(0, s - 1)} if s > 1 else set()), s
+        drawn = [lay for lay in fr.layers if getattr(lay, "role", "") == "construction_line"]
+        assert [lay.opacity for lay in drawn] == [OLD] * max(s - 2, 0) + [PREVIOUS] * (s > 1) + [
+            1.0
+        ] * (s < 9)
+        assert all(lay.color not in (CONTROL, LEVEL_COLORS[0]) for lay in drawn)
+    last = w.frames[-1]
+    point = next(lay for lay in last.layers if getattr(lay, "role", "") == "curve_point")
+    label = next(lay for lay in last.layers if isinstance(lay, Label) and lay.text == "P₀⁹")
+    assert isinstance(point, Markers) and point.color == RESULT and label.color == RESULT
+    assert not [lay for lay in last.layers if isinstance(lay, Polyline) and lay.color == RESULT]
