@@ -100,7 +100,9 @@ def fig_2():
     P = control_points("cao_polygon10")
     t = np.linspace(0.0, 1.0, BEZIER_SAMPLES + 1)
     H = convex_hull(P)
-    hull = Polyline(H, color=HULL, width=1.5, closed=True, role="hull")
+    # broad and light under the polygon: where a hull edge is a leg of the polygon (P₀P₁, P₁P₂,
+    # P₈P₉) the red dashes run on a grey band instead of mixing with a grey line into mud
+    hull = Polyline(H, color=style.BOUND, width=6.0, closed=True, role="hull")
     top = int(np.argmax(H[:, 1]))
     edge = (H[top] + H[top - 1]) / 2  # the middle of the hull's edge at its highest vertex
     name = Label(edge, _("convex hull"), color=HULL, size=14, offset=(0, 30), role="hull_label")
