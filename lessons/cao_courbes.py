@@ -142,7 +142,7 @@ def fig_2():
 def fig_3():
     panels = []
     for k in (1, 2, 3):
-        panel = basis_panel(uniform_knots(k + 6), k, (-0.2, 9.7), title=_("degree k = {k}", k=k))
+        panel = basis_panel(uniform_knots(k + 6), k, (-0.25, 8.25), title=_("degree k = {k}", k=k))
         for s in panel.series:  # one legend for the three panels: B_{i,k}, whatever k
             s.label = s.label.replace(f",{k}}}", ",k}") if s.label else None
         panel.legend, panel.legend_inside, panel.legend_columns = k == 1, True, 2
