@@ -249,6 +249,7 @@ def convergence_graph(norm: str) -> Graph:
                 color=style.GUIDE,
                 linewidth=1.6,
                 role="one",
+                steps=False,  # a line at 1, not a piecewise constant with jump dots
             ),
             Series(
                 h,
