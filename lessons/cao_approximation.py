@@ -102,29 +102,32 @@ def approximation_graph(n: int) -> Graph:
     fx, sx = f(x), s(x)
     err = float(np.abs(fx - sx).max())
     valid, printed = s.error_bound(F2_SUP), s.printed_error_bound(F2_SUP)
+    control = Series(
+        s.greville,
+        s.coefficients,
+        label=_("control polygon $(t_i^*, f(t_i^*))$"),
+        color=style.CONTROL,
+        marker="o" if n <= 10 else ".",  # 20 circles would hide the two curves
+        linestyle="--",
+        linewidth=1.0,
+        role="control",
+    )
+    curves = [
+        Series(x, fx, label=F_TEX, color=style.SUM, linestyle=":", linewidth=2.2, role="f"),
+        Series(
+            x,
+            sx,
+            label=rf"$S_f$, $n = {n}$, $k = {DEGREE}$",
+            color=style.CURVE,
+            linewidth=2.2,
+            role="S_f",
+        ),
+    ]
+    # n = 20: the polygon lies on S_f; drawn under it, it would vanish (a legend entry for
+    # nothing visible), so its dashes and dots go over the curves
+    ordered = [control, *curves] if n <= 10 else [*curves, control]
     top = Panel(
-        [
-            Series(
-                s.greville,
-                s.coefficients,
-                label=_("control polygon $(t_i^*, f(t_i^*))$"),
-                color=style.CONTROL,
-                marker="o" if n <= 10 else ".",  # 20 circles would hide the two curves
-                linestyle="--",
-                linewidth=1.0,
-                role="control",
-            ),
-            Series(x, fx, label=F_TEX, color=style.SUM, linestyle=":", linewidth=2.2, role="f"),
-            Series(
-                x,
-                sx,
-                label=rf"$S_f$, $n = {n}$, $k = {DEGREE}$",
-                color=style.CURVE,
-                linewidth=2.2,
-                role="S_f",
-            ),
-            knot_series(s, s),
-        ],
+        [*ordered, knot_series(s, s)],
         xlabel="$x$",
         ylabel="$y$",
         xlim=(-0.02, 1.02),
