@@ -170,6 +170,9 @@ def _derivative_walk() -> Walk:
                        linestyle=":", linewidth=2.2, role="f'")  # fmt: skip
     control = Series(s.greville, s.coefficients, label=polygon, color=style.CONTROL, marker="o",
                      linestyle="--", linewidth=1.2, role="control")  # fmt: skip
+    # step 2 reads the slopes off the polygon's legs: the polygon again, strong, over faint S_f
+    again = Series(s.greville, s.coefficients, color=style.CONTROL, marker="o", linestyle="--",
+                   linewidth=1.2, role="control_legs")  # fmt: skip
     s_f = Series(x, s(x), label=rf"$S_f$, $n = {n}$, $k = {k}$", color=style.CURVE,
                  linewidth=2.2, role="S_f")  # fmt: skip
     legs = Series(at, slopes, label=slope_label, color=style.CONTROL, marker="o",
@@ -181,14 +184,14 @@ def _derivative_walk() -> Walk:
                        linestyle="none", linewidth=2.0, role="end_error")  # fmt: skip
     common = {"xlabel": "$x$", "xlim": (-0.02, 1.02), "xticks": [0, 0.2, 0.4, 0.6, 0.8, 1.0],
               "legend": True, "legend_inside": True}  # fmt: skip
-    top = Panel([f_series, control, s_f], ylabel="$y$", ylim=(-1.25, 1.25),
+    top = Panel([f_series, control, s_f, again], ylabel="$y$", ylim=(-1.25, 1.25),
                 yticks=[-1, -0.5, 0, 0.5, 1], legend_loc="upper center", **common)  # fmt: skip
     derivative = Panel([df_series, legs, s_df], ylabel=r"$f'$, $S_f'$", ylim=(-7.5, 7.5),
                        yticks=[-6, -3, 0, 3, 6], legend_loc="upper left", **common)  # fmt: skip
     bottom = Panel([error, end_marks], ylabel=r"$f' - S_f'$", ylim=(-1.2 * worst, 1.6 * worst),
                    legend_loc="upper right", **common)  # fmt: skip
     size = (10.0, 7.4)
-    first = graph_frames(Graph([top, derivative], rows=2, size=size), [0, 1, 1, 0, 2, 3], 3)
+    first = graph_frames(Graph([top, derivative], rows=2, size=size), [0, 1, 1, 2, 0, 2, 3], 3)
     # the last step is FIG. 13 itself: f' and S_f' over the error (S_f has done its part)
     last = graph_frames(Graph([derivative, bottom], rows=2, size=size), [0, 3, 0, 4, 4], 4)[-1]
 
