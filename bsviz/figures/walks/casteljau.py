@@ -15,7 +15,7 @@ from fractions import Fraction
 
 import numpy as np
 
-from bsviz.figures.description import FigureSpec, Label, Markers, Polyline, Scene, Walk
+from bsviz.figures.description import FigureSpec, Markers, Polyline, Scene, Walk
 from bsviz.figures.i18n import Texts, speaking
 from bsviz.figures.layout import subscript
 from bsviz.figures.polar import bezier_samples, draw_control, view
@@ -109,23 +109,25 @@ def _casteljau_walk(spec: FigureSpec) -> Walk:
     walk.results = [[name] for name in names]
     if not dense:
         return walk
-    frames = [_dense_frame(walk.scene, walk.step_of, s) for s in range(1, walk.count + 1)]
+    frames = [_dense_frame(sk, s) for s in range(1, walk.count + 1)]
     return dataclasses.replace(walk, scene=frames[-1], step_of=[], frames=frames)
 
 
-def _dense_frame(scene: Scene, step_of: list[int], s: int) -> Scene:
-    """Step ``s`` of the degree-9 walk: :func:`layered_frame` (later levels hidden, the new one
-    highlighted, earlier ones faint), then the previous level half strong (the segments the new
-    points divide) and those before it barely there, their labels left out: two levels are read
-    at a time."""
+def _dense_frame(sk: Sketch, s: int) -> Scene:
+    """Step ``s`` of the degree-9 walk: the layers of steps 0..s with the labels of the
+    polygon and of levels s − 1 and s only, placed for this frame (so they need no leaders
+    across the older levels' labels), drawn by :func:`layered_frame` (the new level
+    highlighted); then the previous level half strong (the segments the new points divide) and
+    those before it barely there: two levels are read at a time."""
+    sub = Sketch(sk.view, sk.size, sk.title)
+    for layer, k in zip(sk.layers, sk.step_of, strict=True):
+        if k <= s:  # the same layer objects: layered_frame copies what it changes
+            sub.layers.append(layer)
+            sub.step_of.append(k)
+    sub.pending = [p for p in sk.pending if p.step in (0, s - 1, s)]
+    scene, step_of = sub._scene_and_steps()
     frame = layered_frame(scene, step_of, s)
-    kept = [k for k in step_of if k <= s]
-    layers = []
-    for layer, k in zip(frame.layers, kept, strict=True):
-        if 0 < k < s - 1 and (isinstance(layer, Label) or layer.role == "leader"):
-            continue
+    for layer, k in zip(frame.layers, step_of, strict=True):
         if 0 < k < s and isinstance(layer, Polyline | Markers):
             layer.opacity = PREVIOUS if k == s - 1 else OLD
-        layers.append(layer)
-    frame.layers = layers
     return frame
