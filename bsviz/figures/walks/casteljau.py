@@ -22,7 +22,7 @@ from bsviz.figures.polar import bezier_samples, draw_control, view
 from bsviz.figures.recipe import load_json
 from bsviz.figures.sketch import Sketch
 from bsviz.figures.style import LEVEL_COLORS, RESULT
-from bsviz.figures.walks import layered_frame, walk_for
+from bsviz.figures.walks import FAINT, layered_frame, walk_for
 from bsviz.geometry.constructions import de_casteljau_steps
 
 T = Fraction(2, 5)
@@ -107,27 +107,29 @@ def _casteljau_walk(spec: FigureSpec) -> Walk:
             sk.label(first.point, name, color, 17)
     walk = dataclasses.replace(sk.walk(), step_title=_("Step {s}/{count}: {text}"))
     walk.results = [[name] for name in names]
-    if not dense:
-        return walk
-    frames = [_dense_frame(sk, s) for s in range(1, walk.count + 1)]
+    frames = [level_frame(sk, walk, s, dense) for s in range(1, walk.count + 1)]
     return dataclasses.replace(walk, scene=frames[-1], step_of=[], frames=frames)
 
 
-def _dense_frame(sk: Sketch, s: int) -> Scene:
-    """Step ``s`` of the degree-9 walk: the layers of steps 0..s with the labels of the
-    polygon and of levels s − 1 and s only, placed for this frame (so they need no leaders
-    across the older levels' labels), drawn by :func:`layered_frame` (the new level
-    highlighted); then the previous level half strong (the segments the new points divide) and
-    those before it barely there: two levels are read at a time."""
-    sub = Sketch(sk.view, sk.size, sk.title)
-    for layer, k in zip(sk.layers, sk.step_of, strict=True):
-        if k <= s:  # the same layer objects: layered_frame copies what it changes
-            sub.layers.append(layer)
-            sub.step_of.append(k)
-    sub.pending = [p for p in sk.pending if p.step in (0, s - 1, s)]
-    scene, step_of = sub._scene_and_steps()
+def level_frame(sk: Sketch, walk: Walk, s: int, dense: bool) -> Scene:
+    """Step ``s``: the layers of steps 0..s drawn by :func:`layered_frame` (the new level
+    highlighted), the previous level half strong (the segments the new points divide), the
+    older ones faint, every label where the whole construction placed it. ``dense`` (degree 9):
+    the older levels barely there, and only the labels of the polygon and of levels s − 1 and s,
+    placed for this frame (no leader runs across hidden labels' places): two levels are read at
+    a time."""
+    scene, step_of = walk.scene, walk.step_of
+    if dense:
+        sub = Sketch(sk.view, sk.size, sk.title)
+        for layer, k in zip(sk.layers, sk.step_of, strict=True):
+            if k <= s:  # the same layer objects: layered_frame copies what it changes
+                sub.layers.append(layer)
+                sub.step_of.append(k)
+        sub.pending = [p for p in sk.pending if p.step in (0, s - 1, s)]
+        scene, step_of = sub._scene_and_steps()
     frame = layered_frame(scene, step_of, s)
-    for layer, k in zip(frame.layers, step_of, strict=True):
+    shown = [k for k in step_of if k <= s]  # the steps of the layers layered_frame kept
+    for layer, k in zip(frame.layers, shown, strict=True):
         if 0 < k < s and isinstance(layer, Polyline | Markers):
-            layer.opacity = PREVIOUS if k == s - 1 else OLD
+            layer.opacity = PREVIOUS if k == s - 1 else OLD if dense else FAINT
     return frame
