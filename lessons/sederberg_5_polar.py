@@ -134,13 +134,16 @@ def fig_5_2() -> Sketch:
     return sk
 
 
-#: Figure 5.3's cubic is drawn this wide (5.8: per panel) so that every junction label P(k,k,k)
-#: finds room beside its point, between the curve and the polygons, without a leader line.
-POLAR_SIZE, POLAR_PANEL = (1400, None), (1300, None)
+#: Figure 5.3's cubic is drawn this wide so that every junction label P(k,k,k) finds room
+#: beside its point, between the curve and the polygons, without a leader line. Figure 5.8's two
+#: panels fit 1920 px together (a projector's width, so its 14-px labels stay 14 px), and label
+#: only the junctions inside the domain: the end points have no room at that scale.
+POLAR_SIZE, POLAR_PANEL, LABEL_5_8 = (1400, None), (930, None), 15
 
 
-def polar_sketch(knots, title=None, size=POLAR_SIZE, label_size=16) -> Sketch:
-    """Figure 5.3's cubic on ``knots``: polygon, grey Bézier polygons, curve, polar labels."""
+def polar_sketch(knots, title=None, size=POLAR_SIZE, label_size=16, ends=True) -> Sketch:
+    """Figure 5.3's cubic on ``knots``: polygon, grey Bézier polygons, curve, polar labels
+    (without ``ends``, the domain's end points P(a,a,a), P(b,b,b) are left unlabelled)."""
     _, n, P = main_cubic()
     sk = Sketch(view((-1.5, 23.5), (-1.5, 13.5)), size, title)
     sk.polygon(P)
@@ -149,7 +152,8 @@ def polar_sketch(knots, title=None, size=POLAR_SIZE, label_size=16) -> Sketch:
     curve_with_ticks(sk, c, size=13)
     a, b = c.domain
     center = P.mean(axis=0)
-    for k in [k for k in sorted(set(knots)) if a <= k <= b]:  # the junctions P(k,k,k) first:
+    inner = [k for k in sorted(set(knots)) if (a <= k <= b if ends else a < k < b)]
+    for k in inner:  # the junctions P(k,k,k) first:
         q = c(np.array([float(k)]))[0]  # they sit where the lines crowd
         sk.label(
             q, str(PolarLabel.of(k, k, k)), KNOT, label_size - 1, prefer=q - center, role="knot"
@@ -303,9 +307,9 @@ def fig_5_7() -> Sketch:
 )
 def fig_5_8():
     knots, n, P = main_cubic()
-    a = polar_sketch(knots, "(a) knots 1,2,3,4,5,6,7,8", POLAR_PANEL, label_size=14)
+    a = polar_sketch(knots, "(a) knots 1,2,3,4,5,6,7,8", POLAR_PANEL, LABEL_5_8, ends=False)
     title = "(b) knot 4 moved onto 5: 1,2,3,5,5,6,7,8"
-    b = polar_sketch(DOUBLE_KNOTS, title, POLAR_PANEL, label_size=14)
+    b = polar_sketch(DOUBLE_KNOTS, title, POLAR_PANEL, LABEL_5_8, ends=False)
     q = polar_value(DOUBLE_KNOTS, n, P, [5, 5, 5])
     left, right = (polar_value(DOUBLE_KNOTS, n, P, lab) for lab in ([3, 5, 5], [5, 5, 6]))
     b.segment(left, right, RESULT, width=3.0, role="c1_edge")  # why C¹: P(5,5,5) lies on it

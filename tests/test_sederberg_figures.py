@@ -234,6 +234,18 @@ def test_5_8_double_knot_is_C1_and_degenerate_piece_is_a_point():
     assert np.linalg.norm(d2[0] - d2[1]) > 1e-2  # not C^2: C^{n-k} = C^1
 
 
+def test_5_8_fits_a_1920_px_projector_with_labels_as_large_as_tick_labels():
+    """Side by side, the two panels are at most 1920 px wide, so on a projector no text shrinks
+    below the scenes' 13-px tick labels (it was 2658 px wide: 14-px labels shown at 10 px)."""
+    panels = scenes("sederberg-5.8")
+    assert len(panels) * max(sc.size[0] for sc in panels) <= 1920
+    for sc in panels:
+        sizes = [lay.size for lay in sc.layers if isinstance(lay, Label)]
+        assert sizes and min(sizes) >= 13
+    a, b = panels  # the junctions inside the domain [3, 6]; its ends have no room at this scale
+    assert texts(a, "knot") == ["P(4,4,4)", "P(5,5,5)"] and texts(b, "knot") == ["P(5,5,5)"]
+
+
 def test_5_9_periodic_is_closed_and_C2():
     L = lesson()
     P, iv = L.periodic_data()
