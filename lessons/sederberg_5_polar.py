@@ -244,6 +244,11 @@ def fig_5_5() -> Sketch:
     return sk
 
 
+#: Ratio directions of Figures 5.6's walk and 5.7 where the usual ones crowd: P(4,4,5)'s goes
+#: above the edge, up and left, before its label (under the edge the curve runs too close).
+BOEHM_PREFER = {"P(4,4,5)": (None, (-0.6, 1.0))}
+
+
 def boehm_sketch(first_only: bool) -> Sketch:
     """Böhm's algorithm on Figure 5.3's cubic over [3, 4]: the interior points, or all."""
     knots, n, P = main_cubic()
@@ -259,9 +264,10 @@ def boehm_sketch(first_only: bool) -> Sketch:
         sk.curve(c(np.linspace(3, 4, 48)), color=RESULT, width=5.0, role="extracted_piece")
         m = c(np.array([3.5]))[0]
         sk.label(m, "the piece over [3,4]", RESULT, 15, prefer=(0, -1), role="span")
-    draw_steps(sk, con, steps)
-    if not first_only:
-        p = next(np.asarray(st.point, float) for st in con.steps if str(st.label) == "P(4,4,5)")
+    draw_steps(sk, con, steps, prefer=BOEHM_PREFER)
+    if not first_only:  # the note with P(4,4,5), in the walk too (step k + 1 draws steps[k])
+        k = next(k for k, st in enumerate(con.steps) if str(st.label) == "P(4,4,5)")
+        p, last, sk.step = np.asarray(con.steps[k].point, float), sk.step, k + 1
         sk.label(
             p + [0, 2.2],
             "P(4,4,5): 1/3 of the way (the book prints 2/3)",
@@ -270,6 +276,7 @@ def boehm_sketch(first_only: bool) -> Sketch:
             role="note",
             distance=0.0,
         )
+        sk.step = last
         sk.polygon(
             con.result, color=RESULT, dashed=False, markers=False, width=2.0, role="bezier_polygon"
         )

@@ -523,6 +523,12 @@ def test_5_7_5_9_departures_from_the_text_are_written_on_the_figures():
     con = boehm_steps(knots, n, P, (3, 4))
     (st,) = [s for s in con.steps if str(s.label) == "P(4,4,5)"]
     assert st.ratio == Fraction(1, 3)
+    # in the walk the note comes with P(4,4,5), not two steps later with P(4,4,4)
+    (spec,) = select(["sederberg-5.7"])
+    walk = spec._run().walk()
+    step = {lay.text: k for lay, k in zip(walk.scene.layers, walk.step_of, strict=True)
+            if isinstance(lay, Label)}  # fmt: skip
+    assert step["P(4,4,5): 1/3 of the way (the book prints 2/3)"] == step["P(4,4,5)"] == 4
     (sc9,) = scenes("sederberg-5.9")
     assert sc9.title == "Periodic B-spline: first four intervals = last four"
     d = lesson().periodic_data()[1].d
@@ -638,7 +644,7 @@ def test_captions_state_the_figures_numbers():
 
 # Sederberg figures that still need a leader line from a label to its point (not yet reworked;
 # Q₁₀ of 5.20 sits in a corner of the red, pink and dashed lines, no free place within 48 px).
-LEADERS_LEFT = {"sederberg-5.5": 1, "sederberg-5.7": 1,
+LEADERS_LEFT = {"sederberg-5.5": 1,
                 "sederberg-5.20": 1, "sederberg-5.24": 1}  # fmt: skip
 
 

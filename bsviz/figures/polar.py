@@ -181,11 +181,15 @@ def draw_steps(
     narrate=True,
     ratio_size=12,
     values=False,
+    prefer: dict | None = None,
 ) -> None:
     """One construction step per Step: parent segment, new point and label in the level colour.
 
     Level-1 labels go outside the control polygon, deeper levels inside it (toward the centroid
-    of the initial points), each across the parent segment from its ratio.
+    of the initial points), each across the parent segment from its ratio. ``prefer`` maps a
+    label (``"P(4,4,5)"``) to other directions (label, ratio; ``None`` keeps one) where the
+    curve runs too close across the segment: a ratio given a direction is placed before its
+    label, which then finds room around it.
     """
     center = np.mean([np.asarray(p, float) for _, p in con.initial], axis=0)
     for st in con.steps if steps is None else steps:
@@ -200,10 +204,12 @@ def draw_steps(
         inward = normal @ (center - np.asarray(st.point, float)) > 0
         if inward != (st.level > 1):
             normal = -normal
-        sk.label(st.point, str(st.label), color, label_size, prefer=normal)
-        if ratios:  # the ratio beside its point, across the segment from the label
-            text = ratio_text(st, values)
-            sk.label(st.point, text, color, ratio_size, prefer=-normal, role="ratio")
+        towards, ratio_towards = (prefer or {}).get(str(st.label), (None, None))
+        if ratios and ratio_towards is not None:  # placed first: the label finds room after it
+            sk.label(st.point, ratio_text(st, values), color, ratio_size, ratio_towards, "ratio")
+        sk.label(st.point, str(st.label), color, label_size, normal if towards is None else towards)
+        if ratios and ratio_towards is None:  # beside its point, across the segment
+            sk.label(st.point, ratio_text(st, values), color, ratio_size, -normal, "ratio")
 
 
 def curve_with_ticks(
