@@ -34,6 +34,7 @@ from bsviz.figures.polar import (
     bezier_samples,
     clip_polyline,
     close_label,
+    close_pending,
     corner_label,
     curve_with_ticks,
     d_name,
@@ -244,6 +245,8 @@ def sketch_5_18b() -> Sketch:
             normal = -normal
         sk.label(q, name, color, 17, prefer=-normal)
         sk.label(q, str(t), color, 12, prefer=normal, role="ratio")
+        m = 0.5 * (a + b)  # the part it divides, named as in (a)
+        sk.label(m, f"{d_name(j)}={fmt(iv[j])}", INTERVAL, 13, prefer=m - center, role="interval")
     sk.begin_step("A, B, C replace P₁ and P₂: the new polygon P₀ A B C P₃ defines the same curve")
     sk.polygon(newP, color=RESULT, **NEW)
     u = sum(iv.d[:j]) + float(t) * iv.d[j]  # the new knot, 1/3 into d_j
@@ -464,7 +467,8 @@ def fig_5_24():
     c.points(np.array(level1), LEVEL_COLORS[1], size=12, role="construction")
     c.segment(level2[0], level2[-1], LEVEL_COLORS[2], width=1.8, role="construction_line")
     c.points(np.array(level2), LEVEL_COLORS[2], size=12, role="construction")
-    close_label(c, point, label, LEVEL_COLORS[3], 16, (0, -1))  # inside, under the construction
+    close_pending(c, "0", (0, -1))  # the two zero intervals beside their short edges
+    close_label(c, point, label, LEVEL_COLORS[3], 16, (0, -1))  # beside it, clear of the zeros
     return Panels([s.scene() for s in sketches], cols=3)
 
 

@@ -22,6 +22,7 @@ from bsviz.figures.polar import (
     SIZE,
     bezier_polygons,
     bezier_samples,
+    close_pending,
     curve_with_ticks,
     draw_control,
     draw_steps,
@@ -233,6 +234,7 @@ def fig_5_5() -> Sketch:
     right = [pt[k] for k in ("P(t,t,t)", "P(t,t,1)", "P(t,1,1)", "P(1,1,1)")]
     for half in (left, right):
         sk.polygon(half, color=RESULT, dashed=False, markers=False, width=2.5, role="new_polygon")
+    close_pending(sk, "P(0,t,t)")  # between the halves and the curve, the placer finds no room
     sk.label(
         (5.0, -1.0),
         f"every new point divides its segment at t = {d['t']}",
@@ -465,16 +467,18 @@ def fig_5_13() -> Sketch:
     draw_steps(sk, con, ratios=False, label_size=18)
     zoom(sk, ZOOM_5_13[0], ZOOM_5_13[1])
     last = sk.step
-    for level in (1, 2, 3):  # the ratios, one line per level, stacked like the construction
+    # the ratios, one line per level, stacked like the construction; low in the arch, where the
+    # curve leaves room for level 1's line (one row higher, it touched the curve at both ends)
+    for level in (1, 2, 3):
         line = "   ".join(
             f"{st.label}: {ratio_text(st, True)}" for st in con.steps if st.level == level
         )
         # in the walk, with the level's last point (step k + 1 draws con.steps[k])
         sk.step = 1 + max(k for k, st in enumerate(con.steps) if st.level == level)
-        sk.label((11, 9.1 + 0.45 * level), line, LEVEL_COLORS[level], 15, role="ratio", distance=0)
+        sk.label((11, 8.45 + 0.42 * level), line, LEVEL_COLORS[level], 15, role="ratio", distance=0)
     sk.step = 0  # the note from the start
     sk.label(
-        (11, 9.0),
+        (11, 8.4),
         "enlarged: P(2,3,4) and P(5,6,7) lie further down the cut edges",
         NOTE,
         15,

@@ -390,6 +390,13 @@ def test_5_18_interval_split_equals_knot_insertion():
     assert np.allclose(curve(newiv.knot_vector(), 3, newP)(x), curve(s, 3, P)(x), atol=1e-12)
     a, b = scenes("sederberg-5.18")
     assert {"A", "B", "C"} <= set(texts(b))
+    # each part d₁ that A, B, C divide is named on it, in the walk with its point
+    assert texts(b, "interval") == [f"d₁={iv[j]:g}"] * 3
+    (spec,) = select(["sederberg-5.18"])
+    walk = spec.steps()
+    step = [(lay.text, k) for lay, k in zip(walk.scene.layers, walk.step_of, strict=True)
+            if isinstance(lay, Label) and lay.role == "interval"]  # fmt: skip
+    assert [k for _, k in step] == [1, 2, 3]
 
 
 def _same_periodic_curve(P, iv, Q, qiv, origin=0.0):
@@ -478,6 +485,24 @@ def test_5_26_closed_form_insertion_same_curve():
     assert "new knot\nt=4.4" in texts(sc, "knot")
 
 
+def test_5_13_ratio_lines_keep_clear_of_the_curve():
+    """The level lines sit inside the arch 15 px or more from the curve (the widest, level 1,
+    was 7.5 px from its centre line: its first and last letters touched the curve)."""
+    from bsviz.figures.layout import label_box
+    from bsviz.figures.placement import line_obstacles
+
+    (sc,) = scenes("sederberg-5.13")
+    to_px, _, _ = pixel_map(sc.view, sc.size, bool(sc.title))
+    arch = np.vstack([line_obstacles(to_px(c.points), 0, 1.0)[:, :2] for c in sc.of_role("curve")])
+    ratios = [lay for lay in sc.layers if isinstance(lay, Label) and lay.role == "ratio"]
+    assert len(ratios) == 3
+    for lay in ratios:
+        c, half = to_px(lay.position) + np.array(lay.offset), np.array(label_box(lay)) / 2
+        dx = np.maximum(np.abs(arch[:, 0] - c[0]) - half[0], 0.0)
+        dy = np.maximum(np.abs(arch[:, 1] - c[1]) - half[1], 0.0)
+        assert np.hypot(dx, dy).min() >= 15, lay.text
+
+
 def test_5_13_ratios_at_t_written_with_their_values():
     (sc,) = scenes("sederberg-5.13")
     lines = " ".join(texts(sc, "ratio"))
@@ -525,7 +550,7 @@ def test_5_7_5_9_departures_from_the_text_are_written_on_the_figures():
     assert st.ratio == Fraction(1, 3)
     # in the walk the note comes with P(4,4,5), not two steps later with P(4,4,4)
     (spec,) = select(["sederberg-5.7"])
-    walk = spec._run().walk()
+    walk = spec.steps()
     step = {lay.text: k for lay, k in zip(walk.scene.layers, walk.step_of, strict=True)
             if isinstance(lay, Label)}  # fmt: skip
     assert step["P(4,4,5): 1/3 of the way (the book prints 2/3)"] == step["P(4,4,5)"] == 4
@@ -566,7 +591,8 @@ def test_5_23_5_24_split_names_new_points_and_de_boor_levels():
     P, iv = square_data()
     assert np.allclose(knot.points[0], curve_points(P, iv, [1.0])[0], atol=1e-12)
     a, b, c = scenes("sederberg-5.24")
-    assert texts(c, "interval") == ["1", "0", "0", "2", "d₁=1", "d₂=1", "d₃=1"]
+    # the zeros are drawn first, beside their short edges (the placer had no room for one)
+    assert texts(c, "interval") == ["0", "0", "1", "2", "d₁=1", "d₂=1", "d₃=1"]
     (pt,) = c.of_role("de_boor_point")
     level1, level2 = c.of_role("construction")
     assert len(level1.points) == 3 and len(level2.points) == 2
@@ -644,8 +670,7 @@ def test_captions_state_the_figures_numbers():
 
 # Sederberg figures that still need a leader line from a label to its point (not yet reworked;
 # Q₁₀ of 5.20 sits in a corner of the red, pink and dashed lines, no free place within 48 px).
-LEADERS_LEFT = {"sederberg-5.5": 1,
-                "sederberg-5.20": 1, "sederberg-5.24": 1}  # fmt: skip
+LEADERS_LEFT = {"sederberg-5.20": 1}  # fmt: skip
 
 
 @pytest.mark.parametrize("figure_id", [f"sederberg-5.{n}" for n in range(1, 27) if n != 11])

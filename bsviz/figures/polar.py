@@ -32,6 +32,7 @@ __all__ = [
     "bounds_view",
     "clip_polyline",
     "close_label",
+    "close_pending",
     "corner_label",
     "curve_with_ticks",
     "d_name",
@@ -309,6 +310,20 @@ def close_label(
                 return lab
     sk.label(p, text, color, size, prefer=prefer, role=role)
     return None
+
+
+def close_pending(sk: Sketch, text: str, prefer=None, **options) -> None:
+    """Take the labels ``text`` still waiting for the placer out of ``sk`` and draw each now
+    beside its point (:func:`close_label`, in the walk step it was made in): for labels that
+    the placer's 4-px clearance would send more than 40 px away, onto a leader line. Call it
+    once everything near their points is drawn."""
+    mine = [p for p in sk.pending if p.text == text]
+    sk.pending = [p for p in sk.pending if p.text != text]
+    for p in mine:
+        towards = p.prefer if prefer is None else prefer
+        close_label(
+            sk, p.position, p.text, p.color, p.size, towards, p.step, role=p.role, **options
+        )
 
 
 def interval_label_edges(sk: Sketch, P, texts, center=None, size=15) -> None:
