@@ -235,6 +235,7 @@ def fig_5_5() -> Sketch:
     for half in (left, right):
         sk.polygon(half, color=RESULT, dashed=False, markers=False, width=2.5, role="new_polygon")
     close_pending(sk, "P(0,t,t)")  # between the halves and the curve, the placer finds no room
+    last, sk.step = sk.step, 0  # the value of t from the walk's first step (its titles are steps)
     sk.label(
         (5.0, -1.0),
         f"every new point divides its segment at t = {d['t']}",
@@ -243,6 +244,7 @@ def fig_5_5() -> Sketch:
         role="note",
         distance=0.0,
     )
+    sk.step = last
     return sk
 
 
@@ -336,7 +338,7 @@ def fig_5_8():
 )
 def fig_5_9() -> Sketch:
     P, iv = periodic_data()
-    knots = ",".join(format_number(k) for k in iv.knot_vector())
+    knots = ",".join(format_number(k) for k in iv.knot_vector()).replace("-", "−")
     N = len(P)
     title = "Periodic B-spline: first four intervals = last four"
     sk = Sketch(view((-2.5, 13.5), (-2.5, 11.5)), (1100, None), title)

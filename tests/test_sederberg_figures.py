@@ -263,6 +263,17 @@ def test_5_9_periodic_is_closed_and_C2():
         ends = c.derivative_values(np.array([a, b]), k)
         assert np.allclose(ends[0], ends[1], atol=1e-9)
     assert np.allclose(c(np.array([a]))[0], c(np.array([b]))[0], atol=1e-12)
+    (sc,) = scenes("sederberg-5.9")  # the knot list as the text writes numbers: −1, not -1
+    (knots,) = [t for t in texts(sc, "note") if t.startswith("knots ")]
+    assert knots.startswith("knots −1,0,1,") and "-" not in knots
+
+
+def test_5_5_names_t_from_the_walks_first_step():
+    (spec,) = select(["sederberg-5.5"])
+    walk = spec.steps()
+    (k,) = [k for lay, k in zip(walk.scene.layers, walk.step_of, strict=True)
+            if isinstance(lay, Label) and lay.role == "note"]  # fmt: skip
+    assert k == 0  # step titles replace the figure's "Subdivision at t = 0.4"
 
 
 def test_5_10_labels_and_end_interpolation():
@@ -668,19 +679,14 @@ def test_captions_state_the_figures_numbers():
     assert "(1/3 of the way, where the book prints 2/3)" in cap["sederberg-5.7"]
 
 
-# Sederberg figures that still need a leader line from a label to its point (not yet reworked;
-# Q₁₀ of 5.20 sits in a corner of the red, pink and dashed lines, no free place within 48 px).
-LEADERS_LEFT = {"sederberg-5.20": 1}  # fmt: skip
-
-
 @pytest.mark.parametrize("figure_id", [f"sederberg-5.{n}" for n in range(1, 27) if n != 11])
 def test_labels_sit_next_to_their_points_without_leaders(figure_id):
-    """A label the placer had to put more than 40 px from its point gets a leader line; the
-    figures fixed so far have none, and the others no more than they had."""
+    """A label the placer had to put more than 40 px from its point gets a leader line: no
+    Sederberg figure has one (the last, 5.20's Q₁₀, found room once P₅ moved to (0, 6.5))."""
     leaders = [
         layer
         for scene in scenes(figure_id)
         for layer in scene.layers
         if getattr(layer, "role", None) == "leader"
     ]
-    assert len(leaders) <= LEADERS_LEFT.get(figure_id, 0), figure_id
+    assert not leaders, figure_id
