@@ -253,8 +253,9 @@ def fig_5_5() -> Sketch:
 BOEHM_PREFER = {"P(4,4,5)": (None, (-0.6, 1.0))}
 
 
-def boehm_sketch(first_only: bool) -> Sketch:
-    """Böhm's algorithm on Figure 5.3's cubic over [3, 4]: the interior points, or all."""
+def boehm_sketch(first_only: bool, result: bool = True) -> Sketch:
+    """Böhm's algorithm on Figure 5.3's cubic over [3, 4]: the interior points, or all (with
+    the Bézier polygon they give, unless not ``result``)."""
     knots, n, P = main_cubic()
     con = boehm_steps(knots, n, P, (3, 4))
     title = "First step: the interior points" if first_only else "Second step: the end points"
@@ -281,6 +282,7 @@ def boehm_sketch(first_only: bool) -> Sketch:
             distance=0.0,
         )
         sk.step = last
+    if not first_only and result:
         sk.polygon(
             con.result, color=RESULT, dashed=False, markers=False, width=2.0, role="bezier_polygon"
         )
@@ -292,7 +294,8 @@ def boehm_sketch(first_only: bool) -> Sketch:
     "To find the Bézier points over [3,4], P(3,3,4) is 1/3 and P(3,4,4) 2/3 of the way from "
     "P(2,3,4) to P(3,4,5): the affine rule replaces the knot 2 or 5 by 3 or 4.",
     src(6),
-    steps=lambda: boehm_sketch(False).walk(),  # the whole algorithm, as in Figure 5.7
+    # the whole algorithm, as in Figure 5.7, whose walk then announces the Bézier polygon
+    steps=lambda: boehm_sketch(False, result=False).walk(),
 )
 def fig_5_6() -> Sketch:
     return boehm_sketch(True)
