@@ -33,7 +33,8 @@ test-fast: $(VENV)/.installed
 # all of them, or one figure (or pattern) with `make baselines ID=hovey-1.5`.
 baselines: $(VENV)/.installed
 	$(BIN)/bsviz build $(ID) --out tests/baseline --jobs $(JOBS) --force
-	rm -f tests/baseline/index.html tests/baseline/.bsviz-cache.json tests/baseline/*.gif
+	rm -f tests/baseline/index.html tests/baseline/present.html tests/baseline/.bsviz-cache.json \
+		tests/baseline/*.gif
 
 bench: $(VENV)/.installed
 	for b in basis curve surface knots; do $(BIN)/python benchmarks/bench_$$b.py || exit 1; done
