@@ -22,6 +22,7 @@ from bsviz.figures.polar import (
     SIZE,
     bezier_polygons,
     bezier_samples,
+    close_pending,
     curve_with_ticks,
     draw_control,
     draw_steps,
@@ -134,13 +135,16 @@ def fig_5_2() -> Sketch:
     return sk
 
 
-#: Figure 5.3's cubic is drawn this wide (5.8: per panel) so that every junction label P(k,k,k)
-#: finds room beside its point, between the curve and the polygons, without a leader line.
-POLAR_SIZE, POLAR_PANEL = (1400, None), (1300, None)
+#: Figure 5.3's cubic is drawn this wide so that every junction label P(k,k,k) finds room
+#: beside its point, between the curve and the polygons, without a leader line. Figure 5.8's two
+#: panels fit 1920 px together (a projector's width, so its 14-px labels stay 14 px), and label
+#: only the junctions inside the domain: the end points have no room at that scale.
+POLAR_SIZE, POLAR_PANEL, LABEL_5_8 = (1400, None), (930, None), 15
 
 
-def polar_sketch(knots, title=None, size=POLAR_SIZE, label_size=16) -> Sketch:
-    """Figure 5.3's cubic on ``knots``: polygon, grey Bézier polygons, curve, polar labels."""
+def polar_sketch(knots, title=None, size=POLAR_SIZE, label_size=16, ends=True) -> Sketch:
+    """Figure 5.3's cubic on ``knots``: polygon, grey Bézier polygons, curve, polar labels
+    (without ``ends``, the domain's end points P(a,a,a), P(b,b,b) are left unlabelled)."""
     _, n, P = main_cubic()
     sk = Sketch(view((-1.5, 23.5), (-1.5, 13.5)), size, title)
     sk.polygon(P)
@@ -149,7 +153,8 @@ def polar_sketch(knots, title=None, size=POLAR_SIZE, label_size=16) -> Sketch:
     curve_with_ticks(sk, c, size=13)
     a, b = c.domain
     center = P.mean(axis=0)
-    for k in [k for k in sorted(set(knots)) if a <= k <= b]:  # the junctions P(k,k,k) first:
+    inner = [k for k in sorted(set(knots)) if (a <= k <= b if ends else a < k < b)]
+    for k in inner:  # the junctions P(k,k,k) first:
         q = c(np.array([float(k)]))[0]  # they sit where the lines crowd
         sk.label(
             q, str(PolarLabel.of(k, k, k)), KNOT, label_size - 1, prefer=q - center, role="knot"
@@ -229,6 +234,8 @@ def fig_5_5() -> Sketch:
     right = [pt[k] for k in ("P(t,t,t)", "P(t,t,1)", "P(t,1,1)", "P(1,1,1)")]
     for half in (left, right):
         sk.polygon(half, color=RESULT, dashed=False, markers=False, width=2.5, role="new_polygon")
+    close_pending(sk, "P(0,t,t)")  # between the halves and the curve, the placer finds no room
+    last, sk.step = sk.step, 0  # the value of t from the walk's first step (its titles are steps)
     sk.label(
         (5.0, -1.0),
         f"every new point divides its segment at t = {d['t']}",
@@ -237,11 +244,18 @@ def fig_5_5() -> Sketch:
         role="note",
         distance=0.0,
     )
+    sk.step = last
     return sk
 
 
-def boehm_sketch(first_only: bool) -> Sketch:
-    """Böhm's algorithm on Figure 5.3's cubic over [3, 4]: the interior points, or all."""
+#: Ratio directions of Figures 5.6's walk and 5.7 where the usual ones crowd: P(4,4,5)'s goes
+#: above the edge, up and left, before its label (under the edge the curve runs too close).
+BOEHM_PREFER = {"P(4,4,5)": (None, (-0.6, 1.0))}
+
+
+def boehm_sketch(first_only: bool, result: bool = True) -> Sketch:
+    """Böhm's algorithm on Figure 5.3's cubic over [3, 4]: the interior points, or all (with
+    the Bézier polygon they give, unless not ``result``)."""
     knots, n, P = main_cubic()
     con = boehm_steps(knots, n, P, (3, 4))
     title = "First step: the interior points" if first_only else "Second step: the end points"
@@ -255,9 +269,10 @@ def boehm_sketch(first_only: bool) -> Sketch:
         sk.curve(c(np.linspace(3, 4, 48)), color=RESULT, width=5.0, role="extracted_piece")
         m = c(np.array([3.5]))[0]
         sk.label(m, "the piece over [3,4]", RESULT, 15, prefer=(0, -1), role="span")
-    draw_steps(sk, con, steps)
-    if not first_only:
-        p = next(np.asarray(st.point, float) for st in con.steps if str(st.label) == "P(4,4,5)")
+    draw_steps(sk, con, steps, prefer=BOEHM_PREFER)
+    if not first_only:  # the note with P(4,4,5), in the walk too (step k + 1 draws steps[k])
+        k = next(k for k, st in enumerate(con.steps) if str(st.label) == "P(4,4,5)")
+        p, last, sk.step = np.asarray(con.steps[k].point, float), sk.step, k + 1
         sk.label(
             p + [0, 2.2],
             "P(4,4,5): 1/3 of the way (the book prints 2/3)",
@@ -266,6 +281,8 @@ def boehm_sketch(first_only: bool) -> Sketch:
             role="note",
             distance=0.0,
         )
+        sk.step = last
+    if not first_only and result:
         sk.polygon(
             con.result, color=RESULT, dashed=False, markers=False, width=2.0, role="bezier_polygon"
         )
@@ -277,7 +294,8 @@ def boehm_sketch(first_only: bool) -> Sketch:
     "To find the Bézier points over [3,4], P(3,3,4) is 1/3 and P(3,4,4) 2/3 of the way from "
     "P(2,3,4) to P(3,4,5): the affine rule replaces the knot 2 or 5 by 3 or 4.",
     src(6),
-    steps=lambda: boehm_sketch(False).walk(),  # the whole algorithm, as in Figure 5.7
+    # the whole algorithm, as in Figure 5.7, whose walk then announces the Bézier polygon
+    steps=lambda: boehm_sketch(False, result=False).walk(),
 )
 def fig_5_6() -> Sketch:
     return boehm_sketch(True)
@@ -303,9 +321,9 @@ def fig_5_7() -> Sketch:
 )
 def fig_5_8():
     knots, n, P = main_cubic()
-    a = polar_sketch(knots, "(a) knots 1,2,3,4,5,6,7,8", POLAR_PANEL, label_size=14)
+    a = polar_sketch(knots, "(a) knots 1,2,3,4,5,6,7,8", POLAR_PANEL, LABEL_5_8, ends=False)
     title = "(b) knot 4 moved onto 5: 1,2,3,5,5,6,7,8"
-    b = polar_sketch(DOUBLE_KNOTS, title, POLAR_PANEL, label_size=14)
+    b = polar_sketch(DOUBLE_KNOTS, title, POLAR_PANEL, LABEL_5_8, ends=False)
     q = polar_value(DOUBLE_KNOTS, n, P, [5, 5, 5])
     left, right = (polar_value(DOUBLE_KNOTS, n, P, lab) for lab in ([3, 5, 5], [5, 5, 6]))
     b.segment(left, right, RESULT, width=3.0, role="c1_edge")  # why C¹: P(5,5,5) lies on it
@@ -323,7 +341,7 @@ def fig_5_8():
 )
 def fig_5_9() -> Sketch:
     P, iv = periodic_data()
-    knots = ",".join(format_number(k) for k in iv.knot_vector())
+    knots = ",".join(format_number(k) for k in iv.knot_vector()).replace("-", "−")
     N = len(P)
     title = "Periodic B-spline: first four intervals = last four"
     sk = Sketch(view((-2.5, 13.5), (-2.5, 11.5)), (1100, None), title)
@@ -454,16 +472,18 @@ def fig_5_13() -> Sketch:
     draw_steps(sk, con, ratios=False, label_size=18)
     zoom(sk, ZOOM_5_13[0], ZOOM_5_13[1])
     last = sk.step
-    for level in (1, 2, 3):  # the ratios, one line per level, stacked like the construction
+    # the ratios, one line per level, stacked like the construction; low in the arch, where the
+    # curve leaves room for level 1's line (one row higher, it touched the curve at both ends)
+    for level in (1, 2, 3):
         line = "   ".join(
             f"{st.label}: {ratio_text(st, True)}" for st in con.steps if st.level == level
         )
         # in the walk, with the level's last point (step k + 1 draws con.steps[k])
         sk.step = 1 + max(k for k, st in enumerate(con.steps) if st.level == level)
-        sk.label((11, 9.1 + 0.45 * level), line, LEVEL_COLORS[level], 15, role="ratio", distance=0)
+        sk.label((11, 8.45 + 0.42 * level), line, LEVEL_COLORS[level], 15, role="ratio", distance=0)
     sk.step = 0  # the note from the start
     sk.label(
-        (11, 9.0),
+        (11, 8.4),
         "enlarged: P(2,3,4) and P(5,6,7) lie further down the cut edges",
         NOTE,
         15,

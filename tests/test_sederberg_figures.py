@@ -234,6 +234,18 @@ def test_5_8_double_knot_is_C1_and_degenerate_piece_is_a_point():
     assert np.linalg.norm(d2[0] - d2[1]) > 1e-2  # not C^2: C^{n-k} = C^1
 
 
+def test_5_8_fits_a_1920_px_projector_with_labels_as_large_as_tick_labels():
+    """Side by side, the two panels are at most 1920 px wide, so on a projector no text shrinks
+    below the scenes' 13-px tick labels (it was 2658 px wide: 14-px labels shown at 10 px)."""
+    panels = scenes("sederberg-5.8")
+    assert len(panels) * max(sc.size[0] for sc in panels) <= 1920
+    for sc in panels:
+        sizes = [lay.size for lay in sc.layers if isinstance(lay, Label)]
+        assert sizes and min(sizes) >= 13
+    a, b = panels  # the junctions inside the domain [3, 6]; its ends have no room at this scale
+    assert texts(a, "knot") == ["P(4,4,4)", "P(5,5,5)"] and texts(b, "knot") == ["P(5,5,5)"]
+
+
 def test_5_9_periodic_is_closed_and_C2():
     L = lesson()
     P, iv = L.periodic_data()
@@ -251,6 +263,17 @@ def test_5_9_periodic_is_closed_and_C2():
         ends = c.derivative_values(np.array([a, b]), k)
         assert np.allclose(ends[0], ends[1], atol=1e-9)
     assert np.allclose(c(np.array([a]))[0], c(np.array([b]))[0], atol=1e-12)
+    (sc,) = scenes("sederberg-5.9")  # the knot list as the text writes numbers: −1, not -1
+    (knots,) = [t for t in texts(sc, "note") if t.startswith("knots ")]
+    assert knots.startswith("knots −1,0,1,") and "-" not in knots
+
+
+def test_5_5_names_t_from_the_walks_first_step():
+    (spec,) = select(["sederberg-5.5"])
+    walk = spec.steps()
+    (k,) = [k for lay, k in zip(walk.scene.layers, walk.step_of, strict=True)
+            if isinstance(lay, Label) and lay.role == "note"]  # fmt: skip
+    assert k == 0  # step titles replace the figure's "Subdivision at t = 0.4"
 
 
 def test_5_10_labels_and_end_interpolation():
@@ -378,6 +401,13 @@ def test_5_18_interval_split_equals_knot_insertion():
     assert np.allclose(curve(newiv.knot_vector(), 3, newP)(x), curve(s, 3, P)(x), atol=1e-12)
     a, b = scenes("sederberg-5.18")
     assert {"A", "B", "C"} <= set(texts(b))
+    # each part d₁ that A, B, C divide is named on it, in the walk with its point
+    assert texts(b, "interval") == [f"d₁={iv[j]:g}"] * 3
+    (spec,) = select(["sederberg-5.18"])
+    walk = spec.steps()
+    step = [(lay.text, k) for lay, k in zip(walk.scene.layers, walk.step_of, strict=True)
+            if isinstance(lay, Label) and lay.role == "interval"]  # fmt: skip
+    assert [k for _, k in step] == [1, 2, 3]
 
 
 def _same_periodic_curve(P, iv, Q, qiv, origin=0.0):
@@ -466,6 +496,24 @@ def test_5_26_closed_form_insertion_same_curve():
     assert "new knot\nt=4.4" in texts(sc, "knot")
 
 
+def test_5_13_ratio_lines_keep_clear_of_the_curve():
+    """The level lines sit inside the arch 15 px or more from the curve (the widest, level 1,
+    was 7.5 px from its centre line: its first and last letters touched the curve)."""
+    from bsviz.figures.layout import label_box
+    from bsviz.figures.placement import line_obstacles
+
+    (sc,) = scenes("sederberg-5.13")
+    to_px, _, _ = pixel_map(sc.view, sc.size, bool(sc.title))
+    arch = np.vstack([line_obstacles(to_px(c.points), 0, 1.0)[:, :2] for c in sc.of_role("curve")])
+    ratios = [lay for lay in sc.layers if isinstance(lay, Label) and lay.role == "ratio"]
+    assert len(ratios) == 3
+    for lay in ratios:
+        c, half = to_px(lay.position) + np.array(lay.offset), np.array(label_box(lay)) / 2
+        dx = np.maximum(np.abs(arch[:, 0] - c[0]) - half[0], 0.0)
+        dy = np.maximum(np.abs(arch[:, 1] - c[1]) - half[1], 0.0)
+        assert np.hypot(dx, dy).min() >= 15, lay.text
+
+
 def test_5_13_ratios_at_t_written_with_their_values():
     (sc,) = scenes("sederberg-5.13")
     lines = " ".join(texts(sc, "ratio"))
@@ -511,6 +559,18 @@ def test_5_7_5_9_departures_from_the_text_are_written_on_the_figures():
     con = boehm_steps(knots, n, P, (3, 4))
     (st,) = [s for s in con.steps if str(s.label) == "P(4,4,5)"]
     assert st.ratio == Fraction(1, 3)
+    # in the walk the note comes with P(4,4,5), not two steps later with P(4,4,4)
+    (spec,) = select(["sederberg-5.7"])
+    walk = spec.steps()
+    step = {lay.text: k for lay, k in zip(walk.scene.layers, walk.step_of, strict=True)
+            if isinstance(lay, Label)}  # fmt: skip
+    assert step["P(4,4,5): 1/3 of the way (the book prints 2/3)"] == step["P(4,4,5)"] == 4
+    # 5.6's walk (the same construction) stops at P(4,4,4): the pink Bézier polygon it gives is
+    # 5.7's to announce, in a step of its own, not drawn unannounced with P(4,4,4)
+    (spec6,) = select(["sederberg-5.6"])
+    walk6 = spec6.steps()
+    assert walk6.narration == walk.narration[:-1]
+    assert not [lay for lay in walk6.scene.layers if getattr(lay, "role", None) == "bezier_polygon"]
     (sc9,) = scenes("sederberg-5.9")
     assert sc9.title == "Periodic B-spline: first four intervals = last four"
     d = lesson().periodic_data()[1].d
@@ -548,7 +608,8 @@ def test_5_23_5_24_split_names_new_points_and_de_boor_levels():
     P, iv = square_data()
     assert np.allclose(knot.points[0], curve_points(P, iv, [1.0])[0], atol=1e-12)
     a, b, c = scenes("sederberg-5.24")
-    assert texts(c, "interval") == ["1", "0", "0", "2", "d₁=1", "d₂=1", "d₃=1"]
+    # the zeros are drawn first, beside their short edges (the placer had no room for one)
+    assert texts(c, "interval") == ["0", "0", "1", "2", "d₁=1", "d₂=1", "d₃=1"]
     (pt,) = c.of_role("de_boor_point")
     level1, level2 = c.of_role("construction")
     assert len(level1.points) == 3 and len(level2.points) == 2
@@ -624,20 +685,14 @@ def test_captions_state_the_figures_numbers():
     assert "(1/3 of the way, where the book prints 2/3)" in cap["sederberg-5.7"]
 
 
-# Sederberg figures that still need a leader line from a label to its point (not yet reworked;
-# Q₁₀ of 5.20 sits in a corner of the red, pink and dashed lines, no free place within 48 px).
-LEADERS_LEFT = {"sederberg-5.5": 1, "sederberg-5.7": 1,
-                "sederberg-5.20": 1, "sederberg-5.24": 1}  # fmt: skip
-
-
 @pytest.mark.parametrize("figure_id", [f"sederberg-5.{n}" for n in range(1, 27) if n != 11])
 def test_labels_sit_next_to_their_points_without_leaders(figure_id):
-    """A label the placer had to put more than 40 px from its point gets a leader line; the
-    figures fixed so far have none, and the others no more than they had."""
+    """A label the placer had to put more than 40 px from its point gets a leader line: no
+    Sederberg figure has one (the last, 5.20's Q₁₀, found room once P₅ moved to (0, 6.5))."""
     leaders = [
         layer
         for scene in scenes(figure_id)
         for layer in scene.layers
         if getattr(layer, "role", None) == "leader"
     ]
-    assert len(leaders) <= LEADERS_LEFT.get(figure_id, 0), figure_id
+    assert not leaders, figure_id
