@@ -305,7 +305,8 @@ def test_recursion_constants_are_half_open(fid):
 
 def test_fig_1_22_peak_labels_clear_of_every_curve_and_near_their_own():
     """Each index label keeps CLEARANCE_PX (measured in the plot's pixels) from every curve and
-    every other label, and is nearer its own N_i than any other function or right over its peak."""
+    every other label, and is nearer its own N_i than any other function, within 8 px of it
+    (N_12, walled in by N_11 and N_13, once had its label 33 px above its peak)."""
     from bsviz.figures.basis_graphs import CLEARANCE_PX, _boxes_gap, _gap, peak_label_boxes
 
     panel = content("hovey-1.22").panels[0]
@@ -318,9 +319,7 @@ def test_fig_1_22_peak_labels_clear_of_every_curve_and_near_their_own():
     for i, box in enumerate(boxes):
         gaps = [_gap(box, X, Y[:, j]) for j in range(N.shape[1])]
         assert min(g for j, g in enumerate(gaps) if j != i) >= CLEARANCE_PX - 1e-9, i
-        centred = abs((box[0] + box[2]) / 2 - X[np.argmax(N[:, i])]) <= 2.0
-        # next to its own function, or (N_12, walled in by N_11 and N_13) straight over its peak
-        assert (gaps[i] == min(gaps) and gaps[i] < 12.0) or centred, (i, gaps[i])
+        assert gaps[i] == min(gaps) and gaps[i] < 8.0, (i, gaps[i])
         for j, other in enumerate(boxes[:i]):
             assert _boxes_gap(box, other) >= CLEARANCE_PX, (i, j)
     colours = [tx[4] for tx in panel.texts if "r=" not in tx[2]]
@@ -330,7 +329,8 @@ def test_fig_1_22_peak_labels_clear_of_every_curve_and_near_their_own():
 @pytest.mark.render
 def test_fig_1_22_drawn_peak_labels_clear_other_curves_in_the_rendered_pixels():
     """The placement's assumed plot area (AXES_PX) is the drawn one, and every drawn index label
-    (its real text extent) keeps at least 3 px from every other function's line."""
+    (its real text extent) keeps at least 3 px from every other function's line and comes
+    within 10 px of its own (so it reads as that function's, also when the layout drifts)."""
     from matplotlib import rc_context
     from matplotlib.backends.backend_agg import FigureCanvasAgg
 
@@ -353,8 +353,9 @@ def test_fig_1_22_drawn_peak_labels_clear_other_curves_in_the_rendered_pixels():
         box = t.get_window_extent()
         i = int(t.get_text())
         for j, xy in lines.items():
-            if j == i:
-                continue
             dx = np.maximum(np.maximum(box.x0 - xy[:, 0], xy[:, 0] - box.x1), 0)
             dy = np.maximum(np.maximum(box.y0 - xy[:, 1], xy[:, 1] - box.y1), 0)
-            assert np.hypot(dx, dy).min() >= 3.0, (i, j)
+            if j == i:
+                assert np.hypot(dx, dy).min() <= 10.0, i
+            else:
+                assert np.hypot(dx, dy).min() >= 3.0, (i, j)

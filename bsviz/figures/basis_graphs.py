@@ -30,6 +30,7 @@ PER_SPAN = 32  # evaluation points per knot span, as in Hovey's plots
 AXES_PX = (676.0, 270.0)
 DIGIT_PX = (9.0, 13.0)
 CLEARANCE_PX = 5.0  # white space between a peak label and any curve or other label
+SLIDE_COST = 1.0  # cost of a pixel of slide along the crest (2 a pixel of height above it)
 
 
 def n_label(i: int, p: int, hat: str = "") -> str:
@@ -130,46 +131,87 @@ def _boxes_gap(a, b) -> float:
     return float(np.hypot(dx, dy))
 
 
+def _label_candidates(X, Y, i, k, w, h, ox, oy) -> list[tuple[float, tuple[float, ...]]]:
+    """Every place (cost, box) for the label of N_i that keeps ``CLEARANCE_PX`` from the other
+    curves: slid up to 40 px along its own function's crest, lifted up to 60 px above it.
+
+    Cost: the slide plus twice the height above the peak, in pixels, and 1000 more where
+    another function is nearer the label than its own; cheapest first.
+    """
+    found = []
+    for dx in np.arange(-40.0, 40.5, 2.0):
+        cx = X[k] + dx
+        if not X[0] <= cx <= X[-1]:
+            continue
+        under = (X >= cx - w / 2 - CLEARANCE_PX) & (X <= cx + w / 2 + CLEARANCE_PX)
+        base = float(Y[under, i].max()) + CLEARANCE_PX
+        for lift in np.arange(0.0, 60.5, 2.0):
+            box = (cx - w / 2, base + lift, cx + w / 2, base + lift + h)
+            other = _gap(box, ox, oy)
+            if other < CLEARANCE_PX:
+                continue
+            cost = SLIDE_COST * abs(dx) + 2.0 * abs(base + lift - Y[k, i])
+            cost += 0.0 if _gap(box, X, Y[:, i]) <= other else 1000.0  # nearest its own
+            found.append((float(cost), box))
+    return sorted(found, key=lambda c: c[0])
+
+
+def _cheapest_clear(candidates, placed: dict, skip: int):
+    """The first of ``candidates`` keeping ``CLEARANCE_PX`` from every placed label but ``skip``."""
+    for cost, box in candidates:
+        if all(_boxes_gap(box, b) >= CLEARANCE_PX for j, (_, b) in placed.items() if j != skip):
+            return cost, box
+    return None
+
+
 def peak_label_boxes(t, N, xlim, ylim, axes_px=AXES_PX) -> list[tuple[float, ...]]:
     """Pixel boxes (x0, y0, x1, y1), y up, of the index labels i over the peaks of N_i.
 
     Each label sits over its own function, as near its peak (argmax of N_i, eq. 1.6) as it can
-    while it keeps ``CLEARANCE_PX`` from every curve and from the labels already placed: it
-    slides along its own function's crest first, then rises, preferring places where its own
-    function is the nearest curve; placed tallest peak first.
+    while it keeps ``CLEARANCE_PX`` from every curve and every other label
+    (:func:`_label_candidates`). Placed tallest peak first; then, while it lowers the summed
+    cost of all labels, a label takes its best place among the curves alone and the labels in
+    its way move aside (so a peak walled in by its neighbours' labels, N_12 of Fig. 1.22
+    between 11 and 13, gets its label down at its peak while theirs move aside).
     """
     sx = axes_px[0] / (xlim[1] - xlim[0])
     sy = axes_px[1] / (ylim[1] - ylim[0])
     X, Y = (t - xlim[0]) * sx, (N - ylim[0]) * sy
     count = N.shape[1]
-    placed: dict[int, tuple[float, ...]] = {}
-    for i in sorted(range(count), key=lambda i: -N[:, i].max()):
+    candidates = {}
+    for i in range(count):
         k = int(np.argmax(N[:, i]))
         w, h = DIGIT_PX[0] * len(str(i)) + 2.0, DIGIT_PX[1]
         others = np.arange(count) != i
-        ox, oy = np.repeat(X[:, None], count - 1, axis=1), Y[:, others]
-        ox, oy = ox.ravel(), oy.ravel()
-        best = None
-        for dx in sorted(np.arange(-40.0, 40.5, 2.0), key=abs):
-            cx = X[k] + dx
-            if not X[0] <= cx <= X[-1]:
+        ox = np.repeat(X[:, None], count - 1, axis=1).ravel()
+        candidates[i] = _label_candidates(X, Y, i, k, w, h, ox, Y[:, others].ravel())
+        if not candidates[i]:  # nowhere clear: over the peak regardless
+            candidates[i] = [(1e6, (X[k] - w / 2, Y[k, i], X[k] + w / 2, Y[k, i] + h))]
+    placed: dict[int, tuple[float, tuple[float, ...]]] = {}
+    for i in sorted(range(count), key=lambda i: -N[:, i].max()):
+        placed[i] = _cheapest_clear(candidates[i], placed, i) or candidates[i][0]
+    improved = True
+    while improved:
+        improved = False
+        for i in range(count):
+            best_cost, best_box = candidates[i][0]
+            if placed[i][0] <= best_cost:
                 continue
-            under = (X >= cx - w / 2 - CLEARANCE_PX) & (X <= cx + w / 2 + CLEARANCE_PX)
-            base = float(Y[under, i].max()) + CLEARANCE_PX
-            for lift in np.arange(0.0, 60.5, 2.0):
-                box = (cx - w / 2, base + lift, cx + w / 2, base + lift + h)
-                other = _gap(box, ox, oy)
-                clear = other >= CLEARANCE_PX and all(
-                    _boxes_gap(box, b) >= CLEARANCE_PX for b in placed.values()
-                )
-                if clear:
-                    cost = abs(dx) + 2.0 * abs(base + lift - Y[k, i])
-                    cost += 0.0 if _gap(box, X, Y[:, i]) <= other else 1000.0  # nearest its own
-                    if best is None or cost < best[0]:
-                        best = (cost, box)
+            trial = dict(placed)
+            trial[i] = (best_cost, best_box)
+            moved = [
+                j for j in trial if j != i and _boxes_gap(best_box, trial[j][1]) < CLEARANCE_PX
+            ]
+            for j in moved:
+                del trial[j]
+            for j in sorted(moved, key=lambda j: -N[:, j].max()):
+                trial[j] = _cheapest_clear(candidates[j], trial, j)
+                if trial[j] is None:
                     break
-        placed[i] = best[1] if best else (X[k] - w / 2, Y[k, i], X[k] + w / 2, Y[k, i] + h)
-    return [placed[i] for i in range(count)]
+            else:
+                if sum(c for c, _ in trial.values()) < sum(c for c, _ in placed.values()) - 1e-9:
+                    placed, improved = trial, True
+    return [placed[i][1] for i in range(count)]
 
 
 def peak_label_texts(t, N, xlim, ylim, axes_px=AXES_PX) -> list[tuple]:
