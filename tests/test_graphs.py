@@ -111,7 +111,7 @@ def test_tick_text_is_as_printed():
 
 def test_a_row_of_knot_labels_takes_less_than_a_row_pitch():
     from bsviz.figures.description import Node
-    from bsviz.render.graphs import KNOT_ROW_PITCH, row_offsets
+    from bsviz.render.diagrams import KNOT_ROW_PITCH, row_offsets
 
     nodes = [Node(0, 0, "T_i"), Node(1, 0, "T_i+1"), Node(0, 1, "N", degree=0, index=0)]
     nodes += [Node(0, 2, "N", degree=1, index=0), Node(1, 1, "T", degree=None)]

@@ -31,7 +31,7 @@ def render_png(content, path: str | Path) -> None:
 
         render_graph(content, path)
     elif isinstance(content, Diagram):
-        from bsviz.render.graphs import render_diagram
+        from bsviz.render.diagrams import render_diagram
 
         render_diagram(content, path)
     elif isinstance(content, Scene):

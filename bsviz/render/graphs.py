@@ -1,4 +1,5 @@
-"""matplotlib renderings: graphs of functions (Graph) and recursion diagrams (Diagram).
+"""matplotlib renderings: graphs of functions (Graph); recursion diagrams are in
+:mod:`bsviz.render.diagrams`.
 
 Only the object-oriented Agg API is used (no pyplot state), so renders are reproducible and safe
 in worker processes.
@@ -16,12 +17,11 @@ import numpy as np  # noqa: E402
 from matplotlib import patheffects, rc_context  # noqa: E402
 from matplotlib.backends.backend_agg import FigureCanvasAgg  # noqa: E402
 from matplotlib.figure import Figure  # noqa: E402
-from matplotlib.patches import FancyArrowPatch  # noqa: E402
 from matplotlib.ticker import AutoMinorLocator, Formatter, FuncFormatter, MultipleLocator  # noqa: E402
 from matplotlib.transforms import ScaledTranslation, blended_transform_factory  # noqa: E402
 
 from bsviz.figures import style  # noqa: E402
-from bsviz.figures.description import Diagram, Graph, Panel, Series  # noqa: E402
+from bsviz.figures.description import Graph, Panel, Series  # noqa: E402
 
 # no dates or versions in the files, so that two renders are the same bytes
 METADATA = {"png": {"Software": None}, "svg": {"Date": None}, "pdf": {"CreationDate": None}}
@@ -97,7 +97,7 @@ def step_runs(x, y):
     return runs
 
 
-def _draw_steps(ax, s: Series, color, ls, lw, zeros: bool, dot: float = JUMP_SIZE) -> None:
+def draw_steps(ax, s: Series, color, ls, lw, zeros: bool, dot: float = JUMP_SIZE) -> None:
     """Hovey eq. 1.6: each piece closed at its left end (filled dot), open at its right end
     (hollow dot at the jump); the last piece closed where it reaches the end of the data."""
     x, y = np.asarray(s.x, dtype=float), np.asarray(s.y, dtype=float)
@@ -139,7 +139,7 @@ def _draw_series(ax, s: Series, many: bool, k: int = 0) -> None:
         )  # fmt: skip
         return
     if is_steps(s):
-        _draw_steps(ax, s, color, s.linestyle or "-", lw, zeros=not many)
+        draw_steps(ax, s, color, s.linestyle or "-", lw, zeros=not many)
         return
     y = support_only(s.y) if many and s.index is not None and s.role == "basis" else s.y
     if s.marker:
@@ -365,221 +365,3 @@ def graph_figure(graph: Graph) -> Figure:
         fs = style.FONT_SIZE + 2
         fig.suptitle(wrap_title(graph.title, size[0], fs), fontsize=fs)
     return fig
-
-
-# -- recursion diagrams -------------------------------------------------------------------------
-# Geometry in inches: a cell is a label with a small graph under it; links run in the gaps.
-
-LABEL_DY = 0.55  # label centre above the cell centre
-GRAPH_W, GRAPH_H = 1.3, 0.72  # the cell's graph
-GRAPH_TOP = 0.28  # graph top above the cell centre
-TICKS_BELOW = 0.3  # room taken by the graph's tick labels
-HEADER_W = 1.15  # width of each header column
-
-
-KNOT_ROW_PITCH = 1.1  # inches below a row of knot labels only (it has no graphs)
-HEADER_DY = 0.5  # a column header above its first value
-
-
-def row_offsets(nodes, row_pitch: float) -> dict:
-    """Inches from the top row down to each row of a diagram: ``row_pitch`` per row, except
-    below a row holding only knot labels (no graphs), which takes ``KNOT_ROW_PITCH``."""
-    rows = sorted({n.row for n in nodes})
-    knot_only = {r for r in rows if all(n.degree is None for n in nodes if n.row == r)}
-    down = {rows[0]: 0.0}
-    for a, b in zip(rows[:-1], rows[1:], strict=True):
-        pitch = min(row_pitch, KNOT_ROW_PITCH) if a in knot_only else row_pitch
-        down[b] = down[a] + (b - a) * pitch
-    return down
-
-
-def _coef_box() -> dict:
-    # not snapped to whole pixels: the thin frame is anti-aliased like the rest of the figure
-    fc, ec = style.BACKGROUND, style.themed("#707070")
-    return {"boxstyle": "square,pad=0.25", "fc": fc, "ec": ec, "lw": 1.0, "snap": False}
-
-
-def _new_cell(cx: float, cy: float):
-    """The frame around the cell a walk step computes."""
-    from matplotlib.patches import FancyBboxPatch
-
-    w, top, bottom = GRAPH_W + 0.3, cy + LABEL_DY + 0.3, cy + GRAPH_TOP - GRAPH_H - TICKS_BELOW
-    return FancyBboxPatch(
-        (cx - w / 2, bottom),
-        w,
-        top - bottom,
-        boxstyle="round,pad=0.05",
-        fc=style.themed("#fff4fa"),
-        ec=style.RESULT,
-        lw=2.5,
-        zorder=0,
-    )
-
-
-def render_diagram(diagram: Diagram, path) -> None:
-    """Draw a Cox–de Boor recursion diagram: labelled cells with small graphs, and their links."""
-    cp, rp = diagram.col_pitch, diagram.row_pitch
-    cols = [n.col for n in diagram.nodes]
-    rows = [n.row for n in diagram.nodes]
-    left = 0.3 + HEADER_W * len(diagram.columns) + GRAPH_W / 2 + 0.2
-    top = 0.35 + (0.95 if diagram.banner else 0.0) + LABEL_DY + 0.25
-    top += 0.6 if diagram.title else 0.0
-    width = left + (max(cols) - min(cols)) * cp + GRAPH_W / 2 + 0.5
-    bottom_pad = GRAPH_H - GRAPH_TOP + TICKS_BELOW + 0.3
-    down = row_offsets(diagram.nodes, rp)
-    height = top + max(down.values()) + bottom_pad
-
-    def row_y(row):
-        return height - top - down[row]
-
-    def centre(node):
-        return left + (node.col - min(cols)) * cp, row_y(node.row)
-
-    with rc_context(style.MPL_RC):
-        fig, ax = blank_page(width, height)
-        fs = style.FONT_SIZE
-
-        if diagram.title:  # a walk step's narration, above the banner
-            ax.text(
-                width / 2,
-                height - 0.4,
-                diagram.title,
-                ha="center",
-                va="center",
-                fontsize=fs + 3,
-                wrap=True,
-            )
-        if diagram.banner:
-            ax.text(
-                width / 2,
-                height - 0.6 - (0.6 if diagram.title else 0.0),
-                diagram.banner,
-                ha="center",
-                va="center",
-                fontsize=fs + 3,
-                bbox={
-                    "boxstyle": "round,pad=0.4",
-                    "fc": style.themed("#eeeeee"),
-                    "ec": style.themed("#999999"),
-                },
-            )
-        if diagram.note:  # in a corner the cells leave empty
-            below_top = 0.3 + (1.1 if diagram.banner else 0.0)
-            at_top = diagram.note_corner == "top right"
-            ax.text(
-                width - 0.25, height - below_top if at_top else 0.25, diagram.note, ha="right",
-                va="top" if at_top else "bottom", multialignment="left", fontsize=fs,
-                color=style.TEXT, linespacing=1.4,
-                bbox={"boxstyle": "round,pad=0.4", "fc": style.BACKGROUND, "ec": style.GRID},
-            )  # fmt: skip
-        for h, (header, values) in enumerate(diagram.columns):
-            hx = 0.3 + HEADER_W * (h + 0.5)
-            # the header directly above its first value (Hovey's Fig. 1.6), not at the top row
-            y_head = row_y(min(values, default=min(rows))) + LABEL_DY + HEADER_DY
-            ax.text(hx, y_head, header, ha="center", va="center", fontsize=fs + 1)
-            # a thin rule centred on a pixel row: its two edge rows anti-aliased at any layout
-            y_rule = (np.floor((y_head - 0.2) * style.DPI) + 0.5) / style.DPI
-            ax.plot([hx - 0.45, hx + 0.45], [y_rule] * 2, color=style.TEXT, lw=1.2, snap=False)
-            for row, v in values.items():
-                y = row_y(row) + LABEL_DY
-                ax.text(hx, y, v, ha="center", va="center", fontsize=fs + 2)
-
-        for node in diagram.nodes:
-            cx, cy = centre(node)
-            knot = node.degree is None
-            if node.emphasis == "hidden":  # not yet computed in a walk step (keeps the layout)
-                continue
-            alpha = 0.25 if node.emphasis == "faint" else 1.0
-            if node.emphasis == "new":  # the cell a walk step computes
-                ax.add_patch(_new_cell(cx, cy))
-            ax.text(
-                cx,
-                cy + LABEL_DY,
-                node.text,
-                ha="center",
-                va="center",
-                fontsize=fs + (6 if knot else 5),
-                color=style.KNOT if knot else style.basis_color(node.index or 0),
-                zorder=5,
-                alpha=alpha,
-            )
-            if node.curve is None or diagram.x is None:
-                continue
-            gx, gy = cx - GRAPH_W / 2, cy + GRAPH_TOP - GRAPH_H
-            inset = fig.add_axes((gx / width, gy / height, GRAPH_W / width, GRAPH_H / height))
-            color = style.basis_color(node.index or 0)
-            curve = Series(diagram.x, node.curve, index=node.index)
-            if node.degree == 0 and is_steps(curve):  # no riser: the jump as ● and ○
-                _draw_steps(inset, curve, color, "-", style.LINEWIDTH, zeros=True, dot=5.5)
-            else:
-                inset.plot(diagram.x, node.curve, color=color, lw=style.LINEWIDTH)
-            for artist in (*inset.lines, *inset.collections):
-                artist.set_alpha(alpha)
-            inset.patch.set_alpha(alpha)
-            inset.set_ylim(-0.1, 1.15)
-            inset.set_xlim(diagram.x[0], diagram.x[-1])
-            if diagram.knots is not None:
-                inset.set_xticks(sorted(set(diagram.knots)))
-            inset.set_yticks([0, 1])
-            # tick text as large as the graphs' tick labels (legible when projected)
-            inset.tick_params(labelsize=style.MPL_RC["xtick.labelsize"], length=2, pad=1)
-            inset.grid(True, lw=0.4)
-            for spine in inset.spines.values():
-                spine.set_color(style.themed("#909090"))
-
-        for link in diagram.links:
-            if link.emphasis == "hidden":
-                continue
-            child, parent = diagram.nodes[link.child], diagram.nodes[link.parent]
-            link_color = {"faint": "#d0d0d0", "new": style.RESULT}.get(link.emphasis, "#404040")
-            link_color = style.themed(link_color)
-            (cx, cy), (px, py) = centre(child), centre(parent)
-            label_top = cy + LABEL_DY + 0.22
-            if parent.degree is None:
-                parent_bottom = py + LABEL_DY - 0.25
-            else:
-                parent_bottom = py + GRAPH_TOP - GRAPH_H - TICKS_BELOW - 0.05
-            if link.style == "dots":  # Fig. 1.5: ⋮ and ⋰ from the parent down to the child
-                ax.plot(
-                    [px, cx],
-                    [parent_bottom, label_top],
-                    linestyle=(0, (1, 3)),
-                    color=style.themed("#606060") if link.emphasis is None else link_color,
-                    lw=3.0 if link.emphasis == "new" else 2.0,
-                )
-                continue
-            if abs(px - cx) < 1e-9:  # ↑ to the cell above
-                start, end = (cx, label_top), (px, parent_bottom)
-                at, ha = (cx + 0.12, (start[1] + end[1]) / 2), "left"
-            else:  # → to the cell on the right, at label height
-                y = cy + LABEL_DY
-                start, end = (cx + 0.4, y), (px - 0.4, y)
-                at, ha = ((start[0] + end[0]) / 2, y), "center"
-            ax.add_patch(
-                FancyArrowPatch(
-                    start,
-                    end,
-                    arrowstyle="-|>",
-                    mutation_scale=18,
-                    lw=2.5 if link.emphasis == "new" else 1.7,
-                    color=link_color,
-                    shrinkA=0,
-                    shrinkB=0,
-                    snap=False,
-                )
-            )
-            if link.label:
-                ax.text(
-                    *at,
-                    link.label,
-                    ha=ha,
-                    va="center",
-                    fontsize=fs,
-                    bbox=_coef_box(),
-                    zorder=6,
-                    alpha=0.3 if link.emphasis == "faint" else 1.0,
-                )
-        save_figure(fig, path)
-
-
-# -- tables -------------------------------------------------------------------------------------

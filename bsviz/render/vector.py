@@ -223,7 +223,8 @@ def render_vector(content, path, fmt: str) -> None:
     if fmt not in ("svg", "pdf"):
         raise ValueError(f"render_vector writes svg or pdf, not {fmt}")
     if isinstance(content, Graph | Diagram | Table):
-        from bsviz.render.graphs import render_diagram, render_graph
+        from bsviz.render.diagrams import render_diagram
+        from bsviz.render.graphs import render_graph
         from bsviz.render.tables import render_table
 
         draw = {Graph: render_graph, Diagram: render_diagram}.get(type(content), render_table)
