@@ -43,25 +43,67 @@ def _coef_box() -> dict:
     return {"boxstyle": "square,pad=0.25", "fc": fc, "ec": ec, "lw": 1.0, "snap": False}
 
 
-def _new_cell(cx: float, cy: float):
-    """The frame around the cell a walk step computes."""
-    from matplotlib.patches import FancyBboxPatch
+NEW_TINT = "#fde6f2"  # the background of what a walk step computes
+KNOT_PAD = 0.5  # font sizes of margin in a highlighted knot's frame
+LINK_GAP = 0.04  # inches between a link's end and a highlighted label's frame
+INSET_PAD = 0.06  # of the knot range, each side of a cell's graph: its end dots clear the axis
 
-    w, top, bottom = GRAPH_W + 0.3, cy + LABEL_DY + 0.3, cy + GRAPH_TOP - GRAPH_H - TICKS_BELOW
-    return FancyBboxPatch(
-        (cx - w / 2, bottom),
-        w,
-        top - bottom,
-        boxstyle="round,pad=0.05",
-        fc=style.themed("#fff4fa"),
-        ec=style.RESULT,
-        lw=2.5,
-        zorder=0,
-    )
+
+def _new_label_box(knot: bool) -> dict:
+    """The frame around the label of the cell (or knot) a walk step computes; the cell's graph
+    gets the same colour on its axes, so nothing is framed that the links run across. A knot,
+    which has no graph, gets a wider margin."""
+    fc, pad = style.themed(NEW_TINT), KNOT_PAD if knot else 0.3
+    return {"boxstyle": f"round,pad={pad}", "fc": fc, "ec": style.RESULT, "lw": 2.5, "snap": False}
+
+
+def _label_frames(fig, ax, labels: dict) -> dict:
+    """Inch boxes (x0, y0, x1, y1), grown by ``LINK_GAP``, of the framed labels, as drawn."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+    renderer = FigureCanvasAgg(fig).get_renderer()
+    to_inch = ax.transData.inverted()
+    frames = {}
+    for k, text in labels.items():
+        text.update_bbox_position_size(renderer)
+        box = text.get_bbox_patch().get_window_extent(renderer)
+        (x0, y0), (x1, y1) = to_inch.transform([[box.x0, box.y0], [box.x1, box.y1]])
+        frames[k] = (x0 - LINK_GAP, y0 - LINK_GAP, x1 + LINK_GAP, y1 + LINK_GAP)
+    return frames
+
+
+def leave_box(p, q, box):
+    """``p`` moved along the segment p→q to where it leaves ``box`` (x0, y0, x1, y1), or ``p``
+    itself when it is outside: a link starting inside a framed label starts at its frame."""
+    (px, py), (qx, qy) = p, q
+    if not (box[0] < px < box[2] and box[1] < py < box[3]):
+        return p
+    exits = [1.0]
+    for start, d, lo, hi in ((px, qx - px, box[0], box[2]), (py, qy - py, box[1], box[3])):
+        if d:
+            exits.append(((hi if d > 0 else lo) - start) / d)
+    t = min(exits)
+    return (px + t * (qx - px), py + t * (qy - py))
+
+
+def _clipped(at_parent, at_child, link, frames: dict):
+    """A link's two ends, each moved out of its node's highlighted label frame if it has one."""
+    if link.parent in frames:
+        at_parent = leave_box(at_parent, at_child, frames[link.parent])
+    if link.child in frames:
+        at_child = leave_box(at_child, at_parent, frames[link.child])
+    return at_parent, at_child
 
 
 def render_diagram(diagram: Diagram, path) -> None:
-    """Draw a Cox–de Boor recursion diagram: labelled cells with small graphs, and their links."""
+    """Draw a Cox–de Boor recursion diagram into ``path`` (:func:`diagram_figure`)."""
+    with rc_context(style.MPL_RC):
+        save_figure(diagram_figure(diagram), path)
+
+
+def diagram_figure(diagram: Diagram):
+    """A Cox–de Boor recursion diagram (eq. 1.8): labelled cells with small graphs, and their
+    links; in a walk step the new cells' labels and graphs framed, the links ending at frames."""
     cp, rp = diagram.col_pitch, diagram.row_pitch
     cols = [n.col for n in diagram.nodes]
     rows = [n.row for n in diagram.nodes]
@@ -128,15 +170,15 @@ def render_diagram(diagram: Diagram, path) -> None:
                 y = row_y(row) + LABEL_DY
                 ax.text(hx, y, v, ha="center", va="center", fontsize=fs + 2)
 
-        for node in diagram.nodes:
+        framed = {}
+        for k, node in enumerate(diagram.nodes):
             cx, cy = centre(node)
             knot = node.degree is None
             if node.emphasis == "hidden":  # not yet computed in a walk step (keeps the layout)
                 continue
             alpha = 0.25 if node.emphasis == "faint" else 1.0
-            if node.emphasis == "new":  # the cell a walk step computes
-                ax.add_patch(_new_cell(cx, cy))
-            ax.text(
+            new = node.emphasis == "new"  # the cell a walk step computes
+            label = ax.text(
                 cx,
                 cy + LABEL_DY,
                 node.text,
@@ -146,7 +188,10 @@ def render_diagram(diagram: Diagram, path) -> None:
                 color=style.KNOT if knot else style.basis_color(node.index or 0),
                 zorder=5,
                 alpha=alpha,
+                bbox=_new_label_box(knot) if new else None,
             )
+            if new:
+                framed[k] = label
             if node.curve is None or diagram.x is None:
                 continue
             gx, gy = cx - GRAPH_W / 2, cy + GRAPH_TOP - GRAPH_H
@@ -161,16 +206,21 @@ def render_diagram(diagram: Diagram, path) -> None:
                 artist.set_alpha(alpha)
             inset.patch.set_alpha(alpha)
             inset.set_ylim(-0.1, 1.15)
-            inset.set_xlim(diagram.x[0], diagram.x[-1])
+            pad = INSET_PAD * (diagram.x[-1] - diagram.x[0])
+            inset.set_xlim(diagram.x[0] - pad, diagram.x[-1] + pad)
             if diagram.knots is not None:
                 inset.set_xticks(sorted(set(diagram.knots)))
             inset.set_yticks([0, 1])
             # tick text as large as the graphs' tick labels (legible when projected)
-            inset.tick_params(labelsize=style.MPL_RC["xtick.labelsize"], length=2, pad=1)
+            inset.tick_params(labelsize=style.MPL_RC["xtick.labelsize"], length=2, pad=2)
             inset.grid(True, lw=0.4)
             for spine in inset.spines.values():
-                spine.set_color(style.themed("#909090"))
+                spine.set_color(style.RESULT if new else style.themed("#909090"))
+                spine.set_linewidth(2.5 if new else 0.8)
+            if new:
+                inset.set_facecolor(style.themed(NEW_TINT))
 
+        frames = _label_frames(fig, ax, framed) if framed else {}
         for link in diagram.links:
             if link.emphasis == "hidden":
                 continue
@@ -184,12 +234,14 @@ def render_diagram(diagram: Diagram, path) -> None:
             else:
                 parent_bottom = py + GRAPH_TOP - GRAPH_H - TICKS_BELOW - 0.05
             if link.style == "dots":  # Fig. 1.5: ⋮ and ⋰ from the parent down to the child
+                upper, lower = _clipped((px, parent_bottom), (cx, label_top), link, frames)
                 ax.plot(
-                    [px, cx],
-                    [parent_bottom, label_top],
-                    linestyle=(0, (1, 3)),
+                    [upper[0], lower[0]],
+                    [upper[1], lower[1]],
+                    linestyle=(0, (0.01, 2.2)),  # round dots (anti-aliased), as Hovey's ⋮
+                    dash_capstyle="round",
                     color=style.themed("#606060") if link.emphasis is None else link_color,
-                    lw=3.0 if link.emphasis == "new" else 2.0,
+                    lw=3.2 if link.emphasis == "new" else 2.4,
                 )
                 continue
             if abs(px - cx) < 1e-9:  # ↑ to the cell above
@@ -199,6 +251,7 @@ def render_diagram(diagram: Diagram, path) -> None:
                 y = cy + LABEL_DY
                 start, end = (cx + 0.4, y), (px - 0.4, y)
                 at, ha = ((start[0] + end[0]) / 2, y), "center"
+            end, start = _clipped(end, start, link, frames)  # the label stays where it was
             ax.add_patch(
                 FancyArrowPatch(
                     start,
@@ -223,4 +276,4 @@ def render_diagram(diagram: Diagram, path) -> None:
                     zorder=6,
                     alpha=0.3 if link.emphasis == "faint" else 1.0,
                 )
-        save_figure(fig, path)
+    return fig
