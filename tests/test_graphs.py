@@ -135,3 +135,16 @@ def test_a_panel_note_is_printed_in_the_plot_at_tick_size():
         assert text.get_fontsize() == style.MPL_RC["xtick.labelsize"]
         plain = graph_figure(Graph([Panel([Series(t, t)])]))
     assert len(plain.axes[0].texts) == 0
+
+
+def test_walk_titles_wrap_without_splitting_a_reference():
+    """Hovey 1.19's step 2 broke "(Table | 1.1)" across its two lines."""
+    from bsviz.render.graphs import wrap_title
+
+    text = (
+        "Step 2/4: On T = {0×4, 1×4}: N₁³ = B₁³ = 3t(1−t)² (Table 1.1); its peak at t = 1/3 is 4/9"
+    )
+    lines = wrap_title(text, 7.5, 15).splitlines()
+    assert len(lines) == 2
+    assert not any(line.rstrip().endswith(("Table", "(Table", "eq.")) for line in lines)
+    assert " ".join(lines).replace("\u00a0", " ") == text

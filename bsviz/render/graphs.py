@@ -264,9 +264,12 @@ def _shares_x(graph: Graph) -> bool:
 
 def wrap_title(text: str, width_in: float, fontsize: float) -> str:
     """``text`` wrapped to lines that fit ``width_in`` inches at ``fontsize`` points (DejaVu
-    Sans averages about 0.55 em a character; a margin of half an inch is kept)."""
+    Sans averages about 0.55 em a character; a margin of half an inch is kept). A reference
+    stays on one line: "Table 1.1", "eq. 1.8" are not split after their first word."""
+    import re
     import textwrap
 
+    text = re.sub(r"\b(Table|eq\.|Eq\.|Fig\.|Figure) (?=\d)", "\\1\u00a0", text)
     chars = max(20, int((width_in - 0.5) * 72 / (0.55 * fontsize)))
     lines = [w for line in text.splitlines() for w in (textwrap.wrap(line, chars) or [""])]
     return "\n".join(lines)
