@@ -359,3 +359,17 @@ def test_fig_1_22_drawn_peak_labels_clear_other_curves_in_the_rendered_pixels():
                 assert np.hypot(dx, dy).min() <= 10.0, i
             else:
                 assert np.hypot(dx, dy).min() >= 3.0, (i, j)
+
+
+@pytest.mark.parametrize("fid", ["hovey-1.17", "hovey-1.18", "hovey-1.19", "hovey-1.20"])
+def test_recovery_walk_steps_each_name_the_bernstein_circles_once(fid):
+    """Every step of the Table 1.1 walk draws Bernstein circles and its legend says what they
+    are (from step 2 on the entry was gone while the circles stayed)."""
+    from bsviz.app.walk import walk_of
+
+    (spec,) = select([fid])
+    frames = walk_of(spec).frames
+    p = len(frames) - 1
+    for s, frame in enumerate(frames, start=1):
+        labels = [x.label for x in frame.panels[0].series if x.role == "bernstein" and x.label]
+        assert labels == [rf"$B_i^{{{p}}}$ (Bernstein)"], s

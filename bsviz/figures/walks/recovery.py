@@ -43,5 +43,10 @@ def recovery_walk(spec: FigureSpec) -> Walk:
             f"its peak at t = {x} is {peak}"
         )
     frames = graph_frames(graph, step_of, p + 1)
+    legend = series[bern[0]].label
+    for i, frame in enumerate(frames):  # each step's legend names the circles of its B_i^p
+        for s in frame.panels[0].series:
+            if s.y is series[bern[i]].y:
+                s.label = legend
     results = [[f"$N_{{{i}}}^{{{p}}}$"] for i in range(p + 1)]
     return Walk(frames[-1], [], narration, frames=frames, results=results)
