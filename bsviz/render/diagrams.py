@@ -53,7 +53,7 @@ def _new_label_box(knot: bool) -> dict:
     """The frame around the label of the cell (or knot) a walk step computes; the cell's graph
     gets the same colour on its axes, so nothing is framed that the links run across. A knot,
     which has no graph, gets a wider margin."""
-    fc, pad = style.themed(NEW_TINT), KNOT_PAD if knot else 0.3
+    fc, pad = style.themed(NEW_TINT), KNOT_PAD if knot else 0.2
     return {"boxstyle": f"round,pad={pad}", "fc": fc, "ec": style.RESULT, "lw": 2.5, "snap": False}
 
 
