@@ -233,3 +233,45 @@ def test_bad_knot_vectors_are_named(knots, degree, message):
 def test_derivative_order_above_degree():
     with pytest.raises(BsvizError, match="exceeds the degree"):
         basis_functions([0, 1, 2], 1, [0.5], derivative=2)
+
+
+def _scatter(first, values, n):
+    """The dense matrix of a compact basis, built entry by entry."""
+    dense = np.zeros((first.size, n))
+    for r in range(values.shape[1]):
+        cols = first + r
+        ok = (cols >= 0) & (cols < n)
+        dense[np.flatnonzero(ok), cols[ok]] = values[ok, r]
+    return dense
+
+
+@pytest.mark.parametrize(
+    "knots, degree",
+    [
+        (np.r_[[0.0] * 4, np.linspace(0, 1, 12)[1:-1], [1.0] * 4], 3),  # clamped
+        (np.arange(14.0), 3),  # uniform, not clamped: incomplete functions at the ends
+        ([0, 0, 0, 1, 1, 2, 3, 3, 3, 4, 5, 5, 5], 2),  # repeated interior knots
+        ([0, 1, 1, 1, 1, 2, 4, 7, 7], 4),  # a knot of multiplicity p
+        ([-2, -1, 0, 0.5, 3], 1),
+    ],
+)
+def test_dense_basis_of_many_sorted_t_is_the_compact_basis(knots, degree):
+    # many sorted t take the span-by-span path (and a few thousand the block copy): both must
+    # give the compact values bit for bit, t = T_I closed, zero outside [T_0, T_I]
+    T = np.asarray(knots, dtype=float)
+    n = T.size - degree - 1
+    for m in (100 * T.size, 600 * T.size):
+        x = np.sort(np.concatenate([np.linspace(T[0] - 0.5, T[-1] + 0.5, m), T]))
+        first, values = basis_nonzero(T, degree, x)
+        N = basis_functions(T, degree, x)
+        np.testing.assert_array_equal(N, _scatter(first, values, n))
+        assert np.all(N[(x < T[0]) | (x > T[-1])] == 0)
+        end = x == T[-1]
+        assert np.allclose(N[end].sum(axis=1), 1.0) == (T[degree] == T[0] and T[n] == T[-1])
+
+
+def test_dense_basis_of_many_sorted_t_agrees_with_scipy():
+    T = np.r_[[0.0] * 4, np.sort(np.random.default_rng(3).uniform(0, 1, 46)), [1.0] * 4]
+    x = np.linspace(0.0, 1.0, 40_000)
+    ref = BSpline.design_matrix(x, T, 3).toarray()
+    np.testing.assert_allclose(basis_functions(T, 3, x), ref, rtol=1e-14, atol=1e-15)

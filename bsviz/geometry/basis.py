@@ -69,15 +69,18 @@ def _local_values(T: np.ndarray, p: int, x: np.ndarray, j: np.ndarray, out: np.n
     if offsets is None:
         offsets = _OFFSETS[p] = np.arange(1 - p, p + 1)[:, None]
     W = T[j + offsets]  # the knots T_{j+1−p} .. T_{j+p} of each x's span, in one gather
-    left = x - W[p - 1 :: -1]  # left[r − 1] = x − T_{j+1−r}, r = 1..p
-    right = W[p:] - x  # right[r − 1] = T_{j+r} − x
+    # left[r − 1] = x − T_{j+1−r} and right[r − 1] = T_{j+r} − x, r = 1..p; left is kept
+    # reversed (back[p − r] = left[r − 1]) so that every slice below runs forward
+    back = x - W[:p]
+    right = W[p:] - x
     N = out
-    np.add(right[0], left[0], out=N[0])  # degree 1: N_{j−1} = right / (left + right), ...
-    np.divide(left[0], N[0], out=N[1])
+    np.add(right[0], back[p - 1], out=N[0])  # degree 1: N_{j−1} = right / (left + right), ...
+    np.divide(back[p - 1], N[0], out=N[1])
     np.subtract(1.0, N[1], out=N[0])
     for q in range(2, p + 1):
-        temp = N[:q] / (right[:q] + left[q - 1 :: -1])
-        saved = left[q - 1 :: -1] * temp
+        left = back[p - q :]  # left[q − 1], ..., left[0]
+        temp = N[:q] / (right[:q] + left)
+        saved = left * temp
         np.multiply(right[:q], temp, out=N[:q])
         N[q] = saved[q - 1]
         N[1:q] += saved[: q - 1]
@@ -175,10 +178,12 @@ def compact_derivative(
 def _dense_values(T: np.ndarray, p: int, x: np.ndarray) -> np.ndarray:
     """All n = len(T) − p − 1 functions N_i^p at every x, shape (len(x), n)."""
     n = T.size - p - 1
+    ordered = x.size > 64 * T.size and not (x[1:] < x[:-1]).any()  # sorted t: the usual case
+    if ordered and p and x.size > 512 * T.size:  # hundreds of t a span: span by span
+        return _dense_sorted(T, p, x)
     first, values = compact_basis(T, p, x)
     out = np.zeros((x.size, n))
-    if x.size > 64 * T.size and np.all(x[1:] >= x[:-1]):
-        # sorted t (the usual case): each span's points are one block of rows; copy block-wise
+    if ordered:  # each span's points are one block of rows; copy block-wise
         cuts = np.flatnonzero(np.diff(first)) + 1
         for a, b in zip(np.r_[0, cuts], np.r_[cuts, x.size], strict=True):
             f = int(first[a])
@@ -190,6 +195,64 @@ def _dense_values(T: np.ndarray, p: int, x: np.ndarray) -> np.ndarray:
     flat = np.arange(x.size)[:, None] * n + cols
     out.ravel()[flat[ok]] = values[ok]
     return out
+
+
+def _dense_sorted(T: np.ndarray, p: int, x: np.ndarray) -> np.ndarray:
+    """:func:`_dense_values` for sorted x, span by span: the same values as ``compact_basis``.
+
+    The x of span j = [T_j, T_{j+1}) are one block of rows (found by searching the knots in x,
+    not x in the knots); the block's 2p knots are numbers, so the triangle runs without a gather
+    on 1-D arrays (``_span_triangle``), in buffers that stay in cache, and its p + 1 rows are
+    copied into the zero array. The closed right end, and zero outside [T_0, T_I], are those of
+    :func:`compact_basis`.
+    """
+    m, n = x.size, T.size - p - 1
+    out = np.zeros((m, n))
+    lo = int(T.searchsorted(T[0], "right")) - 1  # the non-empty spans run from lo to hi
+    hi = int(T.searchsorted(T[-1], "left")) - 1
+    edges = x.searchsorted(T, "left").tolist()  # edges[k]: how many x lie below T_k
+    edges[hi + 1] = int(x.searchsorted(T[-1], "right"))  # t = T_I belongs to span hi
+    clamped = lo >= p and hi <= n - 1
+    padded, shift = (T, 0) if clamped else (padded_knots(T, p), p)
+    knots = padded.tolist()
+    rows = 5 * p + 1
+    flat = np.empty(rows * min(m, _CHUNK))  # contiguous rows for every length: faster operations
+    for j in range(lo, hi + 1):
+        a, b = edges[j], edges[j + 1]
+        c0, c1 = max(j - p, 0), min(j + 1, n)  # the functions j − p .. j that exist
+        window = knots[j + shift + 1 - p : j + shift + p + 1]
+        for s in range(a, b, _CHUNK):
+            e = min(s + _CHUNK, b)
+            N = _span_triangle(window, p, x[s:e], flat[: rows * (e - s)].reshape(rows, e - s))
+            out[s:e, c0:c1].T[...] = N[c0 - j + p : c1 - j + p]
+    return out
+
+
+def _span_triangle(W: list[float], p: int, x: np.ndarray, buffer: np.ndarray) -> np.ndarray:
+    """:func:`_local_values` (Hovey eq. 1.8) for x on one span, knots ``W`` = T_{j+1−p} .. T_{j+p}.
+
+    The same operations on each value in the same order, so the same bits, but no gather, and
+    every array operation on rows of ``buffer`` without broadcasting or negative strides (each of
+    those costs numpy several times a plain operation here). ``buffer`` has 5p + 1 rows of
+    len(x); returns its first p + 1 rows, N_{j−p..j}^p(x).
+    """
+    N, rest = buffer[: p + 1], buffer[p + 1 :]
+    back, right, temp, saved = rest[:p], rest[p : 2 * p], rest[2 * p : 3 * p], rest[3 * p :]
+    for r in range(p):
+        np.subtract(x, W[r], out=back[r])  # back[r] = x − T_{j+1−p+r} = left[p − 1 − r]
+        np.subtract(W[p + r], x, out=right[r])  # right[r] = T_{j+1+r} − x
+    np.add(right[0], back[p - 1], out=N[0])  # degree 1
+    np.divide(back[p - 1], N[0], out=N[1])
+    np.subtract(1.0, N[1], out=N[0])
+    for q in range(2, p + 1):
+        left = back[p - q :]  # left[q − 1], ..., left[0], as in _local_values
+        np.add(right[:q], left, out=temp[:q])
+        np.divide(N[:q], temp[:q], out=temp[:q])
+        np.multiply(left, temp[:q], out=saved[:q])
+        np.multiply(right[:q], temp[:q], out=N[:q])
+        N[q] = saved[q - 1]
+        N[1:q] += saved[: q - 1]
+    return N
 
 
 def _derivative_from(lower: np.ndarray, T: np.ndarray, p: int) -> np.ndarray:
