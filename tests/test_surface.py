@@ -530,3 +530,44 @@ def test_bad_input_raises_one_line_bsviz_error(make, words):
     msg = str(err.value)
     assert words in msg
     assert "\n" not in msg
+
+
+def _scipy_grid(s: BSplineSurface, t, u):
+    Dt = BSpline.design_matrix(t, s.knots_t, s.degree_t).toarray()
+    Du = BSpline.design_matrix(u, s.knots_u, s.degree_u).toarray()
+    return np.einsum("ai,bj,ijd->abd", Dt, Du, s.net, optimize=True)
+
+
+def test_grid_results_of_successive_calls_are_independent():
+    # the first contraction goes through a buffer kept between calls: no result may share it
+    rng = np.random.default_rng(5)
+    knots = np.r_[[0.0] * 4, np.linspace(0, 1, 98)[1:-1], [1.0] * 4]
+    s = BSplineSurface(knots, knots, 3, 3, rng.normal(size=(100, 100, 3)))
+    t, u = np.linspace(0, 1, 200), np.linspace(0, 1, 150)
+    first = s.evaluate(t, u)
+    kept = first.copy()
+    second = s.evaluate(u, t)
+    np.testing.assert_array_equal(first, kept)
+    assert not np.shares_memory(first, second)
+    assert np.abs(first - _scipy_grid(s, t, u)).max() < 1e-12
+    assert np.abs(second - _scipy_grid(s, u, t)).max() < 1e-12
+
+
+def test_grid_evaluation_in_threads_gives_each_its_own_values():
+    # same shapes in every thread, so a buffer shared between threads would be overwritten
+    from concurrent.futures import ThreadPoolExecutor
+
+    rng = np.random.default_rng(6)
+    cases = []
+    for _ in range(4):
+        knots = np.r_[[0.0] * 4, np.sort(rng.uniform(0, 1, 96)), [1.0] * 4]
+        s = BSplineSurface(knots, knots, 3, 3, rng.normal(size=(100, 100, 3)))
+        t = np.sort(rng.uniform(0, 1, 400))
+        cases.append((s, t, _scipy_grid(s, t, t)))
+
+    def run(case):
+        s, t, ref = case
+        return max(np.abs(s.evaluate(t, t) - ref).max() for _ in range(20))
+
+    with ThreadPoolExecutor(4) as pool:
+        assert max(pool.map(run, cases)) < 1e-12

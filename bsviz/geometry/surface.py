@@ -15,8 +15,8 @@ in homogeneous coordinates (w P, w), which keeps the tensor-product structure, a
 at the end.
 
 Evaluation on a parameter grid contracts the net with the compact basis (the p + 1 functions alive
-at each parameter, ``compact_derivative``): along u by gathers, along t by one small matrix product
-per knot span — never the dense basis matrices, whose zeros would cost n / (p + 1) times the work.
+at each parameter, ``compact_derivative``), one direction at a time (``bsviz.geometry.tensor``):
+never the dense basis matrices, whose zeros would cost n / (p + 1) times the work.
 
 The parameter domain of each direction is the base interval [T_p, T_{n_t}] (for Hovey's open
 knot vectors, eq. 5.1, this is all of [T_a, T_b]); parameters outside it raise
@@ -30,12 +30,15 @@ import numbers
 import numpy as np
 
 from bsviz.errors import BsvizError
-from bsviz.geometry.basis import basis_functions, compact_derivative
+from bsviz.geometry.basis import basis_functions
 from bsviz.geometry.checks import point_grid, real_array, weight_array
 from bsviz.geometry.knots import check_degree, nonempty_spans, validate_knots
 from bsviz.geometry.knots import format_number as _fmt
+from bsviz.geometry.tensor import Compact, grid_contract, point_contract, tensor_contract
 
 __all__ = ["BSplineSurface", "BSplineVolume", "refined_parameters"]
+
+_min, _max = np.minimum.reduce, np.maximum.reduce  # no Python wrapper: small arrays are common
 
 # A normal St × Su shorter than this fraction of max(|St|, |Su|)² is treated as degenerate.
 _DEGENERATE = 1e-10
@@ -120,97 +123,6 @@ def _parameters(name: str, values, T: np.ndarray, p: int, n: int) -> np.ndarray:
     return x
 
 
-class _Compact:
-    """The k-th derivatives of the p + 1 basis functions alive at each parameter, and where.
-
-    ``values[a, r]`` belongs to function ``index[a, r]`` (clipped into 0..n − 1: the values of
-    functions beyond either end of the vector are 0) and ``first[a] = index[a, 0]`` before the
-    clip. This is the information of one row of a basis matrix, without its zeros.
-    """
-
-    __slots__ = ("first", "values", "index")
-
-    def __init__(self, T: np.ndarray, p: int, x: np.ndarray, k: int):
-        first, values = compact_derivative(T, p, x, k)
-        index = first[:, None] + np.arange(p + 1)
-        np.maximum(index, 0, out=index)
-        np.minimum(index, T.size - p - 2, out=index)
-        self.first, self.values, self.index = first, values, index
-
-    def rows(self, sl: slice) -> _Compact:
-        part = _Compact.__new__(_Compact)
-        part.first, part.values, part.index = self.first[sl], self.values[sl], self.index[sl]
-        return part
-
-
-_DENSE = 4096  # basis matrices up to this many entries are used dense
-_min, _max = np.minimum.reduce, np.maximum.reduce  # no Python wrapper: small arrays are common
-
-
-def _blocks(first: np.ndarray) -> np.ndarray | None:
-    """Where a sorted ``first`` changes value (cut points), or None if the runs are short.
-
-    A run of parameters on one span shares its p + 1 functions, so it is one small matrix
-    product; that pays when the runs hold a few parameters each on average.
-    """
-    if first.size < 2 or not (first[1:] >= first[:-1]).all():
-        return None
-    cuts = np.flatnonzero(first[1:] != first[:-1]) + 1
-    if 8 * (cuts.size + 1) > first.size:
-        return None
-    return np.concatenate([[0], cuts, [first.size]])
-
-
-def _contract_rows(b: _Compact, M: np.ndarray) -> np.ndarray:
-    """R[a] = Σ_r N[a, r] M[index[a, r]] for a matrix M of rows: one direction of eq. 5.8.
-
-    Per run of parameters in one span, one matrix product (BLAS) of the run's basis values with
-    the p + 1 rows of M they touch; unsorted or scattered parameters go through scipy's sparse
-    product, the compact rows being a CSR matrix as they stand. A small basis matrix (at most
-    ``_DENSE`` entries) is filled in, zeros and all, for one BLAS product: less overhead.
-    Otherwise (p + 1) products per output entry, where a dense basis matrix would take n.
-    """
-    v, idx = b.values, b.index
-    m, width = v.shape
-    if m * M.shape[0] <= _DENSE:  # small: one BLAS product with the basis matrix, zeros and all
-        flat = (np.arange(m)[:, None] * M.shape[0] + idx).ravel()
-        D = np.bincount(flat, v.ravel(), minlength=m * M.shape[0]).reshape(m, M.shape[0])
-        return D @ M
-    cuts = _blocks(b.first)
-    if cuts is None:  # scipy's sparse product: the compact rows are a CSR matrix as they stand
-        from scipy.sparse import csr_array  # here, not at import: scipy.sparse is slow to load
-
-        A = csr_array(
-            (v.ravel(), idx.ravel(), np.arange(0, m * width + 1, width)), shape=(m, M.shape[0])
-        )
-        return A @ M
-    R = np.empty((v.shape[0], M.shape[1]))
-    for lo, hi in zip(cuts[:-1], cuts[1:], strict=True):
-        np.matmul(v[lo:hi], M[idx[lo]], out=R[lo:hi])
-    return R
-
-
-def _grid_contract(bt: _Compact, bu: _Compact, coeffs: np.ndarray, rows_u) -> np.ndarray:
-    """S[a, b] = Σ_r Σ_s Nt[a, r] Nu[b, s] P[it[a, r], iu[b, s]] on the grid (Hovey eq. 5.8).
-
-    First along u, on the net as rows P[:, j] (n_u × n_t·dim): C[b] = Σ_s Nu[b, s] P[:, iu[b, s]];
-    then, C turned to rows C[i] (n_t × len(u)·dim), along t. Every array operation runs along a
-    long last axis; the dense product Nt · P · Nuᵀ would do n / (p + 1) times the work.
-    ``rows_u`` is the net as those rows, contiguous, made once per patch.
-    """
-    n_t, n_u, d = coeffs.shape
-    mu = bu.values.shape[0]
-    C = _contract_rows(bu, rows_u)
-    C = np.ascontiguousarray(C.reshape(mu, n_t, d).transpose(1, 0, 2)).reshape(n_t, mu * d)
-    return _contract_rows(bt, C).reshape(-1, mu, d)
-
-
-def _point_contract(bt: _Compact, bu: _Compact, coeffs: np.ndarray) -> np.ndarray:
-    """S[k] = Σ_r Σ_s Nt[k, r] Nu[k, s] P[it[k, r], iu[k, s]] at paired parameters."""
-    G = coeffs[bt.index[:, :, None], bu.index[:, None, :]]  # (k, p + 1, q + 1, dim)
-    return np.einsum("kr,ks,krsd->kd", bt.values, bu.values, G, optimize=True)
-
-
 def refined_parameters(knots, nbi: int, degree: int | None = None) -> np.ndarray:
     """Parameter values splitting every non-empty knot span into 2^nbi equal intervals.
 
@@ -232,17 +144,6 @@ def refined_parameters(knots, nbi: int, degree: int | None = None) -> np.ndarray
     a, b = T[spans], T[spans + 1]
     inner = (a[:, None] + (b - a)[:, None] * frac[None, :]).ravel()
     return np.concatenate([inner, [T[spans[-1] + 1]]])
-
-
-def _tensor_contract(bases: list[np.ndarray], coeffs: np.ndarray) -> np.ndarray:
-    """Σ over every control index of Π_d N_d[a_d, i_d] · coeffs[i_1, ..., i_D, :].
-
-    One matrix product per direction (BLAS); the result has shape (len(a_1), ..., len(a_D), dim).
-    """
-    out = coeffs
-    for d, N in enumerate(bases):
-        out = np.moveaxis(np.tensordot(N, out, axes=(1, d)), 0, d)
-    return out
 
 
 def _rational(H: dict[tuple[int, ...], np.ndarray]) -> dict[tuple[int, ...], np.ndarray]:
@@ -392,9 +293,9 @@ class BSplineSurface:
             self._rows_u = np.ascontiguousarray(P.transpose(1, 0, 2)).reshape(P.shape[1], -1)
         rows = self._rows_u
         if pointwise:
-            H = {k: _point_contract(Nt[k[0]], Nu[k[1]], P) for k in need}
+            H = {k: point_contract(Nt[k[0]], Nu[k[1]], P) for k in need}
         else:
-            H = {k: _grid_contract(Nt[k[0]], Nu[k[1]], P, rows) for k in need}
+            H = {k: grid_contract(Nt[k[0]], Nu[k[1]], P, rows) for k in need}
         if self.is_rational:
             H = _rational(H)
         return {k: H[k] for k in orders}
@@ -414,12 +315,12 @@ class BSplineSurface:
         if same:
             tu = np.concatenate([t, u])
             for k in orders_t & orders_u:
-                N = _Compact(self.knots_t, self.degree_t, tu, k)
+                N = Compact(self.knots_t, self.degree_t, tu, k)
                 Nt[k], Nu[k] = N.rows(slice(0, t.size)), N.rows(slice(t.size, None))
         for k in orders_t - Nt.keys():
-            Nt[k] = _Compact(self.knots_t, self.degree_t, t, k)
+            Nt[k] = Compact(self.knots_t, self.degree_t, t, k)
         for k in orders_u - Nu.keys():
-            Nu[k] = _Compact(self.knots_u, self.degree_u, u, k)
+            Nu[k] = Compact(self.knots_u, self.degree_u, u, k)
         return Nt, Nu
 
     def evaluate(self, t, u) -> np.ndarray:
@@ -579,7 +480,7 @@ class BSplineVolume:
             for nm, x, (T, p, n) in zip("tuv", (t, u, v), self._dirs(), strict=True)
         ]
         bases = [basis_functions(T, p, x) for x, (T, p, _) in zip(xs, self._dirs(), strict=True)]
-        H = _tensor_contract(bases, self._coeffs)
+        H = tensor_contract(bases, self._coeffs)
         if self.is_rational:
             H = H[..., :-1] / H[..., -1:]
         return H
