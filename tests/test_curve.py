@@ -300,3 +300,26 @@ def test_batch_insertion_against_scipy_and_its_errors():
         BSplineCurve(T, 3, P).insert_knots([0.5, 0.5, 0.5])
     with pytest.raises(BsvizError, match="must be numbers"):
         BSplineCurve(T, 3, P).insert_knots(["x"])
+
+
+@pytest.mark.parametrize("unclamped", [False, True])
+def test_many_sorted_parameters_locate_their_spans_by_the_breaks(unclamped):
+    # sorted t (runs of one span each) and the same t shuffled (a search per point) must give
+    # the same bits, the domain end taking its left limit, and agree with scipy on the domain
+    rng = np.random.default_rng(8)
+    n, p = 30, 3
+    if unclamped:
+        T = np.arange(n + p + 1, dtype=float)  # T_n < T_I: the domain end is an inner break
+    else:
+        T = np.r_[[0.0] * 4, np.sort(rng.uniform(0, 1, n - 4)), [1.0] * 4]
+    curve = BSplineCurve(T, p, rng.normal(size=(n, 2)))
+    a, b = curve.domain
+    t = np.sort(np.concatenate([rng.uniform(a, b, 20_000), T[p : n + 1], [b] * 5]))
+    order = rng.permutation(t.size)
+    for _ in range(3):  # the first call, then the built span polynomials
+        sorted_values = curve(t)
+        shuffled = np.empty_like(sorted_values)
+        shuffled[order] = curve(t[order])
+        np.testing.assert_array_equal(sorted_values, shuffled)
+    ref = BSpline(T, curve.control_points, p)(t)
+    assert np.abs(sorted_values - ref).max() < 1e-12

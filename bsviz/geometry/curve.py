@@ -93,7 +93,7 @@ class _Pieces:
     def __init__(self, T: np.ndarray, p: int, A: np.ndarray, domain_end: float):
         spans = nonempty_spans(T)
         left, right = T[spans], T[spans + 1]
-        self.breaks = np.append(left, right[-1])
+        self.breaks = np.concatenate((left, right[-1:]))
         self.mid = 0.5 * (left + right)
         self.inv_half = 2.0 / (right - left)
         nodes, inverse = _chebyshev_inverse(p)
@@ -101,17 +101,20 @@ class _Pieces:
         samples = _direct(T, p, A, x).reshape(spans.size, p + 1, -1)
         # coef[k, j, d]: coefficient of s^k on span j for coordinate d
         coef = (inverse @ samples).transpose(1, 0, 2)
-        self.width = coef.shape[2]
-        # by_coord[d][k][j]: coefficient of s^k on span j for coordinate d (contiguous in j)
-        self.by_coord = np.ascontiguousarray(coef.transpose(2, 0, 1))
+        p1, nspans, self.width = coef.shape
         self.coef = coef
-        self.columns: np.ndarray | None = None  # for few points; made by their first call
+        # columns[:, j]: mid, 1 / half-width and the coefficients of span j (row 2 + k·w + d:
+        # s^k, coordinate d), one column a span
+        cols = coef.transpose(0, 2, 1).reshape(p1 * self.width, nspans)
+        self.columns = np.concatenate((self.mid[None], self.inv_half[None], cols))
+        self.by_coord: np.ndarray | None = None  # for many unsorted points; made by their call
         self.p = p
         self.domain_end = domain_end
         # a parameter equal to the domain end is evaluated on the last span inside the domain
-        self.end_span = int(np.searchsorted(self.breaks, domain_end, side="left")) - 1
+        self.end_span = int(self.breaks.searchsorted(domain_end, "left")) - 1
         self.fix_end = self.end_span != spans.size - 1
         self.inner_breaks = self.breaks[1:-1]
+        self.search_breaks = np.concatenate([[-np.inf], self.inner_breaks, [np.inf]])
         self.steps = 0  # the lookup grid is built on the second large call
         self.large_calls = 0
 
@@ -155,39 +158,54 @@ class _Pieces:
             j = self.inner_breaks.searchsorted(x, "right")
             if self.fix_end:
                 j[x == self.domain_end] = self.end_span
-            if self.columns is None:
-                self._build_columns()
-            C, w, p = self.columns.take(j, axis=1), self.width, self.p
-            # rows of C: mid, 1 / half-width, then the coefficients of s^k, coordinate by
-            # coordinate; each operation runs along the points (a long inner loop)
-            out = np.empty((x.size, w))
-            if p == 0:
-                out.T[...] = C[2:]
-                return out
-            s = (x - C[0]) * C[1]
-            H = C[2 + p * w :] * s
-            for k in range(p - 1, 0, -1):
-                H += C[2 + k * w : 2 + (k + 1) * w]
-                H *= s
-            np.add(H, C[2 : 2 + w], out=out.T)
+            out = np.empty((x.size, self.width))
+            self._horner_columns(self.columns.take(j, axis=1), x, out)
             return out
         self.large_calls += 1
         out = np.empty((x.size, self.width))
+        ordered = not (x[1:] < x[:-1]).any()
         for start in range(0, x.size, _CHUNK):
-            self._horner(x[start : start + _CHUNK], out[start : start + _CHUNK])
+            chunk = slice(start, start + _CHUNK)
+            if ordered:
+                self._horner_runs(x[chunk], out[chunk])
+            else:
+                self._horner(x[chunk], out[chunk])
         return out
 
-    def _build_columns(self) -> None:
-        """columns[:, j]: mid, 1 / half-width and the coefficients of span j, one column a span."""
-        p1, nspans, w = self.coef.shape
-        coefs = self.coef.transpose(0, 2, 1).reshape(p1 * w, nspans)  # row k·w + d: s^k, coord d
-        self.columns = np.vstack([self.mid, self.inv_half, coefs])
+    def _horner_columns(self, C: np.ndarray, x: np.ndarray, out: np.ndarray) -> None:
+        """Horner's rule on C, the columns of each x's span (rows as in ``columns``), into out.
+
+        Each operation runs along the points (a long inner loop), all coordinates at once.
+        """
+        w, p = self.width, self.p
+        if p == 0:
+            out.T[...] = C[2:]
+            return
+        s = (x - C[0]) * C[1]
+        H = C[2 + p * w :] * s
+        for k in range(p - 1, 0, -1):
+            H += C[2 + k * w : 2 + (k + 1) * w]
+            H *= s
+        np.add(H, C[2 : 2 + w], out=out.T)
+
+    def _horner_runs(self, x: np.ndarray, out: np.ndarray) -> None:
+        """:meth:`_horner_columns` for sorted x: the breaks are searched in x, not x in them.
+
+        The points from break k on and below break k + 1 are span k's (a binary search a break,
+        not a point), so the columns of their spans are one ``repeat``, no gather.
+        """
+        edges = x.searchsorted(self.search_breaks, "left")  # [0, ..., len(x)]: −inf and inf
+        if self.fix_end:  # a point at the domain end belongs to the span before it
+            edges[self.end_span + 1] = x.searchsorted(self.domain_end, "right")
+        self._horner_columns(self.columns.repeat(edges[1:] - edges[:-1], axis=1), x, out)
 
     def _horner(self, x: np.ndarray, out: np.ndarray) -> None:
         """Horner's rule, one coordinate at a time on 1-D arrays along x, into out (len(x), w)."""
         j = self.locate(x)
         s = (x - self.mid.take(j)) * self.inv_half.take(j)
         p = self.p
+        if self.by_coord is None:  # by_coord[d][k][j]: coefficient of s^k, span j, coordinate d
+            self.by_coord = np.ascontiguousarray(self.coef.transpose(2, 0, 1))
         for d, c in enumerate(self.by_coord):
             h = c[p].take(j)
             for k in range(p - 1, -1, -1):
