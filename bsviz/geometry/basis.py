@@ -198,7 +198,7 @@ def _dense_values(T: np.ndarray, p: int, x: np.ndarray) -> np.ndarray:
 
 
 def _dense_sorted(T: np.ndarray, p: int, x: np.ndarray) -> np.ndarray:
-    """:func:`_dense_values` for sorted x, span by span: the same values as ``compact_basis``.
+    """:func:`_dense_values` for sorted x, span by span (Hovey eq. 1.6–1.8), compact bits.
 
     The x of span j = [T_j, T_{j+1}) are one block of rows (found by searching the knots in x,
     not x in the knots); the block's 2p knots are numbers, so the triangle runs without a gather

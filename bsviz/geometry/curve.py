@@ -173,7 +173,7 @@ class _Pieces:
         return out
 
     def _horner_columns(self, C: np.ndarray, x: np.ndarray, out: np.ndarray) -> None:
-        """Horner's rule on C, the columns of each x's span (rows as in ``columns``), into out.
+        """C(x) of eq. 2.1 by Horner's rule on C, each x's span columns (rows as in ``columns``).
 
         Each operation runs along the points (a long inner loop), all coordinates at once.
         """
