@@ -215,3 +215,27 @@ def test_the_3d_page_bar_follows_the_theme(dark):
     assert "rgba(35,35,35" in bar and "color:#eeeeee" in bar and HEADING_STYLE not in bar
     with style.look("light"):
         assert HEADING_STYLE in heading_html("hovey-5.3")
+
+
+def test_a_module_first_imported_under_the_dark_look_keeps_light_colours():
+    """What a module captures at its first import is the light palette even when the dark look
+    is selected then (the themed copy translates it): imported under ``look("dark")``, the
+    sederberg helpers and the cao lesson must not hand dark colours to a later light figure.
+    In a fresh interpreter, so the imports are first ones."""
+    code = """
+from bsviz.figures import style
+light_control, light_guide = style.CONTROL, style.GUIDE
+with style.look("dark", 1.0):
+    assert style.CONTROL != light_control
+    import bsviz.figures.polar as polar
+    from bsviz.app.lessons import select
+    select(["cao-2"])
+    assert style.CONTROL != light_control  # the dark palette is back after the imports
+import sys
+lesson = sys.modules["bsviz_lesson_cao_courbes"]
+assert polar.CONTROL == light_control, polar.CONTROL
+assert lesson.HULL == light_guide, lesson.HULL
+print("ok")
+"""
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True)
+    assert done.returncode == 0 and done.stdout.strip() == "ok", done.stderr[-800:]

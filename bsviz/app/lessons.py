@@ -17,6 +17,7 @@ from functools import cache, partial
 from pathlib import Path
 
 from bsviz.errors import BsvizError
+from bsviz.figures import style
 from bsviz.figures.description import FigureSpec, Scene, Walk
 from bsviz.figures.placement import prepare_content, prepare_scene
 from bsviz.figures.recipe import lessons_dir
@@ -36,7 +37,8 @@ def load_lesson(path: Path) -> list[FigureSpec]:
         spec = importlib.util.spec_from_file_location(name, path)
         module = importlib.util.module_from_spec(spec)
         sys.modules[name] = module
-        spec.loader.exec_module(module)
+        with style.light_palette():  # the colours a lesson captures at import are the light ones
+            spec.loader.exec_module(module)
     found = []
     for value in vars(module).values():
         spec = getattr(value, "__bsviz_figure__", None)

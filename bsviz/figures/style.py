@@ -343,8 +343,75 @@ def set_look(theme: str = "light", scale: float = 1.0) -> None:
         raise BsvizError(f"--theme {theme}: choose light or dark")
     scale = check_scale(scale)
     global THEME, SCALE
+    if theme != "light":
+        _LightImports.install()
     globals().update(PALETTES[theme])
     THEME, SCALE = theme, scale
+
+
+class light_palette:
+    """``with style.light_palette():`` runs code (a module's first import) with the light
+    palette's colours in this module, the theme and scale otherwise unchanged, then restores
+    the current palette: what the code captures (``from bsviz.figures.style import CONTROL``,
+    ``HULL = style.GUIDE``) is the light colour that :func:`themed` translates."""
+
+    def __enter__(self):
+        self.saved = {name: globals()[name] for name in _ROLES}
+        globals().update(LIGHT)
+        return self
+
+    def __exit__(self, *exc):
+        globals().update(self.saved)
+        return False
+
+
+class _LightImports:
+    """A ``sys.meta_path`` finder, installed when a dark look is first selected: a ``bsviz``
+    module imported for the first time runs in :class:`light_palette`. Without it a module first
+    imported under the dark look keeps dark colours as its "light" ones, and a later light
+    figure in the same process (a test, a presenter) draws them on white."""
+
+    installed = False
+
+    @classmethod
+    def install(cls) -> None:
+        import sys
+
+        if not cls.installed:
+            sys.meta_path.insert(0, cls())
+            cls.installed = True
+
+    def find_spec(self, name, path=None, target=None):
+        import sys
+
+        if not name.startswith("bsviz."):
+            return None
+        for finder in sys.meta_path:
+            if finder is self or not hasattr(finder, "find_spec"):
+                continue
+            spec = finder.find_spec(name, path, target)
+            if spec is not None:
+                if spec.loader is not None and hasattr(spec.loader, "exec_module"):
+                    spec.loader = _LightLoader(spec.loader)
+                return spec
+        return None
+
+
+class _LightLoader:
+    """A module's loader whose ``exec_module`` runs in :class:`light_palette`."""
+
+    def __init__(self, loader):
+        self.loader = loader
+
+    def create_module(self, spec):
+        return self.loader.create_module(spec)
+
+    def exec_module(self, module):
+        with light_palette():
+            self.loader.exec_module(module)
+
+    def __getattr__(self, name):
+        return getattr(self.loader, name)
 
 
 def check_scale(scale) -> float:
