@@ -239,12 +239,13 @@ def cylinder_to_sphere_5_13():
 
 def half_cylinder_frame(s: float) -> Scene:
     view = View3D(
-        (0, 2), (-1, 1), (-1, 1), elevation=40, azimuth=70, parallel=True,
-        xticks=[0, 2], yticks=[-1, 0], zticks=[0, 1], box_aspect=(1, 1, 1),
+        (0, 2), (-1, 1), (0, 1), elevation=40, azimuth=70, parallel=True,
+        xticks=[0, 1], yticks=[0, 1], zticks=[0, 1], box_aspect=(2, 2, 1),
         zoom=0.95,
     )  # fmt: skip
-    # A 2 × 5 flip-book cell: two ticks an axis, none sharing a corner with another axis's
-    # (z −1 sat over y −1, y 1 against x 2).
+    # The box is the object's: the half cylinder lives in z ∈ [0, 1] (Hovey's box ran to
+    # z = −1, an empty lower half that left the object small in its cell), at equal scales.
+    # Two ticks an axis, none at a corner another axis's label shares (z 0 / y −1, y 1 / x 2).
     layers = patch_layers(half_cylinder_to_sphere(s), nbi=2)
     return Scene(layers=layers, view=view, size=FRAME, title=frame_title(s))
 

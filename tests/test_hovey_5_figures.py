@@ -331,3 +331,43 @@ def test_5_14_cell_tick_labels_of_different_axes_keep_apart(k):
                 continue
             gap = np.abs(a.centre - b.centre) - (a.size + b.size) / 2
             assert max(gap) >= 30.0, (a.text, b.text, gap)
+
+
+def _object_fill(figure_id):
+    """(width, height) fractions of a flip-book cell that the morphing object spans: the
+    projected surfaces and control points of every sheet frame, in the cell as the sheet crops
+    it (:func:`bsviz.render.animate.content_box`), through the one camera of all the cells."""
+    from bsviz.render.animate import content_box
+    from bsviz.render.primitives import shared_plotter
+    from bsviz.render.scene3d import (
+        draw_furniture_3d,
+        frame_images_3d,
+        marker_obstacles,
+        project,
+    )
+
+    anim = make(figure_id)
+    frames = [anim.frames[k] for k in anim.sheet]
+    top, bottom, left, right = content_box(frame_images_3d(frames))
+    plotter = shared_plotter(frames[0].size)
+    frame = draw_furniture_3d(frames[0], plotter, marker_obstacles(frames))
+    points = [
+        frame.world(np.asarray(layer.points, dtype=float).reshape(-1, 3))
+        for scene in frames
+        for layer in scene.layers
+        if isinstance(layer, Surface | Markers)
+    ]
+    px = project(plotter, np.concatenate(points))
+    span = px.max(axis=0) - px.min(axis=0)
+    return span[0] / (right - left), span[1] / (bottom - top)
+
+
+@pytest.mark.render
+@pytest.mark.parametrize("figure_id", ["hovey-5.9", "hovey-5.14"])
+def test_the_morphing_object_fills_its_flip_book_cell(figure_id):
+    """The object, not an empty half of its axis box, fills the cell: 5.14's box ran to z = −1
+    under a half cylinder that lives in z ≥ 0 (height 0.57 of the cell); the rest of a cell is
+    its "s = …" title, tick labels and axis names."""
+    width, height = _object_fill(figure_id)
+    assert width >= 0.75 and height >= 0.65, (width, height)
+    assert width * height >= 0.5, (width, height)
