@@ -264,6 +264,9 @@ class View2D:
     xlabel: str = "x"
     ylabel: str = "y"
     axes: bool = True
+    # pixels above the plot rectangle (under any title); None: layout.MARGIN["top"]. A view
+    # whose plot top carries only tick labels keeps just their half height and the air below.
+    top_margin: float | None = None
 
 
 @dataclass

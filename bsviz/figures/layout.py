@@ -67,7 +67,8 @@ class Frame2D:
         title text (each line after the first adds :data:`TITLE_LINE` pixels)."""
         if not view.axes:  # nothing to label around the plot: a thin border of air
             return 12, 12, 12, 12 + title_band(title)
-        top = MARGIN["top"] + title_band(title)
+        top = MARGIN["top"] if view.top_margin is None else view.top_margin
+        top += title_band(title)
         return MARGIN["left"], MARGIN["right"], MARGIN["bottom"], top
 
     @classmethod
