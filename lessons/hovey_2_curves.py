@@ -10,7 +10,7 @@ import numpy as np
 
 from bsviz.figures import Label, Polyline, Scene, Source, View2D, data_path, figure, load_json
 from bsviz.figures.config import parse_config, read_points_csv
-from bsviz.figures.curves import config_content
+from bsviz.figures.curves import TOP_MARGIN, config_content
 from bsviz.figures.layout import outward_offsets
 from bsviz.figures.style import basis_color, basis_linestyle
 from bsviz.geometry.periodic import periodic_modified_bezier_elements
@@ -141,7 +141,8 @@ def _elements_scene(degree: int) -> Scene:
             )
         )
     ticks = [-1.0, -0.5, 0.0, 0.5, 1.0]
-    return Scene(layers, View2D((-1.25, 1.25), (-1.25, 1.25), ticks, ticks), size=(800, 800))
+    view = View2D((-1.25, 1.25), (-1.25, 1.25), ticks, ticks, top_margin=TOP_MARGIN)
+    return Scene(layers, view, size=(800, 800))
 
 
 @figure(

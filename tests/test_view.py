@@ -250,3 +250,36 @@ def test_an_unprepared_scene_renders_at_its_prepared_size_not_stretched(tmp_path
     b = np.asarray(Image.open(tmp_path / "prepared.png"))
     assert a.shape[:2] == (prepared.size[1], prepared.size[0])
     assert np.array_equal(a, b)
+
+
+#: the air a built figure keeps between its content and the canvas edge (12–24 px); an empty
+#: band is more than this
+BAND = 30
+
+
+@pytest.mark.render
+@pytest.mark.parametrize(
+    "name",
+    [
+        "Piegl_Fig3p2.json",
+        "circle_curve_9_points.json",
+        "sin_x_half_cycle.json",
+    ],
+)
+def test_view_fills_its_canvas_without_a_band(tmp_path, name):
+    """``bsviz view`` fills the canvas as the built figures do: nothing on the outermost pixels,
+    content over three quarters of the canvas (the image lint), and no empty band along any edge
+    (Piegl_Fig3p2 had 58 px of white above its plot)."""
+    import numpy as np
+    from PIL import Image
+    from test_image_lint import lint  # tests/test_image_lint.py
+
+    target = tmp_path / "o.png"
+    proc = run("view", str(ROOT / "data" / name), "--out", str(target), cwd=tmp_path)
+    assert proc.returncode == 0, proc.stderr
+    assert lint(target) == []
+    a = np.asarray(Image.open(target).convert("RGB"), dtype=np.int16)
+    ys, xs = np.nonzero(np.abs(a - a[0, 0]).max(axis=2) > 8)
+    h, w = a.shape[:2]
+    air = {"top": ys.min(), "bottom": h - 1 - ys.max(), "left": xs.min(), "right": w - 1 - xs.max()}
+    assert max(air.values()) <= BAND, air

@@ -33,6 +33,10 @@ from bsviz.geometry.fit import interpolate
 from bsviz.geometry.knots import distinct_knots, span_samples
 
 SAMPLE_ROLES = ("samples", "sample_centres")
+#: Pixels above the plot of a curve scene: half the top tick label (13 px at font 13) and the
+#: 12 px of air the canvas keeps below its axis title, not a 60-px band (labels stay inside the
+#: plot, a marker on its top edge reaches 10 px above it).
+TOP_MARGIN = 26
 
 
 def evaluation_parameters(knots, nbi: int = 5) -> np.ndarray:
@@ -101,7 +105,7 @@ def curve_scene(
     look = dict(nbi=nbi, knots_shown=knots_shown, control_points_shown=control_points_shown)
     look |= dict(xlim=xlim, ylim=ylim, xticks=xticks, yticks=yticks, title=title, size=size)
     editable = EditableCurve(curve, partial(curve_scene, **look))
-    view = View2D(xlim, ylim, xticks, yticks)
+    view = View2D(xlim, ylim, xticks, yticks, top_margin=TOP_MARGIN)
     return Scene(layers, view, size=size, title=title, editable=editable)
 
 
