@@ -9,14 +9,11 @@ from bsviz.figures.description import Animation, Markers, Polyline, Scene, View3
 from bsviz.figures.surfaces import surface_scene_from_config
 from bsviz.render.animate import CELL_PAD, content_box, sheet_image
 from bsviz.render.axis_texts import AxisText, unpiled
-from bsviz.render.frame3d import Frame3D
+from bsviz.render.frame3d import DASH_PX, Frame3D, dashes_screen, project
 from bsviz.render.primitives import make_plotter, screen_text
 from bsviz.render.scene3d import (
-    DASH_PX,
     covering_view,
-    dashes_screen,
     enable_peeling,
-    project,
     render_scene_3d,
     text_extent,
 )

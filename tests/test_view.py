@@ -264,12 +264,15 @@ BAND = 30
         "Piegl_Fig3p2.json",
         "circle_curve_9_points.json",
         "sin_x_half_cycle.json",
+        "Bingol_3D_surface.json",
+        "recover_bezier_bilinear_B00_p1.json",
     ],
 )
 def test_view_fills_its_canvas_without_a_band(tmp_path, name):
     """``bsviz view`` fills the canvas as the built figures do: nothing on the outermost pixels,
     content over three quarters of the canvas (the image lint), and no empty band along any edge
-    (Piegl_Fig3p2 had 58 px of white above its plot)."""
+    (Piegl_Fig3p2 had 58 px of white above its plot; the bilinear surface 79 and 89 px above and
+    below its box, Bingol's surface 41 px left of it)."""
     import numpy as np
     from PIL import Image
     from test_image_lint import lint  # tests/test_image_lint.py

@@ -1,15 +1,18 @@
 """The camera of a 3-D view as an exact world-to-pixel map: matplotlib's framing of the axis box
-(its elevation, azimuth and mild perspective), refitted so the box and its texts fill the image.
+(its elevation, azimuth and mild perspective), refitted so the box and its texts fill the image;
+the pixels of world points through a plotter's camera, and dashes of a fixed screen length.
 """
 
 from __future__ import annotations
 
 import numpy as np
 
+from bsviz.figures import style
 from bsviz.figures.description import View3D
 
 VIEW_ANGLE = 22.0  # degrees: matplotlib's mild perspective
 DISTANCE = 2.9  # camera distance in units of the world box diagonal
+DASH_PX, GAP_PX = 9.0, 6.0  # dashes of the control nets, measured on the screen
 
 
 class Frame3D:
@@ -98,3 +101,60 @@ class Frame3D:
             cam.parallel_projection = True
             cam.parallel_scale = self.parallel_scale
         cam.clipping_range = (max(self.distance - 2.0, 0.01), self.distance + 2.0)
+
+
+def _clip(plotter, world_points) -> tuple[np.ndarray, np.ndarray]:
+    """Display pixels (x right, y up) and the homogeneous w of world points (current camera).
+
+    The renderer's viewport, not the window, gives the pixels: the shared plotter draws a
+    figure in the lower-left corner of a larger window. Pixels are logical: at ``--scale`` k the
+    viewport is k times larger and the result is divided by k.
+    """
+    P = np.atleast_2d(np.asarray(world_points, dtype=float))
+    w, h = plotter.renderer.GetSize()
+    M = plotter.camera.GetCompositeProjectionTransformMatrix(w / h, -1, 1)
+    A = np.array([[M.GetElement(i, j) for j in range(4)] for i in range(4)])
+    Q = np.column_stack([P, np.ones(len(P))]) @ A.T
+    ndc = Q[:, :2] / Q[:, 3:4]
+    w, h = w / style.SCALE, h / style.SCALE
+    return np.column_stack([(ndc[:, 0] + 1) * w / 2, (ndc[:, 1] + 1) * h / 2]), Q[:, 3]
+
+
+def project(plotter, world_points) -> np.ndarray:
+    """Display pixels (x right, y up) of world points, through the plotter's current camera."""
+    return _clip(plotter, world_points)[0]
+
+
+def dashes_screen(points: np.ndarray, plotter, dash_px=DASH_PX, gap_px=GAP_PX):
+    """Split a world polyline into dashes of ``dash_px`` screen pixels, ``gap_px`` apart.
+
+    Lengths are measured along the projected polyline, and the pattern runs on across the
+    joins, so a foreshortened segment keeps the same dashes as one seen face-on (its world
+    dashes get longer instead of turning into dots). Within a segment the screen fraction σ
+    maps to the world fraction λ = σ w_a / ((1 − σ) w_b + σ w_a) (perspective division by the
+    homogeneous w at its ends), so the dashes are even on the screen, not in the world.
+    """
+    P = np.asarray(points, dtype=float)
+    if len(P) < 2:
+        return []
+    px, wh = _clip(plotter, P)
+    s = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(px, axis=0), axis=1))])
+    if s[-1] <= 0:
+        return []
+
+    def at(values):
+        k = np.clip(np.searchsorted(s, values, side="right") - 1, 0, len(P) - 2)
+        span = np.maximum(s[k + 1] - s[k], 1e-12)
+        sigma = np.clip((values - s[k]) / span, 0.0, 1.0)
+        wa, wb = wh[k], wh[k + 1]
+        lam = sigma * wa / ((1 - sigma) * wb + sigma * wa)
+        return P[k] + lam[:, None] * (P[k + 1] - P[k])
+
+    out = []
+    start = 0.0
+    while start < s[-1]:
+        stop = min(start + dash_px, s[-1])
+        ts = np.concatenate([[start], s[(s > start) & (s < stop)], [stop]])
+        out.append(at(ts))
+        start = stop + gap_px
+    return out

@@ -92,7 +92,9 @@ def scene_graphic(scene: Scene) -> Graphic:
     """A 3-D scene drawn as for its PNG, its texts taken out (:func:`take_texts`)."""
     from bsviz.render.primitives import shared_plotter, snapshot
     from bsviz.render.scene import draw_scene
+    from bsviz.render.scene3d import fitted_scene
 
+    scene = fitted_scene(scene)  # the PNG's canvas (scene_image)
     plotter = shared_plotter(scene.size)
     draw_scene(scene, plotter)
     texts = take_texts(plotter)

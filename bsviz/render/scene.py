@@ -184,6 +184,10 @@ def scene_image(scene: Scene) -> np.ndarray:
     """
     if isinstance(scene.view, View2D):
         scene = prepare_scene(themed_content(scene))
+    else:  # a 3-D canvas is fitted to its content too
+        from bsviz.render.scene3d import fitted_scene
+
+        scene = fitted_scene(scene)
     plotter = shared_plotter(scene.size)
     draw_scene(scene, plotter)
     return snapshot(plotter)

@@ -50,7 +50,7 @@ from bsviz.render.axis_texts import (
     title_fraction,
     unpiled,
 )
-from bsviz.render.frame3d import Frame3D
+from bsviz.render.frame3d import Frame3D, dashes_screen, project
 from bsviz.render.primitives import (
     FONT_FILE,
     LINE_SCALE,
@@ -76,7 +76,6 @@ TICK_GAP, TITLE_GAP = 4.0, 10.0  # pixels between tick mark and label, labels an
 # labels of two axes closer than this (pixels side by side, and stacked) at a corner are pushed
 # apart: side by side "1 0" reads "10", stacked "0" over "1" reads as two labels (matplotlib)
 WIDEN = 0.04  # a limit widened to cover the data leaves this fraction of the extent as margin
-DASH_PX, GAP_PX = 9.0, 6.0  # dashes of the control nets, measured on the screen
 EVAL_RADIUS, EVAL_RIM = 3.2, 1.4  # evaluation points: dot radius and white rim (pixels)
 DENSE_EVAL = (2.3, 1.0)  # the same on grids of more than 5 × 5 points
 EVAL_COLOR = "#0b0b3b"
@@ -89,6 +88,8 @@ ISOLINE_WIDTH = 1.2  # the white isoparametric lines on a patch
 PEELS = 8  # depth peeling layers for translucent patches
 FIT_MARGIN = 14.0  # pixels kept free around the fitted box and its axis texts
 TITLE_FONTS = (18, 14)  # a scene title's font size: large images, and images ≤ SMALL pixels high
+NARRATION_FONT, NARRATION_TOP = 14, 8  # a walk step's narration (a title with line breaks)
+NARRATION_LINES = 4  # lines a narration's band holds, however few it has
 SMALL = 500
 MAX_FIT = 1.6  # the fit magnifies (or shrinks) the matplotlib-like framing at most this much
 FIT_PASSES = 3  # texts keep their pixel size, so the fit converges in a few passes
@@ -99,9 +100,17 @@ def title_font(size) -> int:
     return TITLE_FONTS[0] if size[1] > SMALL else TITLE_FONTS[1]
 
 
-def title_band(size) -> float:
-    """Pixels kept above the fitted content for a scene title (56 at font size 18)."""
-    return 2.4 * title_font(size) + 13.0
+def title_band(size, title=None) -> float:
+    """Pixels kept above the fitted content for a scene title (56 at font size 18); a walk
+    step's wrapped narration (``title`` with line breaks, drawn at font 14 from
+    ``NARRATION_TOP`` px below the top) keeps the height of ``NARRATION_LINES`` lines (of more
+    if it has more) and 10 px under it: the steps of one walk keep one camera."""
+    band = 2.4 * title_font(size) + 13.0
+    if isinstance(title, str) and "\n" in title:
+        lines = max(title.count("\n") + 1, NARRATION_LINES)
+        text = "\n".join([title] + ["Ag"] * (lines - title.count("\n") - 1))
+        band = max(band, text_extent(text, NARRATION_FONT)[1] + NARRATION_TOP + 10 - FIT_MARGIN)
+    return band
 
 
 def _layer_points(layer) -> np.ndarray | None:
@@ -188,63 +197,6 @@ def _to_display(plotter, world_point) -> tuple[float, float]:
 def _rings(frame: Frame3D, centers, radii, inner=0.0) -> pv.PolyData:
     """Circles (``inner`` 0) or rings facing the camera, one mesh (:func:`ring_mesh`)."""
     return ring_mesh(centers, radii, inner, axes=frame.screen_axes())
-
-
-def _clip(plotter, world_points) -> tuple[np.ndarray, np.ndarray]:
-    """Display pixels (x right, y up) and the homogeneous w of world points (current camera).
-
-    The renderer's viewport, not the window, gives the pixels: the shared plotter draws a
-    figure in the lower-left corner of a larger window. Pixels are logical: at ``--scale`` k the
-    viewport is k times larger and the result is divided by k.
-    """
-    P = np.atleast_2d(np.asarray(world_points, dtype=float))
-    w, h = plotter.renderer.GetSize()
-    M = plotter.camera.GetCompositeProjectionTransformMatrix(w / h, -1, 1)
-    A = np.array([[M.GetElement(i, j) for j in range(4)] for i in range(4)])
-    Q = np.column_stack([P, np.ones(len(P))]) @ A.T
-    ndc = Q[:, :2] / Q[:, 3:4]
-    w, h = w / style.SCALE, h / style.SCALE
-    return np.column_stack([(ndc[:, 0] + 1) * w / 2, (ndc[:, 1] + 1) * h / 2]), Q[:, 3]
-
-
-def project(plotter, world_points) -> np.ndarray:
-    """Display pixels (x right, y up) of world points, through the plotter's current camera."""
-    return _clip(plotter, world_points)[0]
-
-
-def dashes_screen(points: np.ndarray, plotter, dash_px=DASH_PX, gap_px=GAP_PX):
-    """Split a world polyline into dashes of ``dash_px`` screen pixels, ``gap_px`` apart.
-
-    Lengths are measured along the projected polyline, and the pattern runs on across the
-    joins, so a foreshortened segment keeps the same dashes as one seen face-on (its world
-    dashes get longer instead of turning into dots). Within a segment the screen fraction σ
-    maps to the world fraction λ = σ w_a / ((1 − σ) w_b + σ w_a) (perspective division by the
-    homogeneous w at its ends), so the dashes are even on the screen, not in the world.
-    """
-    P = np.asarray(points, dtype=float)
-    if len(P) < 2:
-        return []
-    px, wh = _clip(plotter, P)
-    s = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(px, axis=0), axis=1))])
-    if s[-1] <= 0:
-        return []
-
-    def at(values):
-        k = np.clip(np.searchsorted(s, values, side="right") - 1, 0, len(P) - 2)
-        span = np.maximum(s[k + 1] - s[k], 1e-12)
-        sigma = np.clip((values - s[k]) / span, 0.0, 1.0)
-        wa, wb = wh[k], wh[k + 1]
-        lam = sigma * wa / ((1 - sigma) * wb + sigma * wa)
-        return P[k] + lam[:, None] * (P[k + 1] - P[k])
-
-    out = []
-    start = 0.0
-    while start < s[-1]:
-        stop = min(start + dash_px, s[-1])
-        ts = np.concatenate([[start], s[(s > start) & (s < stop)], [stop]])
-        out.append(at(ts))
-        start = stop + gap_px
-    return out
 
 
 def _draw_surface(plotter, layer: Surface, frame: Frame3D) -> None:
@@ -496,7 +448,7 @@ def fit_frame(plotter, frame: Frame3D, axes: bool, title: bool) -> None:
     view's limits (not from the data, and never by VTK's reset_camera), so a live view does
     not jump while a point is dragged inside the box."""
     w, h = frame.size
-    top = h - FIT_MARGIN - (title_band(frame.size) if title else 0.0)
+    top = h - FIT_MARGIN - (title_band(frame.size, title) if title else 0.0)
     for _ in range(FIT_PASSES):
         frame.apply(plotter)
         x0, y0, x1, y1 = content_box(plotter, frame, axes)
@@ -505,6 +457,31 @@ def fit_frame(plotter, frame: Frame3D, axes: bool, title: bool) -> None:
         centre = np.array([w / 2, (top + FIT_MARGIN) / 2])
         frame.refit(((x0 + x1) / 2 - centre[0], (y0 + y1) / 2 - centre[1]), scale)
     frame.apply(plotter)
+
+
+def fitted_scene(scene: Scene) -> Scene:
+    """``scene`` with its canvas shrunk to its fitted content, as a plane scene's is: the box,
+    its axis texts and the title fill the image up to ``FIT_MARGIN`` on every side, instead of
+    leaving bands where the canvas's aspect is not the content's (5.5's 900 × 860 canvas had
+    70–80 px empty above and below). Never larger than ``scene.size``; a scene already
+    fitted (``prepared``) is returned as it is."""
+    if scene.prepared or not isinstance(scene.view, View3D):
+        return scene
+    frame = Frame3D(covering_view(scene.view, scene.layers), scene.size)
+    frame.obstacles = marker_obstacles([scene])
+    axes = getattr(scene.view, "axes", True)
+    plotter = shared_plotter(scene.size)
+    fit_frame(plotter, frame, axes, scene.title)
+    x0, y0, x1, y1 = content_box(plotter, frame, axes)
+    W, H = scene.size
+    w = x1 - x0 + 2 * FIT_MARGIN
+    h = y1 - y0 + 2 * FIT_MARGIN + (title_band(scene.size, scene.title) if scene.title else 0)
+    if scene.title:  # the title keeps its width (a narration was wrapped to the canvas's)
+        w = max(w, text_extent(scene.title, title_font(scene.size))[0] + 2 * FIT_MARGIN)
+    w, h = min(W, int(np.ceil(w))), min(H, int(np.ceil(h)))
+    if H > SMALL:  # the title's font size stays that of the canvas it was described for
+        h = max(h, SMALL + 1)
+    return dataclasses.replace(scene, size=(w, h), prepared=True)
 
 
 def _needs_peeling(scene: Scene) -> bool:
@@ -530,7 +507,7 @@ def draw_furniture_3d(scene: Scene, plotter: pv.Plotter, obstacles=None) -> Fram
     if _needs_peeling(scene):
         enable_peeling(plotter)
     axes = getattr(scene.view, "axes", True)
-    fit_frame(plotter, frame, axes, bool(scene.title))
+    fit_frame(plotter, frame, axes, scene.title)
     if axes:
         _draw_axes_3d(plotter, frame)
     return frame
@@ -544,7 +521,9 @@ def draw_layers_3d(scene: Scene, plotter: pv.Plotter, frame: Frame3D) -> list[st
         _draw_layer_3d(plotter, layer, frame)
     if scene.title and "\n" in scene.title:  # a walk step's narration, wrapped: smaller, on top
         W, H = scene.size
-        screen_text(plotter, scene.title, W / 2, H - 4, 14, style.TEXT, valign="top")
+        screen_text(
+            plotter, scene.title, W / 2, H - NARRATION_TOP, NARRATION_FONT, style.TEXT, valign="top"
+        )
     elif scene.title:
         font = title_font(scene.size)
         y = scene.size[1] - FIT_MARGIN - 0.9 * font  # its centre, 30 px down at font size 18

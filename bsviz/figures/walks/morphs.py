@@ -42,5 +42,8 @@ def morph_walk(spec: FigureSpec) -> Walk:
     for scene in animation.frames:  # larger than the flip-book's cells: room for the sentence
         scene = copy.copy(scene)
         scene.size = (2 * scene.size[0], 2 * scene.size[1])
+        # one canvas for every step (not each fitted to its own narration's width): the
+        # object stays put from step to step, as in the movie
+        scene.prepared = True
         frames.append(scene)
     return Walk(frames[-1], [], narration, frames=frames)
