@@ -116,7 +116,7 @@ def test_interpolation_narrates_chord_parameters_and_averaged_knot():
     assert "5 + 4 + 5 + 3 = 17" in w.narration[1]
     assert "C(5/17) = (3, 4)" in w.narration[-1]
     table = w.frames[3]
-    assert table.rows[1][0] == "τ1 = 5/17"
+    assert table.rows[1][0] == "τ₁ = 5/17"
     assert sum(float(v) for v in table.rows[1][1:6]) == pytest.approx(1.0, abs=1e-3)
 
 

@@ -7,6 +7,7 @@ from fractions import Fraction
 import numpy as np
 
 from bsviz.figures.description import FigureSpec, Label, Polyline, Table, Walk
+from bsviz.figures.layout import subscript as sub
 from bsviz.figures.recipe import load_json
 from bsviz.figures.style import CONTROL, SAMPLE, TEXT
 from bsviz.figures.walks import fraction_text, scene_frames, walk_for
@@ -15,11 +16,14 @@ from bsviz.geometry.fit import fit_knots, interpolate, sample_parameters
 
 
 def _point(p) -> str:
-    return "(" + ", ".join(fraction_text(round(float(v), 9), 100) for v in p) + ")"
+    """``(−1/2, 1)``: exact fractions, with a minus sign, not a hyphen."""
+    text = ", ".join(fraction_text(round(float(v), 9), 100) for v in p)
+    return "(" + text.replace("-", "−") + ")"
 
 
 def _decimal(p) -> str:
-    return "(" + ", ".join(f"{float(v):.2f}".replace("-0.00", "0.00") for v in p) + ")"
+    text = ", ".join(f"{float(v):.2f}".replace("-0.00", "0.00") for v in p)
+    return "(" + text.replace("-", "−") + ")"
 
 
 @walk_for("hovey-3.1")
@@ -58,7 +62,8 @@ def interpolation_walk(spec: FigureSpec) -> Walk:
     for k, q in enumerate(Q):
         out = q - center
         out = 34 * out / (np.linalg.norm(out) or 1.0)
-        add(Label(q, f"Q{k}", TEXT, 16, (float(out[0]), float(out[1]))), 1)
+        offset = (float(out[0]), float(out[1]))
+        add(Label(q, f"Q{sub(k)}", TEXT, 16, offset, role="sample_label"), 1)
     for k in range(n - 1):  # step 2: the chords and their lengths
         add(Polyline(Q[k : k + 2], SAMPLE, 1.5, True, role="chord"), 2)
         add(Label(Q[k : k + 2].mean(axis=0), fraction_text(chords[k]), SAMPLE, 15, (0, -18)), 2)
@@ -66,21 +71,24 @@ def interpolation_walk(spec: FigureSpec) -> Walk:
         out = q - center
         out = 34 * out / (np.linalg.norm(out) or 1.0)
         inward = -1.6 * out if k not in (0, n - 1) else np.array([60.0, 0.0])
-        add(Label(q, f"τ{k} = {tau_f[k]}", TEXT, 15, (float(inward[0]), float(inward[1]))), 2)
+        # its own role: a point's name and its parameter are two labels, never "Q₂ = τ₂"
+        offset = (float(inward[0]), float(inward[1]))
+        add(Label(q, f"τ{sub(k)} = {tau_f[k]}", TEXT, 15, offset, role="parameter"), 2)
     box = np.array([scene.view.xlim[1] - 0.5, scene.view.ylim[0] + 0.6])
     add(Label(box, f"T = {{0×4, {knot_text}, 1×4}}", TEXT, 16, (-150, 0)), 3)
     P = curve.control_points
     for j, pj in enumerate(P):
-        add(Label(pj, f"P{j}", CONTROL, 15, (18, 14)), 5)
+        add(Label(pj, f"P{sub(j)}", CONTROL, 15, (18, 14)), 5)
     count = 6
     frames = scene_frames(type(scene)(layers, scene.view, scene.size), step_of, count)
 
     N = basis_functions(T, p, tau)
     rows = [
-        [f"τ{k} = {tau_f[k]}", *[f"{N[k, j]:.4f}" if N[k, j] else "0" for j in range(n)], _point(q)]
+        [f"τ{sub(k)} = {tau_f[k]}", *[f"{N[k, j]:.4f}" if N[k, j] else "0" for j in range(n)]]
+        + [_point(q)]
         for k, q in enumerate(Q)
     ]
-    header = ["", *[f"N{j}(τ)" for j in range(n)], "Q"]
+    header = ["", *[f"N{sub(j)}(τ)" for j in range(n)], "Q"]
     frames[3] = Table(
         header,
         rows,
@@ -90,25 +98,25 @@ def interpolation_walk(spec: FigureSpec) -> Walk:
     )
 
     narration = [
-        "The five samples Q0…Q4 = " + ", ".join(_point(q) for q in Q) + " to interpolate",
+        "The five samples Q₀…Q₄ = " + ", ".join(_point(q) for q in Q) + " to interpolate",
         "Chord lengths "
         + " + ".join(fraction_text(c) for c in chords)
         + f" = {fraction_text(total)}"
         f": τ = {{{tau_text}}} (eq. 3.7)",
-        f"Averaged knots (eq. 3.13): T{p + 1} = ({' + '.join(map(str, tau_f[1 : p + 1]))})/{p}"
+        f"Averaged knots (eq. 3.13): T{sub(p + 1)} = ({' + '.join(map(str, tau_f[1 : p + 1]))})/{p}"
         f" = {knot_text}, so T = {{0×4, {knot_text}, 1×4}}",
-        f"The banded system N P = Q (eq. 3.4): row k holds N_j^{p}(τk); "
+        f"The banded system N P = Q (eq. 3.4): row k holds N_j^{p}(τ_k); "
         f"at most {p + 1} non-zeros a row",
-        "Solving it gives the control points P0…P4 = " + ", ".join(_decimal(pj) for pj in P),
+        "Solving it gives the control points P₀…P₄ = " + ", ".join(_decimal(pj) for pj in P),
         "The curve C(t) = Σ N_j(t) P_j passes through every Q_k at τ_k: "
         f"C({tau_f[1]}) = {_point(curve(np.array([tau[1]]))[0])}",
     ]
     results = [
         [],
-        [f"τ1 = {tau_f[1]}"],
+        [f"τ₁ = {tau_f[1]}"],
         [f"T = {{0×4, {knot_text}, 1×4}}"],
         [],
-        ["P0", "control_points"],
+        ["P₀", "control_points"],
         ["curve", "knots"],
     ]
     return Walk(frames[-1], [], narration, frames=frames, results=results)
@@ -138,13 +146,14 @@ def elements_walk(spec: FigureSpec) -> Walk:
         j, m = (k + 1) % N, (k + 2) % N
         if spec.id == "hovey-2.6":
             narration.append(
-                f"Element {k} runs from (P{k} + P{j})/2 = {_point(a)} to (P{j} + P{m})/2 = "
-                f"{_point(b)}, pulled toward P{j} = {_point(P[j])}; its middle is "
+                f"Element {k} runs from (P{sub(k)} + P{sub(j)})/2 = {_point(a)} to "
+                f"(P{sub(j)} + P{sub(m)})/2 = {_point(b)}, pulled toward P{sub(j)} = "
+                f"{_point(P[j])}; its middle is "
                 f"{_point(points[len(points) // 2])}"
             )
         else:
             narration.append(
-                f"Element {k} is the side from P{k} = {_point(a)} to P{j} = {_point(b)}"
+                f"Element {k} is the side from P{sub(k)} = {_point(a)} to P{sub(j)} = {_point(b)}"
             )
     frames = scene_frames(scene, step_of, N)
     return Walk(frames[-1], [], narration, frames=frames, results=[[str(k)] for k in range(N)])
