@@ -165,6 +165,30 @@ def test_the_box_and_its_axis_texts_fill_the_image_within_the_margin():
     )
 
 
+def test_a_fitted_canvas_has_no_band_on_any_side():
+    """A 3-D canvas shrinks to its content like a plane scene's (``fitted_scene``): the long box
+    of 5.8–5.13 in 1000 × 820 left ~70 px empty above and below; fitted, every side of the box
+    and its axis texts is ``FIT_MARGIN`` from the edge, and the canvas never grows."""
+    from bsviz.render.scene3d import FIT_MARGIN, content_box, fitted_scene
+
+    view = View3D(
+        (0, 3), (0, 1), (0, 1), xticks=[0, 1, 2, 3], yticks=[0, 1], zticks=[0, 1],
+        box_aspect=(2.5, 1, 1),
+    )  # fmt: skip
+    scene = Scene(layers=[Markers(np.array([[1.0, 0.5, 0.5]]))], view=view, size=(1000, 820))
+    fitted = fitted_scene(scene)
+    w, h = fitted.size
+    assert w <= 1000 and h < 760 and fitted.prepared and fitted_scene(fitted) is fitted
+    plotter = make_plotter(fitted.size)
+    try:
+        frame = render_scene_3d(fitted, plotter)
+        x0, y0, x1, y1 = content_box(plotter, frame, axes=True)
+    finally:
+        plotter.close()
+    for side in (x0, y0, w - x1, h - y1):
+        assert FIT_MARGIN - 1 <= side <= FIT_MARGIN + 2, (x0, y0, w - x1, h - y1)
+
+
 def test_a_label_on_a_control_point_circle_moves_outward_until_clear():
     from bsviz.render.axis_texts import RING_PAD, hits_disc, relaxed
 
