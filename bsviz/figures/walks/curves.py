@@ -8,6 +8,7 @@ import numpy as np
 
 from bsviz.figures.description import FigureSpec, Label, Polyline, Table, Walk
 from bsviz.figures.layout import subscript as sub
+from bsviz.figures.placement import prepare_scene
 from bsviz.figures.recipe import load_json
 from bsviz.figures.style import CONTROL, SAMPLE, TEXT
 from bsviz.figures.walks import fraction_text, scene_frames, walk_for
@@ -80,7 +81,10 @@ def interpolation_walk(spec: FigureSpec) -> Walk:
     for j, pj in enumerate(P):
         add(Label(pj, f"P{sub(j)}", CONTROL, 15, (18, 14)), 5)
     count = 6
-    frames = scene_frames(type(scene)(layers, scene.view, scene.size), step_of, count)
+    # every label placed once, against everything the walk will draw: a label stays where it
+    # is from step to step (each step placed on its own moved τ₂ and Q₃ as the P_j came in)
+    full, step_of = prepare_scene(type(scene)(layers, scene.view, scene.size), step_of)
+    frames = scene_frames(full, step_of, count)
 
     N = basis_functions(T, p, tau)
     rows = [
