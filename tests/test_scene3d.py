@@ -9,14 +9,11 @@ from bsviz.figures.description import Animation, Markers, Polyline, Scene, View3
 from bsviz.figures.surfaces import surface_scene_from_config
 from bsviz.render.animate import CELL_PAD, content_box, sheet_image
 from bsviz.render.axis_texts import AxisText, unpiled
-from bsviz.render.frame3d import Frame3D
+from bsviz.render.frame3d import DASH_PX, Frame3D, dashes_screen, project
 from bsviz.render.primitives import make_plotter, screen_text
 from bsviz.render.scene3d import (
-    DASH_PX,
     covering_view,
-    dashes_screen,
     enable_peeling,
-    project,
     render_scene_3d,
     text_extent,
 )
@@ -166,6 +163,30 @@ def test_the_box_and_its_axis_texts_fill_the_image_within_the_margin():
         and max(x0, w - x1) < FIT_MARGIN + 2
         or (min(y0, h - y1) < FIT_MARGIN + 2 and max(y0, h - y1) < FIT_MARGIN + 2)
     )
+
+
+def test_a_fitted_canvas_has_no_band_on_any_side():
+    """A 3-D canvas shrinks to its content like a plane scene's (``fitted_scene``): the long box
+    of 5.8–5.13 in 1000 × 820 left ~70 px empty above and below; fitted, every side of the box
+    and its axis texts is ``FIT_MARGIN`` from the edge, and the canvas never grows."""
+    from bsviz.render.scene3d import FIT_MARGIN, content_box, fitted_scene
+
+    view = View3D(
+        (0, 3), (0, 1), (0, 1), xticks=[0, 1, 2, 3], yticks=[0, 1], zticks=[0, 1],
+        box_aspect=(2.5, 1, 1),
+    )  # fmt: skip
+    scene = Scene(layers=[Markers(np.array([[1.0, 0.5, 0.5]]))], view=view, size=(1000, 820))
+    fitted = fitted_scene(scene)
+    w, h = fitted.size
+    assert w <= 1000 and h < 760 and fitted.prepared and fitted_scene(fitted) is fitted
+    plotter = make_plotter(fitted.size)
+    try:
+        frame = render_scene_3d(fitted, plotter)
+        x0, y0, x1, y1 = content_box(plotter, frame, axes=True)
+    finally:
+        plotter.close()
+    for side in (x0, y0, w - x1, h - y1):
+        assert FIT_MARGIN - 1 <= side <= FIT_MARGIN + 2, (x0, y0, w - x1, h - y1)
 
 
 def test_a_label_on_a_control_point_circle_moves_outward_until_clear():
