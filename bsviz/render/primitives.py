@@ -58,7 +58,8 @@ def make_plotter(size, off_screen: bool = True) -> pv.Plotter:
 
 
 def shared_plotter(size) -> pv.Plotter:
-    """The process's offscreen plotter, emptied and set up to draw a ``size`` image.
+    """The process's offscreen plotter, emptied and set up to draw a ``size`` image, without
+    depth peeling (a 3-D figure with translucent patches turns it on, :mod:`bsviz.render.peeling`).
 
     Creating and closing a plotter per figure cost 12% of a cold build, and under SSAA the first
     render at a new window size costs ≈0.3 s more (resizing an SSAA window leaves stale buffers).
@@ -95,6 +96,10 @@ def shared_plotter(size) -> pv.Plotter:
         _SHARED["background"] = style.BACKGROUND
     # once rendered, a plotter re-renders on every added actor: not while a figure is drawn
     plotter.suppress_rendering = True
+    if getattr(plotter, "_bsviz_peeling", False):  # the figure before peeled: this one need not
+        from bsviz.render.peeling import disable_peeling
+
+        disable_peeling(plotter)
     plotter.clear_actors()
     plotter.remove_legend()
     cam = plotter.camera

@@ -32,13 +32,6 @@ import numpy as np
 import pyvista as pv
 import vtkmodules.vtkRenderingFreeType  # noqa: F401  (the FreeType text renderer)
 from vtkmodules.vtkRenderingCore import vtkTextProperty, vtkTextRenderer
-from vtkmodules.vtkRenderingOpenGL2 import (
-    vtkDualDepthPeelingPass,
-    vtkRenderStepsPass,
-    vtkSequencePass,
-    vtkTranslucentPass,
-    vtkVolumetricPass,
-)
 
 from bsviz.figures import style
 from bsviz.figures.description import Label, Markers, Polyline, Scene, Surface, View3D
@@ -51,6 +44,7 @@ from bsviz.render.axis_texts import (
     unpiled,
 )
 from bsviz.render.frame3d import Frame3D
+from bsviz.render.peeling import PEELS, disable_peeling, enable_peeling  # noqa: F401
 from bsviz.render.primitives import (
     FONT_FILE,
     LINE_SCALE,
@@ -86,7 +80,6 @@ AXIS_WIDTH = MIN_WIDTH  # the axis lines and tick marks
 AXIS_LIFT = 1.5  # pixels the axis lines and ticks sit outside the box edge that carries them
 PANE_WIDTH = 1.2  # pane edges and grid lines: background, lighter than any content line
 ISOLINE_WIDTH = 1.2  # the white isoparametric lines on a patch
-PEELS = 8  # depth peeling layers for translucent patches
 FIT_MARGIN = 14.0  # pixels kept free around the fitted box and its axis texts
 TITLE_FONTS = (18, 14)  # a scene title's font size: large images, and images ≤ SMALL pixels high
 SMALL = 500
@@ -135,33 +128,6 @@ def covering_view(view: View3D, layers) -> View3D:
         if (na, nb) != (a, b):
             changes[name] = (na, nb)
     return dataclasses.replace(view, **changes) if changes else view
-
-
-def enable_peeling(plotter) -> None:
-    """Depth peeling for translucent patches, also under a render pass such as SSAA.
-
-    ``plotter.enable_depth_peeling()`` only affects VTK's default rendering; once a render pass
-    is set (PyVista's SSAA), translucent geometry goes through the pass's render steps, whose
-    translucent step is replaced here by a dual depth peeling pass.
-    """
-    plotter.enable_depth_peeling(number_of_peels=PEELS, occlusion_ratio=0.0)
-    p = plotter.renderer.GetPass()
-    while p is not None and not isinstance(p, vtkSequencePass):
-        p = p.GetDelegatePass() if hasattr(p, "GetDelegatePass") else None
-    if p is None:
-        return
-    passes = p.GetPasses()
-    for i in range(passes.GetNumberOfItems()):
-        steps = passes.GetItemAsObject(i)
-        if isinstance(steps, vtkRenderStepsPass) and not isinstance(
-            steps.GetTranslucentPass(), vtkDualDepthPeelingPass
-        ):
-            peel = vtkDualDepthPeelingPass()
-            peel.SetTranslucentPass(vtkTranslucentPass())
-            peel.SetVolumetricPass(vtkVolumetricPass())
-            peel.SetMaximumNumberOfPeels(PEELS)
-            peel.SetOcclusionRatio(0.0)
-            steps.SetTranslucentPass(peel)
 
 
 def text_extent(text: str, size: int) -> tuple[float, float]:
@@ -529,6 +495,8 @@ def draw_furniture_3d(scene: Scene, plotter: pv.Plotter, obstacles=None) -> Fram
     frame.obstacles = marker_obstacles([scene]) if obstacles is None else list(obstacles)
     if _needs_peeling(scene):
         enable_peeling(plotter)
+    else:
+        disable_peeling(plotter)
     axes = getattr(scene.view, "axes", True)
     fit_frame(plotter, frame, axes, bool(scene.title))
     if axes:
