@@ -54,7 +54,9 @@ def build_one(spec: FigureSpec, out: Path, extras=()) -> Result:
     """
     from bsviz.figures.i18n import chosen
     from bsviz.render import render_png, write_extras
+    from bsviz.render.mathtext_cache import share_parses
 
+    share_parses()  # a math label is parsed once per process, not once per graph
     start, cpu = time.perf_counter(), time.process_time()
     path = Path(out) / f"{spec.id}.png"
     try:
