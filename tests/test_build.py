@@ -196,6 +196,14 @@ def test_slowest_figures_first(tmp_path):
     assert order == ["hovey-1.2", "hovey-1.3", "hovey-1.1"]
 
 
+def test_a_first_build_starts_with_the_flip_books():
+    """No cache yet: the two animations (3 s of CPU each) go first, the cheap graphs last."""
+    specs = select(["hovey-1.*", "hovey-5.*", "cao-*"])
+    order = [s.id for s in sorted(specs, key=lambda s: -build_mod._expected_seconds(s, None))]
+    assert order[:2] == ["hovey-5.14", "hovey-5.9"]
+    assert order.index("hovey-5.2") < order.index("hovey-1.1")
+
+
 @pytest.mark.parametrize(
     "damage",
     ["folder", "junk", "list", "wrong entries", "deep"],

@@ -90,7 +90,31 @@ class BuildInterrupted(KeyboardInterrupt):
 #: Seconds to wait for stopped workers before killing them (Ctrl-C must end within 2 s).
 STOP_GRACE = 0.8
 #: A first-build guess of a figure's seconds (3-D scenes and animations are the slow ones).
-GUESS_SLOW, GUESS_FAST = 10.0, 1.0
+GUESS_SLOW, GUESS_FAST = 0.5, 0.3
+#: A build into a new folder has no durations to go by: these figures' CPU seconds, measured
+#: (2026-12-16, one process building every figure), put the two flip-books first so that
+#: ``--jobs 2`` does not end with one worker on a 3-s figure while the other waits. Only the
+#: order of a first build depends on them; a folder's cache replaces them after one build.
+FIRST_BUILD_SECONDS = {
+    "hovey-5.14": 3.2,
+    "hovey-5.9": 2.6,
+    "hovey-5.6": 1.3,
+    "hovey-5.7": 1.2,
+    "hovey-5.8": 0.9,
+    "hovey-5.11": 0.9,
+    "hovey-5.10": 0.9,
+    "extra-nurbs-circle": 0.8,
+    "hovey-1.9": 0.8,
+    "hovey-5.1": 0.8,
+    "hovey-5.3": 0.7,
+    "hovey-5.12": 0.7,
+    "hovey-5.13": 0.7,
+    "cao-1": 0.7,
+    "sederberg-5.20": 0.7,
+    "hovey-5.4": 0.6,
+    "hovey-5.5": 0.6,
+    "cao-14": 0.6,
+}
 
 
 def _find_spec(lesson_path: str, figure_id: str) -> FigureSpec:
@@ -158,6 +182,8 @@ def _remove_outputs(out: Path, figure_id: str) -> None:
 def _expected_seconds(spec: FigureSpec, entry) -> float:
     if isinstance(entry, dict) and isinstance(entry.get("seconds"), int | float):
         return float(entry["seconds"])
+    if spec.id in FIRST_BUILD_SECONDS:
+        return FIRST_BUILD_SECONDS[spec.id]
     return GUESS_SLOW if spec.lesson.startswith("hovey_5") else GUESS_FAST
 
 
