@@ -150,12 +150,29 @@ def snapshot(plotter) -> np.ndarray:
     image is cropped to the size it was set up for."""
     _scale_widths(plotter)
     plotter.suppress_rendering = False
-    plotter.render()
+    if plotter is _SHARED.get("plotter") and not plotter._first_time:
+        plotter.render()  # and read back only the figure's corner of the window
+        return _front_pixels(plotter, *_SHARED["size"])
+    plotter.render()  # a new plotter's first render is the screenshot's (PyVista's first show)
     image = plotter.screenshot(return_img=True)
     if plotter is _SHARED.get("plotter"):
         w, h = _SHARED["size"]
         image = image[image.shape[0] - h :, :w]
     return np.ascontiguousarray(image)
+
+
+def _front_pixels(plotter, w: int, h: int) -> np.ndarray:
+    """The RGB pixels of the window's lower-left ``w`` × ``h`` corner, top row first, from the
+    front buffer as ``screenshot`` reads them, without copying the rest of the window (up to
+    2048 × 2048 for a 400 × 440 flip-book frame: 1–13 ms a read-back here)."""
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    from vtkmodules.vtkCommonCore import vtkUnsignedCharArray
+
+    data = vtkUnsignedCharArray()
+    window = plotter.render_window
+    window.MakeCurrent()
+    window.GetPixelData(0, 0, w - 1, h - 1, 1, data, 0)
+    return np.ascontiguousarray(vtk_to_numpy(data).reshape(h, w, 3)[::-1])
 
 
 def lift(points: np.ndarray, z: float) -> np.ndarray:
