@@ -95,6 +95,8 @@ GUESS_SLOW, GUESS_FAST = 0.5, 0.3
 #: (2026-12-16, one process building every figure), put the two flip-books first so that
 #: ``--jobs 2`` does not end with one worker on a 3-s figure while the other waits. Only the
 #: order of a first build depends on them; a folder's cache replaces them after one build.
+#: sederberg-5.20 (0.7 s) is left out: it grows the shared window to 2048², and the 3-D
+#: figures peeling after it in that window raised a --jobs 1 build's peak from 787 to 934 MB.
 FIRST_BUILD_SECONDS = {
     "hovey-5.14": 3.2,
     "hovey-5.9": 2.6,
@@ -110,7 +112,6 @@ FIRST_BUILD_SECONDS = {
     "hovey-5.12": 0.7,
     "hovey-5.13": 0.7,
     "cao-1": 0.7,
-    "sederberg-5.20": 0.7,
     "hovey-5.4": 0.6,
     "hovey-5.5": 0.6,
     "cao-14": 0.6,
