@@ -111,6 +111,7 @@ def main() -> None:
     for jobs in (1, 2):
         with tempfile.TemporaryDirectory() as tmp:
             out = Path(tmp)
+            print(f"{'':>14s} load average {os.getloadavg()[0]:.1f} before the cold build")
             cold = run_build(out, jobs, args.ids)
             figures = recorded(out)
             warm = run_build(out, jobs, args.ids)
@@ -122,6 +123,7 @@ def main() -> None:
             print(f"{'':>14s} figures: {figure_s:.1f} s, {cpu_s:.1f} s CPU")
             if jobs == 1:
                 top = slowest(out)
+    print(f"load average {os.getloadavg()[0]:.1f} at the end")
     peak = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss / 1024
     print(f"\npeak memory of one build process: {peak:.0f} MB")
     print("\nthe ten slowest figures (--jobs 1, seconds and CPU seconds the cache recorded):")
