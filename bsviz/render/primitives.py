@@ -58,7 +58,8 @@ def make_plotter(size, off_screen: bool = True) -> pv.Plotter:
 
 
 def shared_plotter(size) -> pv.Plotter:
-    """The process's offscreen plotter, emptied and set up to draw a ``size`` image.
+    """The process's offscreen plotter, emptied and set up to draw a ``size`` image, without
+    depth peeling (a 3-D figure with translucent patches turns it on, :mod:`bsviz.render.peeling`).
 
     Creating and closing a plotter per figure cost 12% of a cold build, and under SSAA the first
     render at a new window size costs ≈0.3 s more (resizing an SSAA window leaves stale buffers).
@@ -95,6 +96,10 @@ def shared_plotter(size) -> pv.Plotter:
         _SHARED["background"] = style.BACKGROUND
     # once rendered, a plotter re-renders on every added actor: not while a figure is drawn
     plotter.suppress_rendering = True
+    if getattr(plotter, "_bsviz_peeling", False):  # the figure before peeled: this one need not
+        from bsviz.render.peeling import disable_peeling
+
+        disable_peeling(plotter)
     plotter.clear_actors()
     plotter.remove_legend()
     cam = plotter.camera
@@ -145,12 +150,29 @@ def snapshot(plotter) -> np.ndarray:
     image is cropped to the size it was set up for."""
     _scale_widths(plotter)
     plotter.suppress_rendering = False
-    plotter.render()
+    if plotter is _SHARED.get("plotter") and not plotter._first_time:
+        plotter.render()  # and read back only the figure's corner of the window
+        return _front_pixels(plotter, *_SHARED["size"])
+    plotter.render()  # a new plotter's first render is the screenshot's (PyVista's first show)
     image = plotter.screenshot(return_img=True)
     if plotter is _SHARED.get("plotter"):
         w, h = _SHARED["size"]
         image = image[image.shape[0] - h :, :w]
     return np.ascontiguousarray(image)
+
+
+def _front_pixels(plotter, w: int, h: int) -> np.ndarray:
+    """The RGB pixels of the window's lower-left ``w`` × ``h`` corner, top row first, from the
+    front buffer as ``screenshot`` reads them, without copying the rest of the window (up to
+    2048 × 2048 for a 400 × 440 flip-book frame: 1–13 ms a read-back here)."""
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    from vtkmodules.vtkCommonCore import vtkUnsignedCharArray
+
+    data = vtkUnsignedCharArray()
+    window = plotter.render_window
+    window.MakeCurrent()
+    window.GetPixelData(0, 0, w - 1, h - 1, 1, data, 0)
+    return np.ascontiguousarray(vtk_to_numpy(data).reshape(h, w, 3)[::-1])
 
 
 def lift(points: np.ndarray, z: float) -> np.ndarray:
