@@ -169,3 +169,20 @@ def test_a_hundred_labels_around_a_spiral_are_all_apart():
 
     scene = prepare_scene(spiral_scene(100))
     assert not [p for p in problems(scene) if "overlaps" in p or "outside" in p]
+
+
+def test_panels_leave_no_gap_beside_a_narrow_panel():
+    """A page of panels (sederberg-5.22, 5.24): each column as wide as its widest panel, each
+    row as tall as its tallest, a narrower panel centred in its column, every panel at its
+    row's top, PANEL_EDGE at the page's left and right (equal cells left a 180-px gap beside
+    5.22's panel (a))."""
+    from bsviz.figures.layout import PANEL_EDGE, panel_layout
+
+    width, height, corners = panel_layout([(100, 50), (300, 80)], 2)
+    assert (width, height) == (400 + 2 * PANEL_EDGE, 80)
+    assert corners == [(PANEL_EDGE, 0), (PANEL_EDGE + 100, 0)]
+    width, height, corners = panel_layout([(100, 50), (300, 80), (60, 40)], 2)
+    assert (width, height) == (400 + 2 * PANEL_EDGE, 120)
+    assert corners[2] == (PANEL_EDGE + 20, 80)  # centred under the 100-px panel
+    width, _, corners = panel_layout([(959, 600), (959, 600)], 2)  # sederberg-5.8
+    assert width == 1920 and corners[0] == (1, 0)  # the edge stops at the projector's width

@@ -269,3 +269,36 @@ def label_box(label) -> tuple[float, float]:
         d = 2 * ring_radius(label) + 2.0
         return d, d
     return text_size(label.text, label.size)
+
+
+#: pixels added at the left and right of a page of panels: a panel's title may be as wide as its
+#: canvas, and a title beside another panel has that panel's margin, but one at the page's edge
+#: would sit 5 px from it; the edge never widens a page past PROJECTOR_WIDTH (a 1920-px
+#: projector shows such a page at its own pixel size)
+PANEL_EDGE = 8
+PROJECTOR_WIDTH = 1920
+
+
+def panel_layout(sizes, cols: int) -> tuple[int, int, list[tuple[int, int]]]:
+    """The page of a figure's panels (``sizes``: each panel's (width, height) in pixels) in rows
+    of ``cols``: (page width, page height, each panel's top-left corner). Each column is as wide
+    as its widest panel and each row as tall as its tallest, so a narrow panel leaves no gap
+    beside it; a panel narrower than its column is centred in it, and every panel of a row
+    starts at the row's top, so the panels' titles (a), (b), (c) stay on one line; the page
+    keeps :data:`PANEL_EDGE` free at its left and right (less if that would make it wider than
+    :data:`PROJECTOR_WIDTH`)."""
+    rows = -(-len(sizes) // cols)
+    widths = [0] * cols
+    heights = [0] * rows
+    for k, (w, h) in enumerate(sizes):
+        r, c = divmod(k, cols)
+        widths[c] = max(widths[c], int(w))
+        heights[r] = max(heights[r], int(h))
+    edge = max(0, min(PANEL_EDGE, (PROJECTOR_WIDTH - sum(widths)) // 2))
+    left = edge + np.concatenate([[0], np.cumsum(widths)]).astype(int)
+    top = np.concatenate([[0], np.cumsum(heights)]).astype(int)
+    corners = []
+    for k, (w, _) in enumerate(sizes):
+        r, c = divmod(k, cols)
+        corners.append((int(left[c] + (widths[c] - int(w)) // 2), int(top[r])))
+    return int(left[-1]) + edge, int(top[-1]), corners

@@ -22,6 +22,7 @@ from bsviz.figures.layout import (  # noqa: E402, F401
     MARGIN,
     TITLE_SIZE,
     Frame2D,
+    panel_layout,
     ring_radius,
     title_drop,
 )
@@ -211,12 +212,8 @@ def render_panels(panels, path) -> None:
     from PIL import Image
 
     images = [scene_image(s) for s in panels.scenes]
-    h = max(i.shape[0] for i in images)
-    w = max(i.shape[1] for i in images)
-    cols = panels.cols
-    rows = -(-len(images) // cols)
-    sheet = np.full((rows * h, cols * w, 3), background_rgb(), dtype=np.uint8)
-    for k, img in enumerate(images):
-        r, c = divmod(k, cols)
-        sheet[r * h : r * h + img.shape[0], c * w : c * w + img.shape[1]] = img
+    width, height, corners = panel_layout([(i.shape[1], i.shape[0]) for i in images], panels.cols)
+    sheet = np.full((height, width, 3), background_rgb(), dtype=np.uint8)
+    for img, (x, y) in zip(images, corners, strict=True):
+        sheet[y : y + img.shape[0], x : x + img.shape[1]] = img
     Image.fromarray(sheet).save(path, format="PNG")

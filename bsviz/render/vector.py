@@ -34,6 +34,7 @@ from bsviz.figures.description import (
     View2D,
     View3D,
 )
+from bsviz.figures.layout import panel_layout
 from bsviz.render.raster3d import Graphic, frame_graphics, scene_graphic
 
 VECTOR_RC = {"svg.fonttype": "none", "svg.hashsalt": "bsviz", "pdf.fonttype": 42}
@@ -89,6 +90,17 @@ def grid_sheet(items, cols: int, gap: int = 0, background="#ffffff", windows=Non
         r, c = divmod(k, cols)
         cells.append(Cell(gap + c * (w + gap), gap + r * (h + gap), win, graphic, scene))
     return Sheet(cols * w + (cols + 1) * gap, rows * h + (rows + 1) * gap, cells, background)
+
+
+def panels_sheet(items, cols: int) -> Sheet:
+    """A figure's panels (from :func:`scene_cell`) on the page of the PNG
+    (:func:`bsviz.figures.layout.panel_layout`: columns and rows fitted to their panels)."""
+    width, height, corners = panel_layout([size for _, _, size in items], cols)
+    cells = [
+        Cell(x, y, (0, 0, size[0], size[1]), graphic, scene)
+        for (graphic, scene, size), (x, y) in zip(items, corners, strict=True)
+    ]
+    return Sheet(width, height, cells)
 
 
 def _graphic_into(ax, g: Graphic) -> None:
@@ -186,7 +198,7 @@ def _scenes_sheet(content) -> Sheet:
     if isinstance(content, Scene):
         return grid_sheet([scene_cell(content)], 1)
     if isinstance(content, Panels):
-        return grid_sheet([scene_cell(s) for s in content.scenes], content.cols)
+        return panels_sheet([scene_cell(s) for s in content.scenes], content.cols)
     from bsviz.render.animate import SHEET_GAP
 
     made: dict[int, tuple] = {}
