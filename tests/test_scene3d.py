@@ -140,20 +140,32 @@ def test_flip_book_cells_are_cropped_to_their_drawing():
     assert sheet.shape == (30 + 2 * pad + 2 * 6, 2 * (60 + 2 * pad) + 3 * 6, 3)
 
 
-def test_the_box_and_its_axis_texts_fill_the_image_within_the_margin():
-    from bsviz.render.scene3d import FIT_MARGIN, content_box
-
+def _long_box_scene() -> Scene:
+    """The long box of hovey-5.8–5.13 (aspect 2.5 : 1 : 1) with one point, in 1000 × 820."""
     view = View3D(
         (0, 3), (0, 1), (0, 1), xticks=[0, 1, 2, 3], yticks=[0, 1], zticks=[0, 1],
         box_aspect=(2.5, 1, 1),
     )  # fmt: skip
-    scene = Scene(layers=[Markers(np.array([[1.0, 0.5, 0.5]]))], view=view, size=(1000, 820))
+    return Scene(layers=[Markers(np.array([[1.0, 0.5, 0.5]]))], view=view, size=(1000, 820))
+
+
+def _drawn_box(scene: Scene) -> tuple[float, float, float, float]:
+    """(x0, y0, x1, y1): the pixels the drawn box and its axis texts cover."""
+    from bsviz.render.scene3d import content_box
+
     plotter = make_plotter(scene.size)
     try:
         frame = render_scene_3d(scene, plotter)
-        x0, y0, x1, y1 = content_box(plotter, frame, axes=True)
+        return content_box(plotter, frame, axes=True)
     finally:
         plotter.close()
+
+
+def test_the_box_and_its_axis_texts_fill_the_image_within_the_margin():
+    from bsviz.render.scene3d import FIT_MARGIN
+
+    scene = _long_box_scene()
+    x0, y0, x1, y1 = _drawn_box(scene)
     w, h = scene.size
     assert x0 >= FIT_MARGIN - 1 and y0 >= FIT_MARGIN - 1
     assert x1 <= w - FIT_MARGIN + 1 and y1 <= h - FIT_MARGIN + 1
@@ -169,22 +181,12 @@ def test_a_fitted_canvas_has_no_band_on_any_side():
     """A 3-D canvas shrinks to its content like a plane scene's (``fitted_scene``): the long box
     of 5.8–5.13 in 1000 × 820 left ~70 px empty above and below; fitted, every side of the box
     and its axis texts is ``FIT_MARGIN`` from the edge, and the canvas never grows."""
-    from bsviz.render.scene3d import FIT_MARGIN, content_box, fitted_scene
+    from bsviz.render.scene3d import FIT_MARGIN, fitted_scene
 
-    view = View3D(
-        (0, 3), (0, 1), (0, 1), xticks=[0, 1, 2, 3], yticks=[0, 1], zticks=[0, 1],
-        box_aspect=(2.5, 1, 1),
-    )  # fmt: skip
-    scene = Scene(layers=[Markers(np.array([[1.0, 0.5, 0.5]]))], view=view, size=(1000, 820))
-    fitted = fitted_scene(scene)
+    fitted = fitted_scene(_long_box_scene())
     w, h = fitted.size
     assert w <= 1000 and h < 760 and fitted.prepared and fitted_scene(fitted) is fitted
-    plotter = make_plotter(fitted.size)
-    try:
-        frame = render_scene_3d(fitted, plotter)
-        x0, y0, x1, y1 = content_box(plotter, frame, axes=True)
-    finally:
-        plotter.close()
+    x0, y0, x1, y1 = _drawn_box(fitted)
     for side in (x0, y0, w - x1, h - y1):
         assert FIT_MARGIN - 1 <= side <= FIT_MARGIN + 2, (x0, y0, w - x1, h - y1)
 
