@@ -19,6 +19,7 @@ import numpy as np
 from bsviz.figures import Panels, Source, figure
 from bsviz.figures.interval_sketches import (
     KNOT_NAMES,
+    aligned_row,
     closed_form_sketch,
     elevated_scene,
     elevated_texts,
@@ -436,7 +437,7 @@ def fig_5_23():
     center = E.mean(axis=0)
     for name, k in zip("ABC", fresh, strict=True):
         c.label(E[k], name, RESULT, 17, prefer=E[k] - center)
-    return Panels([s.scene() for s in sketches], cols=3)
+    return Panels(aligned_row(sketches), cols=3)
 
 
 @figure(
@@ -468,8 +469,10 @@ def fig_5_24():
     c.segment(level2[0], level2[-1], LEVEL_COLORS[2], width=1.8, role="construction_line")
     c.points(np.array(level2), LEVEL_COLORS[2], size=12, role="construction")
     close_pending(c, "0", (0, -1))  # the two zero intervals beside their short edges
-    close_label(c, point, label, LEVEL_COLORS[3], 16, (0, -1))  # beside it, clear of the zeros
-    return Panels([s.scene() for s in sketches], cols=3)
+    # on its point's side of the green and purple lines, inside the curve: the nearest free
+    # place (up and left) had the green level-1 line between the label and its point
+    close_label(c, point, label, LEVEL_COLORS[3], 16, (0, -1), reach=60, cone=0.0)
+    return Panels(aligned_row(sketches), cols=3)
 
 
 def cubic_525():

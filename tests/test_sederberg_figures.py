@@ -619,6 +619,52 @@ def test_5_23_5_24_split_names_new_points_and_de_boor_levels():
     assert np.allclose(mid, pt.points[0], atol=1e-9)  # P(t,t,t) lies on the level-2 segment
 
 
+@pytest.mark.parametrize("figure_id", ["sederberg-5.23", "sederberg-5.24"])
+def test_5_23_5_24_panels_draw_the_square_on_one_pixel_row(figure_id):
+    """The three panels share one scale and one data height, so the square's corners fall on
+    the same pixel rows in (a), (b), (c) (cropped alone, 5.24 (c) was 34 px shorter and sat
+    high in its row, its top at the row's top)."""
+    from bsviz.figures.layout import Frame2D
+
+    P, _iv = square_data()
+    rows = []
+    for sc in scenes(figure_id):
+        f = Frame2D.fit(sc.view, sc.size, sc.title)
+        rows.append([f.to_px(*p)[1] for p in P])
+        assert sc.size[1] == scenes(figure_id)[0].size[1]
+    assert np.allclose(rows, rows[0], atol=1.0)
+
+
+def _crosses(a, b, c, d) -> bool:
+    """Whether the segments ab and cd cross."""
+
+    def side(p, q, r):
+        return np.sign((q[0] - p[0]) * (r[1] - p[1]) - (q[1] - p[1]) * (r[0] - p[0]))
+
+    return side(a, b, c) != side(a, b, d) and side(c, d, a) != side(c, d, b)
+
+
+def test_5_24_no_construction_line_between_p_ttt_and_its_label():
+    """P(t,t,t)'s label sits on its point's side of the level-1 and level-2 lines (it was up
+    and left, across the green line from its point)."""
+    from bsviz.figures.layout import Frame2D
+
+    c = scenes("sederberg-5.24")[2]
+    f = Frame2D.fit(c.view, c.size, c.title)
+    (lab,) = [la for la in c.layers if isinstance(la, Label) and la.text == "P(t,t,t)"]
+    a = np.array(f.to_px(*lab.position[:2]))
+    centre = a + np.asarray(lab.offset)
+    lines = [la for la in c.layers if la.role == "construction_line"]
+    assert len(lines) == 3
+    for line in lines:
+        p, q = (np.array(f.to_px(*x[:2])) for x in line.points)
+        u = (q - p) / np.linalg.norm(q - p)
+        if abs(np.cross(u, a - p)) < 3.0:
+            continue  # the level-2 line the point lies on
+        assert not _crosses(a, centre, p, q)
+    assert centre[1] < a[1] and np.linalg.norm(centre - a) < 80  # below it, near
+
+
 def test_5_18_5_19_intervals_and_new_knots_shown():
     from bsviz.figures.style import RESULT
 

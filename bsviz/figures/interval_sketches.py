@@ -8,6 +8,8 @@ from collections import Counter
 
 import numpy as np
 
+from bsviz.figures.layout import Frame2D
+from bsviz.figures.placement import prepare_scene
 from bsviz.figures.polar import (
     PANEL,
     curve_with_ticks,
@@ -104,6 +106,29 @@ def split_scenes(parts, j=0):
     fresh = [k for k, q in enumerate(E) if not np.any(np.all(np.isclose(P, q), axis=1))]
     c.points(E[fresh], RESULT, size=13, role="new_points")
     return [a, b, c], (P, iv), (E, e, fresh, where)
+
+
+def aligned_row(sketches) -> list:
+    """The finished scenes of one row of panels drawn at one scale, each cropped to what it
+    draws and then extended to the row's common data height: one y falls on one pixel row in
+    every panel, so the shared polygon sits level across (a), (b), (c) (a panel cropped alone is
+    shorter and would sit high, its top at the row's top)."""
+    import dataclasses
+
+    scenes = [prepare_scene(sk.scene()) for sk in sketches]
+    lo = min(sc.view.ylim[0] for sc in scenes)
+    hi = max(sc.view.ylim[1] for sc in scenes)
+    heights = []
+    for sc in scenes:
+        s = Frame2D.fit(sc.view, sc.size, sc.title).scale  # data units per pixel, kept
+        heights.append(sc.size[1] + ((sc.view.ylim[0] - lo) + (hi - sc.view.ylim[1])) / s)
+    h = round(max(heights))  # one height: the rounding of each would differ by a pixel
+    return [
+        dataclasses.replace(
+            sc, view=dataclasses.replace(sc.view, ylim=(lo, hi)), size=(sc.size[0], h)
+        )
+        for sc in scenes
+    ]
 
 
 def closed_form_sketch(knots, P, title, size=(1400, None)) -> Sketch:

@@ -264,13 +264,16 @@ def close_label(
     reach=38,
     ignore=(),
     role="label",
+    cone=-1.0,
 ):
     """A label for a point in a crowded corner, drawn within ``reach`` pixels of it: the first
     place, nearest first and then closest to the ``prefer`` direction, whose box keeps
     ``clearance`` pixels from every line and marker already in ``sk`` (the placer's own
     clearance is 4 px and would send it further, with a leader). Call it after everything
     near the point is drawn; ``step`` is the walk step it belongs to (default: the current);
-    layers of a role in ``ignore`` may be crossed. Falls back to the placer when no such place
+    layers of a role in ``ignore`` may be crossed; ``cone`` keeps only the directions whose
+    cosine with ``prefer`` is at least that (0: the half-plane of ``prefer``, so no line
+    between the point and its label can part them). Falls back to the placer when no such place
     exists."""
     from bsviz.figures.description import Label
     from bsviz.figures.layout import label_box
@@ -293,6 +296,7 @@ def close_label(
     ang = np.linspace(0.0, 2 * np.pi, 48, endpoint=False)
     dirs = np.column_stack([np.cos(ang), np.sin(ang)])
     dirs = dirs[np.argsort(-(dirs @ u), kind="stable")]
+    dirs = dirs[dirs @ u >= cone - 1e-9]
     for r in np.arange(2.0, reach + 0.1, 2.0):
         for d in dirs:
             along = min(
