@@ -373,14 +373,17 @@ def fig_5_10() -> Sketch:
     knots, n, P = end_cubic()
     sk = Sketch(view((-1.5, 17.5), (-1.5, 7.5)), (1100, None), "Triple end knots: Bézier ends")
     pieces = bezier_pieces(knots, n, P)
-    bezier_polygons(sk, [pieces[0], pieces[-1]])  # the end pieces' Bézier polygons
+    # the end pieces' Bézier polygons as wide light bands: their first edges lie on the
+    # control polygon's, so a thin grey line vanished under the red dashes
+    bezier_polygons(sk, [pieces[0], pieces[-1]], width=9.0, opacity=0.45, point_size=12)
     curve_with_ticks(sk, polar_curve(knots, n, P), values=True, size=13)
     draw_control(sk, P, control_point_labels(knots, n))
     sk.label(
-        (8.5, -0.4),
-        "grey: the end Bézier polygons; their first two points are P(0,0,0), P(0,0,1)",
+        (7.2, 1.8),  # under the curve, where nothing else is
+        "grey bands: the end Bézier polygons;\nthe two control points at each end\nare "
+        "already Bézier points",
         NOTE,
-        14,
+        15,
         role="note",
         distance=0.0,
     )

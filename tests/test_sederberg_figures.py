@@ -288,6 +288,23 @@ def test_5_10_labels_and_end_interpolation():
     assert abs(tangent[0] * v[1] - tangent[1] * v[0]) < 1e-9
 
 
+def test_5_10_end_bezier_polygons_show_beside_the_red_dashes():
+    """The two end Bézier polygons start on the control polygon's end edges (their first two
+    points are control points), so they are wide light bands under its dashes: a 2.2-px grey
+    line there was hidden by them."""
+    (sc,) = scenes("sederberg-5.10")
+    P = np.array(load_json("sederberg_end.json")["control_points"], float)
+    (control,) = [la for la in sc.layers if la.role == "control_polygon"]
+    bands = [la for la in sc.layers if la.role == "bezier_polygon"]
+    assert len(bands) == 2
+    first, last = (np.asarray(b.points, float) for b in bands)
+    assert np.allclose(first[:2], P[:2]) and np.allclose(last[-2:], P[-2:])
+    for band in bands:
+        assert band.width >= 3 * control.width and band.opacity < 1.0
+        where = [k for k, la in enumerate(sc.layers) if la is band or la is control]
+        assert sc.layers[where[0]] is band  # drawn first: under the dashes
+
+
 def test_5_11_table():
     t = content("sederberg-5.11")
     assert isinstance(t, Table)

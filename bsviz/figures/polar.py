@@ -229,12 +229,15 @@ def curve_with_ticks(
             sk.label(q, f"t={format_number(k)}", KNOT, label_size, prefer=center - q, role="knot")
 
 
-def bezier_polygons(sk: Sketch, pieces, width=2.2) -> None:
-    """The Bézier polygons of a B-spline's pieces, grey under it, their points small and filled."""
+def bezier_polygons(sk: Sketch, pieces, width=2.2, opacity=1.0, point_size=9) -> None:
+    """The Bézier polygons of a B-spline's pieces, grey under it, their points small and filled
+    (a wide band at ``opacity`` < 1 shows under a control polygon that runs along it)."""
+    from bsviz.figures.description import Markers, Polyline
+
     for _span, Q in pieces:
         Q = np.asarray(Q, float)
-        sk.polygon(Q, color=GUIDE, dashed=False, markers=False, width=width, role="bezier_polygon")
-        sk.points(Q, GUIDE, size=9, role="bezier_points")
+        sk.add(Polyline(Q, GUIDE, width, role="bezier_polygon", opacity=opacity))
+        sk.add(Markers(Q, GUIDE, point_size, False, "bezier_points"))
 
 
 def corner_label(sk: Sketch, p, text, toward, color=TEXT, size=16, gap=8.0, role="label"):
