@@ -32,6 +32,7 @@ from bsviz.figures.layout import subscript
 from bsviz.figures.polar import (
     PANEL,
     SIZE,
+    SUBSCRIPT_LABEL,
     bezier_samples,
     clip_polyline,
     close_label,
@@ -78,6 +79,7 @@ def src(n) -> Source:
 
 NEW = dict(dashed=False, markers=False, width=2.0, role="new_polygon")  # a construction's result
 SPLIT = (680, None)  # Figures 5.23, 5.24: three panels in a row, about 2000 px in all
+PANEL_5_14 = (950, None)
 
 
 @figure(
@@ -90,21 +92,24 @@ def fig_5_14():
     d = intervals_data("open_cubic")
     knots, n, P = [float(k) for k in d["knots"]], 3, np.array(d["control_points"], float)
     v = view((-3, 17.5), (-2.5, 8.5))
-    a = Sketch(v, PANEL, "(a) knots " + ",".join(fmt(k) for k in knots))
+    # two 950-px panels fit a 1920-px projector; (b)'s subscripts as large as tick labels
+    a = Sketch(v, PANEL_5_14, "(a) knots " + ",".join(fmt(k) for k in knots))
     curve_with_ticks(a, polar_curve(knots, n, P))
-    draw_control(a, P, control_point_labels(knots, n), size=14)
-    b = Sketch(v, PANEL, "(b) knot intervals")
+    draw_control(a, P, control_point_labels(knots, n), size=18)
+    b = Sketch(v, PANEL_5_14, "(b) knot intervals")
     curve_with_ticks(b, polar_curve(knots, n, P))
     b.polygon(P)
     iv = knot_intervals(knots, n)
-    interval_label_edges(b, P, interval_texts(iv), size=14)
+    interval_label_edges(b, P, interval_texts(iv), size=SUBSCRIPT_LABEL)
     # end-condition intervals on short 'phantom' edges at each end, written beyond them
     for end, nxt, value, j in ((P[0], P[1], iv.start[0], -1), (P[-1], P[-2], iv.end[0], len(iv.d))):
         u = (end - nxt) / np.linalg.norm(end - nxt)
         q = end + 2.2 * u
         b.segment(end, q, GUIDE, width=2.5, dashed=True, role="phantom_edge")
-        b.label(q, f"{d_name(j)}={fmt(value)}", INTERVAL, 14, prefer=u, role="interval")
-    b.labels_outward(P, [p_name(i) for i in range(len(P))], size=14)
+        b.label(
+            q, f"{d_name(j)}={fmt(value)}", INTERVAL, SUBSCRIPT_LABEL, prefer=u, role="interval"
+        )
+    b.labels_outward(P, [p_name(i) for i in range(len(P))], size=SUBSCRIPT_LABEL)
     return Panels([a.scene(), b.scene()], cols=2)
 
 
@@ -390,12 +395,14 @@ def fig_5_21():
     P2 = np.array(d["quadratic"]["control_points"], float)
     iv2 = KnotIntervals(2, d["quadratic"]["intervals"], periodic=True)
     va, vc = view((-1.5, 12.5), (-1.5, 9.5)), view((-2, 12.5), (-2.0, 10))
+    # two 950-px columns fit a 1920-px projector; the subscripts as large as tick labels
+    big = dict(size=(950, None), label_size=SUBSCRIPT_LABEL)
     return Panels(
         [
-            elevation_scene(P1, iv1, "(a) degree 1 (curve = polygon)", va, False),
-            elevated_scene(P1, iv1, "(b) elevated to 2: pink midpoints added", va, False),
-            elevation_scene(P2, iv2, "(c) degree 2, periodic", vc, True),
-            elevated_scene(P2, iv2, "(d) elevated to 3: pink points by eq. 5.9", vc, True),
+            elevation_scene(P1, iv1, "(a) degree 1 (curve = polygon)", va, False, **big),
+            elevated_scene(P1, iv1, "(b) elevated to 2: pink midpoints added", va, False, **big),
+            elevation_scene(P2, iv2, "(c) degree 2, periodic", vc, True, **big),
+            elevated_scene(P2, iv2, "(d) elevated to 3: pink points by eq. 5.9", vc, True, **big),
         ],
         cols=2,
     )

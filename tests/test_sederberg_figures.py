@@ -246,6 +246,48 @@ def test_5_8_fits_a_1920_px_projector_with_labels_as_large_as_tick_labels():
     assert texts(a, "knot") == ["P(4,4,4)", "P(5,5,5)"] and texts(b, "knot") == ["P(5,5,5)"]
 
 
+SUBSCRIPT_DIGITS = "₀₁₂₃₄₅₆₇₈₉₋"
+
+
+@pytest.mark.parametrize("figure_id", ["sederberg-5.14", "sederberg-5.21"])
+def test_subscripts_as_large_as_tick_labels_on_a_1920_px_projector(figure_id):
+    """At most 1920 px wide (shown 1:1), every label at least the 13-px tick size, and a label
+    with subscripts at SUBSCRIPT_LABEL, where they are as tall as a tick label's digits
+    (test_subscript_label_size_is_measured; 5.14 (b) had 14, 5.21 13)."""
+    from bsviz.figures.layout import panel_layout
+    from bsviz.figures.polar import SUBSCRIPT_LABEL, TICK_SIZE
+
+    panels = scenes(figure_id)
+    width, _h, _corners = panel_layout([sc.size for sc in panels], content(figure_id).cols)
+    assert width <= 1920
+    subscripted = 0
+    for sc in panels:
+        for lab in (la for la in sc.layers if isinstance(la, Label)):
+            assert lab.size >= TICK_SIZE, (figure_id, lab.text)
+            if any(ch in SUBSCRIPT_DIGITS for ch in lab.text):
+                subscripted += 1
+                assert lab.size >= SUBSCRIPT_LABEL, (figure_id, lab.text, lab.size)
+    assert subscripted >= 5
+
+
+@pytest.mark.render
+def test_subscript_label_size_is_measured():
+    """At SUBSCRIPT_LABEL the ink of DejaVu Sans's '₀'…'₉' is as tall as that of '0'…'9' at the
+    13-px tick size, one below it is not (VTK draws font size s at 2 s pixels, as PyVista asks)."""
+    from PIL import ImageFont
+
+    from bsviz.figures.polar import SUBSCRIPT_LABEL, TICK_SIZE
+    from bsviz.render.primitives import FONT_FILE
+
+    def heights(chars, size):
+        font = ImageFont.truetype(FONT_FILE, 2 * size)
+        return [font.getbbox(ch)[3] - font.getbbox(ch)[1] for ch in chars]
+
+    tick = max(heights("0123456789", TICK_SIZE))
+    assert min(heights(SUBSCRIPT_DIGITS[:-1], SUBSCRIPT_LABEL)) >= tick
+    assert min(heights(SUBSCRIPT_DIGITS[:-1], SUBSCRIPT_LABEL - 2)) < tick
+
+
 def test_5_9_periodic_is_closed_and_C2():
     L = lesson()
     P, iv = L.periodic_data()

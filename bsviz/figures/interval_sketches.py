@@ -39,18 +39,18 @@ SPLIT = (680, None)  # Figures 5.23, 5.24: three panels in a row, about 2000 px 
 KNOT_NAMES = ["kᵢ₋₂", "kᵢ₋₁", "kᵢ", "kᵢ₊₁", "kᵢ₊₂", "kᵢ₊₃"]  # knots[1:7] for piece i = 2
 
 
-def elevation_sketch(P, iv, title, v, closed, texts=None) -> Sketch:
+def elevation_sketch(P, iv, title, v, closed, texts=None, size=PANEL, label_size=13) -> Sketch:
     """A curve with its polygon and knot intervals, before or after degree elevation."""
-    sk = Sketch(v, PANEL, title)
+    sk = Sketch(v, size, title)
     curve_with_ticks(sk, interval_curve(P, iv))
     sk.polygon(P, closed=closed)
-    interval_labels(sk, P, iv, texts or interval_texts(iv), size=13)
+    interval_labels(sk, P, iv, texts or interval_texts(iv), size=label_size)
     return sk
 
 
-def elevation_scene(P, iv, title, v, closed, texts=None):
+def elevation_scene(P, iv, title, v, closed, texts=None, **options):
     """:func:`elevation_sketch`, finished."""
-    return elevation_sketch(P, iv, title, v, closed, texts).scene()
+    return elevation_sketch(P, iv, title, v, closed, texts, **options).scene()
 
 
 def elevated_texts(iv: KnotIntervals, e: KnotIntervals) -> list[str]:
@@ -61,11 +61,11 @@ def elevated_texts(iv: KnotIntervals, e: KnotIntervals) -> list[str]:
     return [next(names) if k % 2 == first else fmt(x) for k, x in enumerate(e.d)]
 
 
-def elevated_scene(P, iv, title, v, closed):
+def elevated_scene(P, iv, title, v, closed, **options):
     """The elevated curve of ``P``, ``iv`` with intervals named as before elevation, its new
     control points (those not in ``P``) filled in the result colour."""
     Q, e = elevate_degree_intervals(P, iv)
-    sk = elevation_sketch(Q, e, title, v, closed, elevated_texts(iv, e))
+    sk = elevation_sketch(Q, e, title, v, closed, elevated_texts(iv, e), **options)
     old = np.asarray(P, float)
     new = [q for q in Q if not np.any(np.all(np.isclose(old, q, atol=1e-9), axis=1))]
     if new:

@@ -27,6 +27,8 @@ from bsviz.geometry.knots import format_number
 __all__ = [
     "PANEL",
     "SIZE",
+    "SUBSCRIPT_LABEL",
+    "TICK_SIZE",
     "bezier_polygons",
     "bezier_samples",
     "bounds_view",
@@ -57,6 +59,12 @@ __all__ = [
 
 SIZE = (1000, None)  # height follows each view's aspect
 PANEL = (800, None)
+
+#: DejaVu Sans draws the subscript digits (d₀, P₁) at about 0.6 of its digits' height (12 of
+#: 20 px at font 14), so a label that carries them needs font 22 for them to be as tall as
+#: the digits of the scenes' 13-px tick labels (19 px; tests/test_sederberg_figures.py).
+TICK_SIZE = 13
+SUBSCRIPT_LABEL = 22
 
 # -- inputs -------------------------------------------------------------------------------------
 
