@@ -25,12 +25,14 @@ from bsviz.figures.interval_sketches import (
     elevated_texts,
     elevation_scene,
     elevation_sketch,
+    fig_5_18_data,
+    knot_ruler,
+    labelled_open_cubic,
     ratio_formula,
     split_scenes,
 )
 from bsviz.figures.layout import subscript
 from bsviz.figures.polar import (
-    PANEL,
     SIZE,
     SUBSCRIPT_LABEL,
     bezier_samples,
@@ -78,7 +80,6 @@ def src(n) -> Source:
 
 
 NEW = dict(dashed=False, markers=False, width=2.0, role="new_polygon")  # a construction's result
-SPLIT = (680, None)  # Figures 5.23, 5.24: three panels in a row, about 2000 px in all
 PANEL_5_14 = (950, None)
 
 
@@ -179,7 +180,7 @@ def fig_5_17() -> Sketch:
     title = "Knot intervals on the edges, polar labels at the vertices (origin at P₀)"
     x0, y0 = P.min(axis=0)
     x1, y1 = P.max(axis=0)
-    sk = Sketch(view((x0 - 1.2, x1 + 1.2), (y0 - 1.0, y1 + 1.0)), (1500, None), title)
+    sk = Sketch(view((x0 - 1.2, x1 + 1.2), (y0 - 1.0, y1 + 1.0)), (1800, None), title)
     sk.polygon(P, closed=True)
     interval_label_edges(sk, P, [d_name(i) for i in range(4)], size=20)
     labels = [interval_text(x) for x in interval_polar_labels(iv)]
@@ -187,23 +188,11 @@ def fig_5_17() -> Sketch:
     # each polar label inside the polygon at its corner, where the long sums have room
     for i, (p, lab) in enumerate(zip(P, labels, strict=True)):
         corner_label(sk, p, f"{p_name(i)} = {lab}", center - p, TEXT, 17, gap=10.0)
-    return sk
-
-
-def fig_5_18_data():
-    """Figure 5.18's open cubic, the interval it splits and where."""
-    d = intervals_data("fig_5_18")
-    P = np.array(d["control_points"], float)
-    iv = KnotIntervals(3, d["intervals"], d["start"], d["end"])
-    return P, iv, int(d["split"]), Fraction(d["t"]).limit_denominator(100)
-
-
-def labelled_open_cubic(title) -> Sketch:
-    P, iv, _j, _t = fig_5_18_data()
-    sk = Sketch(view((-1.5, 13.5), (-2.0, 8.5)), PANEL, title)
-    curve_with_ticks(sk, interval_curve(P, iv))
-    sk.polygon(P)
-    sk.labels_outward(P, [p_name(i) for i in range(len(P))])
+    # in the middle, where the labels' arguments come from: the knots as sums of intervals
+    knots = ["−d₃", "0", "d₀", "d₀+d₁", "d₀+d₁+d₂", "d₀+d₁+d₂+d₃"]
+    gaps = [d_name(j % 4) for j in (3, 0, 1, 2, 3)]
+    heading = "the knots, 0 at P₀: each label takes three consecutive ones"
+    knot_ruler(sk, center[1] - 0.35, x0 + 1.1, x1 - 1.1, knots, gaps, heading=heading)
     return sk
 
 
@@ -561,12 +550,12 @@ def fig_5_26() -> Sketch:
     _, newP = cubic_insert_knot(knots, P, u)
     span = f"[{fmt(knots[i + 1])}, {fmt(knots[i + 2])}]"
     title = f"Inserting the knot {fmt(u)} into [kᵢ, kᵢ₊₁] = {span} (eq. 5.15–5.17)"
-    sk = closed_form_sketch(knots, P, title)
+    # 1800 px wide: at 1400 A, B, C, the new knot and four labels crowded one 250-px corner
+    sk = closed_form_sketch(knots, P, title, size=(1800, None))
     center = P.mean(axis=0)
     c = polar_curve(knots, 3, P)
     q_new = c(np.array([u]))[0]
     sk.points(q_new, RESULT, size=14, role="new_knot")
-    sk.label(q_new, f"new knot\nt={fmt(u)}", RESULT, 15, prefer=center - q_new, role="knot")
 
     def k(j):  # Sederberg's k_j (his numbering starts at k_{-1})
         return knots[j + 1]
@@ -601,6 +590,11 @@ def fig_5_26() -> Sketch:
     for r, (col, text) in enumerate([(TEXT, knots_line)] + [(color, t) for t in lines]):
         sk.step = r  # the knots from the start, each ratio in its step
         sk.label((8.0, 3.6 - 0.55 * r), text, col, 15, role="ratio", distance=0.0)
+    sk.step = last
+    # straight under the curve, where it is free, clear of the t=4 beside: above it A, B,
+    # P(i+1) and the two polygons crowd one corner
+    last, sk.step = sk.step, 0
+    corner_label(sk, q_new, f"new knot\nt={fmt(u)}", (0, -1), RESULT, 15, gap=56.0, role="knot")
     sk.step = last
     return sk
 

@@ -447,6 +447,22 @@ def test_5_17_labels_as_sums_of_intervals():
     assert texts(sc, "interval") == ["d₀", "d₁", "d₂", "d₃"]
 
 
+def test_5_17_knot_ruler_gives_each_label_three_consecutive_knots():
+    """The middle of 5.17 (an empty band before) is the knot ruler the labels come from: each
+    Pᵢ's arguments are three consecutive knot values on it, and between two knots the interval
+    that separates them."""
+    (sc,) = scenes("sederberg-5.17")
+    knots = texts(sc, "knot_value")
+    assert len(knots) == 6 and knots[1] == "0"
+    for i, text in enumerate(texts(sc)):
+        args = text.split(" = P(")[1].rstrip(")").split(",")
+        assert args == knots[i : i + 3], text
+    gaps = texts(sc, "ruler_interval")
+    for a, b, d in zip(knots[:-1], knots[1:], gaps, strict=True):
+        after = "0" if a == "−" + d else (d if a == "0" else f"{a}+{d}")  # a + d
+        assert b == after, (a, d, b)
+
+
 def test_5_18_interval_split_equals_knot_insertion():
     L = lesson("sederberg-5.14")
     P, iv, j, t = L.fig_5_18_data()
@@ -722,6 +738,27 @@ def test_5_24_no_construction_line_between_p_ttt_and_its_label():
             continue  # the level-2 line the point lies on
         assert not _crosses(a, centre, p, q)
     assert centre[1] < a[1] and np.linalg.norm(centre - a) < 80  # below it, near
+
+
+def test_5_26_top_cluster_has_room():
+    """1800 px wide (was 1400) and the new knot's note under the curve: around the top, the
+    label boxes of A, B, C, P_{i+1}, P_{i+2}, the knots and the note keep 6 px apart."""
+    from bsviz.figures.layout import Frame2D, label_box
+
+    (sc,) = scenes("sederberg-5.26")
+    assert sc.size[0] <= 1920
+    f = Frame2D.fit(sc.view, sc.size, sc.title)
+    labels = [la for la in sc.layers if isinstance(la, Label) and la.role != "ratio"]
+    boxes = []
+    for la in labels:
+        c = np.array(f.to_px(*la.position[:2])) + np.asarray(la.offset)
+        boxes.append((la.text, c, np.asarray(label_box(la)) / 2))
+    for k, (t1, c1, h1) in enumerate(boxes):
+        for t2, c2, h2 in boxes[k + 1 :]:
+            assert np.any(np.abs(c1 - c2) >= h1 + h2 + 6), (t1, t2)
+    (note,) = [b for b in boxes if b[0].startswith("new knot")]
+    (knot,) = sc.of_role("new_knot")
+    assert note[1][1] < f.to_px(*knot.points[0][:2])[1]  # under its point
 
 
 def test_5_18_5_19_intervals_and_new_knots_shown():

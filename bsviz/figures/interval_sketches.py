@@ -1,10 +1,11 @@
-"""Drawing helpers of Sederberg's knot-interval figures (Figs. 5.21–5.25): degree elevation
-panels with their interval texts, split intervals side by side, closed-form constructions with
-their ratio formulas."""
+"""Drawing helpers of Sederberg's knot-interval figures (Figs. 5.17–5.25): a knot ruler, 5.18's
+cubic, degree elevation panels with their interval texts, split intervals side by side,
+closed-form constructions with their ratio formulas."""
 
 from __future__ import annotations
 
 from collections import Counter
+from fractions import Fraction
 
 import numpy as np
 
@@ -19,11 +20,12 @@ from bsviz.figures.polar import (
     interval_texts,
     intervals_data,
     p_i,
+    p_name,
     ratio_text,
     view,
 )
 from bsviz.figures.sketch import Sketch
-from bsviz.figures.style import KNOT, RESULT
+from bsviz.figures.style import INTERVAL, KNOT, NOTE, RESULT, TEXT
 from bsviz.geometry.blossom import polar_curve
 from bsviz.geometry.intervals import (
     KnotIntervals,
@@ -129,6 +131,39 @@ def aligned_row(sketches) -> list:
         )
         for sc in scenes
     ]
+
+
+def fig_5_18_data():
+    """Figure 5.18's open cubic, the interval it splits and where."""
+    d = intervals_data("fig_5_18")
+    P = np.array(d["control_points"], float)
+    iv = KnotIntervals(3, d["intervals"], d["start"], d["end"])
+    return P, iv, int(d["split"]), Fraction(d["t"]).limit_denominator(100)
+
+
+def labelled_open_cubic(title) -> Sketch:
+    """Figure 5.18's cubic: curve, knots, polygon and the names P₀ … P₅ (both panels)."""
+    P, iv, _j, _t = fig_5_18_data()
+    sk = Sketch(view((-1.5, 13.5), (-2.0, 8.5)), PANEL, title)
+    curve_with_ticks(sk, interval_curve(P, iv))
+    sk.polygon(P)
+    sk.labels_outward(P, [p_name(i) for i in range(len(P))])
+    return sk
+
+
+def knot_ruler(sk: Sketch, y, x0, x1, knots, gaps, size=17, heading=None) -> None:
+    """A horizontal ruler from ``x0`` to ``x1`` at height ``y``: a tick for each knot with its
+    value (``knots``, texts) under it, the interval between two knots (``gaps``, one fewer)
+    named above the line between their ticks, and a ``heading`` above it all."""
+    xs = np.linspace(x0, x1, len(knots))
+    sk.segment((x0, y), (x1, y), NOTE, width=2.0, role="ruler")
+    for x, text in zip(xs, knots, strict=True):
+        sk.segment((x, y - 0.14), (x, y + 0.14), NOTE, width=2.0, role="ruler_tick")
+        sk.label((x, y - 0.14), text, TEXT, size, prefer=(0, -1), role="knot_value", distance=6.0)
+    for a, b, text in zip(xs[:-1], xs[1:], gaps, strict=True):
+        sk.label(((a + b) / 2, y), text, INTERVAL, size + 3, prefer=(0, 1), role="ruler_interval")
+    if heading:
+        sk.label(((x0 + x1) / 2, y + 0.85), heading, NOTE, size - 1, role="note", distance=0.0)
 
 
 def closed_form_sketch(knots, P, title, size=(1400, None)) -> Sketch:

@@ -250,14 +250,15 @@ def bezier_polygons(sk: Sketch, pieces, width=2.2, opacity=1.0, point_size=9) ->
 
 def corner_label(sk: Sketch, p, text, toward, color=TEXT, size=16, gap=8.0, role="label"):
     """A label whose box sits in the quadrant ``toward`` (signs of x and y) of the point ``p``,
-    its nearest corner ``gap`` pixels from it on both axes: drawn exactly there (the placer
+    its nearest corner ``gap`` pixels from it on both axes (a zero sign centres it on that axis,
+    its nearest side ``gap`` pixels away): drawn exactly there (the placer
     keeps the other labels clear of it), for long texts that fit only along one side."""
     from bsviz.figures.description import Label
     from bsviz.figures.layout import label_box
 
     lab = Label(np.asarray(p, float)[:2], str(text), color, size, role=role)
     w, h = label_box(lab)
-    sx, sy = (1.0 if v >= 0 else -1.0 for v in np.asarray(toward, float)[:2])
+    sx, sy = (1.0 if v > 0 else -1.0 if v < 0 else 0.0 for v in np.asarray(toward, float)[:2])
     lab.offset = (sx * (0.52 * w + gap), sy * (h / 2 + gap))  # 4 % for measured widths
     lab.placed = True
     return sk.add(lab)
