@@ -380,7 +380,8 @@ class Walk:
     ``scene`` is the last frame and ``step_of`` is empty. ``narration[s - 1]`` is the sentence
     of step s. ``results[s - 1]`` (optional) names the texts step s computes: no earlier frame
     shows them (tests check the descriptions). ``step_title`` heads each frame, filled with
-    ``s``, ``count`` and ``text`` (the narration): a walk in French gives its own.
+    ``s``, ``count`` and ``text`` (the narration, or ``titles[s - 1]`` when given: a short
+    title for a frame whose narration is long): a walk in French gives its own.
     """
 
     scene: Content
@@ -389,10 +390,12 @@ class Walk:
     frames: list | None = None
     results: list[list[str]] = field(default_factory=list)
     step_title: str = "Step {s}/{count}: {text}"
+    titles: list[str] | None = None
 
     def heading(self, s: int) -> str:
-        """The title of step ``s``'s frame: its number and its narration."""
-        return self.step_title.format(s=s, count=self.count, text=self.narration[s - 1])
+        """The title of step ``s``'s frame: its number and its title (default: its narration)."""
+        text = self.titles[s - 1] if self.titles else self.narration[s - 1]
+        return self.step_title.format(s=s, count=self.count, text=text)
 
     def label(self, s: int) -> str:
         """Step ``s``'s number in the walk's language, without its sentence (``Étape 2/4``)."""
