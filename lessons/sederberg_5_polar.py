@@ -215,15 +215,22 @@ def fig_5_4() -> Sketch:
     "time by t, ending at P(t,t,t); the two halves P(0,0,0)…P(t,t,t) and P(t,t,t)…P(1,1,1) "
     "are Bézier polygons of the same curve.",
     src(5),
+    steps=lambda: subdivision_sketch(walk=True).walk(),
 )
 def fig_5_5() -> Sketch:
+    return subdivision_sketch()
+
+
+def subdivision_sketch(walk: bool = False) -> Sketch:
+    """Figure 5.5's de Casteljau subdivision; for a ``walk``, each level-1 step highlights the
+    control polygon edge it divides."""
     d = load_json("sederberg_bezier.json")["fig_5_5"]
     P = np.array(d["control_points"], float)
     sk = Sketch(view((-1.5, 11.5), (-1.5, 8.0)), SIZE, "Subdivision at t = 0.4")
     sk.curve(bezier_samples(P))
     draw_control(sk, P, bezier_labels(3))
     con = de_casteljau_steps(P, d["t"], symbol="t")
-    draw_steps(sk, con, ratios=False)
+    draw_steps(sk, con, ratios=False, parents=walk)
     sk.begin_step(
         "The two halves: P(0,0,0) P(0,0,t) P(0,t,t) P(t,t,t) and P(t,t,t) P(t,t,1) "
         "P(t,1,1) P(1,1,1) are the Bézier polygons of the two pieces"
@@ -253,9 +260,10 @@ def fig_5_5() -> Sketch:
 BOEHM_PREFER = {"P(4,4,5)": (None, (-0.6, 1.0))}
 
 
-def boehm_sketch(first_only: bool, result: bool = True) -> Sketch:
+def boehm_sketch(first_only: bool, result: bool = True, walk: bool = False) -> Sketch:
     """Böhm's algorithm on Figure 5.3's cubic over [3, 4]: the interior points, or all (with
-    the Bézier polygon they give, unless not ``result``)."""
+    the Bézier polygon they give, unless not ``result``); for a ``walk``, each level-1 step
+    highlights the control polygon edge it divides."""
     knots, n, P = main_cubic()
     con = boehm_steps(knots, n, P, (3, 4))
     title = "First step: the interior points" if first_only else "Second step: the end points"
@@ -266,10 +274,14 @@ def boehm_sketch(first_only: bool, result: bool = True) -> Sketch:
     interior = {str(x) for x in con.result_labels[1:-1]}
     steps = [st for st in con.steps if str(st.label) in interior] if first_only else con.steps
     if first_only:  # the piece the algorithm extracts, over [3, 4]
+        sk.begin_step(
+            "The Bézier curve over [3,4] has the control points P(3,3,3), P(3,3,4), P(3,4,4), "
+            "P(4,4,4); the first step finds the two interior ones"
+        )
         sk.curve(c(np.linspace(3, 4, 48)), color=RESULT, width=5.0, role="extracted_piece")
         m = c(np.array([3.5]))[0]
         sk.label(m, "the piece over [3,4]", RESULT, 15, prefer=(0, -1), role="span")
-    draw_steps(sk, con, steps, prefer=BOEHM_PREFER)
+    draw_steps(sk, con, steps, prefer=BOEHM_PREFER, parents=walk)
     if not first_only:  # the note with P(4,4,5), in the walk too (step k + 1 draws steps[k])
         k = next(k for k, st in enumerate(con.steps) if str(st.label) == "P(4,4,5)")
         p, last, sk.step = np.asarray(con.steps[k].point, float), sk.step, k + 1
@@ -283,6 +295,11 @@ def boehm_sketch(first_only: bool, result: bool = True) -> Sketch:
         )
         sk.step = last
     if not first_only and result:
+        if walk:  # the answer in a step of its own, not with P(4,4,4)
+            names = ", ".join(str(lab) for lab in con.result_labels)
+            sk.begin_step(
+                f"The Bézier polygon over [3,4]: {names} (pink) defines the B-spline there"
+            )
         sk.polygon(
             con.result, color=RESULT, dashed=False, markers=False, width=2.0, role="bezier_polygon"
         )
@@ -294,8 +311,8 @@ def boehm_sketch(first_only: bool, result: bool = True) -> Sketch:
     "To find the Bézier points over [3,4], P(3,3,4) is 1/3 and P(3,4,4) 2/3 of the way from "
     "P(2,3,4) to P(3,4,5): the affine rule replaces the knot 2 or 5 by 3 or 4.",
     src(6),
-    # the whole algorithm, as in Figure 5.7, whose walk then announces the Bézier polygon
-    steps=lambda: boehm_sketch(False, result=False).walk(),
+    # the figure's one construction: the piece, then P(3,3,4) and P(3,4,4) on their edge
+    steps=lambda: boehm_sketch(True, walk=True).walk(),
 )
 def fig_5_6() -> Sketch:
     return boehm_sketch(True)
@@ -307,6 +324,7 @@ def fig_5_6() -> Sketch:
     "P(3,3,3) and P(4,4,4) halfway between their neighbours: the Bézier polygon over [3,4] (pink) "
     "defines the B-spline there.",
     src(7),
+    steps=lambda: boehm_sketch(False, walk=True).walk(),
 )
 def fig_5_7() -> Sketch:
     return boehm_sketch(False)

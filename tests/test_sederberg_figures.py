@@ -640,11 +640,12 @@ def test_5_7_5_9_departures_from_the_text_are_written_on_the_figures():
     step = {lay.text: k for lay, k in zip(walk.scene.layers, walk.step_of, strict=True)
             if isinstance(lay, Label)}  # fmt: skip
     assert step["P(4,4,5): 1/3 of the way (the book prints 2/3)"] == step["P(4,4,5)"] == 4
-    # 5.6's walk (the same construction) stops at P(4,4,4): the pink Bézier polygon it gives is
-    # 5.7's to announce, in a step of its own, not drawn unannounced with P(4,4,4)
+    # 5.6's walk is the first step only (the piece, P(3,3,4), P(3,4,4)): the pink Bézier
+    # polygon is 5.7's to announce, in a step of its own, not drawn unannounced with P(4,4,4)
     (spec6,) = select(["sederberg-5.6"])
     walk6 = spec6.steps()
-    assert walk6.narration == walk.narration[:-1]
+    assert walk6.narration[1:] == walk.narration[:2]
+    assert walk.narration[-1].startswith("The Bézier polygon over [3,4]")
     assert not [lay for lay in walk6.scene.layers if getattr(lay, "role", None) == "bezier_polygon"]
     (sc9,) = scenes("sederberg-5.9")
     assert sc9.title == "Periodic B-spline: first four intervals = last four"

@@ -55,18 +55,19 @@ def test_construction_figures_declare_walks(figure_id):
 
 def test_boehm_walk_narrates_the_text():
     (spec,) = select(["sederberg-5.6"])
-    walk = walk_of(spec)
-    assert walk.narration[:2] == [
+    walk = walk_of(spec)  # Figure 5.6's one construction: it stops at the text's two points
+    assert walk.narration[1:] == [
         "P(3,3,4) lies 1/3 of the way from P(2,3,4) to P(3,4,5)",
         "P(3,4,4) lies 2/3 of the way from P(2,3,4) to P(3,4,5)",
     ]
-    assert walk.narration[-2:] == [
+    # 5.7 goes on from there to the end points, then announces its result (review §2.13)
+    (spec7,) = select(["sederberg-5.7"])
+    seven = walk_of(spec7).narration
+    assert seven[:2] == walk.narration[1:]
+    assert seven[4:6] == [
         "P(3,3,3) lies halfway between P(2,3,3) and P(3,3,4)",
         "P(4,4,4) lies halfway between P(3,4,4) and P(4,4,5)",
     ]
-    # 5.6 and 5.7 are one construction; 5.7 then announces its result (review §2.13)
-    (spec7,) = select(["sederberg-5.7"])
-    assert walk_of(spec7).narration[:-1] == walk.narration
 
 
 @pytest.mark.render
@@ -90,9 +91,9 @@ def test_walk_writes_step_files_and_gif(tmp_path):
     assert "P(3,3,4) lies 1/3 of the way from P(2,3,4) to P(3,4,5)" in proc.stdout
     folder = tmp_path / "sederberg-5.6"
     steps = sorted(folder.glob("step-*.png"))
-    assert [p.name for p in steps] == [f"step-{k:02d}.png" for k in range(1, 7)]
+    assert [p.name for p in steps] == [f"step-{k:02d}.png" for k in range(1, 4)]
     gif = Image.open(folder / "sederberg-5.6.gif")
-    assert gif.n_frames == 6
+    assert gif.n_frames == 3
     assert not list(folder.glob(".*tmp*"))  # atomic writes leave nothing behind
 
 

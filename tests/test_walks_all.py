@@ -16,7 +16,10 @@ import pytest
 
 from bsviz.app.lessons import select
 from bsviz.app.walk import frame, walk_of
+from bsviz.figures.style import LEVEL_COLORS
 from bsviz.figures.walks import visible_texts
+
+LEVEL1 = LEVEL_COLORS[1]
 
 COUNTS = {
     "hovey-1.5": 11,
@@ -39,7 +42,7 @@ COUNTS = {
     "cao-13": 4,
     "cao-14": 4,
     "sederberg-5.5": 7,
-    "sederberg-5.6": 6,
+    "sederberg-5.6": 3,
     "sederberg-5.7": 7,
     "sederberg-5.12": 4,
     "sederberg-5.13": 6,
@@ -184,7 +187,10 @@ def test_recovery_peak_is_the_bernstein_value():
 
 def test_sederberg_results_are_announced_and_numbered():
     w7 = walk("sederberg-5.7")
-    assert w7.narration[:6] == walk("sederberg-5.6").narration
+    w6 = walk("sederberg-5.6")  # the first step only, as Figure 5.6: the piece, two points
+    assert w7.narration[:2] == w6.narration[1:]
+    assert "P(3,3,3), P(3,3,4), P(3,4,4), P(4,4,4)" in w6.narration[0]
+    assert not [t for t in visible_texts(frame(w6, 3)) if t in ("P(2,3,3)", "P(3,3,3)")]
     assert "P(3,3,3), P(3,3,4), P(3,4,4), P(4,4,4)" in w7.narration[-1]
     pink = [k for lay, k in zip(w7.scene.layers, w7.step_of, strict=True)
             if getattr(lay, "role", None) == "bezier_polygon"]  # fmt: skip
@@ -259,6 +265,33 @@ def test_de_casteljau_levels_end_at_the_curve_point():
     shown = visible_texts(frame(french, 3))  # Cao's names P_i^r, no polar label P(0,0,t)
     assert {"P₀", "P₃", "P₀¹", "P₂¹", "P₁²", "P₀³"} <= set(shown)
     assert not [t for t in shown if t.startswith("P(")]
+
+
+@pytest.mark.parametrize("figure_id", ["sederberg-5.5", "sederberg-5.6", "sederberg-5.7"])
+def test_level_1_steps_highlight_the_control_polygon_edge_they_divide(figure_id):
+    """A level-1 point's parents are two control points: its step draws the edge between them
+    in the level colour (walk only; the figure keeps its dashed polygon), so the frame shows
+    which edge is divided, as deeper levels show their construction lines."""
+    w = walk(figure_id)
+    parents = [(lay, k) for lay, k in zip(w.scene.layers, w.step_of, strict=True)
+               if getattr(lay, "role", None) == "parent_edge"]  # fmt: skip
+    level1 = {k for lay, k in zip(w.scene.layers, w.step_of, strict=True)
+              if getattr(lay, "role", None) == "construction" and lay.color == LEVEL1}  # fmt: skip
+    assert parents and {k for _, k in parents} == level1
+    (spec,) = select([figure_id])
+    assert not [la for la in spec.make().layers if getattr(la, "role", None) == "parent_edge"]
+
+
+def test_elevation_walk_titles_fit_one_line():
+    """5.21's frames are titled by their panel's letter and degree (the titles ran to 4 lines);
+    the intervals, the new points and the check stay in the narration."""
+    w = walk("sederberg-5.21")
+    for s in range(1, w.count + 1):
+        assert len(frame(w, s).title.splitlines()) == 1
+    assert [t.split(": ", 1)[1] for t in (w.heading(s) for s in range(1, 5))] == [
+        "(a) degree 1", "(b) elevated to degree 2", "(c) degree 2", "(d) elevated to degree 3"
+    ]  # fmt: skip
+    assert "intervals 0, 1, 0, 2, 0, 1, 0" in w.narration[1] and "pink" in w.narration[1]
 
 
 def test_degree_elevation_interleaves_zero_intervals_and_keeps_the_curve():

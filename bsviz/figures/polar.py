@@ -191,8 +191,12 @@ def draw_steps(
     ratio_size=12,
     values=False,
     prefer: dict | None = None,
+    parents: bool = False,
 ) -> None:
     """One construction step per Step: parent segment, new point and label in the level colour.
+
+    A level-1 parent is an edge of the control polygon, drawn already; with ``parents`` (for
+    walks) it is drawn again in the level colour, so the step that uses it highlights it.
 
     Level-1 labels go outside the control polygon, deeper levels inside it (toward the centroid
     of the initial points), each across the parent segment from its ratio. ``prefer`` maps a
@@ -208,6 +212,8 @@ def draw_steps(
         a, b = (np.asarray(con.point(p), float) for p in st.parents)
         if st.level > 1:
             sk.segment(a, b, color, width=1.6)
+        elif parents:
+            sk.segment(a, b, color, width=2.4, role="parent_edge")
         sk.points(st.point, color, size=12)
         normal = np.array([-(b - a)[1], (b - a)[0]])
         inward = normal @ (center - np.asarray(st.point, float)) > 0

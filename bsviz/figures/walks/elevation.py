@@ -1,8 +1,8 @@
 """Degree elevation with knot intervals (Sederberg Figs. 5.21, 5.22, §5.12.4), before → after.
 
-Each step is one panel of the figure; the narration gives the intervals before and after
-(d₀, d₁, … become d₀, 0, d₁, 0, …) and the largest distance between the two curves, which the
-mathematics says is 0.
+Each step is one panel of the figure, titled by its letter and degree; the narration gives
+the intervals before and after (d₀, d₁, … become d₀, 0, d₁, 0, …), which points are new and the
+largest distance between the two curves, which the mathematics says is 0.
 """
 
 from __future__ import annotations
@@ -29,12 +29,12 @@ def _gap(P, iv, Q, jv) -> float:
     return float(np.max(np.min(np.linalg.norm(ca[:, None] - cb[None], axis=2), axis=1)))
 
 
-def _pair(P, iv):
+def _pair(P, iv, new: str):
     Q, jv = elevate_degree_intervals(P, iv)
     before = f"degree {iv.degree}, {len(P)} points, knot intervals {_ivs(iv)}"
     after = (
-        f"elevated to degree {jv.degree}: {len(Q)} points, intervals {_ivs(jv)}; the curve is "
-        f"unchanged (largest distance {_gap(P, iv, Q, jv):.1g})"
+        f"elevated to degree {jv.degree}: {len(Q)} points ({new}), intervals "
+        f"{_ivs(jv)}; the curve is unchanged (largest distance {_gap(P, iv, Q, jv):.1g})"
     )
     return before, after
 
@@ -53,7 +53,11 @@ def elevation_walk(spec: FigureSpec) -> Walk:
         ]  # fmt: skip
     else:
         pairs = [periodic_data()]
-    narration = []
-    for P, iv in pairs:
-        narration += list(_pair(P, iv))
-    return Walk(scenes[-1], [], narration, frames=list(scenes))
+    new = "the new ones pink" if spec.id == "sederberg-5.21" else "edge points green, vertex purple"
+    narration, titles = [], []
+    for k, (P, iv) in enumerate(pairs):
+        narration += list(_pair(P, iv, new))
+        a, b = "abcd"[2 * k : 2 * k + 2]  # the panels' letters
+        titles += [f"({a}) degree {iv.degree}", f"({b}) elevated to degree {iv.degree + 1}"]
+    # one-line titles; the intervals, the new points and the check are in the narration
+    return Walk(scenes[-1], [], narration, frames=list(scenes), titles=titles)
