@@ -49,6 +49,7 @@ from bsviz.figures.style import (
     RESULT,
     TEXT,
 )
+from bsviz.figures.walks.sederberg import de_boor_numbers
 from bsviz.geometry.blossom import (
     PolarLabel,
     bezier_labels,
@@ -455,8 +456,15 @@ def fig_5_11():
     "Knot insertion at t = 2: the new control points lie on the old polygon's edges at "
     "the ratios the affine rule gives, and the new polygon defines the same curve.",
     src(12),
+    steps=lambda: insertion_sketch(walk=True).walk(),
 )
 def fig_5_12() -> Sketch:
+    return insertion_sketch()
+
+
+def insertion_sketch(walk: bool = False) -> Sketch:
+    """Figure 5.12's knot insertion; for a ``walk``, each step highlights the old polygon edge
+    its new point divides."""
     knots, n, P, u, con = insertion()
     sk = Sketch(view((-1.5, 17.5), (-1.5, 7.5)), (1300, None), f"Inserting the knot t = {u}")
     c = polar_curve(knots, n, P)
@@ -469,7 +477,7 @@ def fig_5_12() -> Sketch:
     center = P.mean(axis=0)
     for lab, p in con.initial:  # the labels that go in red
         sk.label(p, str(lab), TEXT if str(lab) in kept else CONTROL, 15, prefer=p - center)
-    draw_steps(sk, con)
+    draw_steps(sk, con, parents=walk)
     sk.begin_step("The new polygon (pink) P(0,0,0) … P(4,4,4) defines the same curve")
     new = dict(color=RESULT, dashed=False, markers=False, width=2.5, role="new_polygon")
     sk.polygon(con.result, **new)
@@ -481,8 +489,15 @@ def fig_5_12() -> Sketch:
     "Inserting t three times evaluates the B-spline: each level replaces one more knot by t, and "
     "the last point P(t,t,t) is the curve point.",
     src(13),
+    steps=lambda: de_boor_numbers(de_boor_sketch(walk=True).walk()),
 )
 def fig_5_13() -> Sketch:
+    return de_boor_sketch()
+
+
+def de_boor_sketch(walk: bool = False) -> Sketch:
+    """Figure 5.13's de Boor construction at t = 4.5, enlarged; for a ``walk``, each level-1
+    step highlights the control polygon edge it divides."""
     knots, n, P = main_cubic()
     title = f"de Boor algorithm at t = {DE_BOOR_T}: the span [4,5] enlarged"
     sk = Sketch(view((-1, 23), (-1, 13.5)), (1600, None), title)
@@ -490,7 +505,7 @@ def fig_5_13() -> Sketch:
     sk.curve(c(c.sample(96)), width=3.0)
     draw_control(sk, P, control_point_labels(knots, n), size=17)
     con = de_boor_steps(knots, n, P, DE_BOOR_T, symbol="t")
-    draw_steps(sk, con, ratios=False, label_size=18)
+    draw_steps(sk, con, ratios=False, label_size=18, parents=walk)
     zoom(sk, ZOOM_5_13[0], ZOOM_5_13[1])
     last = sk.step
     # the ratios, one line per level, stacked like the construction; low in the arch, where the

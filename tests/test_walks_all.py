@@ -267,7 +267,10 @@ def test_de_casteljau_levels_end_at_the_curve_point():
     assert not [t for t in shown if t.startswith("P(")]
 
 
-@pytest.mark.parametrize("figure_id", ["sederberg-5.5", "sederberg-5.6", "sederberg-5.7"])
+@pytest.mark.parametrize(
+    "figure_id",
+    ["sederberg-5.5", "sederberg-5.6", "sederberg-5.7", "sederberg-5.12", "sederberg-5.13"],
+)
 def test_level_1_steps_highlight_the_control_polygon_edge_they_divide(figure_id):
     """A level-1 point's parents are two control points: its step draws the edge between them
     in the level colour (walk only; the figure keeps its dashed polygon), so the frame shows

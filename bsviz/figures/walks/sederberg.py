@@ -2,31 +2,26 @@
 
 The figures' own sketches give the steps (5.6 and 5.7's Böhm steps with their parent edges,
 5.7's Bézier polygon, 5.12's new polygon, 5.20's points M and 5.25's auxiliary points are named
-and announced by the figures themselves); this walk adds the numbers at t = 4.5 (5.13).
+and announced by the figures themselves); 5.13's lesson narrates its walk with the numbers at
+t = 4.5 (:func:`de_boor_numbers`).
 """
 
 from __future__ import annotations
 
-from bsviz.figures.description import FigureSpec, Walk
+from bsviz.figures.description import Walk
 from bsviz.figures.polar import main_cubic
-from bsviz.figures.walks import fraction_text, walk_for
+from bsviz.figures.walks import fraction_text
 from bsviz.geometry.constructions import de_boor_steps
-
-
-def _drawn(spec: FigureSpec) -> Walk:
-    """The walk of the figure's own sketch (its begin_step narration)."""
-    return spec._run().walk()
 
 
 def _pt(p) -> str:
     return "(" + ", ".join(f"{float(v):.2f}" for v in p) + ")"
 
 
-@walk_for("sederberg-5.13")
-def de_boor_walk(spec: FigureSpec) -> Walk:
-    """Each ratio of the de Boor algorithm with its value at t = 4.5 and the point it gives."""
+def de_boor_numbers(walk: Walk) -> Walk:
+    """Figure 5.13's walk (its sketch's, drawn for a walk) narrated with each ratio's value at
+    t = 4.5 and the point it gives."""
     knots, n, P = main_cubic()
-    walk = _drawn(spec)
     t = 4.5
     numeric = de_boor_steps(knots, n, P, t, symbol=None)
     symbolic = de_boor_steps(knots, n, P, t, symbol="t")
