@@ -21,6 +21,7 @@ from bsviz.figures.interval_sketches import (
     KNOT_NAMES,
     aligned_row,
     closed_form_sketch,
+    cubic_525,
     elevated_scene,
     elevated_texts,
     elevation_scene,
@@ -81,6 +82,8 @@ def src(n) -> Source:
 
 NEW = dict(dashed=False, markers=False, width=2.0, role="new_polygon")  # a construction's result
 PANEL_5_14 = (950, None)
+# 5.21, 5.22: two 950-px columns fit a 1920-px projector, the subscripts as large as tick labels
+BIG = dict(size=(950, None), label_size=SUBSCRIPT_LABEL)
 
 
 @figure(
@@ -384,14 +387,12 @@ def fig_5_21():
     P2 = np.array(d["quadratic"]["control_points"], float)
     iv2 = KnotIntervals(2, d["quadratic"]["intervals"], periodic=True)
     va, vc = view((-1.5, 12.5), (-1.5, 9.5)), view((-2, 12.5), (-2.0, 10))
-    # two 950-px columns fit a 1920-px projector; the subscripts as large as tick labels
-    big = dict(size=(950, None), label_size=SUBSCRIPT_LABEL)
     return Panels(
         [
-            elevation_scene(P1, iv1, "(a) degree 1 (curve = polygon)", va, False, **big),
-            elevated_scene(P1, iv1, "(b) elevated to 2: pink midpoints added", va, False, **big),
-            elevation_scene(P2, iv2, "(c) degree 2, periodic", vc, True, **big),
-            elevated_scene(P2, iv2, "(d) elevated to 3: pink points by eq. 5.9", vc, True, **big),
+            elevation_scene(P1, iv1, "(a) degree 1 (curve = polygon)", va, False, **BIG),
+            elevated_scene(P1, iv1, "(b) elevated to 2: pink midpoints added", va, False, **BIG),
+            elevation_scene(P2, iv2, "(c) degree 2, periodic", vc, True, **BIG),
+            elevated_scene(P2, iv2, "(d) elevated to 3: pink points by eq. 5.9", vc, True, **BIG),
         ],
         cols=2,
     )
@@ -408,16 +409,16 @@ def fig_5_22():
     v = view((-2, 13), (-2, 10.5))
     Q, e = elevate_degree_intervals(P, iv)
     title = "(b) elevated to degree 4: intervals now on vertices"
-    b = elevation_sketch(Q, e, title, v, True, elevated_texts(iv, e))
+    b = elevation_sketch(Q, e, title, v, True, elevated_texts(iv, e), **BIG)
     vertex, edge = Q[0::2], Q[1::2]  # Qᵢ (interval 0) and P_{i,i+1} (interval dᵢ)
     b.points(vertex, LEVEL_COLORS[2], size=12, role="vertex_points")
     b.points(edge, LEVEL_COLORS[1], size=12, role="edge_points")
-    for y, color, text in (
-        (5.0, LEVEL_COLORS[1], "green: edge points Pᵢ,ᵢ₊₁ (dᵢ)"),
-        (4.0, LEVEL_COLORS[2], "purple: vertex points Qᵢ (0)"),
+    for y, color, text in (  # the key inside the curve, one line each
+        (5.2, LEVEL_COLORS[1], "green: edge points Pᵢ,ᵢ₊₁"),
+        (4.0, LEVEL_COLORS[2], "purple: vertex points Qᵢ"),
     ):
-        b.label((5.5, y), text, color, 13, role="note", distance=0.0)
-    return Panels([elevation_scene(P, iv, "(a) degree 3", v, True), b.scene()], cols=2)
+        b.label((5.5, y), text, color, SUBSCRIPT_LABEL, role="note", distance=0.0)
+    return Panels([elevation_scene(P, iv, "(a) degree 3", v, True, **BIG), b.scene()], cols=2)
 
 
 @figure(
@@ -469,12 +470,6 @@ def fig_5_24():
     # place (up and left) had the green level-1 line between the label and its point
     close_label(c, point, label, LEVEL_COLORS[3], 16, (0, -1), reach=60, cone=0.0)
     return Panels(aligned_row(sketches), cols=3)
-
-
-def cubic_525():
-    """The cubic of Figures 5.25 and 5.26: knots, control points, and the piece i they show."""
-    d = intervals_data("fig_5_25")
-    return [float(k) for k in d["knots"]], np.array(d["control_points"], float), int(d["i"])
 
 
 ZOOM_5_25 = ((4.0, 12.0), (4.4, 9.5))  # the box of Figure 5.25 around its construction

@@ -249,7 +249,7 @@ def test_5_8_fits_a_1920_px_projector_with_labels_as_large_as_tick_labels():
 SUBSCRIPT_DIGITS = "₀₁₂₃₄₅₆₇₈₉₋"
 
 
-@pytest.mark.parametrize("figure_id", ["sederberg-5.14", "sederberg-5.21"])
+@pytest.mark.parametrize("figure_id", ["sederberg-5.14", "sederberg-5.21", "sederberg-5.22"])
 def test_subscripts_as_large_as_tick_labels_on_a_1920_px_projector(figure_id):
     """At most 1920 px wide (shown 1:1), every label at least the 13-px tick size, and a label
     with subscripts at SUBSCRIPT_LABEL, where they are as tall as a tick label's digits

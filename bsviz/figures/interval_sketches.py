@@ -166,6 +166,12 @@ def knot_ruler(sk: Sketch, y, x0, x1, knots, gaps, size=17, heading=None) -> Non
         sk.label(((x0 + x1) / 2, y + 0.85), heading, NOTE, size - 1, role="note", distance=0.0)
 
 
+def cubic_525():
+    """The cubic of Figures 5.25 and 5.26: knots, control points, and the piece i they show."""
+    d = intervals_data("fig_5_25")
+    return [float(k) for k in d["knots"]], np.array(d["control_points"], float), int(d["i"])
+
+
 def closed_form_sketch(knots, P, title, size=(1400, None)) -> Sketch:
     """The cubic of Figures 5.25, 5.26 with its polygon labelled P_{i-1} … P_{i+4} and its
     knots k_{i-1} … k_{i+2} marked on the curve with their values."""
