@@ -233,8 +233,8 @@ def sketch_5_18b() -> Sketch:
         q = newP[e + 1]
         edge_frac = np.linalg.norm(q - P[e]) / np.linalg.norm(P[e + 1] - P[e])
         sk.begin_step(
-            f"{name} lies {t} of the way along the {d_name(j)} part of edge "
-            f"{p_name(e)}{p_name(e + 1)} ({edge_frac:.3g} of the whole edge)"
+            f"{name} lies {t} along the {d_name(j)} part of {p_name(e)}{p_name(e + 1)} "
+            f"({edge_frac:.3g} of the edge)"
         )
         sk.segment(a, b, color, width=3.0, role="split_segment")
         sk.points(q, color, size=13)
@@ -245,7 +245,7 @@ def sketch_5_18b() -> Sketch:
         sk.label(q, str(t), color, 12, prefer=normal, role="ratio")
         m = 0.5 * (a + b)  # the part it divides, named as in (a)
         sk.label(m, f"{d_name(j)}={fmt(iv[j])}", INTERVAL, 13, prefer=m - center, role="interval")
-    sk.begin_step("A, B, C replace P₁ and P₂: the new polygon P₀ A B C P₃ defines the same curve")
+    sk.begin_step("A, B, C replace P₁, P₂: P₀ A B C P₃ defines the same curve")
     sk.polygon(newP, color=RESULT, **NEW)
     u = sum(iv.d[:j]) + float(t) * iv.d[j]  # the new knot, 1/3 into d_j
     q = curve_points(P, iv, [u])[0]
