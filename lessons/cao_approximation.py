@@ -288,8 +288,8 @@ def convergence_graph(norm: str) -> Graph:
     N_("Cubic spline approximation S_f of f(x) = cos(2πx), n = 10"),
     N_(
         "S_f = Σ f(t_i*) B_{i,3}, t_i* the mean of 3 knots, for f(x) = cos(2πx) on [0, 1] "
-        "(dotted). Its error 0.127 stays under the valid bound (k+1)h²‖f''‖∞/24 = 0.134 (for "
-        "k ≥ 2; h²‖f''‖∞/6 for k = 3; below, dashed) but not under the text's h²‖f''‖∞/(2k²) = "
+        "(dotted). Its error 0.127 stays under the valid bound (k+1)h²‖f″‖∞/24 = 0.134 (for "
+        "k ≥ 2; h²‖f″‖∞/6 for k = 3; below, dashed) but not under the text's h²‖f″‖∞/(2k²) = "
         "0.0448 (dotted), which holds for k ≤ 2 and fails for k ≥ 3: here it is 2.84 times too "
         "small, and 3 times for f = x², which attains the valid bound with error exactly h²/3 "
         "for n ≥ 7."
@@ -315,10 +315,10 @@ def fig_12():
 
 
 @figure(
-    N_("Derivatives f' and S_f' of f(x) = cos(2πx) and its cubic approximation, n = 20"),
+    N_("Derivatives f′ and S_f′ of f(x) = cos(2πx) and its cubic approximation, n = 20"),
     N_(
-        "S_f' from the text's formula Σ k (f(t_i*) − f(t_{i−1}*))/(t_{i+k} − t_i) B_{i,k−1}: "
-        "a quadratic spline close to f' = −2π sin(2πx) inside, with its largest error 0.387 at "
+        "S_f′ from the text's formula Σ k (f(t_i*) − f(t_{i−1}*))/(t_{i+k} − t_i) B_{i,k−1}: "
+        "a quadratic spline close to f′ = −2π sin(2πx) inside, with its largest error 0.387 at "
         "the clamped ends, where it shrinks only like h."
     ),
     Source(SRC, "13"),
@@ -383,12 +383,12 @@ def fig_13():
 
 
 @figure(
-    N_("L∞ error of S_f and S_f' against the mesh h"),
+    N_("L∞ error of S_f and S_f′ against the mesh h"),
     N_(
         "For f(x) = cos(2πx) and k = 3 the error of S_f falls like h² (slope 1.99) and that of "
-        "S_f' like h (slope 1.00: its boundary layer at the clamped ends). The valid bound "
-        "(k+1)h²‖f''‖∞/24 (k ≥ 2) holds: the error is 0.948 to 1.00 of it (below), the bound is "
-        "sharp. The text's h²‖f''‖∞/(2k²), true for k ≤ 2, is below the measured error for "
+        "S_f′ like h (slope 1.00: its boundary layer at the clamped ends). The valid bound "
+        "(k+1)h²‖f″‖∞/24 (k ≥ 2) holds: the error is 0.948 to 1.00 of it (below), the bound is "
+        "sharp. The text's h²‖f″‖∞/(2k²), true for k ≤ 2, is below the measured error for "
         "every h: it fails for k = 3, by a factor 2.84 to 3.00 here, 3 for f = x²."
     ),
     Source(SRC, "14"),
@@ -398,9 +398,9 @@ def fig_14():
 
 
 @figure(
-    N_("L2 error of S_f and S_f' against the mesh h"),
+    N_("L2 error of S_f and S_f′ against the mesh h"),
     N_(
-        "In the mean square, for f(x) = cos(2πx), S_f converges like h² (slope 1.93) and S_f' "
+        "In the mean square, for f(x) = cos(2πx), S_f converges like h² (slope 1.93) and S_f′ "
         "like h^1.5 (slope 1.56): the derivative's O(h) error lives only in a boundary layer of "
         "width about h."
     ),

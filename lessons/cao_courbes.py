@@ -66,7 +66,7 @@ def note(where, text: str) -> Label:
     N_("Elementary cubic Bézier curve and its control polygon"),
     N_(
         "The cubic Bézier curve starts at P₀ and ends at P₃, tangent there to P₀P₁ and P₂P₃ "
-        "(S'(0) = 3·P₀P₁, S'(1) = 3·P₂P₃; the text's minus sign is a typo), and stays inside "
+        "(S′(0) = 3·P₀P₁, S′(1) = 3·P₂P₃; the text's minus sign is a typo), and stays inside "
         "the convex hull of its four control points."
     ),
     Source(SRC, "1"),
@@ -77,7 +77,7 @@ def fig_1():
     layers = [
         *polygon_layers(P),
         curve_layer(bezier_curve(P, t), role="curve"),
-        note((3.0, 0.8), _("S'(0) = 3·P₀P₁, not −3·P₀P₁\n(a typo in the text)")),
+        note((3.0, 0.8), _("S′(0) = 3·P₀P₁, not −3·P₀P₁\n(a typo in the text)")),
     ]
     return Scene(layers, plane_view((-0.6, 5.8), (-0.6, 4.2)))
 
@@ -91,8 +91,8 @@ MOVED_TO = (9.6, 5.4)
     N_(
         "With 10 control points the Bézier curve has degree 9: it passes through P₀ and P₉ "
         "only, stays in the convex hull (grey) of the polygon, and moving one point (P₇, orange) "
-        "changes the whole curve. Its end tangent is S'(1) = 9·P₈P₉: the text's general "
-        "S'(1) = 3·P_{n−1}P_n is a typo for n·P_{n−1}P_n."
+        "changes the whole curve. Its end tangent is S′(1) = 9·P₈P₉: the text's general "
+        "S′(1) = 3·P_{n−1}P_n is a typo for n·P_{n−1}P_n."
     ),
     Source(SRC, "2"),
 )
@@ -122,7 +122,7 @@ def fig_2():
         *polygon_layers(P),
         curve_layer(bezier_curve(P, t), role="curve"),
         name,
-        note((2.0, -1.3), _("S'(1) = 9·P₈P₉\n(the text: 3·Pₙ₋₁Pₙ, a typo)")),
+        note((2.0, -1.3), _("S′(1) = 9·P₈P₉\n(the text: 3·Pₙ₋₁Pₙ, a typo)")),
     ]
     return Scene(layers, plane_view((-1.6, 13.0), (-1.9, 6.0)), size=(1000, 650))
 
@@ -270,7 +270,7 @@ def key_entry(at, text: str, color: str, length: float = 0.8):
 
 def periodic_note(k: int) -> Label:
     """cao-9/10: the figure wraps n + k points, not the text's n' = n + k + 1."""
-    text = _("n' = n + k = {wrapped} points\n(the text: n + k + 1)", wrapped=5 + k)
+    text = _("n′ = n + k = {wrapped} points\n(the text: n + k + 1)", wrapped=5 + k)
     return note((2.4, 1.3), text)
 
 
@@ -279,7 +279,7 @@ def periodic_note(k: int) -> Label:
     N_(
         "The closed quadratic spline touches the midpoint of every side of the pentagon and is "
         "C¹. With P_{i+n} = P_i the uniform spline closes on itself after n = 5 pieces. (The "
-        "text's n' = n + k + 1 wrapped points would run one piece past the period; n + k close "
+        "text's n′ = n + k + 1 wrapped points would run one piece past the period; n + k close "
         "it once.)"
     ),
     Source(SRC, "9"),
@@ -300,7 +300,7 @@ def fig_9():
     N_(
         "The closed cubic spline is C² everywhere, the join included, and keeps further inside "
         "the polygon than the quadratic of FIG. 9 (thin green). With P_{i+n} = P_i the uniform "
-        "spline closes on itself after n = 5 pieces. (The text's n' = n + k + 1 wrapped points "
+        "spline closes on itself after n = 5 pieces. (The text's n′ = n + k + 1 wrapped points "
         "would run one piece past the period; n + k close it once.)"
     ),
     Source(SRC, "10"),

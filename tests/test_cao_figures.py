@@ -351,10 +351,10 @@ def test_cao_notes_state_the_departures_in_the_image():
     with i18n.choose("en"):
         notes = {fid: [lab.text for lab in content(fid).of_role("note")] for fid in
                  ("cao-1", "cao-2", "cao-5", "cao-9", "cao-10")}  # fmt: skip
-    assert notes["cao-1"] == ["S'(0) = 3·P₀P₁, not −3·P₀P₁\n(a typo in the text)"]
-    assert notes["cao-2"] == ["S'(1) = 9·P₈P₉\n(the text: 3·Pₙ₋₁Pₙ, a typo)"]
-    assert notes["cao-9"][0].startswith("n' = n + k = 7 points")
-    assert notes["cao-10"][0].startswith("n' = n + k = 8 points")
+    assert notes["cao-1"] == ["S′(0) = 3·P₀P₁, not −3·P₀P₁\n(a typo in the text)"]
+    assert notes["cao-2"] == ["S′(1) = 9·P₈P₉\n(the text: 3·Pₙ₋₁Pₙ, a typo)"]
+    assert notes["cao-9"][0].startswith("n′ = n + k = 7 points")
+    assert notes["cao-10"][0].startswith("n′ = n + k = 8 points")
     # the numbers the notes state, from the figures' data
     scene = content("cao-2")
     P, C = layer(scene, "control_points").points, layer(scene, "curve").points

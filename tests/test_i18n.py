@@ -441,3 +441,20 @@ def test_scene_titles_never_break_at_a_french_no_break_space():
     assert len(lines) > 1 and all("(0,48\u00a0;\u00a01,2)" in ln or "(" not in ln for ln in lines)
     assert not any(ln.startswith((";", ":")) for ln in lines)
     assert text_size("a\u00a0b", 16) == text_size("a b", 16)  # a space, not an unknown glyph
+
+
+# an ASCII apostrophe right after a one-letter symbol (S'(1), f'', n') or S_f, outside $…$
+ASCII_PRIME = re.compile(r"(?:(?<![A-Za-z])[A-Za-z]|_[a-z])'")
+
+
+def test_cao_derivatives_are_written_with_primes_not_apostrophes():
+    """S′(1), f″, S_f′, n′: the prime U+2032 (double prime U+2033), in the English msgid and
+    the French msgstr; inside mathtext ($S_f'$) the apostrophe is TeX's prime and stays."""
+    wrong = []
+    for m in catalogue(LOCALE / "fr" / "LC_MESSAGES" / "cao.po"):
+        for text in (m.id, m.string) if m.id else ():
+            plain = re.sub(r"\$[^$]*\$", "", text)
+            if ASCII_PRIME.search(plain):
+                wrong.append(text)
+    assert not wrong, wrong
+    assert "S′(1) = 9·P₈P₉\n(the text: 3·Pₙ₋₁Pₙ, a typo)" in extracted("cao")
