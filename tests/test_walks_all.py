@@ -7,6 +7,7 @@ layers' roles) against what the narration says it computes.
 from __future__ import annotations
 
 import os
+import re
 import subprocess
 import sys
 from fractions import Fraction
@@ -70,7 +71,8 @@ def test_every_walk_has_its_steps_and_a_frame_per_step(figure_id):
         if hasattr(f, "scenes") or hasattr(f, "layers"):  # scenes: wrapped where described
             assert all(len(line) <= 110 for line in title.splitlines())  # wrapped, not clipped
         else:  # graphs, diagrams, tables: wrapped by the renderer to the figure's width
-            assert "_{" not in title and "^{" not in title  # notation shown as Unicode
+            text = re.sub(r"\$[^$]*\$", "", title)  # mathtext where Unicode has no form ($S_{f}$)
+            assert "_" not in text and "^{" not in text  # notation shown as Unicode
 
 
 def test_walk_list_names_every_walk_with_its_count():

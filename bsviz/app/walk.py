@@ -25,7 +25,7 @@ from bsviz.figures.description import (
     Table,
     Walk,
 )
-from bsviz.figures.notation import to_unicode
+from bsviz.figures.notation import parse, to_unicode
 from bsviz.figures.walks import layered_frame
 
 
@@ -59,8 +59,37 @@ def _titled(content, title: str):
     if isinstance(content, Panels):
         content.scenes = [_titled_scene(copy.copy(content.scenes[0]), title), *content.scenes[1:]]
     elif isinstance(content, Graph | Diagram | Table):  # the renderer wraps to its width
-        content.title = to_unicode(title)
+        content.title = math_title(title)
     return content
+
+
+def math_title(text: str) -> str:
+    """``text`` for a matplotlib title: each term in Unicode sub/superscripts where Unicode has
+    them (``Bᵢ,₃``), else in mathtext (``S_f`` → ``$S_f$``: no subscript f exists, and the raw
+    ``S_f`` is what a student must not read); a prime after such a term joins it (``$S_f'$``)
+    and a dollar of the text is escaped."""
+    out: list[str] = []
+    parts = parse(text)
+    for k, part in enumerate(parts):
+        if isinstance(part, str):
+            out.append(part.replace("$", r"\$"))
+            continue
+        base, sub, sup = part
+        source = base + (f"_{{{sub}}}" if sub is not None else "")
+        source += f"^{{{sup}}}" if sup is not None else ""
+        plain = to_unicode(source)
+        if "_" not in plain and "^" not in plain:
+            out.append(plain)
+            continue
+        primes = ""  # the primes written after the term, moved into it
+        if k + 1 < len(parts) and isinstance(parts[k + 1], str):
+            rest = parts[k + 1]
+            primes = rest[: len(rest) - len(rest.lstrip("′″"))]
+            parts[k + 1] = rest[len(primes) :]
+        ticks = primes.replace("″", "''").replace("′", "'")
+        math = base + ("" if sub is None else "_{" + sub + "}") + ticks
+        out.append("$" + math + ("" if sup is None else "^{" + sup + "}") + "$")
+    return "".join(out)
 
 
 def frame(walk: Walk, s: int) -> Scene:
@@ -93,11 +122,50 @@ def _titled_scene(scene: Scene, title: str) -> Scene:
     return scene
 
 
-def narration_panel(walk: Walk, s: int, figure_id: str):
-    """A rich Panel with the sentence of step ``s``."""
-    from rich.panel import Panel
+#: A word of the narration this short never ends a line (« à », « a », « = ») and never stands
+#: alone on the last line: it goes with its neighbour.
+SHORT = 1
+LAST_LINE = 8  # a last line of one word shorter than this takes the word before it too
 
-    return Panel(walk.narration[s - 1], title=f"{figure_id} — {walk.label(s)}", expand=False)
+
+def wrap_narration(text: str, width: int) -> list[str]:
+    """``text`` in lines of at most ``width`` characters for the terminal, broken at ASCII
+    spaces only (a no-break space holds « (0,4 ; 1,2) » and « 2/5 : » together), no line
+    ending with a one-character word, and no last line a lone short word (« 2,4) »): it
+    takes the word before it from the line above."""
+    units: list[str] = []  # words glued to the next one when short
+    for word in text.split(" "):
+        if units and len(units[-1].rsplit(" ", 1)[-1]) <= SHORT:
+            units[-1] += " " + word  # "à" + "t"
+        elif word:
+            units.append(word)
+    lines: list[list[str]] = []
+    for unit in units:
+        if lines and len(" ".join([*lines[-1], unit])) <= width:
+            lines[-1].append(unit)
+        else:
+            lines.append([unit])
+    while len(lines) > 1 and len(lines[-2]) > 1:  # an orphan: pull the word before it down
+        last = " ".join(lines[-1])
+        if len(lines[-1]) > 1 or len(last) >= LAST_LINE:
+            break
+        moved = [lines[-2][-1], *lines[-1]]
+        if len(" ".join(moved)) > width:
+            break
+        lines[-2].pop()
+        lines[-1] = moved
+    return [" ".join(line) for line in lines]
+
+
+def narration_panel(walk: Walk, s: int, figure_id: str, width: int = 80):
+    """A rich Panel with the sentence of step ``s``, wrapped by :func:`wrap_narration` to a
+    terminal of ``width`` columns (the panel's border and padding take 4)."""
+    from rich.panel import Panel
+    from rich.text import Text
+
+    lines = wrap_narration(to_unicode(walk.narration[s - 1]), max(20, width - 4))
+    text = Text("\n".join(lines), no_wrap=True, overflow="ignore")
+    return Panel(text, title=f"{figure_id} — {walk.label(s)}", expand=False)
 
 
 def is_scene_walk(walk: Walk) -> bool:
@@ -134,7 +202,7 @@ def write_frames(spec: FigureSpec, out, gif: bool = False, console=None) -> list
     paths = []
     for s in range(1, walk.count + 1):
         if console is not None:
-            console.print(narration_panel(walk, s, spec.id))
+            console.print(narration_panel(walk, s, spec.id, console.width))
         path = folder / f"step-{s:02d}.png"
         scene = frame(walk, s)
         write_atomically(path, lambda tmp, scene=scene: render_png(scene, tmp))
@@ -183,7 +251,9 @@ class WalkView:
         self.plotter.clear_actors()
         draw_scene(frame(self.walk, self.step), self.plotter)
         if self.console is not None:
-            self.console.print(narration_panel(self.walk, self.step, self.figure_id))
+            self.console.print(
+                narration_panel(self.walk, self.step, self.figure_id, self.console.width)
+            )
         self.plotter.render()
 
     def move(self, delta: int) -> None:

@@ -1,0 +1,98 @@
+"""The texts of a walk: the terminal narration of ``bsviz walk`` (lines never end on a lone
+short word) and the titles of graph frames (terms without Unicode subscripts in mathtext)."""
+
+import os
+import re
+import subprocess
+import sys
+
+import pytest
+
+from bsviz.app.lessons import select
+from bsviz.app.walk import frame, math_title, walk_of, wrap_narration
+from bsviz.figures import i18n
+from bsviz.figures.description import Graph
+
+CAO_WALKS = ["cao-1", "cao-2", "cao-11", "cao-12", "cao-13", "cao-14"]
+BOX = "│"
+
+
+def orphans(lines, width):
+    """The faults of terminal lines: too wide, ending with a one-character word, or a last
+    line of one word under 8 characters."""
+    faults = [line for line in lines if len(line) > width]
+    faults += [line for line in lines[:-1] if len(line.split(" ")[-1]) == 1]
+    if len(lines) > 1 and " " not in lines[-1] and len(lines[-1]) < 8:
+        faults.append(lines[-1])
+    return faults
+
+
+def narrations():
+    with i18n.choose(None):
+        for spec in select(["cao-*", "sederberg-5.6", "hovey-1.9"]):
+            if spec.steps is not None:
+                yield from walk_of(spec).narration
+
+
+@pytest.mark.parametrize("width", range(36, 121, 3))
+def test_narration_lines_keep_short_words_with_their_neighbours(width):
+    for text in narrations():
+        lines = wrap_narration(text, width)
+        assert " ".join(lines) == " ".join(w for w in text.split(" ") if w), "no word lost"
+        assert not orphans(lines, width), (width, lines)
+
+
+def test_a_one_letter_word_and_a_coordinate_stay_together():
+    nb = "\u00a0"  # the French narration's no-break spaces: before « : » and « ; », in (x ; y)
+    text = (
+        f"Niveau 8{nb}: 2 points, chacun à t = 2/5 le long de son segment{nb}; "
+        f"P₀⁸ = (4,19{nb};{nb}2,4)"
+    )
+    for width in range(20, 80):
+        lines = wrap_narration(text, width)
+        assert not [line for line in lines if line.endswith((" à", " t", " ="))], lines
+        assert any(line.endswith(f"(4,19{nb};{nb}2,4)") for line in lines)
+    # « = » starts the line of its value, « t » goes with « à »
+    assert wrap_narration(text, 28)[1] == "à t = 2/5 le long de son"
+    assert wrap_narration(text, 79)[-1] == f"= (4,19{nb};{nb}2,4)"  # not « 2,4) » alone
+
+
+@pytest.mark.render
+def test_bsviz_walk_prints_no_orphaned_line(tmp_path):
+    """At 80 columns rich's own wrapping left « 1,2) » alone under step 1 of cao-2."""
+    env = {k: v for k, v in os.environ.items() if k != "DISPLAY"}
+    env["COLUMNS"] = "80"
+    out = subprocess.run(
+        [sys.executable, "-m", "bsviz.app.cli", "walk", "cao-2", "--out", str(tmp_path)],
+        capture_output=True, text=True, timeout=300, env=env,
+    )  # fmt: skip
+    assert out.returncode == 0, out.stderr
+    panels, lines = [], []
+    for row in out.stdout.splitlines():
+        if row.startswith(BOX):
+            lines.append(row.strip(BOX).strip())
+        elif row.startswith("╰"):
+            panels.append(lines)
+            lines = []
+    assert len(panels) == 9
+    for lines in panels:
+        assert not orphans(lines, 76), lines
+
+
+def test_graph_titles_set_terms_without_unicode_subscripts_in_mathtext():
+    assert math_title("‖f − S_f‖∞ = 0,0226") == "‖f − $S_{f}$‖∞ = 0,0226"
+    assert math_title("S_f′(0) = −6,1 ; Bᵢ,₃ B_{i,3}") == "$S_{f}'$(0) = −6,1 ; Bᵢ,₃ Bᵢ,₃"
+    assert math_title("f″ costs $5") == r"f″ costs \$5"
+
+
+@pytest.mark.parametrize("figure_id", ["cao-11", "cao-13", "cao-14"])
+def test_no_raw_s_f_in_the_titles_of_cao_graph_walks(figure_id):
+    (spec,) = select([figure_id])
+    walk = walk_of(spec)
+    for s in range(1, walk.count + 1):
+        title = frame(walk, s).title
+        assert isinstance(frame(walk, s), Graph)
+        assert "S_f" in walk.narration[s - 1] or figure_id != "cao-11"
+        outside = re.sub(r"\$[^$]*\$", "", title)
+        assert "S_f" not in outside and "_" not in outside, title
+        assert title.count("$") % 2 == 0
