@@ -12,9 +12,14 @@ import numpy as np
 
 #: Pixels around the plot rectangle of a plane scene (room for ticks, axis labels, a title).
 MARGIN = {"left": 90, "right": 30, "top": 60, "bottom": 80}
-#: Extra pixels above the plot for a title, and for each further line of a wrapped title.
-TITLE_BAND, TITLE_LINE = 40, 34
+#: Extra pixels above the plot for a title, and for each further line of a wrapped title: the
+#: pitch of a title's lines, ≈ 1.25 × its em (``TITLE_SIZE`` × :data:`EM_PER_SIZE` = 35 px).
+TITLE_BAND, TITLE_LINE = 40, 44
 TITLE_SIZE = 18  # font size of a scene's title
+#: The line spacing of a title that gives the pitch :data:`TITLE_LINE`, measured: 44 px in the
+#: PNG (VTK's text property) and in the SVG/PDF (matplotlib's ``linespacing``); VTK's 1.1, which
+#: other texts keep, made 34 px, less than the em.
+TITLE_LINE_SPACING = 1.27
 
 
 def wrap_text(text: str, width: float, size: float = TITLE_SIZE) -> str:

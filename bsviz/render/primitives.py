@@ -313,8 +313,12 @@ def ring_mesh(centers, radius, inner=0.0, axes=None, n: int = 40) -> pv.PolyData
     return pv.PolyData(pts, faces=_faces(tris.reshape(-1, 3)))
 
 
-def screen_text(plotter, text, px, py, size, color, halign="center", valign="center", angle=0.0):
-    """Text at logical pixel (``px``, ``py``) of font ``size``; at ``--scale`` k both × k."""
+def screen_text(
+    plotter, text, px, py, size, color, halign="center", valign="center", angle=0.0,
+    line_spacing=None,
+):  # fmt: skip
+    """Text at logical pixel (``px``, ``py``) of font ``size``; at ``--scale`` k both × k;
+    ``line_spacing`` the pitch of its lines in VTK's factor (None: VTK's 1.1)."""
     k = style.SCALE
     px, py = px * k, py * k
     actor = plotter.add_text(
@@ -334,6 +338,8 @@ def screen_text(plotter, text, px, py, size, color, halign="center", valign="cen
         "top": prop.SetVerticalJustificationToTop,
     }[valign]()
     prop.SetOrientation(angle)
+    if line_spacing is not None:
+        prop.SetLineSpacing(line_spacing)
     actor.SetPosition(px, py)
     return actor
 

@@ -20,6 +20,7 @@ from bsviz.figures import style  # noqa: E402
 from bsviz.figures.description import Label, Markers, Polyline, Scene, View2D  # noqa: E402
 from bsviz.figures.layout import (  # noqa: E402, F401
     MARGIN,
+    TITLE_LINE_SPACING,
     TITLE_SIZE,
     Frame2D,
     panel_layout,
@@ -116,6 +117,7 @@ def draw_title(plotter, scene: Scene) -> None:
         TITLE_SIZE,
         style.TEXT,
         valign="top",
+        line_spacing=TITLE_LINE_SPACING,
     )
 
 

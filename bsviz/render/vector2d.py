@@ -31,7 +31,14 @@ from matplotlib.path import Path as MPath
 
 from bsviz.figures import style
 from bsviz.figures.description import Label, Markers, Polyline, Scene
-from bsviz.figures.layout import EM_PER_SIZE, TITLE_SIZE, Frame2D, ring_radius, title_drop
+from bsviz.figures.layout import (
+    EM_PER_SIZE,
+    TITLE_LINE_SPACING,
+    TITLE_SIZE,
+    Frame2D,
+    ring_radius,
+    title_drop,
+)
 from bsviz.figures.placement import prepare_scene
 from bsviz.render.primitives import MIN_WIDTH, dash_pattern, pattern_of, tick_text, ticks
 
@@ -73,7 +80,9 @@ def _stroke(ax, pieces, color, width, z, alpha=1.0, closed=False) -> None:
     ax.add_patch(patch)
 
 
-def _text(ax, x, y, text, size, color, ha="center", va="center", angle=0.0) -> None:
+def _text(
+    ax, x, y, text, size, color, ha="center", va="center", angle=0.0, linespacing=1.1
+) -> None:
     ax.text(
         x,
         y,
@@ -86,7 +95,7 @@ def _text(ax, x, y, text, size, color, ha="center", va="center", angle=0.0) -> N
         rotation_mode="anchor",
         family=FONT_FAMILY,
         parse_math=False,
-        linespacing=1.1,
+        linespacing=linespacing,
         zorder=TEXT_Z,
         clip_on=True,
     )
@@ -188,7 +197,10 @@ def draw_scene_2d(ax, scene: Scene) -> tuple[int, int]:
         _layer(ax, frame, layer, z=10 + k)
     if scene.title:
         W, H = scene.size
-        _text(ax, W / 2, H - 10 - title_drop(scene.title), scene.title, TITLE_SIZE, INK, va="top")
+        top = H - 10 - title_drop(scene.title)  # lines TITLE_LINE apart, as in the PNG
+        _text(
+            ax, W / 2, top, scene.title, TITLE_SIZE, INK, va="top", linespacing=TITLE_LINE_SPACING
+        )
     if scene.legend:
         _legend(ax, scene)
     return tuple(int(v) for v in scene.size)
