@@ -18,11 +18,11 @@ BOX = "│"
 
 
 def orphans(lines, width):
-    """The faults of terminal lines: too wide, ending with a one-character word, or a last
-    line of one word under 8 characters."""
+    """The faults of terminal lines: too wide, ending with a word of one or two characters,
+    or a last line of one word under a fifth of the width."""
     faults = [line for line in lines if len(line) > width]
-    faults += [line for line in lines[:-1] if len(line.split(" ")[-1]) == 1]
-    if len(lines) > 1 and " " not in lines[-1] and len(lines[-1]) < 8:
+    faults += [line for line in lines[:-1] if len(line.split(" ")[-1]) <= 2]
+    if len(lines) > 1 and " " not in lines[-1] and len(lines[-1]) < width / 5:
         faults.append(lines[-1])
     return faults
 
@@ -50,11 +50,11 @@ def test_a_one_letter_word_and_a_coordinate_stay_together():
     )
     for width in range(20, 80):
         lines = wrap_narration(text, width)
-        assert not [line for line in lines if line.endswith((" à", " t", " ="))], lines
+        assert not [line for line in lines if line.endswith((" à", " t", " =", " de", " le"))]
         assert any(line.endswith(f"(4,19{nb};{nb}2,4)") for line in lines)
-    # « = » starts the line of its value, « t » goes with « à »
+    # « t » goes with « à », « = » with its value, the last line takes its name
     assert wrap_narration(text, 28)[1] == "à t = 2/5 le long de son"
-    assert wrap_narration(text, 79)[-1] == f"= (4,19{nb};{nb}2,4)"  # not « 2,4) » alone
+    assert wrap_narration(text, 79)[-1] == f"P₀⁸ = (4,19{nb};{nb}2,4)"  # not « 2,4) » alone
 
 
 @pytest.mark.render

@@ -107,10 +107,11 @@ def _titled_scene(scene: Scene, title: str) -> Scene:
     """``scene`` with ``title`` wrapped to its width; the image grows by the title's extra lines
     so the plot keeps its scale and its labels their places."""
     from bsviz.figures.description import View2D
-    from bsviz.figures.layout import TITLE_SIZE, text_size, title_band, wrap_text
+    from bsviz.figures.layout import TITLE_SIZE, text_size, title_band
 
     W, H = scene.size
-    text = wrap_text(title, W - 24, TITLE_SIZE)
+    measure = lambda line: text_size(line, TITLE_SIZE)[0]  # noqa: E731
+    text = "\n".join(wrap_narration(title, W - 24, measure))
     if not isinstance(scene.view, View2D):
         scene.title = text
         return scene
@@ -122,35 +123,35 @@ def _titled_scene(scene: Scene, title: str) -> Scene:
     return scene
 
 
-#: A word of the narration this short never ends a line (« à », « a », « = ») and never stands
-#: alone on the last line: it goes with its neighbour.
-SHORT = 1
-LAST_LINE = 8  # a last line of one word shorter than this takes the word before it too
+#: A word of the narration this short never ends a line (« à », « de », « = »): it goes with
+#: the next one.
+SHORT = 2
+LAST_LINE = 0.2  # a last line of one word narrower than this part of the width takes another
 
 
-def wrap_narration(text: str, width: int) -> list[str]:
-    """``text`` in lines of at most ``width`` characters for the terminal, broken at ASCII
-    spaces only (a no-break space holds « (0,4 ; 1,2) » and « 2/5 : » together), no line
-    ending with a one-character word, and no last line a lone short word (« 2,4) »): it
-    takes the word before it from the line above."""
+def wrap_narration(text: str, width: float, measure=len) -> list[str]:
+    """``text`` in lines no wider than ``width`` (``measure`` of a line: characters for the
+    terminal, pixels for a frame's title), broken at ASCII spaces only (a no-break space holds
+    « (0,4 ; 1,2) » and « 2/5 : » together), no line ending with a word of one or two
+    characters, and no last line a lone short word (« 1,2) », « à droite »): it takes the word
+    before it from the line above."""
     units: list[str] = []  # words glued to the next one when short
-    for word in text.split(" "):
+    for word in text.replace("\n", " ").replace("\t", " ").split(" "):
         if units and len(units[-1].rsplit(" ", 1)[-1]) <= SHORT:
             units[-1] += " " + word  # "à" + "t"
         elif word:
             units.append(word)
     lines: list[list[str]] = []
     for unit in units:
-        if lines and len(" ".join([*lines[-1], unit])) <= width:
+        if lines and measure(" ".join([*lines[-1], unit])) <= width:
             lines[-1].append(unit)
         else:
             lines.append([unit])
     while len(lines) > 1 and len(lines[-2]) > 1:  # an orphan: pull the word before it down
-        last = " ".join(lines[-1])
-        if len(lines[-1]) > 1 or len(last) >= LAST_LINE:
+        if len(lines[-1]) > 1 or measure(lines[-1][0]) >= LAST_LINE * width:
             break
         moved = [lines[-2][-1], *lines[-1]]
-        if len(" ".join(moved)) > width:
+        if measure(" ".join(moved)) > width:
             break
         lines[-2].pop()
         lines[-1] = moved
