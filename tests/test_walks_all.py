@@ -324,7 +324,11 @@ def test_de_casteljau_of_degree_9_reads_two_levels_at_a_time():
     w = walk("cao-2")
     assert w.frames is not None and len(w.frames) == 9
     for s, fr in enumerate(w.frames, start=1):
-        named = {lay.text for lay in fr.layers if isinstance(lay, Label) and len(lay.text) == 3}
+        named = {
+            lay.text
+            for lay in fr.layers
+            if isinstance(lay, Label) and len(lay.text) == 3 and lay.role != "magnified_label"
+        }  # fmt: skip  (the magnifier names its own)
         assert named == {cao_name(0, s)} | ({cao_name(0, s - 1)} if s > 1 else set()), s
         drawn = [lay for lay in fr.layers if getattr(lay, "role", "") == "construction_line"]
         assert [lay.opacity for lay in drawn] == [OLD] * max(s - 2, 0) + [PREVIOUS] * (s > 1) + [

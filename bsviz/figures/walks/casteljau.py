@@ -5,7 +5,10 @@ parent segment (levels in the construction colours); the last level is the curve
 the one result colour. Narrated in the document's French by default (catalogue ``cao``,
 :mod:`bsviz.figures.i18n`), coordinates with the decimal comma. The degree 9 of FIG. 2 has nine
 levels of 45 points: there each step shows its level strongly, the one before it faint (the
-segments it divides) and the older ones barely, without their labels, on a wider canvas.
+segments it divides) and the older ones barely, without their labels, on a wider canvas; the
+last levels converge into a small area, so every frame has a magnifier: the region around S(t)
+(a grey rectangle) drawn 2.5 times larger in the empty lower right, with the names of the
+points of the step's level that lie in it.
 """
 
 from __future__ import annotations
@@ -15,13 +18,13 @@ from fractions import Fraction
 
 import numpy as np
 
-from bsviz.figures.description import FigureSpec, Markers, Polyline, Scene, Walk
-from bsviz.figures.i18n import Texts, speaking
+from bsviz.figures.description import FigureSpec, Label, Markers, Polyline, Scene, Walk
+from bsviz.figures.i18n import Texts, fixed, speaking
 from bsviz.figures.layout import subscript
 from bsviz.figures.polar import bezier_samples, draw_control, view
 from bsviz.figures.recipe import load_json
-from bsviz.figures.sketch import Sketch
-from bsviz.figures.style import LEVEL_COLORS, RESULT
+from bsviz.figures.sketch import Sketch, text_box
+from bsviz.figures.style import GUIDE, LEVEL_COLORS, NOTE, RESULT
 from bsviz.figures.walks import FAINT, layered_frame, walk_for
 from bsviz.geometry.constructions import de_casteljau_steps
 
@@ -32,6 +35,13 @@ SUPERSCRIPTS = str.maketrans("0123456789", "⁰¹²³⁴⁵⁶⁷⁸⁹")
 # level r's colour: the construction colours without red, the control polygon's (LEVEL_COLORS[0])
 LEVELS = LEVEL_COLORS[1:]
 PREVIOUS, OLD = 0.5, 0.1  # opacity of the previous level and of those before it (degree 9)
+# FIG. 2's magnifier (data units of cao_polygon10): SOURCE, the region around S(2/5) where levels
+# 8 and 9 lie, drawn MAGNIFY times larger in TARGET, the empty lower right under P₉ (the view
+# reaches DROP further down for it)
+MAGNIFY = 2.5
+SOURCE_HALF = np.array([0.82, 0.70])
+TARGET = np.array([10.85, -0.85])  # the target's centre
+DROP = 1.2
 
 
 def _pt(p) -> str:
@@ -53,6 +63,23 @@ def cao_name(i: int, r: int) -> str:
     return f"P{subscript(i)}{str(r).translate(SUPERSCRIPTS)}"
 
 
+def magnifier_text(level: int, n: int) -> str:
+    """What the magnifier of FIG. 2's walk shows at ``level`` (of ``n``), told where it matters:
+    at the start (what it is), and at the last two levels (the points it makes legible)."""
+    m = fixed(MAGNIFY, 1)
+    if level == 1:
+        return _("; the grey rectangle around S({t}) is magnified ×{m} at the lower right",
+                 t=str(T), m=m)  # fmt: skip
+    if level == n - 1:
+        return _("; magnified at the lower right: {a} and {b}, the segment on which S({t}) lies",
+                 a=cao_name(0, level), b=cao_name(1, level), t=str(T))  # fmt: skip
+    if level == n:
+        a, b = cao_name(0, n - 1), cao_name(1, n - 1)
+        return _("; magnified: {name} on the curve, {t} of the way from {a} to {b}",
+                 name=cao_name(0, n), t=str(T), a=a, b=b)  # fmt: skip
+    return ""
+
+
 def level_color(level: int) -> str:
     """The colour of de Casteljau's level ``level`` (1, 2, …): green, purple, orange, brown,
     then again; two consecutive levels always differ, and none is the polygon's red."""
@@ -65,6 +92,8 @@ def _casteljau_walk(spec: FigureSpec) -> Walk:
     dense = n > 3  # FIG. 2: nine levels
     con = de_casteljau_steps(P, T, symbol="t")
     lo, hi = P.min(axis=0) - 1.0, P.max(axis=0) + 1.0
+    if dense:  # room for the magnifier under P₉
+        lo[1] -= DROP
     sk = Sketch(view((lo[0], hi[0]), (lo[1], hi[1])), (1400 if dense else 1000, None))
     sk.curve(bezier_samples(P), width=2.0)
     draw_control(sk, P, [f"P{subscript(i)}" for i in range(n + 1)], size=14 if dense else 16)
@@ -89,6 +118,8 @@ def _casteljau_walk(spec: FigureSpec) -> Walk:
                 "{name} = {point}",
                 level=level, count=len(steps), t=str(T), name=name, point=point,
             )  # fmt: skip
+        if dense:
+            text += magnifier_text(level, n)
         sk.begin_step(text)
         # the level's points in its colour, joined: the segments the next level divides
         color = RESULT if last else level_color(level)
@@ -107,11 +138,133 @@ def _casteljau_walk(spec: FigureSpec) -> Walk:
             sk.label(first.point, name, color, 17)
     walk = dataclasses.replace(sk.walk(), step_title=_("Step {s}/{count}: {text}"))
     walk.results = [[name] for name in names]
+    if dense:
+        centre = np.asarray(con.steps[-1].point, float)  # S(t)
+        points = {level: [st.point for st in steps] for level, steps in by_level.items()}
+        magnifier = Magnifier(centre, points)
+        frames = [level_frame(sk, walk, s, dense, magnifier) for s in range(1, walk.count + 1)]
+        return dataclasses.replace(walk, scene=frames[-1], step_of=[], frames=frames)
     frames = [level_frame(sk, walk, s, dense) for s in range(1, walk.count + 1)]
     return dataclasses.replace(walk, scene=frames[-1], step_of=[], frames=frames)
 
 
-def level_frame(sk: Sketch, walk: Walk, s: int, dense: bool) -> Scene:
+def clip_polyline(points: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> list[np.ndarray]:
+    """The pieces of the polyline ``points`` inside the rectangle [lo, hi] (Liang–Barsky on
+    each segment; consecutive pieces joined)."""
+    pieces: list[list[np.ndarray]] = []
+    for a, b in zip(points[:-1], points[1:], strict=True):
+        d = b - a
+        t0, t1 = 0.0, 1.0
+        for p, q in ((-d[0], a[0] - lo[0]), (d[0], hi[0] - a[0]),
+                     (-d[1], a[1] - lo[1]), (d[1], hi[1] - a[1])):  # fmt: skip
+            if abs(p) < 1e-15:
+                if q < 0:
+                    t0, t1 = 1.0, 0.0
+            elif p < 0:
+                t0 = max(t0, q / p)
+            else:
+                t1 = min(t1, q / p)
+        if t0 > t1:
+            continue
+        start, end = a + t0 * d, a + t1 * d
+        if pieces and t0 == 0.0 and np.allclose(pieces[-1][-1], start):
+            pieces[-1].append(end)
+        else:
+            pieces.append([start, end])
+    return [np.array(piece) for piece in pieces if len(piece) > 1]
+
+
+@dataclasses.dataclass
+class Magnifier:
+    """The region around ``centre`` (S(t)) drawn :data:`MAGNIFY` times larger around
+    :data:`TARGET`; ``points`` the de Casteljau points of each level (to name those inside)."""
+
+    centre: np.ndarray
+    points: dict
+
+    @property
+    def source(self) -> tuple[np.ndarray, np.ndarray]:
+        """The corners (lower left, upper right) of the magnified region."""
+        return self.centre - SOURCE_HALF, self.centre + SOURCE_HALF
+
+    def to_target(self, p) -> np.ndarray:
+        """The point of the magnifier that shows ``p``: TARGET + MAGNIFY (p − centre)."""
+        return TARGET + MAGNIFY * (np.asarray(p, float)[..., :2] - self.centre)
+
+    def inside(self, p) -> bool:
+        """Whether the point ``p`` lies in the magnified region."""
+        lo, hi = self.source
+        p = np.asarray(p, float)[:2]
+        return bool(np.all(p >= lo) and np.all(p <= hi))
+
+    def add_to(self, sub: Sketch, s: int) -> None:
+        """The magnified copies of ``sub``'s lines and points (each in its step, so it fades
+        as its original does), the two rectangles, and the names of level ``s``'s points."""
+        lo, hi = self.source
+        copies, steps = [], []
+        for layer, k in zip(sub.layers, sub.step_of, strict=True):
+            if isinstance(layer, Polyline):
+                points = (
+                    layer.points
+                    if not layer.closed
+                    else np.vstack([layer.points, layer.points[:1]])
+                )
+                for piece in clip_polyline(points, lo, hi):
+                    width = layer.width * (1.5 if layer.role == "curve" else 1.25)
+                    copies.append(
+                        dataclasses.replace(
+                            layer,
+                            points=self.to_target(piece),
+                            closed=False,
+                            width=width,
+                            label=None,
+                            role=f"magnified_{layer.role}",
+                        )
+                    )
+                    steps.append(k)
+            elif isinstance(layer, Markers):
+                keep = [p for p in layer.points if self.inside(p)]
+                if keep:
+                    copies.append(
+                        dataclasses.replace(
+                            layer,
+                            points=self.to_target(np.array(keep)),
+                            size=layer.size * 1.5,
+                            label=None,
+                            role=f"magnified_{layer.role}",
+                        )
+                    )
+                    steps.append(k)
+        corners = lambda a, b: np.array([a, (b[0], a[1]), b, (a[0], b[1])])  # noqa: E731
+        frames = [
+            Polyline(corners(lo, hi), GUIDE, 1.5, closed=True, role="magnified_region"),
+            Polyline(corners(self.to_target(lo), self.to_target(hi)), GUIDE, 1.5, closed=True,
+                     role="magnifier"),
+        ]  # fmt: skip
+        sub.layers[:0] = frames
+        sub.step_of[:0] = [0, 0]
+        sub.layers += copies
+        sub.step_of += steps
+        top_right = self.to_target(hi)
+        text = _("magnified ×{m}", m=fixed(MAGNIFY, 1))
+        w, h = text_box(text, 14)  # the caption right-aligned above the magnifier, 6 px clear
+        caption = Label(top_right, text, NOTE, 14, offset=(-w / 2, h / 2 + 6),
+                        role="magnifier_caption", placed=True)  # fmt: skip
+        sub.layers.append(caption)
+        sub.step_of.append(0)
+        last = max(self.points)
+        for r in (s - 1, s):  # the names of the levels the frame shows strongly
+            for i, p in enumerate(self.points.get(r, [])):
+                if self.inside(p):
+                    color = RESULT if r == last else level_color(r)
+                    sub.step = r  # the label belongs to step r: highlighted or faded with it
+                    sub.label(self.to_target(p), cao_name(i, r), color, 17,
+                              role="magnified_label")  # fmt: skip
+
+
+def level_frame(
+    sk: Sketch, walk: Walk, s: int, dense: bool, magnifier: Magnifier | None = None
+) -> Scene:
     """Step ``s``: the layers of steps 0..s drawn by :func:`layered_frame` (the new level
     highlighted), the previous level half strong (the segments the new points divide), the
     older ones faint, every label where the whole construction placed it. ``dense`` (degree 9):
@@ -126,6 +279,8 @@ def level_frame(sk: Sketch, walk: Walk, s: int, dense: bool) -> Scene:
                 sub.layers.append(layer)
                 sub.step_of.append(k)
         sub.pending = [p for p in sk.pending if p.step in (0, s - 1, s)]
+        if magnifier is not None:
+            magnifier.add_to(sub, s)
         scene, step_of = sub._scene_and_steps()
     frame = layered_frame(scene, step_of, s)
     shown = [k for k in step_of if k <= s]  # the steps of the layers layered_frame kept
