@@ -96,3 +96,5 @@ def test_no_raw_s_f_in_the_titles_of_cao_graph_walks(figure_id):
         outside = re.sub(r"\$[^$]*\$", "", title)
         assert "S_f" not in outside and "_" not in outside, title
         assert title.count("$") % 2 == 0
+        lines = title.split("\n")  # broken here, in the lines the renderer keeps
+        assert len(lines) > 1 and not orphans(lines, 82), lines  # 82: wrap_title at 10 in

@@ -218,9 +218,10 @@ def test_approximation_steps_state_error_and_bounds():
         s, _x, err, valid, printed = refinement(n)
         assert err <= valid and err > printed  # the valid bound holds, the text's does not
         assert f"n = {n}, h = 1/{n - 3}" in text
-        assert f"= {err:.3g} ≤" in text and f"= {valid:.3g}" in text
+        assert f"= {err:.4g} ≤" in text and f"= {valid:.4g}" in text
+        assert f"{err:.4g}" != f"{valid:.4g}"  # four digits tell the sharp bound from the error
         assert f"n = {n}, maille h = 1/{n - 3}" in fr and "est dépassée" in fr
-        assert f"= {err:.3g} ≤".replace(".", ",") in fr
+        assert f"= {err:.4g} ≤".replace(".", ",") in fr
 
 
 def test_morph_steps_are_one_per_s():

@@ -58,9 +58,22 @@ def _titled(content, title: str):
         return _titled_scene(content, title)
     if isinstance(content, Panels):
         content.scenes = [_titled_scene(copy.copy(content.scenes[0]), title), *content.scenes[1:]]
+    elif isinstance(content, Graph) and content.size is not None:
+        content.title = graph_lines(math_title(title), content.size[0])
     elif isinstance(content, Graph | Diagram | Table):  # the renderer wraps to its width
         content.title = math_title(title)
     return content
+
+
+def graph_lines(title: str, width_in: float) -> str:
+    """``title`` broken by :func:`wrap_narration` into the lines the graph renderer keeps: its
+    budget of characters for a figure ``width_in`` inches wide (``render.graphs.wrap_title``:
+    0.55 em a character, half an inch of margin, at the title's FONT_SIZE + 2), so that no line
+    ends on « à » and no number is left alone on the last one."""
+    from bsviz.figures import style
+
+    chars = max(20, int((width_in - 0.5) * 72 / (0.55 * (style.FONT_SIZE + 2))))
+    return "\n".join(wrap_narration(title, chars))
 
 
 def math_title(text: str) -> str:

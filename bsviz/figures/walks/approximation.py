@@ -14,7 +14,7 @@ import numpy as np
 
 from bsviz.figures import style
 from bsviz.figures.description import FigureSpec, Graph, Panel, Series, Walk
-from bsviz.figures.i18n import Texts, fixed, speaking
+from bsviz.figures.i18n import Texts, fixed, number, speaking
 from bsviz.figures.walks import fraction_text, graph_frames, walk_for
 from bsviz.geometry.fit import spline_approximation
 from bsviz.geometry.knots import span_samples
@@ -65,7 +65,9 @@ def _approximation_walk() -> Walk:
         step_of_top.append(step)
         step_of_bottom += [step, step]
         h = fraction_text(s.mesh)
-        values = {"n": n, "h": h, "err": err, "valid": valid, "printed": printed}
+        # four digits: the error is 0.95 to 1.00 of the valid bound, 0,00111 ≤ 0,00111 at three
+        values = {"n": n, "h": h, "err": number(err, 4), "valid": number(valid, 4),
+                  "printed": printed}  # fmt: skip
         if err > printed:
             text = _(
                 "n = {n}, h = {h}: max |f − S_f| = {err} ≤ (k+1)h²‖f″‖∞/24 = {valid} (k ≥ 2); "
