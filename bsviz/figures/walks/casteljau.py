@@ -42,6 +42,7 @@ MAGNIFY = 2.5
 SOURCE_HALF = np.array([0.82, 0.70])
 TARGET = np.array([10.85, -0.85])  # the target's centre
 DROP = 1.2
+EDGE = 0.06  # a point this close to the region's sides is not repeated in the magnifier
 
 
 def _pt(p) -> str:
@@ -192,10 +193,11 @@ class Magnifier:
         return TARGET + MAGNIFY * (np.asarray(p, float)[..., :2] - self.centre)
 
     def inside(self, p) -> bool:
-        """Whether the point ``p`` lies in the magnified region."""
+        """Whether the point ``p`` lies in the magnified region, :data:`EDGE` clear of its
+        sides (a point on the frame would be cut by it)."""
         lo, hi = self.source
         p = np.asarray(p, float)[:2]
-        return bool(np.all(p >= lo) and np.all(p <= hi))
+        return bool(np.all(p >= lo + EDGE) and np.all(p <= hi - EDGE))
 
     def add_to(self, sub: Sketch, s: int) -> None:
         """The magnified copies of ``sub``'s lines and points (each in its step, so it fades
