@@ -7,6 +7,7 @@ layers' roles) against what the narration says it computes.
 from __future__ import annotations
 
 import os
+import re
 import subprocess
 import sys
 from fractions import Fraction
@@ -73,7 +74,8 @@ def test_every_walk_has_its_steps_and_a_frame_per_step(figure_id):
         if hasattr(f, "scenes") or hasattr(f, "layers"):  # scenes: wrapped where described
             assert all(len(line) <= 110 for line in title.splitlines())  # wrapped, not clipped
         else:  # graphs, diagrams, tables: wrapped by the renderer to the figure's width
-            assert "_{" not in title and "^{" not in title  # notation shown as Unicode
+            text = re.sub(r"\$[^$]*\$", "", title)  # mathtext where Unicode has no form ($S_{f}$)
+            assert "_" not in text and "^{" not in text  # notation shown as Unicode
 
 
 def test_walk_list_names_every_walk_with_its_count():
@@ -222,9 +224,10 @@ def test_approximation_steps_state_error_and_bounds():
         s, _x, err, valid, printed = refinement(n)
         assert err <= valid and err > printed  # the valid bound holds, the text's does not
         assert f"n = {n}, h = 1/{n - 3}" in text
-        assert f"= {err:.3g} ≤" in text and f"= {valid:.3g}" in text
+        assert f"= {err:.4g} ≤" in text and f"= {valid:.4g}" in text
+        assert f"{err:.4g}" != f"{valid:.4g}"  # four digits tell the sharp bound from the error
         assert f"n = {n}, maille h = 1/{n - 3}" in fr and "est dépassée" in fr
-        assert f"= {err:.3g} ≤".replace(".", ",") in fr
+        assert f"= {err:.4g} ≤".replace(".", ",") in fr
 
 
 def test_morph_steps_are_one_per_s():
@@ -358,7 +361,11 @@ def test_de_casteljau_of_degree_9_reads_two_levels_at_a_time():
     w = walk("cao-2")
     assert w.frames is not None and len(w.frames) == 9
     for s, fr in enumerate(w.frames, start=1):
-        named = {lay.text for lay in fr.layers if isinstance(lay, Label) and len(lay.text) == 3}
+        named = {
+            lay.text
+            for lay in fr.layers
+            if isinstance(lay, Label) and len(lay.text) == 3 and lay.role != "magnified_label"
+        }  # fmt: skip  (the magnifier names its own)
         assert named == {cao_name(0, s)} | ({cao_name(0, s - 1)} if s > 1 else set()), s
         drawn = [lay for lay in fr.layers if getattr(lay, "role", "") == "construction_line"]
         assert [lay.opacity for lay in drawn] == [OLD] * max(s - 2, 0) + [PREVIOUS] * (s > 1) + [

@@ -25,7 +25,7 @@ from bsviz.figures.description import (
     Table,
     Walk,
 )
-from bsviz.figures.notation import to_unicode
+from bsviz.figures.notation import parse, to_unicode
 from bsviz.figures.walks import layered_frame
 
 
@@ -58,9 +58,51 @@ def _titled(content, title: str):
         return _titled_scene(content, title)
     if isinstance(content, Panels):
         content.scenes = [_titled_scene(copy.copy(content.scenes[0]), title), *content.scenes[1:]]
+    elif isinstance(content, Graph) and content.size is not None:
+        content.title = graph_lines(math_title(title), content.size[0])
     elif isinstance(content, Graph | Diagram | Table):  # the renderer wraps to its width
-        content.title = to_unicode(title)
+        content.title = math_title(title)
     return content
+
+
+def graph_lines(title: str, width_in: float) -> str:
+    """``title`` broken by :func:`wrap_narration` into the lines the graph renderer keeps: its
+    budget of characters for a figure ``width_in`` inches wide (``render.graphs.wrap_title``:
+    0.55 em a character, half an inch of margin, at the title's FONT_SIZE + 2), so that no line
+    ends on « à » and no number is left alone on the last one."""
+    from bsviz.figures import style
+
+    chars = max(20, int((width_in - 0.5) * 72 / (0.55 * (style.FONT_SIZE + 2))))
+    return "\n".join(wrap_narration(title, chars))
+
+
+def math_title(text: str) -> str:
+    """``text`` for a matplotlib title: each term in Unicode sub/superscripts where Unicode has
+    them (``Bᵢ,₃``), else in mathtext (``S_f`` → ``$S_f$``: no subscript f exists, and the raw
+    ``S_f`` is what a student must not read); a prime after such a term joins it (``$S_f'$``)
+    and a dollar of the text is escaped."""
+    out: list[str] = []
+    parts = parse(text)
+    for k, part in enumerate(parts):
+        if isinstance(part, str):
+            out.append(part.replace("$", r"\$"))
+            continue
+        base, sub, sup = part
+        source = base + (f"_{{{sub}}}" if sub is not None else "")
+        source += f"^{{{sup}}}" if sup is not None else ""
+        plain = to_unicode(source)
+        if "_" not in plain and "^" not in plain:
+            out.append(plain)
+            continue
+        primes = ""  # the primes written after the term, moved into it
+        if k + 1 < len(parts) and isinstance(parts[k + 1], str):
+            rest = parts[k + 1]
+            primes = rest[: len(rest) - len(rest.lstrip("′″"))]
+            parts[k + 1] = rest[len(primes) :]
+        ticks = primes.replace("″", "''").replace("′", "'")
+        math = base + ("" if sub is None else "_{" + sub + "}") + ticks
+        out.append("$" + math + ("" if sup is None else "^{" + sup + "}") + "$")
+    return "".join(out)
 
 
 def frame(walk: Walk, s: int) -> Scene:
@@ -78,10 +120,11 @@ def _titled_scene(scene: Scene, title: str) -> Scene:
     """``scene`` with ``title`` wrapped to its width; the image grows by the title's extra lines
     so the plot keeps its scale and its labels their places."""
     from bsviz.figures.description import View2D
-    from bsviz.figures.layout import TITLE_SIZE, text_size, title_band, wrap_text
+    from bsviz.figures.layout import TITLE_SIZE, text_size, title_band
 
     W, H = scene.size
-    text = wrap_text(title, W - 24, TITLE_SIZE)
+    measure = lambda line: text_size(line, TITLE_SIZE)[0]  # noqa: E731
+    text = "\n".join(wrap_narration(title, W - 24, measure))
     if not isinstance(scene.view, View2D):
         scene.title = text
         return scene
@@ -93,11 +136,50 @@ def _titled_scene(scene: Scene, title: str) -> Scene:
     return scene
 
 
-def narration_panel(walk: Walk, s: int, figure_id: str):
-    """A rich Panel with the sentence of step ``s``."""
-    from rich.panel import Panel
+#: A word of the narration this short never ends a line (« à », « de », « = »): it goes with
+#: the next one.
+SHORT = 2
+LAST_LINE = 0.2  # a last line of one word narrower than this part of the width takes another
 
-    return Panel(walk.narration[s - 1], title=f"{figure_id} — {walk.label(s)}", expand=False)
+
+def wrap_narration(text: str, width: float, measure=len) -> list[str]:
+    """``text`` in lines no wider than ``width`` (``measure`` of a line: characters for the
+    terminal, pixels for a frame's title), broken at ASCII spaces only (a no-break space holds
+    « (0,4 ; 1,2) » and « 2/5 : » together), no line ending with a word of one or two
+    characters, and no last line a lone short word (« 1,2) », « à droite »): it takes the word
+    before it from the line above."""
+    units: list[str] = []  # words glued to the next one when short
+    for word in text.replace("\n", " ").replace("\t", " ").split(" "):
+        if units and len(units[-1].rsplit(" ", 1)[-1]) <= SHORT:
+            units[-1] += " " + word  # "à" + "t"
+        elif word:
+            units.append(word)
+    lines: list[list[str]] = []
+    for unit in units:
+        if lines and measure(" ".join([*lines[-1], unit])) <= width:
+            lines[-1].append(unit)
+        else:
+            lines.append([unit])
+    while len(lines) > 1 and len(lines[-2]) > 1:  # an orphan: pull the word before it down
+        if len(lines[-1]) > 1 or measure(lines[-1][0]) >= LAST_LINE * width:
+            break
+        moved = [lines[-2][-1], *lines[-1]]
+        if measure(" ".join(moved)) > width:
+            break
+        lines[-2].pop()
+        lines[-1] = moved
+    return [" ".join(line) for line in lines]
+
+
+def narration_panel(walk: Walk, s: int, figure_id: str, width: int = 80):
+    """A rich Panel with the sentence of step ``s``, wrapped by :func:`wrap_narration` to a
+    terminal of ``width`` columns (the panel's border and padding take 4)."""
+    from rich.panel import Panel
+    from rich.text import Text
+
+    lines = wrap_narration(to_unicode(walk.narration[s - 1]), max(20, width - 4))
+    text = Text("\n".join(lines), no_wrap=True, overflow="ignore")
+    return Panel(text, title=f"{figure_id} — {walk.label(s)}", expand=False)
 
 
 def is_scene_walk(walk: Walk) -> bool:
@@ -134,7 +216,7 @@ def write_frames(spec: FigureSpec, out, gif: bool = False, console=None) -> list
     paths = []
     for s in range(1, walk.count + 1):
         if console is not None:
-            console.print(narration_panel(walk, s, spec.id))
+            console.print(narration_panel(walk, s, spec.id, console.width))
         path = folder / f"step-{s:02d}.png"
         scene = frame(walk, s)
         write_atomically(path, lambda tmp, scene=scene: render_png(scene, tmp))
@@ -183,7 +265,9 @@ class WalkView:
         self.plotter.clear_actors()
         draw_scene(frame(self.walk, self.step), self.plotter)
         if self.console is not None:
-            self.console.print(narration_panel(self.walk, self.step, self.figure_id))
+            self.console.print(
+                narration_panel(self.walk, self.step, self.figure_id, self.console.width)
+            )
         self.plotter.render()
 
     def move(self, delta: int) -> None:
