@@ -27,6 +27,9 @@ def _decimal(p) -> str:
     return "(" + text.replace("-", "−") + ")"
 
 
+STEP_2_ONLY = ("chord", "chord_length", "parameter")
+
+
 @walk_for("hovey-3.1")
 def interpolation_walk(spec: FigureSpec) -> Walk:
     """Chord parameters (eq. 3.7), averaged knots (eq. 3.13), the system N P = Q (eq. 3.4–3.5),
@@ -60,6 +63,10 @@ def interpolation_walk(spec: FigureSpec) -> Walk:
         layers.append(layer)
         step_of.append(s)
 
+    P = curve.control_points
+    # P₀ lies on Q₀ and T₀: placed first, it gets the room beside them (placed last, 45 px off
+    # with a leader); the other P_j, clear of the samples, last
+    add(Label(P[0], "P₀", CONTROL, 15, (18, 14)), 5)
     for k, q in enumerate(Q):
         out = q - center
         out = 34 * out / (np.linalg.norm(out) or 1.0)
@@ -67,7 +74,8 @@ def interpolation_walk(spec: FigureSpec) -> Walk:
         add(Label(q, f"Q{sub(k)}", TEXT, 16, offset, role="sample_label"), 1)
     for k in range(n - 1):  # step 2: the chords and their lengths
         add(Polyline(Q[k : k + 2], SAMPLE, 1.5, True, role="chord"), 2)
-        add(Label(Q[k : k + 2].mean(axis=0), fraction_text(chords[k]), SAMPLE, 15, (0, -18)), 2)
+        add(Label(Q[k : k + 2].mean(axis=0), fraction_text(chords[k]), SAMPLE, 15, (0, -18),
+                  role="chord_length"), 2)  # fmt: skip
     for k, q in enumerate(Q):
         out = q - center
         out = 34 * out / (np.linalg.norm(out) or 1.0)
@@ -75,16 +83,25 @@ def interpolation_walk(spec: FigureSpec) -> Walk:
         # its own role: a point's name and its parameter are two labels, never "Q₂ = τ₂"
         offset = (float(inward[0]), float(inward[1]))
         add(Label(q, f"τ{sub(k)} = {tau_f[k]}", TEXT, 15, offset, role="parameter"), 2)
+    for j, pj in enumerate(P[1:], start=1):
+        add(Label(pj, f"P{sub(j)}", CONTROL, 15, (18, 14)), 5)
     box = np.array([scene.view.xlim[1] - 0.5, scene.view.ylim[0] + 0.6])
     add(Label(box, f"T = {{0×4, {knot_text}, 1×4}}", TEXT, 16, (-150, 0)), 3)
-    P = curve.control_points
-    for j, pj in enumerate(P):
-        add(Label(pj, f"P{sub(j)}", CONTROL, 15, (18, 14)), 5)
     count = 6
     # every label placed once, against everything the walk will draw: a label stays where it
     # is from step to step (each step placed on its own moved τ₂ and Q₃ as the P_j came in)
     full, step_of = prepare_scene(type(scene)(layers, scene.view, scene.size), step_of)
     frames = scene_frames(full, step_of, count)
+    # the last step shows what it states: the curve through the named samples, its control
+    # points and knots. Step 2's chords, their lengths and the τ labels (whose leaders it needed
+    # to clear the chords) are left out, so it has no leader and nothing faint around Q_k
+    keep = [
+        k
+        for k, (la, s) in enumerate(zip(full.layers, step_of, strict=True))
+        if not (getattr(la, "role", None) in STEP_2_ONLY or s == 2 and la.role == "leader")
+    ]
+    last = type(full)([full.layers[k] for k in keep], full.view, full.size, prepared=True)
+    frames[-1] = scene_frames(last, [step_of[k] for k in keep], count)[-1]
 
     N = basis_functions(T, p, tau)
     rows = [
