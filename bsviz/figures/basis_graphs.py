@@ -242,7 +242,7 @@ def bernstein_comparison(knots, p: int) -> Graph:
             t,
             B[:, i],
             label=(rf"$B_i^{{{p}}}$ (Bernstein)" if i == 0 else None),
-            color=style.SUM,
+            color=style.TEXT,  # the circles' colour (a walk fades it for earlier steps)
             linestyle=(0, (1, 2)),
             linewidth=1.2,
             role="bernstein",

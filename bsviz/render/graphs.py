@@ -134,7 +134,7 @@ def _draw_series(ax, s: Series, many: bool, k: int = 0) -> None:
         n = len(s.x)
         step = max(n // (BERNSTEIN_MARKS - 1), 1)
         ax.plot(
-            s.x, s.y, ls="none", marker="o", ms=7, mfc="none", mew=1.4, color=style.TEXT,
+            s.x, s.y, ls="none", marker="o", ms=7, mfc="none", mew=1.4, color=s.color or style.TEXT,
             markevery=slice((k * step // 3) % step, None, step), label=s.label, zorder=3,
         )  # fmt: skip
         return
