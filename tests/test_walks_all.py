@@ -334,3 +334,24 @@ def test_de_casteljau_of_degree_9_reads_two_levels_at_a_time():
     label = next(lay for lay in last.layers if isinstance(lay, Label) and lay.text == "P₀⁹")
     assert isinstance(point, Markers) and point.color == RESULT and label.color == RESULT
     assert not [lay for lay in last.layers if isinstance(lay, Polyline) and lay.color == RESULT]
+
+
+def test_extraction_de_casteljau_step_is_magnified_without_leaders():
+    """hovey-2.4 step 6: the levels in a view about twice the full one's scale, every level
+    point inside it, nothing drawn outside it, and no label needing a leader."""
+    w = walk("hovey-2.4")
+    full, zoom = w.frames[0].view, w.frames[5].view
+    assert (full.xlim[1] - full.xlim[0]) / (zoom.xlim[1] - zoom.xlim[0]) > 1.5
+    assert "magnified" in w.narration[5]
+    x0, x1, y0, y1 = (*zoom.xlim, *zoom.ylim)
+    drawn = [la for la in w.frames[5].layers if hasattr(la, "points") and len(la.points)]
+    for layer in drawn:
+        P = np.atleast_2d(layer.points)
+        assert np.all((P[:, 0] >= x0) & (P[:, 0] <= x1) & (P[:, 1] >= y0) & (P[:, 1] <= y1))
+    assert not [la for la in w.frames[5].layers if getattr(la, "role", None) == "leader"]
+    assert "C(0.9)" in visible_texts(frame(w, 6))
+
+
+def test_interpolation_last_step_has_no_leader():
+    w = walk("hovey-3.1")
+    assert not [la for la in frame(w, 6).layers if getattr(la, "role", None) == "leader"]

@@ -16,7 +16,7 @@ from bsviz.figures.description import FigureSpec, Walk
 from bsviz.figures.recipe import load_json
 from bsviz.figures.sketch import Sketch
 from bsviz.figures.style import CONTROL, CURVE, KNOT, LEVEL_COLORS, RESULT, basis_color
-from bsviz.figures.walks import walk_for
+from bsviz.figures.walks import layered_frame, scene_frames, walk_for
 from bsviz.geometry.casteljau import bezier_curve, de_casteljau
 from bsviz.geometry.curve import BSplineCurve
 
@@ -112,6 +112,7 @@ def extraction_walk(spec: FigureSpec) -> Walk:
         sk.points(level, color, 10.0)
     sk.points(point, RESULT, 16.0, role="result")
     sk.label(point, f"C({_num(t_mid)})", RESULT, 17, role="result_label")
+    zoom = _magnified(figure.view, C, Q, levels, point, f"C({_num(t_mid)})", basis_color(mid))
 
     s = np.linspace(0.0, 1.0, 161)
     error = 0.0
@@ -125,6 +126,75 @@ def extraction_walk(spec: FigureSpec) -> Walk:
         f"from its five points, are the curve: they differ from C(t) by at most {error:.1e}"
     )
     walk = sk.walk()
-    walk.results = [[] for _ in walk.narration]
-    walk.results[casteljau_step - 1] = [f"C({_num(t_mid)})"]  # no earlier step shows it
-    return walk
+    frames = scene_frames(walk.scene, walk.step_of, walk.count)
+    frames[casteljau_step - 1] = zoom  # the levels magnified: the full view crowds them
+    walk.narration[casteljau_step - 1] += f" (magnified {zoom.magnification:.1f}×)"
+    results = [[] for _ in walk.narration]
+    results[casteljau_step - 1] = [f"C({_num(t_mid)})"]  # no earlier step shows it
+    return Walk(frames[-1], [], walk.narration, frames=frames, results=results)
+
+
+def _inside(P, box) -> np.ndarray:
+    x0, x1, y0, y1 = box
+    return (P[:, 0] >= x0) & (P[:, 0] <= x1) & (P[:, 1] >= y0) & (P[:, 1] <= y1)
+
+
+def _clipped(points, box, per_segment: int = 60) -> list[np.ndarray]:
+    """The runs of a polyline inside ``box`` (x0, x1, y0, y1), each segment sampled densely,
+    so a magnified view draws nothing over its frame."""
+    P = np.asarray(points, float)
+    s = np.linspace(0.0, 1.0, per_segment, endpoint=False)
+    dense = np.vstack([a + s[:, None] * (b - a) for a, b in zip(P[:-1], P[1:], strict=True)]
+                      + [P[-1:]])  # fmt: skip
+    inside = _inside(dense, box)
+    runs, start = [], None
+    for k, ok in enumerate([*inside, False]):
+        if ok and start is None:
+            start = k
+        elif not ok and start is not None:
+            if k - start > 1:
+                runs.append(dense[start:k])
+            start = None
+    return runs
+
+
+def _magnified(view, C, Q, levels, point, name: str, color: str):
+    """De Casteljau's levels on one element (Cao eq. 1.3) in a view magnified around them: the
+    element's Bézier polygon and the curve faint, each level in its colour, ``point`` named.
+
+    The box is that of the level points with a margin, widened to 5 : 3, so its tick labels
+    and the levels keep the full view's pixel sizes (≥ 13 px text) at about twice the scale.
+    """
+    from bsviz.figures.description import Scene, View2D
+
+    pts = np.vstack(levels[1:])
+    lo, hi = pts.min(axis=0), pts.max(axis=0)
+    pad = 0.12 * (hi - lo).max()
+    lo, hi = lo - pad, hi + pad
+    width = hi[0] - lo[0]
+    height = max(hi[1] - lo[1], 0.6 * width)
+    mid_y = (lo[1] + hi[1]) / 2
+    box = (float(lo[0]), float(hi[0]), float(mid_y - height / 2), float(mid_y + height / 2))
+    step = 5.0 if width > 25 else 2.0
+    ticks = lambda a, b: [float(v) for v in np.arange(np.ceil(a / step) * step, b, step)]  # noqa: E731
+    zview = View2D(box[:2], box[2:], ticks(*box[:2]), ticks(*box[2:]), top_margin=view.top_margin)
+    zs = Sketch(zview, (1000, None))
+    zs.begin_step("context")
+    for run in _clipped(C, box):
+        zs.curve(run, CURVE, 3.0)
+    for run in _clipped(Q, box):
+        zs.polygon(run, color, dashed=False, markers=False, width=2.6, role="bezier_polygon")
+    zs.points(Q[_inside(Q, box)], color, 13.0, hollow=True, role="control_points")
+    zs.begin_step("levels")
+    for r, level in enumerate(levels[1:], start=1):
+        c = LEVEL_COLORS[(r - 1) % len(LEVEL_COLORS)]
+        if len(level) > 1:
+            zs.polygon(level, c, dashed=False, markers=False, width=1.6, role="construction_line")
+        zs.points(level, c, 10.0)
+    zs.points(point, RESULT, 16.0, role="result")
+    zs.label(point, name, RESULT, 17, prefer=(0.0, -1.0), role="result_label")
+    w = zs.walk()
+    scene = layered_frame(w.scene, w.step_of, 2)
+    scene = Scene(scene.layers, scene.view, scene.size, prepared=True)
+    scene.magnification = (view.xlim[1] - view.xlim[0]) / (box[1] - box[0])
+    return scene
