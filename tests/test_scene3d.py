@@ -278,3 +278,50 @@ def test_animation_frames_updated_in_one_scene_equal_frames_drawn_alone():
         draw_layers_3d(scene, plotter, frame)
         assert np.array_equal(snapshot(plotter), image)
     assert not np.array_equal(images[0], images[2])
+
+
+def _ring_gap_and_camera(scene):
+    """The smallest gap (px) between a control-point ring and the image edge, and the camera."""
+    from bsviz.render.primitives import shared_plotter
+    from bsviz.render.scene3d import (
+        _obstacles,
+        covering_view,
+        fit_frame,
+        fitted_scene,
+        marker_obstacles,
+    )
+
+    scene = fitted_scene(scene)
+    frame = Frame3D(covering_view(scene.view, scene.layers), scene.size)
+    frame.obstacles = marker_obstacles([scene])
+    plotter = shared_plotter(scene.size)
+    fit_frame(plotter, frame, True, scene.title)
+    w, h = scene.size
+    gaps = [
+        min(c[0] - r, w - c[0] - r, c[1] - r, h - c[1] - r) for c, r in _obstacles(plotter, frame)
+    ]
+    return min(gaps), (tuple(np.round(frame.target, 6)), round(frame.view_angle, 6))
+
+
+@pytest.mark.parametrize("figure_id", ["hovey-5.5", "hovey-5.6", "hovey-5.10"])
+def test_a_ring_at_a_box_corner_keeps_the_fit_margin(figure_id):
+    """The fit holds the markers' whole screen radius: 5.6's corner rings sat 5.5 px from the
+    edge (the box corner, their centre, was what was fitted)."""
+    from bsviz.app.lessons import select
+    from bsviz.render.scene3d import FIT_MARGIN
+
+    (spec,) = select([figure_id])
+    gap, _ = _ring_gap_and_camera(spec.make())
+    assert gap >= FIT_MARGIN - 1
+
+
+def test_the_steps_of_a_morph_walk_share_one_camera():
+    """hovey-5.14's 21 steps: the control points move, yet every step has the same camera (the
+    rings of all steps are fitted), so nothing but the net moves; on main there were two."""
+    from bsviz.app.lessons import select
+    from bsviz.app.walk import frame, walk_of
+
+    (spec,) = select(["hovey-5.14"])
+    w = walk_of(spec)
+    cameras = {_ring_gap_and_camera(frame(w, s))[1] for s in range(1, w.count + 1)}
+    assert len(cameras) == 1

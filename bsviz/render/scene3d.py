@@ -86,6 +86,9 @@ NARRATION_LINES = 4  # lines a narration's band holds, however few it has
 SMALL = 500
 MAX_FIT = 1.6  # the fit magnifies (or shrinks) the matplotlib-like framing at most this much
 FIT_PASSES = 3  # texts keep their pixel size, so the fit converges in a few passes
+# the role of a Markers layer that is fitted, not drawn: a walk's steps carry the marker rings
+# of every step, so they share one camera and the axis texts sit still (figures.walks.morphs)
+EXTENT = "extent"
 
 
 def title_font(size) -> int:
@@ -215,6 +218,8 @@ def _draw_layer_3d(plotter, layer, frame: Frame3D) -> None:
     elif isinstance(layer, Polyline):
         points = frame.world(lift(layer.points, 0.0))
         add_polyline(plotter, layer, points, lambda p: dashes_screen(p, plotter))
+    elif isinstance(layer, Markers) and layer.role == EXTENT:
+        return  # not drawn: the rings of every step of a walk, which its camera fits
     elif isinstance(layer, Markers):
         pts = frame.world(lift(layer.points, 0.0))
         lifted = frame.toward_camera(pts, 0.12)
@@ -393,13 +398,17 @@ def _obstacles(plotter, frame: Frame3D) -> list[tuple[np.ndarray, float]]:
 
 
 def content_box(plotter, frame: Frame3D, axes: bool) -> np.ndarray:
-    """(x0, y0, x1, y1) display pixels of the box's corners and the axis texts."""
+    """(x0, y0, x1, y1) display pixels of the box's corners, the axis texts and the marker rings
+    of ``frame.obstacles`` (a flip-book's run: those of every frame, so one camera fits all)."""
     B = frame.box
     corners = np.array(
         [[i * B[0], j * B[1], k * B[2]] for i in (0, 1) for j in (0, 1) for k in (0, 1)]
     )
     px = project(plotter, corners)
     lo, hi = px.min(axis=0), px.max(axis=0)
+    for centre, radius in _obstacles(plotter, frame):  # a marker ring keeps its whole radius
+        lo = np.minimum(lo, centre - radius)
+        hi = np.maximum(hi, centre + radius)
     if axes:
         for label in _draw_axes_3d(plotter, frame, draw=False):
             half = np.asarray(label.size) / 2

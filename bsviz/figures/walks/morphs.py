@@ -5,7 +5,9 @@ from __future__ import annotations
 import copy
 from fractions import Fraction
 
-from bsviz.figures.description import FigureSpec, Walk
+import numpy as np
+
+from bsviz.figures.description import FigureSpec, Markers, Walk
 from bsviz.figures.walks import walk_for
 from bsviz.geometry.shapes import half_cylinder_to_sphere_nets, square_to_triangle_net
 
@@ -38,9 +40,19 @@ def morph_walk(spec: FigureSpec) -> Walk:
             if s == 1:
                 text += ": row 2 has coalesced at the pole"
         narration.append(text)
+    # the control-point rings of every step, carried by each step as a layer that is fitted,
+    # not drawn (role "extent", bsviz.render.scene3d): every step has one camera and its axis
+    # texts keep clear of the rings of all steps, so nothing moves but the net
+    rings: dict[float, list] = {}
+    for scene in animation.frames:
+        for layer in scene.layers:
+            if isinstance(layer, Markers) and len(layer.points):
+                rings.setdefault(float(layer.size), []).append(np.asarray(layer.points, float))
+    extent = [Markers(np.vstack(P), "#000000", size, True, "extent") for size, P in rings.items()]
     frames = []
     for scene in animation.frames:  # larger than the flip-book's cells: room for the sentence
         scene = copy.copy(scene)
+        scene.layers = [*scene.layers, *extent]
         scene.size = (2 * scene.size[0], 2 * scene.size[1])
         # one canvas for every step (not each fitted to its own narration's width): the
         # object stays put from step to step, as in the movie
