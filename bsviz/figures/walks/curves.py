@@ -129,7 +129,7 @@ def interpolation_walk(spec: FigureSpec) -> Walk:
         f"The banded system N P = Q (eq. 3.4): row k holds N_j^{p}(τ_k); "
         f"at most {p + 1} non-zeros a row",
         "Solving it gives the control points P₀…P₄ = " + ", ".join(_decimal(pj) for pj in P),
-        "The curve C(t) = Σ N_j(t) P_j passes through every Q_k at τ_k: "
+        "The curve C(t) = Σ Nⱼ(t) Pⱼ passes through every Qₖ at τₖ: "
         f"C({tau_f[1]}) = {_point(curve(np.array([tau[1]]))[0])}",
     ]
     results = [
