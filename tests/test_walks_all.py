@@ -224,7 +224,8 @@ def test_approximation_steps_state_error_and_bounds():
 def test_morph_steps_are_one_per_s():
     w = walk("hovey-5.14")
     assert w.narration[0].startswith("s = 0:") and w.narration[10].startswith("s = 1/2:")
-    assert "(0.75, 0, 0)" in w.narration[-1] and "pole" in w.narration[-1]
+    last = w.narration[-1].replace("\u00a0", " ")  # points keep no-break spaces
+    assert "(0.75, 0, 0)" in last and "pole" in last
 
 
 @pytest.mark.render

@@ -11,9 +11,12 @@ from bsviz.figures.description import FigureSpec, Markers, Walk
 from bsviz.figures.walks import walk_for
 from bsviz.geometry.shapes import half_cylinder_to_sphere_nets, square_to_triangle_net
 
+NB = "\u00a0"  # a no-break space: a wrapped narration never splits a point or a difference
+
 
 def _pt(p) -> str:
-    return "(" + ", ".join(f"{float(v):.3g}" for v in p) + ")"
+    """``(0, 0.95, 0)`` with no-break spaces: a wrapped narration never splits a point."""
+    return "(" + f",{NB}".join(f"{float(v):.3g}" for v in p) + ")"
 
 
 @walk_for("hovey-5.9", "hovey-5.14")
@@ -29,13 +32,13 @@ def morph_walk(spec: FigureSpec) -> Walk:
             start, end = square_to_triangle_net(0.0)[2, 0], square_to_triangle_net(1.0)[2, 0]
             text = (
                 f"s = {s}: every control point moves linearly in s; "
-                f"P(2,0) = (1 − s)·{_pt(start)} + s·{_pt(end)} = {_pt(net[2, 0])}"
+                f"P(2,0) = (1{NB}−{NB}s)·{_pt(start)} + s·{_pt(end)} = {_pt(net[2, 0])}"
             )
         else:
             A, _ = half_cylinder_to_sphere_nets(float(s))
             text = (
-                f"s = {s}: row 1 at x = 1 − s/4 = {float(1 - s / 4):g}, row 2 at "
-                f"x = 2 − 5s/4 = {float(2 - 5 * s / 4):g}; P(2,0) = {_pt(A[2, 0])}"
+                f"s = {s}: row 1 at x = 1{NB}−{NB}s/4 = {float(1 - s / 4):g}, row 2 at "
+                f"x = 2{NB}−{NB}5s/4 = {float(2 - 5 * s / 4):g}; P(2,0){NB}={NB}{_pt(A[2, 0])}"
             )
             if s == 1:
                 text += ": row 2 has coalesced at the pole"
