@@ -325,3 +325,20 @@ def test_the_steps_of_a_morph_walk_share_one_camera():
     w = walk_of(spec)
     cameras = {_ring_gap_and_camera(frame(w, s))[1] for s in range(1, w.count + 1)}
     assert len(cameras) == 1
+
+
+def test_one_of_two_equal_end_ticks_stacked_at_a_corner_is_kept():
+    """hovey-5.11: y's "0" and z's "0" stacked 29 px apart at the y = z = 0 corner read as one;
+    "1" over "0", and a "0" beside a "0" (another corner's pair, 5.5), both stay."""
+    from bsviz.render.axis_texts import one_per_value
+
+    def tick(axis, text, x, y):
+        return AxisText(axis, False, text, np.array([x, y], float), np.array([13.0, 20.0]), 10,
+                        at_end=True)  # fmt: skip
+
+    y0, z0 = tick(1, "0", 935, 202), tick(2, "0", 940, 231)
+    assert one_per_value([y0, z0]) == [y0]
+    y1 = tick(1, "1", 935, 202)
+    assert one_per_value([y1, z0]) == [y1, z0]
+    beside = tick(1, "0", 960, 231)
+    assert one_per_value([beside, z0]) == [beside, z0]

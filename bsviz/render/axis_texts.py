@@ -10,6 +10,9 @@ import numpy as np
 
 RING_PAD = 6.0  # pixels kept between an axis text and a control-point circle
 CORNER_PAD = (22.0, 8.0)
+# two end ticks of one value stacked at the corner two axes share read as one ("0" over "0"):
+# centres this far apart across, and their boxes this close up and down (pixels)
+STACKED = (8.0, 12.0)
 MAX_PUSH = 30  # pixels an axis text may move outward to clear a circle or another label
 
 
@@ -134,5 +137,28 @@ def unpiled(labels: list[AxisText], pad=6.0) -> list[AxisText]:
     for lab in order:
         others = [o for o in kept if o is not lab and o.axis != lab.axis]
         if any(overlap(lab, o, pad) for o in others):
+            kept.remove(lab)
+    return kept
+
+
+def one_per_value(labels: list[AxisText], stacked=STACKED) -> list[AxisText]:
+    """The axis labels with one of two end-tick labels of different axes that show the same
+    value stacked at the corner the axes share (centres less than ``stacked[0]`` pixels apart
+    across, boxes less than ``stacked[1]`` apart up and down): "0" over "0" at hovey-5.11's
+    y = z = 0 corner reads as one "0", as matplotlib's would; the z label goes first, as in
+    :func:`unpiled`. Different values ("1" over "0"), and labels side by side, are kept."""
+
+    def on_top(p: AxisText, q: AxisText) -> bool:
+        d = np.abs(np.asarray(p.centre) - np.asarray(q.centre))
+        return bool(d[0] < stacked[0] and d[1] < (p.size[1] + q.size[1]) / 2 + stacked[1])
+
+    kept = list(labels)
+    ends = sorted((lab for lab in labels if lab.at_end and not lab.title), key=lambda la: -la.axis)
+    for lab in ends:
+        if any(
+            o is not lab and o.axis != lab.axis and o.at_end and not o.title
+            and o.text == lab.text and on_top(lab, o)
+            for o in kept
+        ):  # fmt: skip
             kept.remove(lab)
     return kept

@@ -39,6 +39,7 @@ from bsviz.render.axis_texts import (
     MAX_PUSH,
     AxisText,
     hits_disc,
+    one_per_value,
     relaxed,
     title_fraction,
     unpiled,
@@ -370,7 +371,7 @@ def _draw_axes_3d(plotter, frame: Frame3D, draw: bool = True) -> list:
                 break
             dist += 2.0
         labels.append(title)
-    kept = unpiled(labels)
+    kept = one_per_value(unpiled(labels))
     if not draw:
         return kept
     axis = style.themed(AXIS)
