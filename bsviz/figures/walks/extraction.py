@@ -10,6 +10,8 @@ states is computed here.
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 
 from bsviz.figures.description import FigureSpec, Walk
@@ -128,6 +130,10 @@ def extraction_walk(spec: FigureSpec) -> Walk:
     walk = sk.walk()
     frames = scene_frames(walk.scene, walk.step_of, walk.count)
     frames[casteljau_step - 1] = zoom  # the levels magnified: the full view crowds them
+    # the last step, back in the full view, leaves them out (faint, they crowded the top)
+    keep = [k for k, st in enumerate(walk.step_of) if st != casteljau_step]
+    rest = dataclasses.replace(walk.scene, layers=[walk.scene.layers[k] for k in keep])
+    frames[-1] = layered_frame(rest, [walk.step_of[k] for k in keep], walk.count)
     walk.narration[casteljau_step - 1] += f" (magnified {zoom.magnification:.1f}×)"
     results = [[] for _ in walk.narration]
     results[casteljau_step - 1] = [f"C({_num(t_mid)})"]  # no earlier step shows it
