@@ -356,3 +356,12 @@ def test_extraction_de_casteljau_step_is_magnified_without_leaders():
 def test_interpolation_last_step_has_no_leader():
     w = walk("hovey-3.1")
     assert not [la for la in frame(w, 6).layers if getattr(la, "role", None) == "leader"]
+
+
+def test_interpolation_parameters_sit_by_their_names():
+    """hovey-3.1 steps 2–5: each τ_k label is placed after its sample's name Q_k (one leader at
+    most, for τ₃ among the chords at Q₃; on main there were three or four)."""
+    w = walk("hovey-3.1")
+    for s in (2, 3, 5):
+        leaders = [la for la in frame(w, s).layers if getattr(la, "role", None) == "leader"]
+        assert len(leaders) <= 1, (s, len(leaders))

@@ -30,6 +30,47 @@ def _decimal(p) -> str:
 STEP_2_ONLY = ("chord", "chord_length", "parameter")
 
 
+def _named_parameters(scene, step_of: list[int], last: int):
+    """The walk's labels placed once, in two rounds. First every label but the parameters,
+    against everything drawn; then each τ_k label after its sample's name, on its line
+    ("Q₂ τ₂ = 9/17", anchored at the name's placed centre), against what is drawn while it is
+    shown (not the curve of step ``last``, which leaves it out) and the first round's labels.
+    Placed beside their samples among the chords, three or four τ labels needed leaders."""
+    import dataclasses
+
+    from bsviz.figures.layout import Frame2D, label_box
+
+    def is_tau(la):
+        return isinstance(la, Label) and la.role == "parameter"
+
+    def at(la):
+        return tuple(map(float, np.asarray(la.position, float)[:2]))
+
+    layers = scene.layers
+    first = [k for k, la in enumerate(layers) if not is_tau(la)]
+    a, a_steps = prepare_scene(
+        dataclasses.replace(scene, layers=[layers[k] for k in first]), [step_of[k] for k in first]
+    )
+    scale = Frame2D.fit(a.view, a.size, a.title).scale  # data units per pixel
+    names = {at(la): la for la in a.layers if isinstance(la, Label) and la.role == "sample_label"}
+
+    def beside(la):
+        name = names[at(la)]
+        centre = np.asarray(name.position[:2], float) + scale * np.asarray(name.offset, float)
+        return dataclasses.replace(la, position=centre, direction=(1.0, 0.0), offset=(0.0, 0.0),
+                                   distance=label_box(name)[0] / 2 + 6.0)  # fmt: skip
+
+    shown = [la for la, st in zip(a.layers, a_steps, strict=True)
+             if st < last and getattr(la, "role", None) != "leader"]  # fmt: skip
+    b = prepare_scene(
+        dataclasses.replace(scene, layers=shown + [beside(la) for la in layers if is_tau(la)],
+                            size=a.size)
+    )  # fmt: skip
+    # the τ labels and any leader the second round drew (its fixed labels have none): step 2
+    new = [la for la in b.layers if is_tau(la) or getattr(la, "role", None) == "leader"]
+    return dataclasses.replace(a, layers=[*a.layers, *new]), [*a_steps, *[2] * len(new)]
+
+
 @walk_for("hovey-3.1")
 def interpolation_walk(spec: FigureSpec) -> Walk:
     """Chord parameters (eq. 3.7), averaged knots (eq. 3.13), the system N P = Q (eq. 3.4–3.5),
@@ -89,8 +130,9 @@ def interpolation_walk(spec: FigureSpec) -> Walk:
     add(Label(box, f"T = {{0×4, {knot_text}, 1×4}}", TEXT, 16, (-150, 0)), 3)
     count = 6
     # every label placed once, against everything the walk will draw: a label stays where it
-    # is from step to step (each step placed on its own moved τ₂ and Q₃ as the P_j came in)
-    full, step_of = prepare_scene(type(scene)(layers, scene.view, scene.size), step_of)
+    # is from step to step (each step placed on its own moved τ₂ and Q₃ as the P_j came in);
+    # the τ labels last, each under its sample's name (_named_parameters)
+    full, step_of = _named_parameters(type(scene)(layers, scene.view, scene.size), step_of, count)
     frames = scene_frames(full, step_of, count)
     # the last step shows what it states: the curve through the named samples, its control
     # points and knots. Step 2's chords, their lengths and the τ labels (whose leaders it needed
