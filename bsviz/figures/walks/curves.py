@@ -27,6 +27,50 @@ def _decimal(p) -> str:
     return "(" + text.replace("-", "−") + ")"
 
 
+STEP_2_ONLY = ("chord", "chord_length", "parameter")
+
+
+def _named_parameters(scene, step_of: list[int], last: int):
+    """The walk's labels placed once, in two rounds. First every label but the parameters,
+    against everything drawn; then each τ_k label after its sample's name, on its line
+    ("Q₂ τ₂ = 9/17", anchored at the name's placed centre), against what is drawn while it is
+    shown (not the curve of step ``last``, which leaves it out) and the first round's labels.
+    Placed beside their samples among the chords, three or four τ labels needed leaders."""
+    import dataclasses
+
+    from bsviz.figures.layout import Frame2D, label_box
+
+    def is_tau(la):
+        return isinstance(la, Label) and la.role == "parameter"
+
+    def at(la):
+        return tuple(map(float, np.asarray(la.position, float)[:2]))
+
+    layers = scene.layers
+    first = [k for k, la in enumerate(layers) if not is_tau(la)]
+    a, a_steps = prepare_scene(
+        dataclasses.replace(scene, layers=[layers[k] for k in first]), [step_of[k] for k in first]
+    )
+    scale = Frame2D.fit(a.view, a.size, a.title).scale  # data units per pixel
+    names = {at(la): la for la in a.layers if isinstance(la, Label) and la.role == "sample_label"}
+
+    def beside(la):
+        name = names[at(la)]
+        centre = np.asarray(name.position[:2], float) + scale * np.asarray(name.offset, float)
+        return dataclasses.replace(la, position=centre, direction=(1.0, 0.0), offset=(0.0, 0.0),
+                                   distance=label_box(name)[0] / 2 + 6.0)  # fmt: skip
+
+    shown = [la for la, st in zip(a.layers, a_steps, strict=True)
+             if st < last and getattr(la, "role", None) != "leader"]  # fmt: skip
+    b = prepare_scene(
+        dataclasses.replace(scene, layers=shown + [beside(la) for la in layers if is_tau(la)],
+                            size=a.size)
+    )  # fmt: skip
+    # the τ labels and any leader the second round drew (its fixed labels have none): step 2
+    new = [la for la in b.layers if is_tau(la) or getattr(la, "role", None) == "leader"]
+    return dataclasses.replace(a, layers=[*a.layers, *new]), [*a_steps, *[2] * len(new)]
+
+
 @walk_for("hovey-3.1")
 def interpolation_walk(spec: FigureSpec) -> Walk:
     """Chord parameters (eq. 3.7), averaged knots (eq. 3.13), the system N P = Q (eq. 3.4–3.5),
@@ -60,6 +104,10 @@ def interpolation_walk(spec: FigureSpec) -> Walk:
         layers.append(layer)
         step_of.append(s)
 
+    P = curve.control_points
+    # P₀ lies on Q₀ and T₀: placed first, it gets the room beside them (placed last, 45 px off
+    # with a leader); the other P_j, clear of the samples, last
+    add(Label(P[0], "P₀", CONTROL, 15, (18, 14)), 5)
     for k, q in enumerate(Q):
         out = q - center
         out = 34 * out / (np.linalg.norm(out) or 1.0)
@@ -67,7 +115,8 @@ def interpolation_walk(spec: FigureSpec) -> Walk:
         add(Label(q, f"Q{sub(k)}", TEXT, 16, offset, role="sample_label"), 1)
     for k in range(n - 1):  # step 2: the chords and their lengths
         add(Polyline(Q[k : k + 2], SAMPLE, 1.5, True, role="chord"), 2)
-        add(Label(Q[k : k + 2].mean(axis=0), fraction_text(chords[k]), SAMPLE, 15, (0, -18)), 2)
+        add(Label(Q[k : k + 2].mean(axis=0), fraction_text(chords[k]), SAMPLE, 15, (0, -18),
+                  role="chord_length"), 2)  # fmt: skip
     for k, q in enumerate(Q):
         out = q - center
         out = 34 * out / (np.linalg.norm(out) or 1.0)
@@ -75,16 +124,26 @@ def interpolation_walk(spec: FigureSpec) -> Walk:
         # its own role: a point's name and its parameter are two labels, never "Q₂ = τ₂"
         offset = (float(inward[0]), float(inward[1]))
         add(Label(q, f"τ{sub(k)} = {tau_f[k]}", TEXT, 15, offset, role="parameter"), 2)
+    for j, pj in enumerate(P[1:], start=1):
+        add(Label(pj, f"P{sub(j)}", CONTROL, 15, (18, 14)), 5)
     box = np.array([scene.view.xlim[1] - 0.5, scene.view.ylim[0] + 0.6])
     add(Label(box, f"T = {{0×4, {knot_text}, 1×4}}", TEXT, 16, (-150, 0)), 3)
-    P = curve.control_points
-    for j, pj in enumerate(P):
-        add(Label(pj, f"P{sub(j)}", CONTROL, 15, (18, 14)), 5)
     count = 6
     # every label placed once, against everything the walk will draw: a label stays where it
-    # is from step to step (each step placed on its own moved τ₂ and Q₃ as the P_j came in)
-    full, step_of = prepare_scene(type(scene)(layers, scene.view, scene.size), step_of)
+    # is from step to step (each step placed on its own moved τ₂ and Q₃ as the P_j came in);
+    # the τ labels last, each under its sample's name (_named_parameters)
+    full, step_of = _named_parameters(type(scene)(layers, scene.view, scene.size), step_of, count)
     frames = scene_frames(full, step_of, count)
+    # the last step shows what it states: the curve through the named samples, its control
+    # points and knots. Step 2's chords, their lengths and the τ labels (whose leaders it needed
+    # to clear the chords) are left out, so it has no leader and nothing faint around Q_k
+    keep = [
+        k
+        for k, (la, s) in enumerate(zip(full.layers, step_of, strict=True))
+        if not (getattr(la, "role", None) in STEP_2_ONLY or s == 2 and la.role == "leader")
+    ]
+    last = type(full)([full.layers[k] for k in keep], full.view, full.size, prepared=True)
+    frames[-1] = scene_frames(last, [step_of[k] for k in keep], count)[-1]
 
     N = basis_functions(T, p, tau)
     rows = [
@@ -112,7 +171,7 @@ def interpolation_walk(spec: FigureSpec) -> Walk:
         f"The banded system N P = Q (eq. 3.4): row k holds N_j^{p}(τ_k); "
         f"at most {p + 1} non-zeros a row",
         "Solving it gives the control points P₀…P₄ = " + ", ".join(_decimal(pj) for pj in P),
-        "The curve C(t) = Σ N_j(t) P_j passes through every Q_k at τ_k: "
+        "The curve C(t) = Σ Nⱼ(t) Pⱼ passes through every Qₖ at τₖ: "
         f"C({tau_f[1]}) = {_point(curve(np.array([tau[1]]))[0])}",
     ]
     results = [
