@@ -186,3 +186,16 @@ def test_panels_leave_no_gap_beside_a_narrow_panel():
     assert corners[2] == (PANEL_EDGE + 20, 80)  # centred under the 100-px panel
     width, _, corners = panel_layout([(959, 600), (959, 600)], 2)  # sederberg-5.8
     assert width == 1920 and corners[0] == (1, 0)  # the edge stops at the projector's width
+
+
+def test_y_axis_title_clears_a_tick_label_level_with_it():
+    """The y title (turned, font 15) keeps 8 px from a tick label beside it (hovey-2.4 step 6 drew
+    "y" touching "55"); a tick label above or below it leaves it at its usual place."""
+    from bsviz.figures.layout import YLABEL_OFFSET, text_size, ylabel_x
+
+    x0, cy = 90.0, 400.0
+    assert ylabel_x(x0, cy, "y", [("50", 300.0), ("60", 500.0)]) == x0 - YLABEL_OFFSET
+    x = ylabel_x(x0, cy, "y", [("55", cy + 3)])
+    tick_left = x0 - 12 - text_size("55", 13)[0]
+    assert tick_left - (x + text_size("y", 15)[1] / 2) >= 8 - 1e-9
+    assert x < x0 - YLABEL_OFFSET

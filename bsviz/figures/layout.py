@@ -268,6 +268,27 @@ def text_size(text: str, size: float) -> tuple[float, float]:
     return width * em + 2.0, 0.95 * em * len(lines) + 2.0
 
 
+#: the y-axis title's centre, pixels left of the plot frame, when no tick label is in its way
+YLABEL_OFFSET = 62
+
+
+def ylabel_x(x0: float, cy: float, ylabel: str, ticks_px) -> float:
+    """Pixel x of the centre of the rotated y-axis title of a plane scene.
+
+    ``ticks_px`` holds (text, pixel y) of the y tick labels, drawn right-aligned 12 px left of
+    the frame at font 13; the title (font 15, turned 90°, centred at pixel y ``cy``) keeps
+    :data:`YLABEL_OFFSET` left of the frame unless a tick label level with it would touch it:
+    then it moves left to keep 8 px clear of that label.
+    """
+    length, thick = text_size(ylabel, 15)  # turned: its width runs along y
+    x = x0 - YLABEL_OFFSET
+    for text, py in ticks_px:
+        w, h = text_size(text, 13)
+        if abs(py - cy) < (length + h) / 2:
+            x = min(x, x0 - 12 - w - 8 - thick / 2)
+    return x
+
+
 def label_box(label) -> tuple[float, float]:
     """Pixel (width, height) a label takes: its text, or its ring for a ``circled`` label."""
     if label.circled or label.boxed:

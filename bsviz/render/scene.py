@@ -26,6 +26,7 @@ from bsviz.figures.layout import (  # noqa: E402, F401
     panel_layout,
     ring_radius,
     title_drop,
+    ylabel_x,
 )
 from bsviz.figures.placement import prepare_scene  # noqa: E402
 from bsviz.figures.theming import themed_content  # noqa: E402
@@ -70,17 +71,21 @@ def _draw_axes_2d(plotter, frame: Frame2D, view: View2D) -> None:
         px, py = frame.to_px(x, y0)
         screen_text(plotter, tick_text(x), px, py - 12, fs, style.TEXT, valign="top")
     corner = bool(xs) and abs(xs[0] - x0) < 1e-9 * max(1.0, abs(x0))
+    drawn = []  # (text, pixel y of its middle) of each y tick label
     for y in ys:
         px, py = frame.to_px(x0, y)
         if corner and abs(y - y0) < 1e-9 * max(1.0, abs(y0)):
             # the corner's y label sits above the corner, clear of the x label below it
             screen_text(plotter, tick_text(y), px - 12, py + 1, fs, style.TEXT, "right", "bottom")
+            drawn.append((tick_text(y), py + 14))
             continue
         screen_text(plotter, tick_text(y), px - 12, py, fs, style.TEXT, halign="right")
+        drawn.append((tick_text(y), py))
     cx, _ = frame.to_px(sum(view.xlim) / 2, y0)
     screen_text(plotter, view.xlabel, cx, frame.y0 - 45, 15, style.TEXT, valign="top")
     _, cy = frame.to_px(x0, sum(view.ylim) / 2)
-    screen_text(plotter, view.ylabel, frame.x0 - 62, cy, 15, style.TEXT, angle=90)
+    lx = ylabel_x(frame.x0, cy, view.ylabel, drawn)
+    screen_text(plotter, view.ylabel, lx, cy, 15, style.TEXT, angle=90)
 
 
 def _draw_layer_2d(plotter, frame: Frame2D, layer, z: float) -> None:

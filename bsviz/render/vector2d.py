@@ -38,6 +38,7 @@ from bsviz.figures.layout import (
     Frame2D,
     ring_radius,
     title_drop,
+    ylabel_x,
 )
 from bsviz.figures.placement import prepare_scene
 from bsviz.render.primitives import MIN_WIDTH, dash_pattern, pattern_of, tick_text, ticks
@@ -118,16 +119,19 @@ def _axes(ax, frame: Frame2D, view) -> None:
         p = px(x, y0)
         _text(ax, p[0], p[1] - 12, tick_text(x), 13, INK, va="top")
     corner = bool(xs) and abs(xs[0] - x0) < 1e-9 * max(1.0, abs(x0))
+    drawn = []  # (text, pixel y of its middle) of each y tick label, as render.scene
     for y in ys:
         p = px(x0, y)
         if corner and abs(y - y0) < 1e-9 * max(1.0, abs(y0)):
             _text(ax, p[0] - 12, p[1] + 1, tick_text(y), 13, INK, "right", "bottom")
+            drawn.append((tick_text(y), p[1] + 14))
             continue
         _text(ax, p[0] - 12, p[1], tick_text(y), 13, INK, ha="right")
+        drawn.append((tick_text(y), p[1]))
     cx = px(sum(view.xlim) / 2, y0)[0]
     _text(ax, cx, frame.y0 - 45, view.xlabel, 15, INK, va="top")
     cy = px(x0, sum(view.ylim) / 2)[1]
-    _text(ax, frame.x0 - 62, cy, view.ylabel, 15, INK, angle=90)
+    _text(ax, ylabel_x(frame.x0, cy, view.ylabel, drawn), cy, view.ylabel, 15, INK, angle=90)
 
 
 def _layer(ax, frame: Frame2D, layer, z: float) -> None:
