@@ -362,18 +362,19 @@ def test_presenter_keys_steps_and_hash(classroom, browser):
     text = page.read_text()
     assert "://" not in text.replace("http://www.w3.org/1998/Math/MathML", "")  # offline
     narration = walk_of(select(["sederberg-5.6"])[0]).narration
-    browser.open(page.as_uri() + "#sederberg-5.6/2")
+    assert len(narration) == 3  # the walk of Figure 5.6's one construction
+    browser.open(page.as_uri() + "#sederberg-5.6/1")
     now = state(browser)
-    assert now["hash"] == "#sederberg-5.6/2"
-    assert now["src"] == "sederberg-5.6/step-02.png"
-    assert narration[1] in now["text"] and narration[2] not in now["text"]
+    assert now["hash"] == "#sederberg-5.6/1"
+    assert now["src"] == "sederberg-5.6/step-01.png"
+    assert narration[0] in now["text"] and narration[1] not in now["text"]
     seen = [now["text"]]
     for key, step in [
-        ("ArrowRight", 3),
-        ("PageDown", 4),
-        ("PageUp", 3),
-        (" ", 4),
-        ("ArrowLeft", 3),
+        ("ArrowRight", 2),
+        ("PageDown", 3),
+        ("PageUp", 2),
+        (" ", 3),
+        ("ArrowLeft", 2),
     ]:
         browser.press(key)
         now = state(browser)
@@ -410,10 +411,10 @@ def test_presenter_keys_steps_and_hash(classroom, browser):
     browser.press("ArrowRight")
     assert state(browser)["hash"] == "#sederberg-5.5/1" and steps_55 > 1
     # the address typed by hand opens that screen
-    browser.eval("location.hash = '#sederberg-5.6/5'")
+    browser.eval("location.hash = '#sederberg-5.6/2'")
     time.sleep(0.2)
     now = state(browser)
-    assert now["src"] == "sederberg-5.6/step-05.png" and narration[4] in now["text"]
+    assert now["src"] == "sederberg-5.6/step-02.png" and narration[1] in now["text"]
     assert browser.errors() == []
     shot = classroom / "present-shot.png"
     browser.screenshot(shot)

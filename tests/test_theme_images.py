@@ -94,7 +94,7 @@ def test_every_figure_is_dark_and_legible(dark_build):
         if problems:
             bad[str(path)] = problems
     assert not bad, bad
-    assert len(steps) > 3
+    assert len(steps) == 3  # sederberg-5.6's walk: Figure 5.6's one construction
 
 
 @pytest.mark.slow
