@@ -18,26 +18,23 @@ import numpy as np
 
 from bsviz.figures import Panels, Source, figure
 from bsviz.figures.interval_sketches import (
-    KNOT_NAMES,
+    NEW,
     aligned_row,
-    closed_form_sketch,
-    cubic_525,
     elevated_scene,
     elevated_texts,
     elevation_scene,
     elevation_sketch,
+    extraction_sketch,
     fig_5_18_data,
+    insertion_sketch,
     knot_ruler,
     labelled_open_cubic,
-    ratio_formula,
     split_scenes,
 )
 from bsviz.figures.layout import subscript
 from bsviz.figures.polar import (
     SIZE,
     SUBSCRIPT_LABEL,
-    bezier_samples,
-    clip_polyline,
     close_label,
     close_pending,
     corner_label,
@@ -48,19 +45,14 @@ from bsviz.figures.polar import (
     interval_text,
     interval_texts,
     intervals_data,
-    p_i,
     p_name,
-    p_of,
     periodic_data,
     periodic_interval_sketch,
-    ratio_text,
     view,
-    zoom,
 )
 from bsviz.figures.sketch import Sketch
 from bsviz.figures.style import GUIDE, INTERVAL, LEVEL_COLORS, RESULT, TEXT
 from bsviz.geometry.blossom import PolarLabel, control_point_labels, polar_curve
-from bsviz.geometry.constructions import boehm_steps, cubic_bezier_pieces, cubic_insert_knot
 from bsviz.geometry.intervals import (
     KnotIntervals,
     curve_points,
@@ -80,7 +72,6 @@ def src(n) -> Source:
     return Source("sederberg", f"5.{n}")
 
 
-NEW = dict(dashed=False, markers=False, width=2.0, role="new_polygon")  # a construction's result
 PANEL_5_14 = (950, None)
 # 5.21, 5.22: two 950-px columns fit a 1920-px projector, the subscripts as large as tick labels
 BIG = dict(size=(950, None), label_size=SUBSCRIPT_LABEL)
@@ -472,65 +463,16 @@ def fig_5_24():
     return Panels(aligned_row(sketches), cols=3)
 
 
-ZOOM_5_25 = ((4.0, 12.0), (4.4, 9.5))  # the box of Figure 5.25 around its construction
-
-
 @figure(
     "Extracting a Bézier curve from a B-spline",
     "The i-th Bézier curve Q₀…Q₃ of a cubic B-spline from P_{i−1}…P_{i+4} by the closed forms "
     "eq. 5.10–5.13: Q₁, Q₂ divide the edge P_{i+1}P_{i+2}, Q₀ and Q₃ lie between them and "
     "auxiliary points on the neighbouring edges.",
     src(25),
+    steps=lambda: extraction_sketch(walk=True).walk(),
 )
 def fig_5_25() -> Sketch:
-    knots, P, i = cubic_525()
-    Qs = cubic_bezier_pieces(knots, P)[i - 1]
-    a, b = knots[i + 1], knots[i + 2]  # k_i, k_{i+1} (Sederberg numbering from k_{-1})
-    con = boehm_steps(knots, 3, P, (a, b))
-    title = f"Bézier curve i over [kᵢ, kᵢ₊₁] = [{fmt(a)}, {fmt(b)}], enlarged"
-    sk = closed_form_sketch(knots, P, title, size=(1500, None))
-    names = {str(lab): f"Q{subscript(j)}" for j, lab in enumerate(con.result_labels)}
-    eqs = {"Q₀": "5.11", "Q₁": "5.10", "Q₂": "5.12", "Q₃": "5.13"}
-    lines = []
-    for st in con.steps:
-        name = names.get(str(st.label))
-        pa, pb = (np.asarray(con.point(p), float) for p in st.parents)
-        who = [names.get(str(p)) or p_of(p, knots, i) for p in st.parents]
-        shown = name or str(st.label)
-        text = f"{shown} lies {ratio_text(st)} of the way from {who[0]} to {who[1]}"
-        sk.begin_step(text + (f" (eq. {eqs[name]})" if name else " (an auxiliary point)"))
-        color = LEVEL_COLORS[st.level]
-        if st.level > 1:
-            sk.segment(pa, pb, color, width=1.6)
-        sk.points(st.point, color, size=13)
-        normal = np.array([-(pb - pa)[1], (pb - pa)[0]])
-        if normal[1] < 0:
-            normal = -normal
-        sk.label(st.point, shown, color, 18 if name else 15, prefer=normal if name else -normal)
-        lines.append((color, f"{shown}: {ratio_formula(st)} of {who[0]}→{who[1]}"))
-    sk.begin_step("Q₀…Q₃ is the Bézier curve of the B-spline over [kᵢ, kᵢ₊₁]")
-    sk.polygon(Qs, color=RESULT, dashed=False, markers=False, width=2.5, role="bezier_polygon")
-    sk.curve(bezier_samples(Qs), color=RESULT, width=5.0, role="bezier_curve")
-    (x0, x1), (y0, y1) = ZOOM_5_25
-    zoom(sk, (x0, x1), (y0, y1))
-    for near, far, name in ((P[i], P[i - 1], p_i(0)), (P[i + 1], P[i + 2], p_i(3))):
-        (piece,) = clip_polyline(np.array([near, far]), (x0, y0), (x1, y1))
-        close_label(sk, piece[-1], f"to {name}", TEXT, 15, near - far, step=0)  # edge leaves
-    knots_line = ", ".join(f"{n}={fmt(k)}" for n, k in zip(KNOT_NAMES, knots[1:7], strict=True))
-    rows = [(TEXT, knots_line)] + [(c, t) for c, t in lines]
-    last = sk.step
-    for r, (color, text) in enumerate(rows):  # the knots from the start, each ratio in its step
-        sk.step = r
-        sk.label(
-            ((x0 + x1) / 2, y0 + 0.3 + 0.26 * (len(rows) - 1 - r)),
-            text,
-            color,
-            15,
-            role="ratio",
-            distance=0.0,
-        )
-    sk.step = last
-    return sk
+    return extraction_sketch()
 
 
 @figure(
@@ -538,60 +480,10 @@ def fig_5_25() -> Sketch:
     "Cubic knot insertion in closed form: the text's P_A, P_B, P_C (A, B, C here) on three "
     "consecutive edges (eq. 5.15–5.17) replace P_{i+1} and P_{i+2}, and the curve does not change.",
     src(26),
+    steps=lambda: insertion_sketch(walk=True).walk(),
 )
 def fig_5_26() -> Sketch:
-    knots, P, i = cubic_525()
-    u = float(intervals_data("fig_5_25")["insert"])
-    _, newP = cubic_insert_knot(knots, P, u)
-    span = f"[{fmt(knots[i + 1])}, {fmt(knots[i + 2])}]"
-    title = f"Inserting the knot {fmt(u)} into [kᵢ, kᵢ₊₁] = {span} (eq. 5.15–5.17)"
-    # 1800 px wide: at 1400 A, B, C, the new knot and four labels crowded one 250-px corner
-    sk = closed_form_sketch(knots, P, title, size=(1800, None))
-    center = P.mean(axis=0)
-    c = polar_curve(knots, 3, P)
-    q_new = c(np.array([u]))[0]
-    sk.points(q_new, RESULT, size=14, role="new_knot")
-
-    def k(j):  # Sederberg's k_j (his numbering starts at k_{-1})
-        return knots[j + 1]
-
-    rows = [
-        ("A", i, (k(i + 1), k(i - 2)), "5.15"),
-        ("B", i + 1, (k(i + 2), k(i - 1)), "5.16"),
-        ("C", i + 2, (k(i + 3), k(i)), "5.17"),
-    ]
-    color = LEVEL_COLORS[1]
-    lines = []
-    for name, j, (hi, lo), eq in rows:
-        a, b = P[j - 1], P[j]  # P_j, P_{j+1} in Sederberg's 1-based numbering
-        f = (u - lo) / (hi - lo)
-        q = a + f * (b - a)
-        sk.begin_step(
-            f"{name} lies {f:.3g} of the way from {p_i(j - i)} to {p_i(j + 1 - i)} (eq. {eq})"
-        )
-        sk.points(q, color, size=13)
-        normal = np.array([-(b - a)[1], (b - a)[0]])
-        if normal @ (q - center) < 0:
-            normal = -normal
-        sk.label(q, name, color, 18, prefer=normal)
-        lines.append(
-            f"{name} (eq. {eq}): ({fmt(u)}−{fmt(lo)})/({fmt(hi)}−{fmt(lo)}) = {f:.3g} "
-            f"of {p_i(j - i)}→{p_i(j + 1 - i)}"
-        )
-    sk.begin_step(f"A, B, C replace {p_i(1)} and {p_i(2)}: the new polygon, the same curve")
-    sk.polygon(newP, color=RESULT, **NEW)
-    knots_line = ", ".join(f"{n}={fmt(x)}" for n, x in zip(KNOT_NAMES, knots[1:7], strict=True))
-    last = sk.step
-    for r, (col, text) in enumerate([(TEXT, knots_line)] + [(color, t) for t in lines]):
-        sk.step = r  # the knots from the start, each ratio in its step
-        sk.label((8.0, 3.6 - 0.55 * r), text, col, 15, role="ratio", distance=0.0)
-    sk.step = last
-    # straight under the curve, where it is free, clear of the t=4 beside: above it A, B,
-    # P(i+1) and the two polygons crowd one corner
-    last, sk.step = sk.step, 0
-    corner_label(sk, q_new, f"new knot\nt={fmt(u)}", (0, -1), RESULT, 15, gap=56.0, role="knot")
-    sk.step = last
-    return sk
+    return insertion_sketch()
 
 
 if __name__ == "__main__":

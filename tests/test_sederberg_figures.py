@@ -11,7 +11,7 @@ import pytest
 from bsviz.app.lessons import select
 from bsviz.figures import load_json
 from bsviz.figures.description import Label, Panels, Scene, Table
-from bsviz.figures.interval_sketches import square_data
+from bsviz.figures.interval_sketches import cubic_525, square_data
 from bsviz.figures.sketch import pixel_map, text_box
 from bsviz.geometry.blossom import control_point_labels, with_dummy_knots
 from bsviz.geometry.casteljau import bezier_curve
@@ -537,8 +537,7 @@ def test_5_23_5_24_expanded_form_same_curve():
 
 
 def test_5_25_closed_forms_equal_the_bspline():
-    L = lesson("sederberg-5.14")
-    knots, P, i = L.cubic_525()
+    knots, P, i = cubic_525()
     Q = cubic_bezier_pieces(knots, P)[i - 1]
     a, b = knots[i + 1], knots[i + 2]
     s = np.linspace(0, 1, 33)
@@ -549,8 +548,7 @@ def test_5_25_closed_forms_equal_the_bspline():
 
 
 def test_5_26_closed_form_insertion_same_curve():
-    L = lesson("sederberg-5.14")
-    knots, P, i = L.cubic_525()
+    knots, P, i = cubic_525()
     u = load_json("sederberg_intervals.json")["fig_5_25"]["insert"]
     newk, newP = cubic_insert_knot(knots, P, u)
     x = np.linspace(knots[2], knots[-3], 80)
@@ -607,8 +605,7 @@ def test_5_21_5_22_elevated_intervals_keep_their_names():
 
 
 def test_5_25_knots_and_ratios_written_match_the_points():
-    L = lesson("sederberg-5.14")
-    knots, P, i = L.cubic_525()
+    knots, P, i = cubic_525()
     (sc,) = scenes("sederberg-5.25")
     rows = texts(sc, "ratio")
     assert rows[0] == "kᵢ₋₂=1, kᵢ₋₁=2, kᵢ=4, kᵢ₊₁=5, kᵢ₊₂=7, kᵢ₊₃=8"

@@ -272,7 +272,15 @@ def test_de_casteljau_levels_end_at_the_curve_point():
 
 @pytest.mark.parametrize(
     "figure_id",
-    ["sederberg-5.5", "sederberg-5.6", "sederberg-5.7", "sederberg-5.12", "sederberg-5.13"],
+    [
+        "sederberg-5.5",
+        "sederberg-5.6",
+        "sederberg-5.7",
+        "sederberg-5.12",
+        "sederberg-5.13",
+        "sederberg-5.25",
+        "sederberg-5.26",
+    ],
 )
 def test_level_1_steps_highlight_the_control_polygon_edge_they_divide(figure_id):
     """A level-1 point's parents are two control points: its step draws the edge between them
