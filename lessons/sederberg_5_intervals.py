@@ -33,7 +33,6 @@ from bsviz.figures.interval_sketches import (
 )
 from bsviz.figures.layout import subscript
 from bsviz.figures.polar import (
-    SIZE,
     SUBSCRIPT_LABEL,
     close_label,
     close_pending,
@@ -121,21 +120,15 @@ def fig_5_15():
     scenes = []
     for d1, tag in zip(d["d1"], "ab", strict=True):
         iv = KnotIntervals(3, [1, d1, 1, 1], periodic=True)
-        sk = periodic_interval_sketch(P, iv, f"({tag}) d₁ = {d1}", v=v)
-        sk.labels_outward(P, [p_name(i) for i in range(len(P))], size=15)
+        sk = periodic_interval_sketch(P, iv, f"({tag}) d₁ = {d1}", v=v, **BIG)
+        sk.labels_outward(P, [p_name(i) for i in range(len(P))], size=SUBSCRIPT_LABEL)
         t = np.linspace(iv.d[0], iv.d[0] + d1, 160)  # the segment of d₁ (the knot origin at d₀)
         arc = curve_points(P, iv, t)
         sk.curve(arc, color=LEVEL_COLORS[3], width=6.0, role="d1_segment")
         length = float(np.linalg.norm(np.diff(arc, axis=0), axis=1).sum())
-        m = arc[len(arc) // 2]
-        sk.label(
-            m,
-            f"d₁ segment: length {length:.2f}",
-            LEVEL_COLORS[3],
-            14,
-            prefer=P.mean(axis=0) - m,
-            role="note",
-        )
+        # inside the curve, where it is free (beside the arc it crossed the curve and an edge)
+        text = f"d₁ segment:\nlength {length:.2f}"
+        sk.label(P.mean(axis=0), text, LEVEL_COLORS[3], SUBSCRIPT_LABEL, role="note", distance=0.0)
         scenes.append(sk.scene())
     return Panels(scenes, cols=2)
 
@@ -151,11 +144,11 @@ def fig_5_16():
     v = view((-2, 11), (-2.0, 8.0))
     double = KnotIntervals(3, [0, 1, 1, 1], periodic=True)
     triple = KnotIntervals(3, [0, 0, 1, 1], periodic=True)
-    a = periodic_interval_sketch(P, double, "(a) d₀ = 0: double knot", v=v)
-    b = periodic_interval_sketch(P, triple, "(b) d₀ = d₁ = 0: triple knot", v=v)
+    a = periodic_interval_sketch(P, double, "(a) d₀ = 0: double knot", v=v, **BIG)
+    b = periodic_interval_sketch(P, triple, "(b) d₀ = d₁ = 0: triple knot", v=v, **BIG)
     center = P.mean(axis=0)
     for sk, iv, text in ((a, double, "double knot: C¹"), (b, triple, "triple knot:\nC⁰")):
-        sk.labels_outward(P, [p_name(i) for i in range(len(P))], size=15)
+        sk.labels_outward(P, [p_name(i) for i in range(len(P))], size=SUBSCRIPT_LABEL)
         q = curve_points(P, iv, [0.0])[0]  # the multiple knot, at the origin of d₀
         sk.points(q, RESULT, size=14, role="multiple_knot")
         sk.label(q, text, RESULT, 15, prefer=center - q, role="note")
@@ -202,7 +195,12 @@ def sketch_5_18a() -> Sketch:
             m = 0.5 * (ends[q] + ends[q + 1])
             k = e - 1 + q
             sk.label(
-                m, f"{d_name(k)}={fmt(iv[k])}", INTERVAL, 13, prefer=m - center, role="interval"
+                m,
+                f"{d_name(k)}={fmt(iv[k])}",
+                INTERVAL,
+                SUBSCRIPT_LABEL,
+                prefer=m - center,
+                role="interval",
             )
     return sk
 
@@ -233,9 +231,10 @@ def sketch_5_18b() -> Sketch:
         if normal @ (q - center) < 0:
             normal = -normal
         sk.label(q, name, color, 17, prefer=-normal)
-        sk.label(q, str(t), color, 12, prefer=normal, role="ratio")
+        sk.label(q, str(t), color, 15, prefer=normal, role="ratio")
         m = 0.5 * (a + b)  # the part it divides, named as in (a)
-        sk.label(m, f"{d_name(j)}={fmt(iv[j])}", INTERVAL, 13, prefer=m - center, role="interval")
+        text = f"{d_name(j)}={fmt(iv[j])}"
+        sk.label(m, text, INTERVAL, SUBSCRIPT_LABEL, prefer=m - center, role="interval")
     sk.begin_step("A, B, C replace P₁, P₂: P₀ A B C P₃ defines the same curve")
     sk.polygon(newP, color=RESULT, **NEW)
     u = sum(iv.d[:j]) + float(t) * iv.d[j]  # the new knot, 1/3 into d_j
@@ -272,10 +271,13 @@ def fig_5_19() -> Sketch:
     P = np.array(d["control_points"], float)
     iv = KnotIntervals(2, d["intervals"])
     Q, _ = halve_intervals(P, iv)
-    sk = Sketch(view((-1.5, 15.5), (-2.0, 8.0)), SIZE, "Interval halving, quadratic (eq. 5.3)")
+    sk = Sketch(
+        view((-1.5, 15.5), (-2.0, 8.0)), (1400, None), "Interval halving, quadratic (eq. 5.3)"
+    )
     curve_with_ticks(sk, interval_curve(P, iv))
     sk.polygon(P)
-    sk.labels_outward(P, [f"{p_name(i)} (d{subscript(i)}={fmt(x)})" for i, x in enumerate(iv.d)])
+    texts = [f"{p_name(i)} (d{subscript(i)}={fmt(x)})" for i, x in enumerate(iv.d)]
+    sk.labels_outward(P, texts, size=SUBSCRIPT_LABEL)
     color, center = LEVEL_COLORS[1], P.mean(axis=0)
     for k, q in enumerate(Q):
         i = k // 2
@@ -286,7 +288,7 @@ def fig_5_19() -> Sketch:
             f"{p_name(i)} to {p_name(i + 1)} (eq. 5.3)"
         )
         sk.points(q, color, size=12)
-        sk.label(q, "Q" + subscript(k), color, 15, prefer=center - q)
+        sk.label(q, "Q" + subscript(k), color, SUBSCRIPT_LABEL, prefer=center - q)
     sk.begin_step("The new polygon Q₀…Q₇ defines the same curve, every interval halved")
     sk.polygon(Q, color=RESULT, **NEW)
     s, _ = unwrap(P, iv)

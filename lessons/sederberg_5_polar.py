@@ -20,6 +20,7 @@ import numpy as np
 from bsviz.figures import Panels, Source, Table, figure, load_json
 from bsviz.figures.polar import (
     SIZE,
+    SUBSCRIPT_LABEL,
     bezier_polygons,
     bezier_samples,
     close_pending,
@@ -367,9 +368,11 @@ def fig_5_9() -> Sketch:
     curve_with_ticks(sk, interval_curve(P, iv), size=13)
     sk.polygon(P, closed=True)
     sk.labels_outward(
-        P, [f"{p_name(i)} = {p_name(i + N)}" if i < 3 else p_name(i) for i in range(N)], size=17
+        P,
+        [f"{p_name(i)} = {p_name(i + N)}" if i < 3 else p_name(i) for i in range(N)],
+        size=SUBSCRIPT_LABEL,
     )
-    interval_label_edges(sk, P, interval_texts(iv), size=15)
+    interval_label_edges(sk, P, interval_texts(iv), size=SUBSCRIPT_LABEL)
     sk.label((5.5, 4.6), "knots " + knots, NOTE, 14, role="note", distance=0.0)
     sk.label(
         (5.5, 3.6),

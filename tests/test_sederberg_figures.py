@@ -247,27 +247,43 @@ def test_5_8_fits_a_1920_px_projector_with_labels_as_large_as_tick_labels():
 
 
 SUBSCRIPT_DIGITS = "₀₁₂₃₄₅₆₇₈₉₋"
+SUBSCRIPTS = SUBSCRIPT_DIGITS + "ᵢ₊"  # and Sederberg's Pᵢ₊₁, kᵢ₋₂ (5.25, 5.26)
+# ratio labels at 12 px, no subscripts: outside issue #10's subscript rule, left as they are
+RATIOS_AT_12 = {"sederberg-5.6", "sederberg-5.7", "sederberg-5.12"}
 
 
-@pytest.mark.parametrize("figure_id", ["sederberg-5.14", "sederberg-5.21", "sederberg-5.22"])
+# not yet at SUBSCRIPT_LABEL (issue #10, left by sed4: at 22 5.20 needs leaders, 5.23/5.24 grow
+# past 1920 px, 5.17/5.25/5.26's long sums and ratio lines need a new layout); strict, so the
+# mark must go when one is fixed
+NOT_YET = {f"sederberg-5.{n}" for n in (17, 20, 23, 24, 25, 26)}
+
+
+@pytest.mark.parametrize(
+    "figure_id",
+    [
+        pytest.param(i, marks=pytest.mark.xfail(strict=True)) if i in NOT_YET else i
+        for i in IDS
+        if i != "sederberg-5.11"
+    ],
+)
 def test_subscripts_as_large_as_tick_labels_on_a_1920_px_projector(figure_id):
     """At most 1920 px wide (shown 1:1), every label at least the 13-px tick size, and a label
     with subscripts at SUBSCRIPT_LABEL, where they are as tall as a tick label's digits
-    (test_subscript_label_size_is_measured; 5.14 (b) had 14, 5.21 13)."""
+    (test_subscript_label_size_is_measured; 5.14 (b) had 14, 5.21 13, 5.9 and 5.15–5.26 13 to
+    20). Every Sederberg figure but the table 5.11."""
     from bsviz.figures.layout import panel_layout
     from bsviz.figures.polar import SUBSCRIPT_LABEL, TICK_SIZE
 
     panels = scenes(figure_id)
-    width, _h, _corners = panel_layout([sc.size for sc in panels], content(figure_id).cols)
+    cols = content(figure_id).cols if isinstance(content(figure_id), Panels) else 1
+    width, _h, _corners = panel_layout([sc.size for sc in panels], cols)
     assert width <= 1920
-    subscripted = 0
     for sc in panels:
         for lab in (la for la in sc.layers if isinstance(la, Label)):
-            assert lab.size >= TICK_SIZE, (figure_id, lab.text)
-            if any(ch in SUBSCRIPT_DIGITS for ch in lab.text):
-                subscripted += 1
+            if not (figure_id in RATIOS_AT_12 and lab.role == "ratio"):
+                assert lab.size >= TICK_SIZE, (figure_id, lab.text)
+            if any(ch in SUBSCRIPTS for ch in lab.text):
                 assert lab.size >= SUBSCRIPT_LABEL, (figure_id, lab.text, lab.size)
-    assert subscripted >= 5
 
 
 @pytest.mark.render
@@ -284,8 +300,9 @@ def test_subscript_label_size_is_measured():
         return [font.getbbox(ch)[3] - font.getbbox(ch)[1] for ch in chars]
 
     tick = max(heights("0123456789", TICK_SIZE))
-    assert min(heights(SUBSCRIPT_DIGITS[:-1], SUBSCRIPT_LABEL)) >= tick
-    assert min(heights(SUBSCRIPT_DIGITS[:-1], SUBSCRIPT_LABEL - 2)) < tick
+    letters = SUBSCRIPT_DIGITS[:-1] + "ᵢ"  # ₋ and ₊ are strokes, not letters
+    assert min(heights(letters, SUBSCRIPT_LABEL)) >= tick
+    assert min(heights(letters, SUBSCRIPT_LABEL - 2)) < tick
 
 
 def test_5_9_periodic_is_closed_and_C2():
@@ -419,8 +436,8 @@ def test_5_15_segment_for_d1_lengthens():
     assert "(4.68 → 8.27 units)" in spec.caption
     assert (f"{length(1):.2f}", f"{length(3):.2f}") == ("4.68", "8.27")
     a, b = scenes("sederberg-5.15")
-    assert texts(a, "note") == ["d₁ segment: length 4.68"]
-    assert texts(b, "note") == ["d₁ segment: length 8.27"]
+    assert texts(a, "note") == ["d₁ segment:\nlength 4.68"]  # two lines, inside the curve
+    assert texts(b, "note") == ["d₁ segment:\nlength 8.27"]
 
 
 def test_5_16_zero_intervals_are_multiple_knots():

@@ -13,6 +13,7 @@ from bsviz.figures.layout import Frame2D, subscript
 from bsviz.figures.placement import prepare_scene
 from bsviz.figures.polar import (
     PANEL,
+    SUBSCRIPT_LABEL,
     bezier_samples,
     clip_polyline,
     close_label,
@@ -152,10 +153,10 @@ def fig_5_18_data():
 def labelled_open_cubic(title) -> Sketch:
     """Figure 5.18's cubic: curve, knots, polygon and the names P₀ … P₅ (both panels)."""
     P, iv, _j, _t = fig_5_18_data()
-    sk = Sketch(view((-1.5, 13.5), (-2.0, 8.5)), PANEL, title)
+    sk = Sketch(view((-1.5, 13.5), (-2.0, 8.5)), (950, None), title)  # two in 1920 px
     curve_with_ticks(sk, interval_curve(P, iv))
     sk.polygon(P)
-    sk.labels_outward(P, [p_name(i) for i in range(len(P))])
+    sk.labels_outward(P, [p_name(i) for i in range(len(P))], size=SUBSCRIPT_LABEL)
     return sk
 
 

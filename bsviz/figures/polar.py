@@ -378,14 +378,16 @@ def interval_labels(sk: Sketch, P, iv: KnotIntervals, texts, size=14) -> None:
         interval_label_vertices(sk, P, texts, size=size)
 
 
-def periodic_interval_sketch(P, iv: KnotIntervals, title, names=True, size=PANEL, v=None) -> Sketch:
+def periodic_interval_sketch(
+    P, iv: KnotIntervals, title, names=True, size=PANEL, v=None, label_size=14
+) -> Sketch:
     """A periodic B-spline with its closed polygon and knot intervals (Figures 5.15, 5.16)."""
     P = np.asarray(P, float)
     c = interval_curve(P, iv)
     sk = Sketch(v or bounds_view([P, c(c.sample(48))], pad=1.8), size, title)
     curve_with_ticks(sk, c)
     sk.polygon(P, closed=True)
-    interval_labels(sk, P, iv, interval_texts(iv, names))
+    interval_labels(sk, P, iv, interval_texts(iv, names), size=label_size)
     return sk
 
 
