@@ -321,16 +321,16 @@ def fig_5_20() -> Sketch:
     Q, _ = halve_intervals(P, iv)
     N = len(P)
     title = "Interval halving, periodic cubic (eq. 5.4, 5.5)"
-    sk = Sketch(view((-2, 13), (-2, 10.5)), (1700, None), title)
+    sk = Sketch(view((-2, 13), (-2, 10.5)), (1920, None), title)
     curve_with_ticks(sk, interval_curve(P, iv))
     sk.polygon(P, closed=True)
-    sk.labels_outward(P, [p_name(i) for i in range(N)], size=17)
+    sk.labels_outward(P, [p_name(i) for i in range(N)], size=SUBSCRIPT_LABEL)
     center = P.mean(axis=0)
     for i, text in enumerate(interval_texts(iv)):  # on the edge, clear of its new point Q₂ᵢ₊₁
         a, b = P[i], P[(i + 1) % N]
         f = np.linalg.norm(Q[2 * i + 1] - a) / np.linalg.norm(b - a)
         m = a + (0.25 if f > 0.5 else 0.75) * (b - a)
-        sk.label(m, text, INTERVAL, 14, prefer=m - center, role="interval")
+        sk.label(m, text, INTERVAL, SUBSCRIPT_LABEL, prefer=m - center, role="interval")
     edge, vertex = LEVEL_COLORS[1], LEVEL_COLORS[2]
     for i in range(N):  # edge points, eq. 5.4
         q = Q[2 * i + 1]
@@ -341,7 +341,9 @@ def fig_5_20() -> Sketch:
             f"{p_name(i)} to {p_name((i + 1) % N)} (eq. 5.4)"
         )
         sk.points(q, edge, size=13)
-        sk.label(q, "Q" + subscript(2 * i + 1), edge, 16, prefer=q - center, distance=6.0)
+        sk.label(
+            q, "Q" + subscript(2 * i + 1), edge, SUBSCRIPT_LABEL, prefer=q - center, distance=6.0
+        )
     corners = []
     for i in range(N):  # vertex points, eq. 5.5
         q = Q[2 * i]
@@ -356,13 +358,15 @@ def fig_5_20() -> Sketch:
         sk.segment(left, right, GUIDE, width=1.2, role="chord")
         sk.segment(P[i], m, vertex, width=1.4, dashed=True, role="construction_line")
         sk.points(m, vertex, size=10, hollow=True, role="auxiliary")
-        sk.label(m, "M" + subscript(i), vertex, 13, prefer=center - m, distance=6.0)
+        sk.label(m, "M" + subscript(i), vertex, SUBSCRIPT_LABEL, prefer=center - m, distance=6.0)
         sk.points(q, vertex, size=13)
         corners.append((q, "Q" + subscript(2 * i), sk.step))
     sk.begin_step("The new polygon Q₀…Q₁₁ (pink) defines the same curve, every interval halved")
     sk.polygon(Q, color=RESULT, closed=True, **NEW)
-    for q, text, step in corners:  # each in its corner of the red and pink polygons
-        close_label(sk, q, text, vertex, 16, q - center, step, ignore={"knots"})
+    for q, text, step in corners:  # each in its corner of the red and pink polygons, at 22
+        # px it needs 75 px of reach (at 38 it found no room and took a leader)
+        options = dict(ignore={"knots"}, reach=75, cone=0.0)
+        close_label(sk, q, text, vertex, SUBSCRIPT_LABEL, q - center, step, **options)
     return sk
 
 
