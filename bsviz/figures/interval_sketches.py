@@ -188,7 +188,7 @@ def closed_form_sketch(knots, P, title, size=(1400, None)) -> Sketch:
     c = polar_curve(knots, 3, P)
     sk.curve(c(c.sample(96)), width=3.0)
     sk.polygon(P)
-    sk.labels_outward(P, [p_i(k) for k in range(-1, 5)], size=17)
+    sk.labels_outward(P, [p_i(k) for k in range(-1, 5)], size=SUBSCRIPT_LABEL)
     a, b = c.domain
     inner = [k for k in np.unique(knots) if a <= k <= b]
     where = c(np.array(inner, float))
@@ -215,6 +215,8 @@ def square_data():
 
 
 ZOOM_5_25 = ((4.0, 12.0), (4.4, 9.5))  # the box of Figure 5.25 around its construction
+# the ratio lines' pitch in data units, at SUBSCRIPT_LABEL (5.25 is enlarged, 5.26 is not)
+ROW_5_25, ROW_5_26 = 0.3, 0.75
 
 
 def extraction_sketch(walk: bool = False) -> Sketch:
@@ -226,7 +228,7 @@ def extraction_sketch(walk: bool = False) -> Sketch:
     a, b = knots[i + 1], knots[i + 2]  # k_i, k_{i+1} (Sederberg numbering from k_{-1})
     con = boehm_steps(knots, 3, P, (a, b))
     title = f"Bézier curve i over [kᵢ, kᵢ₊₁] = [{fmt(a)}, {fmt(b)}], enlarged"
-    sk = closed_form_sketch(knots, P, title, size=(1500, None))
+    sk = closed_form_sketch(knots, P, title, size=(1780, None))
     names = {str(lab): f"Q{subscript(j)}" for j, lab in enumerate(con.result_labels)}
     eqs = {"Q₀": "5.11", "Q₁": "5.10", "Q₂": "5.12", "Q₃": "5.13"}
     lines = []
@@ -246,7 +248,8 @@ def extraction_sketch(walk: bool = False) -> Sketch:
         normal = np.array([-(pb - pa)[1], (pb - pa)[0]])
         if normal[1] < 0:
             normal = -normal
-        sk.label(st.point, shown, color, 18 if name else 15, prefer=normal if name else -normal)
+        size = SUBSCRIPT_LABEL if name else 15  # Q₀…Q₃ carry subscripts, P(2,4,4) none
+        sk.label(st.point, shown, color, size, prefer=normal if name else -normal)
         lines.append((color, f"{shown}: {ratio_formula(st)} of {who[0]}→{who[1]}"))
     sk.begin_step("Q₀…Q₃ is the Bézier curve of the B-spline over [kᵢ, kᵢ₊₁]")
     sk.polygon(Qs, color=RESULT, dashed=False, markers=False, width=2.5, role="bezier_polygon")
@@ -255,17 +258,18 @@ def extraction_sketch(walk: bool = False) -> Sketch:
     zoom(sk, (x0, x1), (y0, y1))
     for near, far, name in ((P[i], P[i - 1], p_i(0)), (P[i + 1], P[i + 2], p_i(3))):
         (piece,) = clip_polyline(np.array([near, far]), (x0, y0), (x1, y1))
-        close_label(sk, piece[-1], f"to {name}", TEXT, 15, near - far, step=0)  # edge leaves
+        text = f"to {name}"  # where the edge leaves
+        close_label(sk, piece[-1], text, TEXT, SUBSCRIPT_LABEL, near - far, step=0)
     knots_line = ", ".join(f"{n}={fmt(k)}" for n, k in zip(KNOT_NAMES, knots[1:7], strict=True))
     rows = [(TEXT, knots_line)] + [(c, t) for c, t in lines]
     last = sk.step
     for r, (color, text) in enumerate(rows):  # the knots from the start, each ratio in its step
         sk.step = r
         sk.label(
-            ((x0 + x1) / 2, y0 + 0.3 + 0.26 * (len(rows) - 1 - r)),
+            ((x0 + x1) / 2, y0 + 0.2 + ROW_5_25 * (len(rows) - 1 - r)),
             text,
             color,
-            15,
+            SUBSCRIPT_LABEL,
             role="ratio",
             distance=0.0,
         )
@@ -283,7 +287,7 @@ def insertion_sketch(walk: bool = False) -> Sketch:
     span = f"[{fmt(knots[i + 1])}, {fmt(knots[i + 2])}]"
     title = f"Inserting the knot {fmt(u)} into [kᵢ, kᵢ₊₁] = {span} (eq. 5.15–5.17)"
     # 1800 px wide: at 1400 A, B, C, the new knot and four labels crowded one 250-px corner
-    sk = closed_form_sketch(knots, P, title, size=(1800, None))
+    sk = closed_form_sketch(knots, P, title, size=(1920, None))
     center = P.mean(axis=0)
     c = polar_curve(knots, 3, P)
     q_new = c(np.array([u]))[0]
@@ -312,7 +316,7 @@ def insertion_sketch(walk: bool = False) -> Sketch:
         normal = np.array([-(b - a)[1], (b - a)[0]])
         if normal @ (q - center) < 0:
             normal = -normal
-        sk.label(q, name, color, 18, prefer=normal)
+        sk.label(q, name, color, 20, prefer=normal)
         lines.append(
             f"{name} (eq. {eq}): ({fmt(u)}−{fmt(lo)})/({fmt(hi)}−{fmt(lo)}) = {f:.3g} "
             f"of {p_i(j - i)}→{p_i(j + 1 - i)}"
@@ -323,7 +327,7 @@ def insertion_sketch(walk: bool = False) -> Sketch:
     last = sk.step
     for r, (col, text) in enumerate([(TEXT, knots_line)] + [(color, t) for t in lines]):
         sk.step = r  # the knots from the start, each ratio in its step
-        sk.label((8.0, 3.6 - 0.55 * r), text, col, 15, role="ratio", distance=0.0)
+        sk.label((8.0, 3.6 - ROW_5_26 * r), text, col, SUBSCRIPT_LABEL, role="ratio", distance=0.0)
     sk.step = last
     # straight under the curve, where it is free, clear of the t=4 beside: above it A, B,
     # P(i+1) and the two polygons crowd one corner
