@@ -167,19 +167,20 @@ def fig_5_17() -> Sketch:
     title = "Knot intervals on the edges, polar labels at the vertices (origin at P₀)"
     x0, y0 = P.min(axis=0)
     x1, y1 = P.max(axis=0)
-    sk = Sketch(view((x0 - 1.2, x1 + 1.2), (y0 - 1.0, y1 + 1.0)), (1800, None), title)
+    sk = Sketch(view((x0 - 1.2, x1 + 1.2), (y0 - 1.0, y1 + 1.0)), (1920, None), title)
     sk.polygon(P, closed=True)
-    interval_label_edges(sk, P, [d_name(i) for i in range(4)], size=20)
+    interval_label_edges(sk, P, [d_name(i) for i in range(4)], size=SUBSCRIPT_LABEL)
     labels = [interval_text(x) for x in interval_polar_labels(iv)]
     center = P.mean(axis=0)
     # each polar label inside the polygon at its corner, where the long sums have room
     for i, (p, lab) in enumerate(zip(P, labels, strict=True)):
-        corner_label(sk, p, f"{p_name(i)} = {lab}", center - p, TEXT, 17, gap=10.0)
+        corner_label(sk, p, f"{p_name(i)} = {lab}", center - p, TEXT, SUBSCRIPT_LABEL, gap=10.0)
     # in the middle, where the labels' arguments come from: the knots as sums of intervals
     knots = ["−d₃", "0", "d₀", "d₀+d₁", "d₀+d₁+d₂", "d₀+d₁+d₂+d₃"]
     gaps = [d_name(j % 4) for j in (3, 0, 1, 2, 3)]
     heading = "the knots, 0 at P₀: each label takes three consecutive ones"
-    knot_ruler(sk, center[1] - 0.35, x0 + 1.1, x1 - 1.1, knots, gaps, heading=heading)
+    ruler = dict(size=SUBSCRIPT_LABEL, heading=heading, stagger=True)
+    knot_ruler(sk, center[1] - 0.2, x0 + 1.0, x1 - 1.0, knots, gaps, **ruler)
     return sk
 
 

@@ -255,7 +255,7 @@ RATIOS_AT_12 = {"sederberg-5.6", "sederberg-5.7", "sederberg-5.12"}
 # not yet at SUBSCRIPT_LABEL (issue #10, left by sed4: at 22 5.20 needs leaders, 5.23/5.24 grow
 # past 1920 px, 5.17/5.25/5.26's long sums and ratio lines need a new layout); strict, so the
 # mark must go when one is fixed
-NOT_YET = {f"sederberg-5.{n}" for n in (17, 23, 24)}
+NOT_YET = {f"sederberg-5.{n}" for n in (23, 24)}
 
 
 @pytest.mark.parametrize(

@@ -160,19 +160,24 @@ def labelled_open_cubic(title) -> Sketch:
     return sk
 
 
-def knot_ruler(sk: Sketch, y, x0, x1, knots, gaps, size=17, heading=None) -> None:
+def knot_ruler(sk: Sketch, y, x0, x1, knots, gaps, size=17, heading=None, stagger=False) -> None:
     """A horizontal ruler from ``x0`` to ``x1`` at height ``y``: a tick for each knot with its
     value (``knots``, texts) under it, the interval between two knots (``gaps``, one fewer)
     named above the line between their ticks, and a ``heading`` above it all."""
     xs = np.linspace(x0, x1, len(knots))
     sk.segment((x0, y), (x1, y), NOTE, width=2.0, role="ruler")
-    for x, text in zip(xs, knots, strict=True):
+    for k, (x, text) in enumerate(zip(xs, knots, strict=True)):
         sk.segment((x, y - 0.14), (x, y + 0.14), NOTE, width=2.0, role="ruler_tick")
-        sk.label((x, y - 0.14), text, TEXT, size, prefer=(0, -1), role="knot_value", distance=6.0)
+        # every other value lower, so long neighbours (d₀+d₁+d₂, d₀+d₁+d₂+d₃) keep apart; its
+        # tick runs down to it
+        low = y - 0.14 - (0.5 if stagger and k % 2 else 0.0)
+        if low < y - 0.14:
+            sk.segment((x, y), (x, low), NOTE, width=1.0, role="ruler_tick")
+        sk.label((x, low), text, TEXT, size, prefer=(0, -1), role="knot_value", distance=6.0)
     for a, b, text in zip(xs[:-1], xs[1:], gaps, strict=True):
         sk.label(((a + b) / 2, y), text, INTERVAL, size + 3, prefer=(0, 1), role="ruler_interval")
     if heading:
-        sk.label(((x0 + x1) / 2, y + 0.85), heading, NOTE, size - 1, role="note", distance=0.0)
+        sk.label(((x0 + x1) / 2, y + 0.85), heading, NOTE, size, role="note", distance=0.0)
 
 
 def cubic_525():
