@@ -252,20 +252,7 @@ SUBSCRIPTS = SUBSCRIPT_DIGITS + "ᵢ₊"  # and Sederberg's Pᵢ₊₁, kᵢ₋�
 RATIOS_AT_12 = {"sederberg-5.6", "sederberg-5.7", "sederberg-5.12"}
 
 
-# not yet at SUBSCRIPT_LABEL (issue #10, left by sed4: at 22 5.20 needs leaders, 5.23/5.24 grow
-# past 1920 px, 5.17/5.25/5.26's long sums and ratio lines need a new layout); strict, so the
-# mark must go when one is fixed
-NOT_YET = {f"sederberg-5.{n}" for n in (23, 24)}
-
-
-@pytest.mark.parametrize(
-    "figure_id",
-    [
-        pytest.param(i, marks=pytest.mark.xfail(strict=True)) if i in NOT_YET else i
-        for i in IDS
-        if i != "sederberg-5.11"
-    ],
-)
+@pytest.mark.parametrize("figure_id", [i for i in IDS if i != "sederberg-5.11"])
 def test_subscripts_as_large_as_tick_labels_on_a_1920_px_projector(figure_id):
     """At most 1920 px wide (shown 1:1), every label at least the 13-px tick size, and a label
     with subscripts at SUBSCRIPT_LABEL, where they are as tall as a tick label's digits

@@ -46,7 +46,8 @@ from bsviz.geometry.intervals import (
 from bsviz.geometry.knots import format_number as fmt
 
 NEW = dict(dashed=False, markers=False, width=2.0, role="new_polygon")  # a construction's result
-SPLIT = (680, None)  # Figures 5.23, 5.24: three panels in a row, about 2000 px in all
+SPLIT = (680, None)  # Figures 5.23, 5.24: three panels in a row, cropped to ≤ 1920 px in all
+SPLIT_X = (-3.6, 11.6)  # room beside the square for the 22-px side intervals
 KNOT_NAMES = ["kᵢ₋₂", "kᵢ₋₁", "kᵢ", "kᵢ₊₁", "kᵢ₊₂", "kᵢ₊₃"]  # knots[1:7] for piece i = 2
 
 
@@ -89,18 +90,19 @@ def split_scenes(parts, j=0):
     curve, (c) the expanded form: the parts as bare numbers, the other intervals keep their
     names, the new control points marked in the result colour."""
     P, iv = square_data()
-    v = view((-2.2, 10.2), (-1.6, 7.8))
+    v = view(SPLIT_X, (-1.6, 7.8))
+    size = SUBSCRIPT_LABEL  # the subscripts as tall as the tick labels' digits
     texts = interval_texts(iv)
     written = ", ".join(fmt(p) for p in parts)
     a = Sketch(v, SPLIT, f"(a) top edge interval {d_name(j)} = {fmt(iv.d[j])}")
     curve_with_ticks(a, interval_curve(P, iv), size=13)
     a.polygon(P, closed=True)
-    interval_label_edges(a, P, texts)
+    interval_label_edges(a, P, texts, size=size)
     b = Sketch(v, SPLIT, f"(b) {d_name(j)} written {written}")
     c_b = interval_curve(P, iv)
     curve_with_ticks(b, c_b, size=13)
     b.polygon(P, closed=True)
-    interval_label_edges(b, P, texts[:j] + [f"{d_name(j)} = {written}"] + texts[j + 1 :])
+    interval_label_edges(b, P, texts[:j] + [f"{d_name(j)} = {written}"] + texts[j + 1 :], size=size)
     s, _ = unwrap(P, iv)
     sums = np.cumsum(parts)[:-1]
     new_knots = sorted({float(s[iv.offset + j] + x) for x in sums})
@@ -113,7 +115,11 @@ def split_scenes(parts, j=0):
     c.polygon(E, closed=True)
     names = iter(texts[:j] + texts[j + 1 :])
     labels = [fmt(x) if j <= k < j + m else next(names) for k, x in enumerate(e.d)]
-    interval_label_edges(c, E, labels, size=14)
+    centre = E.mean(axis=0)
+    for k, text in enumerate(labels):  # the bare parts at 17 (were 14), the names at 22
+        mid = 0.5 * (E[k] + E[(k + 1) % len(E)])
+        big = 17 if j <= k < j + m else size
+        c.label(mid, text, INTERVAL, big, prefer=mid - centre, role="interval")
     fresh = [k for k, q in enumerate(E) if not np.any(np.all(np.isclose(P, q), axis=1))]
     c.points(E[fresh], RESULT, size=13, role="new_points")
     return [a, b, c], (P, iv), (E, e, fresh, where)
