@@ -18,26 +18,22 @@ import numpy as np
 
 from bsviz.figures import Panels, Source, figure
 from bsviz.figures.interval_sketches import (
-    KNOT_NAMES,
+    NEW,
     aligned_row,
-    closed_form_sketch,
-    cubic_525,
     elevated_scene,
     elevated_texts,
     elevation_scene,
     elevation_sketch,
+    extraction_sketch,
     fig_5_18_data,
+    insertion_sketch,
     knot_ruler,
     labelled_open_cubic,
-    ratio_formula,
     split_scenes,
 )
 from bsviz.figures.layout import subscript
 from bsviz.figures.polar import (
-    SIZE,
     SUBSCRIPT_LABEL,
-    bezier_samples,
-    clip_polyline,
     close_label,
     close_pending,
     corner_label,
@@ -48,19 +44,14 @@ from bsviz.figures.polar import (
     interval_text,
     interval_texts,
     intervals_data,
-    p_i,
     p_name,
-    p_of,
     periodic_data,
     periodic_interval_sketch,
-    ratio_text,
     view,
-    zoom,
 )
 from bsviz.figures.sketch import Sketch
 from bsviz.figures.style import GUIDE, INTERVAL, LEVEL_COLORS, RESULT, TEXT
 from bsviz.geometry.blossom import PolarLabel, control_point_labels, polar_curve
-from bsviz.geometry.constructions import boehm_steps, cubic_bezier_pieces, cubic_insert_knot
 from bsviz.geometry.intervals import (
     KnotIntervals,
     curve_points,
@@ -80,7 +71,6 @@ def src(n) -> Source:
     return Source("sederberg", f"5.{n}")
 
 
-NEW = dict(dashed=False, markers=False, width=2.0, role="new_polygon")  # a construction's result
 PANEL_5_14 = (950, None)
 # 5.21, 5.22: two 950-px columns fit a 1920-px projector, the subscripts as large as tick labels
 BIG = dict(size=(950, None), label_size=SUBSCRIPT_LABEL)
@@ -130,21 +120,15 @@ def fig_5_15():
     scenes = []
     for d1, tag in zip(d["d1"], "ab", strict=True):
         iv = KnotIntervals(3, [1, d1, 1, 1], periodic=True)
-        sk = periodic_interval_sketch(P, iv, f"({tag}) d₁ = {d1}", v=v)
-        sk.labels_outward(P, [p_name(i) for i in range(len(P))], size=15)
+        sk = periodic_interval_sketch(P, iv, f"({tag}) d₁ = {d1}", v=v, **BIG)
+        sk.labels_outward(P, [p_name(i) for i in range(len(P))], size=SUBSCRIPT_LABEL)
         t = np.linspace(iv.d[0], iv.d[0] + d1, 160)  # the segment of d₁ (the knot origin at d₀)
         arc = curve_points(P, iv, t)
         sk.curve(arc, color=LEVEL_COLORS[3], width=6.0, role="d1_segment")
         length = float(np.linalg.norm(np.diff(arc, axis=0), axis=1).sum())
-        m = arc[len(arc) // 2]
-        sk.label(
-            m,
-            f"d₁ segment: length {length:.2f}",
-            LEVEL_COLORS[3],
-            14,
-            prefer=P.mean(axis=0) - m,
-            role="note",
-        )
+        # inside the curve, where it is free (beside the arc it crossed the curve and an edge)
+        text = f"d₁ segment:\nlength {length:.2f}"
+        sk.label(P.mean(axis=0), text, LEVEL_COLORS[3], SUBSCRIPT_LABEL, role="note", distance=0.0)
         scenes.append(sk.scene())
     return Panels(scenes, cols=2)
 
@@ -160,11 +144,11 @@ def fig_5_16():
     v = view((-2, 11), (-2.0, 8.0))
     double = KnotIntervals(3, [0, 1, 1, 1], periodic=True)
     triple = KnotIntervals(3, [0, 0, 1, 1], periodic=True)
-    a = periodic_interval_sketch(P, double, "(a) d₀ = 0: double knot", v=v)
-    b = periodic_interval_sketch(P, triple, "(b) d₀ = d₁ = 0: triple knot", v=v)
+    a = periodic_interval_sketch(P, double, "(a) d₀ = 0: double knot", v=v, **BIG)
+    b = periodic_interval_sketch(P, triple, "(b) d₀ = d₁ = 0: triple knot", v=v, **BIG)
     center = P.mean(axis=0)
     for sk, iv, text in ((a, double, "double knot: C¹"), (b, triple, "triple knot:\nC⁰")):
-        sk.labels_outward(P, [p_name(i) for i in range(len(P))], size=15)
+        sk.labels_outward(P, [p_name(i) for i in range(len(P))], size=SUBSCRIPT_LABEL)
         q = curve_points(P, iv, [0.0])[0]  # the multiple knot, at the origin of d₀
         sk.points(q, RESULT, size=14, role="multiple_knot")
         sk.label(q, text, RESULT, 15, prefer=center - q, role="note")
@@ -183,19 +167,20 @@ def fig_5_17() -> Sketch:
     title = "Knot intervals on the edges, polar labels at the vertices (origin at P₀)"
     x0, y0 = P.min(axis=0)
     x1, y1 = P.max(axis=0)
-    sk = Sketch(view((x0 - 1.2, x1 + 1.2), (y0 - 1.0, y1 + 1.0)), (1800, None), title)
+    sk = Sketch(view((x0 - 1.2, x1 + 1.2), (y0 - 1.0, y1 + 1.0)), (1920, None), title)
     sk.polygon(P, closed=True)
-    interval_label_edges(sk, P, [d_name(i) for i in range(4)], size=20)
+    interval_label_edges(sk, P, [d_name(i) for i in range(4)], size=SUBSCRIPT_LABEL)
     labels = [interval_text(x) for x in interval_polar_labels(iv)]
     center = P.mean(axis=0)
     # each polar label inside the polygon at its corner, where the long sums have room
     for i, (p, lab) in enumerate(zip(P, labels, strict=True)):
-        corner_label(sk, p, f"{p_name(i)} = {lab}", center - p, TEXT, 17, gap=10.0)
+        corner_label(sk, p, f"{p_name(i)} = {lab}", center - p, TEXT, SUBSCRIPT_LABEL, gap=10.0)
     # in the middle, where the labels' arguments come from: the knots as sums of intervals
     knots = ["−d₃", "0", "d₀", "d₀+d₁", "d₀+d₁+d₂", "d₀+d₁+d₂+d₃"]
     gaps = [d_name(j % 4) for j in (3, 0, 1, 2, 3)]
     heading = "the knots, 0 at P₀: each label takes three consecutive ones"
-    knot_ruler(sk, center[1] - 0.35, x0 + 1.1, x1 - 1.1, knots, gaps, heading=heading)
+    ruler = dict(size=SUBSCRIPT_LABEL, heading=heading, stagger=True)
+    knot_ruler(sk, center[1] - 0.2, x0 + 1.0, x1 - 1.0, knots, gaps, **ruler)
     return sk
 
 
@@ -211,7 +196,12 @@ def sketch_5_18a() -> Sketch:
             m = 0.5 * (ends[q] + ends[q + 1])
             k = e - 1 + q
             sk.label(
-                m, f"{d_name(k)}={fmt(iv[k])}", INTERVAL, 13, prefer=m - center, role="interval"
+                m,
+                f"{d_name(k)}={fmt(iv[k])}",
+                INTERVAL,
+                SUBSCRIPT_LABEL,
+                prefer=m - center,
+                role="interval",
             )
     return sk
 
@@ -242,9 +232,10 @@ def sketch_5_18b() -> Sketch:
         if normal @ (q - center) < 0:
             normal = -normal
         sk.label(q, name, color, 17, prefer=-normal)
-        sk.label(q, str(t), color, 12, prefer=normal, role="ratio")
+        sk.label(q, str(t), color, 15, prefer=normal, role="ratio")
         m = 0.5 * (a + b)  # the part it divides, named as in (a)
-        sk.label(m, f"{d_name(j)}={fmt(iv[j])}", INTERVAL, 13, prefer=m - center, role="interval")
+        text = f"{d_name(j)}={fmt(iv[j])}"
+        sk.label(m, text, INTERVAL, SUBSCRIPT_LABEL, prefer=m - center, role="interval")
     sk.begin_step("A, B, C replace P₁, P₂: P₀ A B C P₃ defines the same curve")
     sk.polygon(newP, color=RESULT, **NEW)
     u = sum(iv.d[:j]) + float(t) * iv.d[j]  # the new knot, 1/3 into d_j
@@ -281,10 +272,13 @@ def fig_5_19() -> Sketch:
     P = np.array(d["control_points"], float)
     iv = KnotIntervals(2, d["intervals"])
     Q, _ = halve_intervals(P, iv)
-    sk = Sketch(view((-1.5, 15.5), (-2.0, 8.0)), SIZE, "Interval halving, quadratic (eq. 5.3)")
+    sk = Sketch(
+        view((-1.5, 15.5), (-2.0, 8.0)), (1400, None), "Interval halving, quadratic (eq. 5.3)"
+    )
     curve_with_ticks(sk, interval_curve(P, iv))
     sk.polygon(P)
-    sk.labels_outward(P, [f"{p_name(i)} (d{subscript(i)}={fmt(x)})" for i, x in enumerate(iv.d)])
+    texts = [f"{p_name(i)} (d{subscript(i)}={fmt(x)})" for i, x in enumerate(iv.d)]
+    sk.labels_outward(P, texts, size=SUBSCRIPT_LABEL)
     color, center = LEVEL_COLORS[1], P.mean(axis=0)
     for k, q in enumerate(Q):
         i = k // 2
@@ -295,7 +289,7 @@ def fig_5_19() -> Sketch:
             f"{p_name(i)} to {p_name(i + 1)} (eq. 5.3)"
         )
         sk.points(q, color, size=12)
-        sk.label(q, "Q" + subscript(k), color, 15, prefer=center - q)
+        sk.label(q, "Q" + subscript(k), color, SUBSCRIPT_LABEL, prefer=center - q)
     sk.begin_step("The new polygon Q₀…Q₇ defines the same curve, every interval halved")
     sk.polygon(Q, color=RESULT, **NEW)
     s, _ = unwrap(P, iv)
@@ -328,16 +322,16 @@ def fig_5_20() -> Sketch:
     Q, _ = halve_intervals(P, iv)
     N = len(P)
     title = "Interval halving, periodic cubic (eq. 5.4, 5.5)"
-    sk = Sketch(view((-2, 13), (-2, 10.5)), (1700, None), title)
+    sk = Sketch(view((-2, 13), (-2, 10.5)), (1920, None), title)
     curve_with_ticks(sk, interval_curve(P, iv))
     sk.polygon(P, closed=True)
-    sk.labels_outward(P, [p_name(i) for i in range(N)], size=17)
+    sk.labels_outward(P, [p_name(i) for i in range(N)], size=SUBSCRIPT_LABEL)
     center = P.mean(axis=0)
     for i, text in enumerate(interval_texts(iv)):  # on the edge, clear of its new point Q₂ᵢ₊₁
         a, b = P[i], P[(i + 1) % N]
         f = np.linalg.norm(Q[2 * i + 1] - a) / np.linalg.norm(b - a)
         m = a + (0.25 if f > 0.5 else 0.75) * (b - a)
-        sk.label(m, text, INTERVAL, 14, prefer=m - center, role="interval")
+        sk.label(m, text, INTERVAL, SUBSCRIPT_LABEL, prefer=m - center, role="interval")
     edge, vertex = LEVEL_COLORS[1], LEVEL_COLORS[2]
     for i in range(N):  # edge points, eq. 5.4
         q = Q[2 * i + 1]
@@ -348,7 +342,9 @@ def fig_5_20() -> Sketch:
             f"{p_name(i)} to {p_name((i + 1) % N)} (eq. 5.4)"
         )
         sk.points(q, edge, size=13)
-        sk.label(q, "Q" + subscript(2 * i + 1), edge, 16, prefer=q - center, distance=6.0)
+        sk.label(
+            q, "Q" + subscript(2 * i + 1), edge, SUBSCRIPT_LABEL, prefer=q - center, distance=6.0
+        )
     corners = []
     for i in range(N):  # vertex points, eq. 5.5
         q = Q[2 * i]
@@ -363,13 +359,15 @@ def fig_5_20() -> Sketch:
         sk.segment(left, right, GUIDE, width=1.2, role="chord")
         sk.segment(P[i], m, vertex, width=1.4, dashed=True, role="construction_line")
         sk.points(m, vertex, size=10, hollow=True, role="auxiliary")
-        sk.label(m, "M" + subscript(i), vertex, 13, prefer=center - m, distance=6.0)
+        sk.label(m, "M" + subscript(i), vertex, SUBSCRIPT_LABEL, prefer=center - m, distance=6.0)
         sk.points(q, vertex, size=13)
         corners.append((q, "Q" + subscript(2 * i), sk.step))
     sk.begin_step("The new polygon Q₀…Q₁₁ (pink) defines the same curve, every interval halved")
     sk.polygon(Q, color=RESULT, closed=True, **NEW)
-    for q, text, step in corners:  # each in its corner of the red and pink polygons
-        close_label(sk, q, text, vertex, 16, q - center, step, ignore={"knots"})
+    for q, text, step in corners:  # each in its corner of the red and pink polygons, at 22
+        # px it needs 75 px of reach (at 38 it found no room and took a leader)
+        options = dict(ignore={"knots"}, reach=75, cone=0.0)
+        close_label(sk, q, text, vertex, SUBSCRIPT_LABEL, q - center, step, **options)
     return sk
 
 
@@ -472,65 +470,16 @@ def fig_5_24():
     return Panels(aligned_row(sketches), cols=3)
 
 
-ZOOM_5_25 = ((4.0, 12.0), (4.4, 9.5))  # the box of Figure 5.25 around its construction
-
-
 @figure(
     "Extracting a Bézier curve from a B-spline",
     "The i-th Bézier curve Q₀…Q₃ of a cubic B-spline from P_{i−1}…P_{i+4} by the closed forms "
     "eq. 5.10–5.13: Q₁, Q₂ divide the edge P_{i+1}P_{i+2}, Q₀ and Q₃ lie between them and "
     "auxiliary points on the neighbouring edges.",
     src(25),
+    steps=lambda: extraction_sketch(walk=True).walk(),
 )
 def fig_5_25() -> Sketch:
-    knots, P, i = cubic_525()
-    Qs = cubic_bezier_pieces(knots, P)[i - 1]
-    a, b = knots[i + 1], knots[i + 2]  # k_i, k_{i+1} (Sederberg numbering from k_{-1})
-    con = boehm_steps(knots, 3, P, (a, b))
-    title = f"Bézier curve i over [kᵢ, kᵢ₊₁] = [{fmt(a)}, {fmt(b)}], enlarged"
-    sk = closed_form_sketch(knots, P, title, size=(1500, None))
-    names = {str(lab): f"Q{subscript(j)}" for j, lab in enumerate(con.result_labels)}
-    eqs = {"Q₀": "5.11", "Q₁": "5.10", "Q₂": "5.12", "Q₃": "5.13"}
-    lines = []
-    for st in con.steps:
-        name = names.get(str(st.label))
-        pa, pb = (np.asarray(con.point(p), float) for p in st.parents)
-        who = [names.get(str(p)) or p_of(p, knots, i) for p in st.parents]
-        shown = name or str(st.label)
-        text = f"{shown} lies {ratio_text(st)} of the way from {who[0]} to {who[1]}"
-        sk.begin_step(text + (f" (eq. {eqs[name]})" if name else " (an auxiliary point)"))
-        color = LEVEL_COLORS[st.level]
-        if st.level > 1:
-            sk.segment(pa, pb, color, width=1.6)
-        sk.points(st.point, color, size=13)
-        normal = np.array([-(pb - pa)[1], (pb - pa)[0]])
-        if normal[1] < 0:
-            normal = -normal
-        sk.label(st.point, shown, color, 18 if name else 15, prefer=normal if name else -normal)
-        lines.append((color, f"{shown}: {ratio_formula(st)} of {who[0]}→{who[1]}"))
-    sk.begin_step("Q₀…Q₃ is the Bézier curve of the B-spline over [kᵢ, kᵢ₊₁]")
-    sk.polygon(Qs, color=RESULT, dashed=False, markers=False, width=2.5, role="bezier_polygon")
-    sk.curve(bezier_samples(Qs), color=RESULT, width=5.0, role="bezier_curve")
-    (x0, x1), (y0, y1) = ZOOM_5_25
-    zoom(sk, (x0, x1), (y0, y1))
-    for near, far, name in ((P[i], P[i - 1], p_i(0)), (P[i + 1], P[i + 2], p_i(3))):
-        (piece,) = clip_polyline(np.array([near, far]), (x0, y0), (x1, y1))
-        close_label(sk, piece[-1], f"to {name}", TEXT, 15, near - far, step=0)  # edge leaves
-    knots_line = ", ".join(f"{n}={fmt(k)}" for n, k in zip(KNOT_NAMES, knots[1:7], strict=True))
-    rows = [(TEXT, knots_line)] + [(c, t) for c, t in lines]
-    last = sk.step
-    for r, (color, text) in enumerate(rows):  # the knots from the start, each ratio in its step
-        sk.step = r
-        sk.label(
-            ((x0 + x1) / 2, y0 + 0.3 + 0.26 * (len(rows) - 1 - r)),
-            text,
-            color,
-            15,
-            role="ratio",
-            distance=0.0,
-        )
-    sk.step = last
-    return sk
+    return extraction_sketch()
 
 
 @figure(
@@ -538,60 +487,10 @@ def fig_5_25() -> Sketch:
     "Cubic knot insertion in closed form: the text's P_A, P_B, P_C (A, B, C here) on three "
     "consecutive edges (eq. 5.15–5.17) replace P_{i+1} and P_{i+2}, and the curve does not change.",
     src(26),
+    steps=lambda: insertion_sketch(walk=True).walk(),
 )
 def fig_5_26() -> Sketch:
-    knots, P, i = cubic_525()
-    u = float(intervals_data("fig_5_25")["insert"])
-    _, newP = cubic_insert_knot(knots, P, u)
-    span = f"[{fmt(knots[i + 1])}, {fmt(knots[i + 2])}]"
-    title = f"Inserting the knot {fmt(u)} into [kᵢ, kᵢ₊₁] = {span} (eq. 5.15–5.17)"
-    # 1800 px wide: at 1400 A, B, C, the new knot and four labels crowded one 250-px corner
-    sk = closed_form_sketch(knots, P, title, size=(1800, None))
-    center = P.mean(axis=0)
-    c = polar_curve(knots, 3, P)
-    q_new = c(np.array([u]))[0]
-    sk.points(q_new, RESULT, size=14, role="new_knot")
-
-    def k(j):  # Sederberg's k_j (his numbering starts at k_{-1})
-        return knots[j + 1]
-
-    rows = [
-        ("A", i, (k(i + 1), k(i - 2)), "5.15"),
-        ("B", i + 1, (k(i + 2), k(i - 1)), "5.16"),
-        ("C", i + 2, (k(i + 3), k(i)), "5.17"),
-    ]
-    color = LEVEL_COLORS[1]
-    lines = []
-    for name, j, (hi, lo), eq in rows:
-        a, b = P[j - 1], P[j]  # P_j, P_{j+1} in Sederberg's 1-based numbering
-        f = (u - lo) / (hi - lo)
-        q = a + f * (b - a)
-        sk.begin_step(
-            f"{name} lies {f:.3g} of the way from {p_i(j - i)} to {p_i(j + 1 - i)} (eq. {eq})"
-        )
-        sk.points(q, color, size=13)
-        normal = np.array([-(b - a)[1], (b - a)[0]])
-        if normal @ (q - center) < 0:
-            normal = -normal
-        sk.label(q, name, color, 18, prefer=normal)
-        lines.append(
-            f"{name} (eq. {eq}): ({fmt(u)}−{fmt(lo)})/({fmt(hi)}−{fmt(lo)}) = {f:.3g} "
-            f"of {p_i(j - i)}→{p_i(j + 1 - i)}"
-        )
-    sk.begin_step(f"A, B, C replace {p_i(1)} and {p_i(2)}: the new polygon, the same curve")
-    sk.polygon(newP, color=RESULT, **NEW)
-    knots_line = ", ".join(f"{n}={fmt(x)}" for n, x in zip(KNOT_NAMES, knots[1:7], strict=True))
-    last = sk.step
-    for r, (col, text) in enumerate([(TEXT, knots_line)] + [(color, t) for t in lines]):
-        sk.step = r  # the knots from the start, each ratio in its step
-        sk.label((8.0, 3.6 - 0.55 * r), text, col, 15, role="ratio", distance=0.0)
-    sk.step = last
-    # straight under the curve, where it is free, clear of the t=4 beside: above it A, B,
-    # P(i+1) and the two polygons crowd one corner
-    last, sk.step = sk.step, 0
-    corner_label(sk, q_new, f"new knot\nt={fmt(u)}", (0, -1), RESULT, 15, gap=56.0, role="knot")
-    sk.step = last
-    return sk
+    return insertion_sketch()
 
 
 if __name__ == "__main__":

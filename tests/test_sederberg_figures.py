@@ -11,7 +11,7 @@ import pytest
 from bsviz.app.lessons import select
 from bsviz.figures import load_json
 from bsviz.figures.description import Label, Panels, Scene, Table
-from bsviz.figures.interval_sketches import square_data
+from bsviz.figures.interval_sketches import cubic_525, square_data
 from bsviz.figures.sketch import pixel_map, text_box
 from bsviz.geometry.blossom import control_point_labels, with_dummy_knots
 from bsviz.geometry.casteljau import bezier_curve
@@ -247,27 +247,30 @@ def test_5_8_fits_a_1920_px_projector_with_labels_as_large_as_tick_labels():
 
 
 SUBSCRIPT_DIGITS = "₀₁₂₃₄₅₆₇₈₉₋"
+SUBSCRIPTS = SUBSCRIPT_DIGITS + "ᵢ₊"  # and Sederberg's Pᵢ₊₁, kᵢ₋₂ (5.25, 5.26)
+# ratio labels at 12 px, no subscripts: outside issue #10's subscript rule, left as they are
+RATIOS_AT_12 = {"sederberg-5.6", "sederberg-5.7", "sederberg-5.12"}
 
 
-@pytest.mark.parametrize("figure_id", ["sederberg-5.14", "sederberg-5.21", "sederberg-5.22"])
+@pytest.mark.parametrize("figure_id", [i for i in IDS if i != "sederberg-5.11"])
 def test_subscripts_as_large_as_tick_labels_on_a_1920_px_projector(figure_id):
     """At most 1920 px wide (shown 1:1), every label at least the 13-px tick size, and a label
     with subscripts at SUBSCRIPT_LABEL, where they are as tall as a tick label's digits
-    (test_subscript_label_size_is_measured; 5.14 (b) had 14, 5.21 13)."""
+    (test_subscript_label_size_is_measured; 5.14 (b) had 14, 5.21 13, 5.9 and 5.15–5.26 13 to
+    20). Every Sederberg figure but the table 5.11."""
     from bsviz.figures.layout import panel_layout
     from bsviz.figures.polar import SUBSCRIPT_LABEL, TICK_SIZE
 
     panels = scenes(figure_id)
-    width, _h, _corners = panel_layout([sc.size for sc in panels], content(figure_id).cols)
+    cols = content(figure_id).cols if isinstance(content(figure_id), Panels) else 1
+    width, _h, _corners = panel_layout([sc.size for sc in panels], cols)
     assert width <= 1920
-    subscripted = 0
     for sc in panels:
         for lab in (la for la in sc.layers if isinstance(la, Label)):
-            assert lab.size >= TICK_SIZE, (figure_id, lab.text)
-            if any(ch in SUBSCRIPT_DIGITS for ch in lab.text):
-                subscripted += 1
+            if not (figure_id in RATIOS_AT_12 and lab.role == "ratio"):
+                assert lab.size >= TICK_SIZE, (figure_id, lab.text)
+            if any(ch in SUBSCRIPTS for ch in lab.text):
                 assert lab.size >= SUBSCRIPT_LABEL, (figure_id, lab.text, lab.size)
-    assert subscripted >= 5
 
 
 @pytest.mark.render
@@ -284,8 +287,9 @@ def test_subscript_label_size_is_measured():
         return [font.getbbox(ch)[3] - font.getbbox(ch)[1] for ch in chars]
 
     tick = max(heights("0123456789", TICK_SIZE))
-    assert min(heights(SUBSCRIPT_DIGITS[:-1], SUBSCRIPT_LABEL)) >= tick
-    assert min(heights(SUBSCRIPT_DIGITS[:-1], SUBSCRIPT_LABEL - 2)) < tick
+    letters = SUBSCRIPT_DIGITS[:-1] + "ᵢ"  # ₋ and ₊ are strokes, not letters
+    assert min(heights(letters, SUBSCRIPT_LABEL)) >= tick
+    assert min(heights(letters, SUBSCRIPT_LABEL - 2)) < tick
 
 
 def test_5_9_periodic_is_closed_and_C2():
@@ -419,8 +423,8 @@ def test_5_15_segment_for_d1_lengthens():
     assert "(4.68 → 8.27 units)" in spec.caption
     assert (f"{length(1):.2f}", f"{length(3):.2f}") == ("4.68", "8.27")
     a, b = scenes("sederberg-5.15")
-    assert texts(a, "note") == ["d₁ segment: length 4.68"]
-    assert texts(b, "note") == ["d₁ segment: length 8.27"]
+    assert texts(a, "note") == ["d₁ segment:\nlength 4.68"]  # two lines, inside the curve
+    assert texts(b, "note") == ["d₁ segment:\nlength 8.27"]
 
 
 def test_5_16_zero_intervals_are_multiple_knots():
@@ -537,8 +541,7 @@ def test_5_23_5_24_expanded_form_same_curve():
 
 
 def test_5_25_closed_forms_equal_the_bspline():
-    L = lesson("sederberg-5.14")
-    knots, P, i = L.cubic_525()
+    knots, P, i = cubic_525()
     Q = cubic_bezier_pieces(knots, P)[i - 1]
     a, b = knots[i + 1], knots[i + 2]
     s = np.linspace(0, 1, 33)
@@ -549,8 +552,7 @@ def test_5_25_closed_forms_equal_the_bspline():
 
 
 def test_5_26_closed_form_insertion_same_curve():
-    L = lesson("sederberg-5.14")
-    knots, P, i = L.cubic_525()
+    knots, P, i = cubic_525()
     u = load_json("sederberg_intervals.json")["fig_5_25"]["insert"]
     newk, newP = cubic_insert_knot(knots, P, u)
     x = np.linspace(knots[2], knots[-3], 80)
@@ -607,8 +609,7 @@ def test_5_21_5_22_elevated_intervals_keep_their_names():
 
 
 def test_5_25_knots_and_ratios_written_match_the_points():
-    L = lesson("sederberg-5.14")
-    knots, P, i = L.cubic_525()
+    knots, P, i = cubic_525()
     (sc,) = scenes("sederberg-5.25")
     rows = texts(sc, "ratio")
     assert rows[0] == "kᵢ₋₂=1, kᵢ₋₁=2, kᵢ=4, kᵢ₊₁=5, kᵢ₊₂=7, kᵢ₊₃=8"

@@ -9,10 +9,15 @@ from fractions import Fraction
 
 import numpy as np
 
-from bsviz.figures.layout import Frame2D
+from bsviz.figures.layout import Frame2D, subscript
 from bsviz.figures.placement import prepare_scene
 from bsviz.figures.polar import (
     PANEL,
+    SUBSCRIPT_LABEL,
+    bezier_samples,
+    clip_polyline,
+    close_label,
+    corner_label,
     curve_with_ticks,
     d_name,
     interval_label_edges,
@@ -21,12 +26,15 @@ from bsviz.figures.polar import (
     intervals_data,
     p_i,
     p_name,
+    p_of,
     ratio_text,
     view,
+    zoom,
 )
 from bsviz.figures.sketch import Sketch
-from bsviz.figures.style import INTERVAL, KNOT, NOTE, RESULT, TEXT
+from bsviz.figures.style import INTERVAL, KNOT, LEVEL_COLORS, NOTE, RESULT, TEXT
 from bsviz.geometry.blossom import polar_curve
+from bsviz.geometry.constructions import boehm_steps, cubic_bezier_pieces, cubic_insert_knot
 from bsviz.geometry.intervals import (
     KnotIntervals,
     curve_points,
@@ -37,7 +45,9 @@ from bsviz.geometry.intervals import (
 )
 from bsviz.geometry.knots import format_number as fmt
 
-SPLIT = (680, None)  # Figures 5.23, 5.24: three panels in a row, about 2000 px in all
+NEW = dict(dashed=False, markers=False, width=2.0, role="new_polygon")  # a construction's result
+SPLIT = (680, None)  # Figures 5.23, 5.24: three panels in a row, cropped to ≤ 1920 px in all
+SPLIT_X = (-3.6, 11.6)  # room beside the square for the 22-px side intervals
 KNOT_NAMES = ["kᵢ₋₂", "kᵢ₋₁", "kᵢ", "kᵢ₊₁", "kᵢ₊₂", "kᵢ₊₃"]  # knots[1:7] for piece i = 2
 
 
@@ -80,18 +90,19 @@ def split_scenes(parts, j=0):
     curve, (c) the expanded form: the parts as bare numbers, the other intervals keep their
     names, the new control points marked in the result colour."""
     P, iv = square_data()
-    v = view((-2.2, 10.2), (-1.6, 7.8))
+    v = view(SPLIT_X, (-1.6, 7.8))
+    size = SUBSCRIPT_LABEL  # the subscripts as tall as the tick labels' digits
     texts = interval_texts(iv)
     written = ", ".join(fmt(p) for p in parts)
     a = Sketch(v, SPLIT, f"(a) top edge interval {d_name(j)} = {fmt(iv.d[j])}")
     curve_with_ticks(a, interval_curve(P, iv), size=13)
     a.polygon(P, closed=True)
-    interval_label_edges(a, P, texts)
+    interval_label_edges(a, P, texts, size=size)
     b = Sketch(v, SPLIT, f"(b) {d_name(j)} written {written}")
     c_b = interval_curve(P, iv)
     curve_with_ticks(b, c_b, size=13)
     b.polygon(P, closed=True)
-    interval_label_edges(b, P, texts[:j] + [f"{d_name(j)} = {written}"] + texts[j + 1 :])
+    interval_label_edges(b, P, texts[:j] + [f"{d_name(j)} = {written}"] + texts[j + 1 :], size=size)
     s, _ = unwrap(P, iv)
     sums = np.cumsum(parts)[:-1]
     new_knots = sorted({float(s[iv.offset + j] + x) for x in sums})
@@ -104,7 +115,11 @@ def split_scenes(parts, j=0):
     c.polygon(E, closed=True)
     names = iter(texts[:j] + texts[j + 1 :])
     labels = [fmt(x) if j <= k < j + m else next(names) for k, x in enumerate(e.d)]
-    interval_label_edges(c, E, labels, size=14)
+    centre = E.mean(axis=0)
+    for k, text in enumerate(labels):  # the bare parts at 17 (were 14), the names at 22
+        mid = 0.5 * (E[k] + E[(k + 1) % len(E)])
+        big = 17 if j <= k < j + m else size
+        c.label(mid, text, INTERVAL, big, prefer=mid - centre, role="interval")
     fresh = [k for k, q in enumerate(E) if not np.any(np.all(np.isclose(P, q), axis=1))]
     c.points(E[fresh], RESULT, size=13, role="new_points")
     return [a, b, c], (P, iv), (E, e, fresh, where)
@@ -144,26 +159,31 @@ def fig_5_18_data():
 def labelled_open_cubic(title) -> Sketch:
     """Figure 5.18's cubic: curve, knots, polygon and the names P₀ … P₅ (both panels)."""
     P, iv, _j, _t = fig_5_18_data()
-    sk = Sketch(view((-1.5, 13.5), (-2.0, 8.5)), PANEL, title)
+    sk = Sketch(view((-1.5, 13.5), (-2.0, 8.5)), (950, None), title)  # two in 1920 px
     curve_with_ticks(sk, interval_curve(P, iv))
     sk.polygon(P)
-    sk.labels_outward(P, [p_name(i) for i in range(len(P))])
+    sk.labels_outward(P, [p_name(i) for i in range(len(P))], size=SUBSCRIPT_LABEL)
     return sk
 
 
-def knot_ruler(sk: Sketch, y, x0, x1, knots, gaps, size=17, heading=None) -> None:
+def knot_ruler(sk: Sketch, y, x0, x1, knots, gaps, size=17, heading=None, stagger=False) -> None:
     """A horizontal ruler from ``x0`` to ``x1`` at height ``y``: a tick for each knot with its
     value (``knots``, texts) under it, the interval between two knots (``gaps``, one fewer)
     named above the line between their ticks, and a ``heading`` above it all."""
     xs = np.linspace(x0, x1, len(knots))
     sk.segment((x0, y), (x1, y), NOTE, width=2.0, role="ruler")
-    for x, text in zip(xs, knots, strict=True):
+    for k, (x, text) in enumerate(zip(xs, knots, strict=True)):
         sk.segment((x, y - 0.14), (x, y + 0.14), NOTE, width=2.0, role="ruler_tick")
-        sk.label((x, y - 0.14), text, TEXT, size, prefer=(0, -1), role="knot_value", distance=6.0)
+        # every other value lower, so long neighbours (d₀+d₁+d₂, d₀+d₁+d₂+d₃) keep apart; its
+        # tick runs down to it
+        low = y - 0.14 - (0.5 if stagger and k % 2 else 0.0)
+        if low < y - 0.14:
+            sk.segment((x, y), (x, low), NOTE, width=1.0, role="ruler_tick")
+        sk.label((x, low), text, TEXT, size, prefer=(0, -1), role="knot_value", distance=6.0)
     for a, b, text in zip(xs[:-1], xs[1:], gaps, strict=True):
         sk.label(((a + b) / 2, y), text, INTERVAL, size + 3, prefer=(0, 1), role="ruler_interval")
     if heading:
-        sk.label(((x0 + x1) / 2, y + 0.85), heading, NOTE, size - 1, role="note", distance=0.0)
+        sk.label(((x0 + x1) / 2, y + 0.85), heading, NOTE, size, role="note", distance=0.0)
 
 
 def cubic_525():
@@ -179,7 +199,7 @@ def closed_form_sketch(knots, P, title, size=(1400, None)) -> Sketch:
     c = polar_curve(knots, 3, P)
     sk.curve(c(c.sample(96)), width=3.0)
     sk.polygon(P)
-    sk.labels_outward(P, [p_i(k) for k in range(-1, 5)], size=17)
+    sk.labels_outward(P, [p_i(k) for k in range(-1, 5)], size=SUBSCRIPT_LABEL)
     a, b = c.domain
     inner = [k for k in np.unique(knots) if a <= k <= b]
     where = c(np.array(inner, float))
@@ -203,3 +223,126 @@ def square_data():
     """The square polygon of Figures 5.23 and 5.24 and its periodic knot intervals."""
     d = intervals_data("square")
     return np.array(d["control_points"], float), KnotIntervals(3, d["intervals"], periodic=True)
+
+
+ZOOM_5_25 = ((4.0, 12.0), (4.4, 9.5))  # the box of Figure 5.25 around its construction
+# the ratio lines' pitch in data units, at SUBSCRIPT_LABEL (5.25 is enlarged, 5.26 is not)
+ROW_5_25, ROW_5_26 = 0.3, 0.75
+
+
+def extraction_sketch(walk: bool = False) -> Sketch:
+    """Figure 5.25: the i-th Bézier curve of :func:`cubic_525` by the closed forms (eq.
+    5.10–5.13), each step naming its equation; for a ``walk``, each level-1 step highlights the
+    control polygon edge it divides."""
+    knots, P, i = cubic_525()
+    Qs = cubic_bezier_pieces(knots, P)[i - 1]
+    a, b = knots[i + 1], knots[i + 2]  # k_i, k_{i+1} (Sederberg numbering from k_{-1})
+    con = boehm_steps(knots, 3, P, (a, b))
+    title = f"Bézier curve i over [kᵢ, kᵢ₊₁] = [{fmt(a)}, {fmt(b)}], enlarged"
+    sk = closed_form_sketch(knots, P, title, size=(1780, None))
+    names = {str(lab): f"Q{subscript(j)}" for j, lab in enumerate(con.result_labels)}
+    eqs = {"Q₀": "5.11", "Q₁": "5.10", "Q₂": "5.12", "Q₃": "5.13"}
+    lines = []
+    for st in con.steps:
+        name = names.get(str(st.label))
+        pa, pb = (np.asarray(con.point(p), float) for p in st.parents)
+        who = [names.get(str(p)) or p_of(p, knots, i) for p in st.parents]
+        shown = name or str(st.label)
+        text = f"{shown} lies {ratio_text(st)} of the way from {who[0]} to {who[1]}"
+        sk.begin_step(text + (f" (eq. {eqs[name]})" if name else " (an auxiliary point)"))
+        color = LEVEL_COLORS[st.level]
+        if st.level > 1:
+            sk.segment(pa, pb, color, width=1.6)
+        elif walk:  # the control polygon edge it divides, as draw_steps(parents=True)
+            sk.segment(pa, pb, color, width=2.4, role="parent_edge")
+        sk.points(st.point, color, size=13)
+        normal = np.array([-(pb - pa)[1], (pb - pa)[0]])
+        if normal[1] < 0:
+            normal = -normal
+        size = SUBSCRIPT_LABEL if name else 15  # Q₀…Q₃ carry subscripts, P(2,4,4) none
+        sk.label(st.point, shown, color, size, prefer=normal if name else -normal)
+        lines.append((color, f"{shown}: {ratio_formula(st)} of {who[0]}→{who[1]}"))
+    sk.begin_step("Q₀…Q₃ is the Bézier curve of the B-spline over [kᵢ, kᵢ₊₁]")
+    sk.polygon(Qs, color=RESULT, dashed=False, markers=False, width=2.5, role="bezier_polygon")
+    sk.curve(bezier_samples(Qs), color=RESULT, width=5.0, role="bezier_curve")
+    (x0, x1), (y0, y1) = ZOOM_5_25
+    zoom(sk, (x0, x1), (y0, y1))
+    for near, far, name in ((P[i], P[i - 1], p_i(0)), (P[i + 1], P[i + 2], p_i(3))):
+        (piece,) = clip_polyline(np.array([near, far]), (x0, y0), (x1, y1))
+        text = f"to {name}"  # where the edge leaves
+        close_label(sk, piece[-1], text, TEXT, SUBSCRIPT_LABEL, near - far, step=0)
+    knots_line = ", ".join(f"{n}={fmt(k)}" for n, k in zip(KNOT_NAMES, knots[1:7], strict=True))
+    rows = [(TEXT, knots_line)] + [(c, t) for c, t in lines]
+    last = sk.step
+    for r, (color, text) in enumerate(rows):  # the knots from the start, each ratio in its step
+        sk.step = r
+        sk.label(
+            ((x0 + x1) / 2, y0 + 0.2 + ROW_5_25 * (len(rows) - 1 - r)),
+            text,
+            color,
+            SUBSCRIPT_LABEL,
+            role="ratio",
+            distance=0.0,
+        )
+    sk.step = last
+    return sk
+
+
+def insertion_sketch(walk: bool = False) -> Sketch:
+    """Figure 5.26: the knot of :func:`cubic_525`'s data inserted in closed form (eq.
+    5.15–5.17), A, B, C on three consecutive edges; for a ``walk``, each step highlights the
+    control polygon edge its point divides."""
+    knots, P, i = cubic_525()
+    u = float(intervals_data("fig_5_25")["insert"])
+    _, newP = cubic_insert_knot(knots, P, u)
+    span = f"[{fmt(knots[i + 1])}, {fmt(knots[i + 2])}]"
+    title = f"Inserting the knot {fmt(u)} into [kᵢ, kᵢ₊₁] = {span} (eq. 5.15–5.17)"
+    # 1800 px wide: at 1400 A, B, C, the new knot and four labels crowded one 250-px corner
+    sk = closed_form_sketch(knots, P, title, size=(1920, None))
+    center = P.mean(axis=0)
+    c = polar_curve(knots, 3, P)
+    q_new = c(np.array([u]))[0]
+    sk.points(q_new, RESULT, size=14, role="new_knot")
+
+    def k(j):  # Sederberg's k_j (his numbering starts at k_{-1})
+        return knots[j + 1]
+
+    rows = [
+        ("A", i, (k(i + 1), k(i - 2)), "5.15"),
+        ("B", i + 1, (k(i + 2), k(i - 1)), "5.16"),
+        ("C", i + 2, (k(i + 3), k(i)), "5.17"),
+    ]
+    color = LEVEL_COLORS[1]
+    lines = []
+    for name, j, (hi, lo), eq in rows:
+        a, b = P[j - 1], P[j]  # P_j, P_{j+1} in Sederberg's 1-based numbering
+        f = (u - lo) / (hi - lo)
+        q = a + f * (b - a)
+        sk.begin_step(
+            f"{name} lies {f:.3g} of the way from {p_i(j - i)} to {p_i(j + 1 - i)} (eq. {eq})"
+        )
+        if walk:  # the control polygon edge it divides, as draw_steps(parents=True)
+            sk.segment(a, b, color, width=2.4, role="parent_edge")
+        sk.points(q, color, size=13)
+        normal = np.array([-(b - a)[1], (b - a)[0]])
+        if normal @ (q - center) < 0:
+            normal = -normal
+        sk.label(q, name, color, 20, prefer=normal)
+        lines.append(
+            f"{name} (eq. {eq}): ({fmt(u)}−{fmt(lo)})/({fmt(hi)}−{fmt(lo)}) = {f:.3g} "
+            f"of {p_i(j - i)}→{p_i(j + 1 - i)}"
+        )
+    sk.begin_step(f"A, B, C replace {p_i(1)} and {p_i(2)}: the new polygon, the same curve")
+    sk.polygon(newP, color=RESULT, **NEW)
+    knots_line = ", ".join(f"{n}={fmt(x)}" for n, x in zip(KNOT_NAMES, knots[1:7], strict=True))
+    last = sk.step
+    for r, (col, text) in enumerate([(TEXT, knots_line)] + [(color, t) for t in lines]):
+        sk.step = r  # the knots from the start, each ratio in its step
+        sk.label((8.0, 3.6 - ROW_5_26 * r), text, col, SUBSCRIPT_LABEL, role="ratio", distance=0.0)
+    sk.step = last
+    # straight under the curve, where it is free, clear of the t=4 beside: above it A, B,
+    # P(i+1) and the two polygons crowd one corner
+    last, sk.step = sk.step, 0
+    corner_label(sk, q_new, f"new knot\nt={fmt(u)}", (0, -1), RESULT, 15, gap=56.0, role="knot")
+    sk.step = last
+    return sk
