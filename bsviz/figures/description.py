@@ -107,7 +107,8 @@ class Panel:
     equal_aspect: bool = False  # one unit is as long in x as in y (geometry, not a graph)
     minor: float | None = None  # minor grid step on linear axes; None: quarters or automatic
     legend_inside: bool = False  # the legend inside the axes instead of the legend column
-    legend_loc: str = "best"  # where inside (matplotlib's loc): a place the data leaves empty
+    legend_loc: str = "best"  # where inside (matplotlib's loc): a place the data leaves empty;
+    # "above": over the axes, outside them, under the panel's title (no room inside)
     note: str | None = None  # a short remark printed in the plot (e.g. a departure from the text)
     # texts in data coordinates, (x, y, text[, ha[, colour]]), e.g. multiplicities over knots
     texts: list[tuple] = field(default_factory=list)

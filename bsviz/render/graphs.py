@@ -210,7 +210,7 @@ def _draw_panel(ax, panel: Panel, show_x: bool = True) -> None:
         ax.set_yticks(panel.yticks)
     ax.set_xlabel(panel.xlabel if show_x else "")
     ax.set_ylabel(panel.ylabel)
-    if panel.title:
+    if panel.title and not above(panel):  # a legend above the axes is headed by the title
         ax.set_title(panel.title)
     if panel.equal_aspect:
         ax.set_aspect("equal", adjustable="box")
@@ -281,11 +281,25 @@ def legible(text: str) -> str:
     return text.replace(r"\frac", r"\dfrac") if "$" in text else text
 
 
+def above(panel: Panel) -> bool:
+    """The legend goes over the axes, outside them (``legend_loc="above"``): where the data
+    leave no empty corner large enough for it."""
+    return panel.legend and panel.legend_loc == "above"
+
+
 def _legend(target, ax, panel: Panel, inside: bool):
     handles, labels = ax.get_legend_handles_labels()
     if not labels:
+        if above(panel) and panel.title:
+            ax.set_title(panel.title)
         return None
     labels = [legible(label) for label in labels]
+    if inside and above(panel):  # constrained layout makes room for it between title and plot
+        return ax.legend(
+            handles, labels, loc="lower center", bbox_to_anchor=(0.5, 1.0),
+            ncols=panel.legend_columns, frameon=False, borderaxespad=0.2, title=panel.title,
+            title_fontsize=style.MPL_RC["axes.titlesize"],
+        )  # fmt: skip
     if inside:
         loc = panel.legend_loc
         return ax.legend(handles, labels, loc=loc, ncols=panel.legend_columns, frameon=True)
@@ -330,12 +344,15 @@ def graph_figure(graph: Graph) -> Figure:
     Legends of a single column of panels sit in a fixed-width column on the right (one
     ``LEGEND_WIDTH`` per legend column), so graphs of one size have plot areas of one size; a
     legend repeated on stacked panels is shown once. Side-by-side panels, equal-aspect panels
-    and ``legend_inside`` panels keep their legend inside the axes.
+    and ``legend_inside`` panels keep their legend inside the axes; ``legend_loc="above"`` puts
+    it over its axes, headed by the panel's title.
     """
     size = graph.size or (style.GRAPH_WIDTH, style.PANEL_HEIGHT * graph.rows + 0.4)
     fig = Figure(figsize=size, layout="constrained")
     shared = _shares_x(graph)
-    outside = [p.legend and not p.legend_inside and not p.equal_aspect for p in graph.panels]
+    outside = [
+        p.legend and not (p.legend_inside or p.equal_aspect or above(p)) for p in graph.panels
+    ]
     column = graph.cols == 1 and any(outside)
     if column:
         ncols = max(p.legend_columns for p, o in zip(graph.panels, outside, strict=True) if o)
