@@ -234,13 +234,18 @@ def convergence_graph(norm: str) -> Graph:
         h, printed, label=printed_label(), color=PRINTED_COLOR, linestyle=":", linewidth=2.2,
         role="printed_bound",
     )  # fmt: skip
+    # the axes end at the decade under the data and a little over it (no empty decades); the
+    # lines cross the plot diagonally and leave no corner for four entries, two of them
+    # fractions: the legend goes over the plot in two columns, the bounds in its first row (the
+    # valid one over the error it bounds), the measured errors in its second
     top = Panel(
-        [bound, *series, text],
+        [bound, series[0], text, series[1]],
         ylabel=_("$L^\\infty$ error"),
         yscale="log",
-        ylim=(1e-8, 3.0),  # room under the lines for the legend
+        ylim=(10.0 ** np.floor(np.log10(printed.min())), 3.0 * max(e_d.max(), valid.max())),
         title=title,
-        legend_loc="lower right",
+        legend_loc="above",
+        legend_columns=2,
         **common,
     )
     ratios = Panel(
@@ -276,8 +281,8 @@ def convergence_graph(norm: str) -> Graph:
             ),
         ],  # fmt: skip
         ylabel=r"$\|f - S_f\|_\infty$ / " + _("bound"),
-        ylim=(0.0, 3.4),
-        yticks=[0, 0.5, 1, 1.5, 2, 2.5, 3],
+        ylim=(0.85, 3.15),  # the ratios, 0.948 to 3.00, and a margin: 0 would add an empty band
+        yticks=[1, 1.5, 2, 2.5, 3],
         legend_loc="center right",  # between the ratios near 1 and those near 3: nothing there
         **common,
     )

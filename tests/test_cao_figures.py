@@ -322,6 +322,48 @@ def test_cao_14_observed_slopes_and_bound():
     assert graph.panels[0].xscale == graph.panels[0].yscale == "log"
 
 
+def test_cao_14_axes_fit_the_data():
+    """No empty band: each axis ends within a decade (top) or 0.2 (ratios) of its data, and the
+    top legend, which no corner of the plot can hold, goes over the plot."""
+    graph = content("cao-14")
+    top, ratios = graph.panels
+    ys = np.concatenate([s.y for s in top.series])
+    assert ys.min() / 10 < top.ylim[0] <= ys.min() and ys.max() < top.ylim[1] < 4 * ys.max()
+    rs = np.concatenate([s.y for s in ratios.series])
+    assert rs.min() - 0.2 < ratios.ylim[0] < rs.min() and rs.max() < ratios.ylim[1] < rs.max() + 0.2
+    assert top.legend_loc == "above" and ratios.legend_loc != "above"
+    labels = [s.label for s in top.series if s.label]  # two columns: the bounds in the first row
+    assert [lab.startswith("majoration") for lab in labels] == [True, False, True, False]
+
+
+@pytest.mark.render
+def test_cao_14_legend_over_the_plot_under_its_title():
+    """The legend above the top plot sits between the plot's frame and the figure's top, headed
+    by the panel title (no separate axes title to collide with it)."""
+    from matplotlib import rc_context
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+    from bsviz.figures import style
+    from bsviz.render.graphs import graph_figure
+
+    graph = content("cao-14")
+    with rc_context(style.MPL_RC):
+        fig = graph_figure(graph)
+        FigureCanvasAgg(fig).draw()
+        renderer = fig.canvas.get_renderer()
+        ax = fig.axes[0]
+        box, frame = ax.get_legend().get_window_extent(renderer), ax.get_window_extent(renderer)
+        lo, hi = ax.get_ylim()
+        ticks = [t for t, v in zip(ax.get_yticklabels(), ax.get_yticks(), strict=True)
+                 if lo <= v <= hi]  # fmt: skip
+        tick_top = max(t.get_window_extent(renderer).y1 for t in ticks)
+        assert box.y0 >= max(frame.y1, tick_top) and box.y1 <= fig.bbox.y1
+        assert box.x0 >= 0 and box.x1 <= fig.bbox.x1
+        assert (
+            ax.get_title() == "" and ax.get_legend().get_title().get_text() == graph.panels[0].title
+        )
+
+
 def test_cao_15_l2_slopes():
     graph = content("cao-15")
     (ef,) = series(graph, "error_f")
