@@ -91,8 +91,9 @@ MOVED_TO = (9.6, 5.4)
     N_(
         "With 10 control points the Bézier curve has degree 9: it passes through P₀ and P₉ "
         "only, stays in the convex hull (grey) of the polygon, and moving one point (P₇, orange) "
-        "changes the whole curve. Its end tangent is S′(1) = 9·P₈P₉: the text's general "
-        "S′(1) = 3·P_{n−1}P_n is a typo for n·P_{n−1}P_n."
+        "changes the whole curve. Its end tangents are S′(0) = 9·P₀P₁ and S′(1) = 9·P₈P₉: the "
+        "text's general S′(0) = −n·P₀P₁ and S′(1) = 3·P_{n−1}P_n are typos for n·P₀P₁ and "
+        "n·P_{n−1}P_n."
     ),
     Source(SRC, "2"),
 )
@@ -104,8 +105,10 @@ def fig_2():
     # P₈P₉) the red dashes run on a grey band instead of mixing with a grey line into mud
     hull = Polyline(H, color=style.BOUND, width=6.0, closed=True, role="hull")
     top = int(np.argmax(H[:, 1]))
-    edge = (H[top] + H[top - 1]) / 2  # the middle of the hull's edge at its highest vertex
-    name = Label(edge, _("convex hull"), color=HULL, size=14, offset=(0, 30), role="hull_label")
+    # 2/5 along the hull's edge from its highest vertex: clear of P₂'s label on the left and
+    # of the moved point's dashes on the right
+    edge = H[top] + 0.4 * (H[top - 1] - H[top])
+    name = Label(edge, _("convex hull"), color=HULL, size=14, offset=(0, 24), role="hull_label")
     moved = P.copy()
     moved[MOVED] = MOVED_TO
     ghost = [
@@ -114,7 +117,7 @@ def fig_2():
         Markers(moved[[MOVED]], color=style.COMPARE, size=12, role="moved_point"),
         Polyline(bezier_curve(moved, t), color=style.COMPARE, width=2.0, role="moved_curve"),
         Label(moved[MOVED], _("P₇ moved: the whole curve changes"), color=style.COMPARE,
-              size=14, offset=(-270, 0), role="moved_label"),
+              size=14, offset=(-270, 8), role="moved_label"),
     ]  # fmt: skip
     layers = [
         hull,
@@ -122,9 +125,13 @@ def fig_2():
         *polygon_layers(P),
         curve_layer(bezier_curve(P, t), role="curve"),
         name,
-        note((2.0, -1.3), _("S′(1) = 9·P₈P₉\n(the text: 3·Pₙ₋₁Pₙ, a typo)")),
+        # both end derivatives of the text's general statement are misprinted (−n·P₀P₁, 3·…)
+        note(
+            (4.2, -1.95),
+            _("S′(0) = 9·P₀P₁, S′(1) = 9·P₈P₉\n(the text: −n·P₀P₁ and 3·Pₙ₋₁Pₙ, typos)"),
+        ),  # fmt: skip
     ]
-    return Scene(layers, plane_view((-1.6, 13.0), (-1.9, 6.0)), size=(1000, 650))
+    return Scene(layers, plane_view((-1.6, 13.0), (-2.6, 6.0)), size=(1000, 700))
 
 
 # -- Les B-Splines ------------------------------------------------------------------------------

@@ -394,7 +394,9 @@ def test_cao_notes_state_the_departures_in_the_image():
         notes = {fid: [lab.text for lab in content(fid).of_role("note")] for fid in
                  ("cao-1", "cao-2", "cao-5", "cao-9", "cao-10")}  # fmt: skip
     assert notes["cao-1"] == ["S′(0) = 3·P₀P₁, not −3·P₀P₁\n(a typo in the text)"]
-    assert notes["cao-2"] == ["S′(1) = 9·P₈P₉\n(the text: 3·Pₙ₋₁Pₙ, a typo)"]
+    assert notes["cao-2"] == [
+        "S′(0) = 9·P₀P₁, S′(1) = 9·P₈P₉\n(the text: −n·P₀P₁ and 3·Pₙ₋₁Pₙ, typos)"
+    ]
     assert notes["cao-9"][0].startswith("n′ = n + k = 7 points")
     assert notes["cao-10"][0].startswith("n′ = n + k = 8 points")
     # the numbers the notes state, from the figures' data
@@ -403,6 +405,8 @@ def test_cao_notes_state_the_departures_in_the_image():
     dt = 1.0 / (len(C) - 1)
     d1 = (3 * C[-1] - 4 * C[-2] + C[-3]) / (2 * dt)
     assert np.allclose(d1, 9 * (P[9] - P[8]), rtol=1e-3)
+    d0 = (-3 * C[0] + 4 * C[1] - C[2]) / (2 * dt)  # the same one-sided difference at t = 0
+    assert np.allclose(d0, 9 * (P[1] - P[0]), rtol=1e-3)  # +n·P₀P₁, not the text's −n·P₀P₁
 
 
 def test_cao_2_moving_one_point_changes_the_whole_curve():

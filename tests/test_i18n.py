@@ -457,4 +457,6 @@ def test_cao_derivatives_are_written_with_primes_not_apostrophes():
             if ASCII_PRIME.search(plain):
                 wrong.append(text)
     assert not wrong, wrong
-    assert "S′(1) = 9·P₈P₉\n(the text: 3·Pₙ₋₁Pₙ, a typo)" in extracted("cao")
+    assert "S′(0) = 9·P₀P₁, S′(1) = 9·P₈P₉\n(the text: −n·P₀P₁ and 3·Pₙ₋₁Pₙ, typos)" in extracted(
+        "cao"
+    )
