@@ -45,3 +45,55 @@ def test_the_last_levels_are_named_in_the_magnifier_at_2_5_times_their_distance(
         lab for lab in s9.layers if isinstance(lab, Label) and lab.role.startswith("magnifier")
     ]
     assert caption.text == "magnified ×2.5"
+
+
+def _boxes(frame):
+    """Each label of ``frame`` as (label, centre px, half size px), and the frame's pixel map."""
+    from bsviz.figures.layout import Frame2D, label_box
+
+    fr = Frame2D.fit(frame.view, frame.size, frame.title)
+    out = []
+    for lab in frame.layers:
+        if isinstance(lab, Label):
+            a = np.array(fr.to_px(float(lab.position[0]), float(lab.position[1])))
+            out.append((lab, a + np.asarray(lab.offset, float), np.asarray(label_box(lab)) / 2))
+    return out, fr
+
+
+def _gap(c, half, points) -> float:
+    """Pixels between a box (centre, half size) and the nearest of ``points`` (k, 2)."""
+    d = np.maximum(np.abs(points - c) - half, 0.0)
+    return float(np.hypot(d[:, 0], d[:, 1]).min())
+
+
+def test_level_names_keep_clear_of_the_magnified_region_and_of_each_other():
+    """Every frame: the names of levels s − 1 and s stay REGION_CLEAR px off the grey frame of
+    the magnified region (step 7's P₀⁷ sat at its corner) and apart from each other, and the
+    polygon's names keep one place through the walk."""
+    from bsviz.figures.walks.casteljau import REGION_CLEAR
+
+    walk = frames()
+    places = None
+    for s, frame in enumerate(walk.frames, start=1):
+        boxes, fr = _boxes(frame)
+        (region,) = frame.of_role("magnified_region")
+        corners = np.vstack([region.points, region.points[:1]])
+        edge = np.vstack([a + (b - a) * np.linspace(0, 1, 200)[:, None]
+                          for a, b in zip(corners[:-1], corners[1:], strict=True)])  # fmt: skip
+        edge_px = np.column_stack(fr.to_px(edge[:, 0], edge[:, 1]))
+        names = [(lab, c, h) for lab, c, h in boxes if lab.role == "label"]
+        levels = [(lab, c, h) for lab, c, h in names if lab.text.startswith("P₀") and
+                  any(ch in lab.text for ch in "¹²³⁴⁵⁶⁷⁸⁹")]  # fmt: skip
+        assert len(levels) == min(s, 2), s
+        for lab, c, h in levels:
+            assert _gap(c, h, edge_px) >= REGION_CLEAR + region.width / 2, (s, lab.text)
+        if len(levels) == 2:  # the placer's gap between labels (4 px), at least
+            (_, c1, h1), (_, c2, h2) = levels
+            apart = np.abs(c1 - c2) - h1 - h2
+            assert np.hypot(*np.maximum(apart, 0.0)) >= 4.0, s
+        level_texts = {lab.text for lab, _c, _h in levels}
+        # offsets from their points, in pixels (the scale is the same in every frame)
+        polygon = {lab.text: tuple(np.round(lab.offset, 6)) for lab, _c, _h in names
+                   if lab.text not in level_texts}  # fmt: skip
+        assert places is None or polygon == places, s
+        places = polygon

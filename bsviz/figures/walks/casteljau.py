@@ -35,6 +35,8 @@ SUPERSCRIPTS = str.maketrans("0123456789", "⁰¹²³⁴⁵⁶⁷⁸⁹")
 # level r's colour: the construction colours without red, the control polygon's (LEVEL_COLORS[0])
 LEVELS = LEVEL_COLORS[1:]
 PREVIOUS, OLD = 0.5, 0.1  # opacity of the previous level and of those before it (degree 9)
+HIGHLIGHT_WIDTH, HIGHLIGHT_SIZE = 1.7, 1.3  # the new level as layered_frame draws it
+REGION_CLEAR = 8.0  # pixels a name keeps from the magnified region's frame, beyond the placer's 4
 # FIG. 2's magnifier (data units of cao_polygon10): SOURCE, the region around S(2/5) where levels
 # 8 and 9 lie, drawn MAGNIFY times larger in TARGET, the empty lower right under P₉ (the view
 # reaches DROP further down for it)
@@ -135,8 +137,9 @@ def _casteljau_walk(spec: FigureSpec) -> Walk:
         if not dense:  # every point named; degree 9 (45 points) names the first of each level
             for i, q in enumerate(points):
                 sk.label(q, cao_name(i, level), color, 15)
-        else:
-            sk.label(first.point, name, color, 17)
+        else:  # away from S(t), where the levels converge: P₀ʳ⁻¹'s name beyond P₀ʳ's
+            away = np.asarray(first.point, float) - np.asarray(con.steps[-1].point, float)
+            sk.label(first.point, name, color, 17, prefer=away if np.any(away) else None)
     walk = dataclasses.replace(sk.walk(), step_title=_("Step {s}/{count}: {text}"))
     walk.results = [[name] for name in names]
     if dense:
@@ -264,15 +267,40 @@ class Magnifier:
                               role="magnified_label")  # fmt: skip
 
 
+def placed_as_drawn(sub: Sketch, s: int) -> tuple[Scene, list[int]]:
+    """``sub``'s labels placed against frame ``s`` as it is drawn: level s at its highlighted
+    size (:func:`layered_frame` draws its lines :data:`HIGHLIGHT_WIDTH` × wider, its points
+    :data:`HIGHLIGHT_SIZE` × larger), and the grey frame of the magnified region
+    :data:`REGION_CLEAR` px wider on each side (a name beside it would seem to touch it).
+    Returns the scene with ``sub``'s own layers (highlighted later) and the step of each."""
+    probe = Sketch(sub.view, sub.size, sub.title)
+    for layer, k in zip(sub.layers, sub.step_of, strict=True):
+        if layer.role == "magnified_region":
+            layer = dataclasses.replace(layer, width=layer.width + 2 * REGION_CLEAR)
+        elif k == s and isinstance(layer, Polyline):
+            layer = dataclasses.replace(layer, width=layer.width * HIGHLIGHT_WIDTH)
+        elif k == s and isinstance(layer, Markers):
+            layer = dataclasses.replace(layer, size=layer.size * HIGHLIGHT_SIZE)
+        probe.layers.append(layer)
+        probe.step_of.append(k)
+    probe.pending = sub.pending
+    scene, steps = probe._scene_and_steps()
+    # the drawn layers are sub's, in the same order (placement keeps every layer that is not a
+    # label); the placed labels and the new leaders, appended after them, are the probe's
+    source = iter([layer for layer in sub.layers if not isinstance(layer, Label)])
+    layers = [lay if isinstance(lay, Label) else next(source, lay) for lay in scene.layers]
+    return dataclasses.replace(scene, layers=layers), steps
+
+
 def level_frame(
     sk: Sketch, walk: Walk, s: int, dense: bool, magnifier: Magnifier | None = None
 ) -> Scene:
     """Step ``s``: the layers of steps 0..s drawn by :func:`layered_frame` (the new level
     highlighted), the previous level half strong (the segments the new points divide), the
     older ones faint, every label where the whole construction placed it. ``dense`` (degree 9):
-    the older levels barely there, and only the labels of the polygon and of levels s − 1 and s,
-    placed for this frame (no leader runs across hidden labels' places): two levels are read at
-    a time."""
+    the older levels barely there, the polygon's labels where the whole construction placed
+    them, and only the labels of levels s − 1 and s, placed for this frame (no leader runs
+    across hidden labels' places): two levels are read at a time."""
     scene, step_of = walk.scene, walk.step_of
     if dense:
         sub = Sketch(sk.view, sk.size, sk.title)
@@ -280,10 +308,17 @@ def level_frame(
             if k <= s:  # the same layer objects: layered_frame copies what it changes
                 sub.layers.append(layer)
                 sub.step_of.append(k)
-        sub.pending = [p for p in sk.pending if p.step in (0, s - 1, s)]
+        # the polygon's names where the whole construction put them, the same in every frame
+        # (placed against every level, they keep their places when the old levels stop
+        # pushing labels away); the names of levels s − 1 and s placed around them
+        for layer, k in zip(walk.scene.layers, walk.step_of, strict=True):
+            if k == 0 and (isinstance(layer, Label) or layer.role == "leader"):
+                sub.layers.append(layer)
+                sub.step_of.append(0)
+        sub.pending = [p for p in sk.pending if p.step in (s - 1, s) and p.step > 0]
         if magnifier is not None:
             magnifier.add_to(sub, s)
-        scene, step_of = sub._scene_and_steps()
+        scene, step_of = placed_as_drawn(sub, s)
     frame = layered_frame(scene, step_of, s)
     shown = [k for k in step_of if k <= s]  # the steps of the layers layered_frame kept
     for layer, k in zip(frame.layers, shown, strict=True):
