@@ -155,10 +155,11 @@ def approximation_graph(n: int) -> Graph:
         xlabel="$x$",
         ylabel=r"$f - S_f$",
         xlim=(-0.02, 1.02),
-        ylim=(-1.3 * scale, 3.3 * scale),  # room above the bounds for the legend
+        ylim=(-1.15 * scale, 1.15 * scale),  # the bounds ±valid and a margin: no empty band
         xticks=X_TICKS,
         legend=True,
         legend_inside=True,
+        legend_loc="above",  # the bounds cross the whole plot: no corner is free
     )
     return Graph([top, bottom], rows=2, size=(10.0, 7.6))
 
@@ -379,10 +380,11 @@ def fig_13():
         xlabel="$x$",
         ylabel=r"$f' - S_f'$",
         xlim=(-0.02, 1.02),
-        ylim=(-1.2 * m, 1.6 * m),
-        xticks=X_TICKS,
+        ylim=(-1.15 * m, 1.15 * m),  # no band over the data: the legend goes in the middle,
+        xticks=X_TICKS,  # over the small inner error, between the two end peaks
         legend=True,
         legend_inside=True,
+        legend_loc="upper center",
     )
     return Graph([top, bottom], rows=2, size=(10.0, 7.0))
 

@@ -171,8 +171,11 @@ CAO4_KNOTS = [0, 0, 0, 0, 1, 2, 3, 4, 5, 6]
 )
 def fig_4():
     panel = basis_panel(CAO4_KNOTS, 3, (-0.1, 6.1))
-    panel.ylim = (-0.06, 1.62)  # room above the curves for the legend, in four columns
+    # the axes end just over the unity bar; the legend, which the curves and the bar leave no
+    # room for inside, goes over the plot in four columns
+    panel.ylim = (-0.06, 1.2)
     panel.legend_columns = 4
+    panel.legend_loc = "above"
     panel.series.append(  # the partition of unity t_3 ≤ t < t_6 = [0, 3), drawn
         Series(
             np.array([0.0, 3.0]),

@@ -196,7 +196,7 @@ def test_cao_8_clamped_spline_interpolates_p0_and_p9():
     for d, leg in ((d0, P[1] - P[0]), (d1, P[9] - P[8])):
         cos = np.dot(d, leg) / (np.linalg.norm(d) * np.linalg.norm(leg))
         assert cos > 1 - 1e-5
-    assert {lab.text for lab in scene.of_role("knot_label")} >= {"t₀", "t₁₀"}
+    assert {lab.text for lab in scene.of_role("knot_label")} >= {"t₀ = … = t₃", "t₁₀ = … = t₁₃"}
 
 
 @pytest.mark.parametrize("fid, k", [("cao-9", 2), ("cao-10", 3)])
@@ -322,6 +322,15 @@ def test_cao_14_observed_slopes_and_bound():
     assert graph.panels[0].xscale == graph.panels[0].yscale == "log"
 
 
+@pytest.mark.parametrize("figure_id", ["cao-11", "cao-12", "cao-13"])
+def test_error_panels_have_no_empty_band_for_their_legend(figure_id):
+    """The error panel ends within 20 % of its largest value (it had 3.3 times the bound, or
+    1.6 times the maximum, above the data for the legend)."""
+    bottom = content(figure_id).panels[1]
+    top = max(float(np.abs(s.y).max()) for s in bottom.series)
+    assert top < bottom.ylim[1] < 1.2 * top and -1.2 * top < bottom.ylim[0] < -top * 0.95
+
+
 def test_cao_14_axes_fit_the_data():
     """No empty band: each axis ends within a decade (top) or 0.2 (ratios) of its data, and the
     top legend, which no corner of the plot can hold, goes over the plot."""
@@ -435,6 +444,34 @@ def test_cao_4_draws_the_unity_zone():
     (total,) = series(graph, "sum")
     inside = (total.x >= 0) & (total.x < 3)
     assert np.allclose(total.y[inside], 1.0) and total.y[total.x > 3].max() < 1
+
+
+def test_cao_4_axes_end_over_the_unity_bar_and_the_legend_goes_above():
+    (panel,) = content("cao-4").panels
+    (unity,) = series(content("cao-4"), "unity")
+    assert unity.y.max() < panel.ylim[1] < unity.y.max() + 0.15  # no empty band over the bar
+    assert panel.legend_loc == "above" and panel.legend_columns == 4
+    (total,) = series(content("cao-4"), "sum")
+    assert r"\sum" not in total.label  # mathtext sets \sum's index under it, into the next row
+
+
+def test_cao_8_names_every_index_of_the_clamped_end_knots():
+    """The knots 0 0 0 0 … 7 7 7 7: S(t₃) = P₀ is labelled t₀ = … = t₃ and S(t₁₀) = P₉
+    t₁₀ = … = t₁₃, the text's clamping condition t₀ = t₁ = … = t_k; single knots keep t_j."""
+    from bsviz.figures.layout import subscript
+
+    scene = content("cao-8")
+    texts = [lab.text for lab in scene.of_role("knot_label")]
+    knots = np.array([0, 0, 0, 0, 1, 2, 3, 4, 5, 6, 7, 7, 7, 7])
+    expected = []
+    for u in np.unique(knots):
+        (idx,) = np.flatnonzero(knots == u)[[0, -1]].reshape(1, 2)
+        a, b = (subscript(int(j)) for j in idx)
+        expected.append(f"t{a}" if a == b else f"t{a} = … = t{b}")
+    assert texts == expected
+    assert texts[0] == "t₀ = … = t₃" and texts[-1] == "t₁₀ = … = t₁₃"
+    for fid in ("cao-6", "cao-7"):  # uniform knots: one index a label
+        assert all("=" not in lab.text for lab in content(fid).of_role("knot_label")), fid
 
 
 def test_cao_10_overlays_the_quadratic_of_fig_9():

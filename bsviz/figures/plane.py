@@ -74,8 +74,8 @@ def polygon_layers(P: np.ndarray, closed: bool = False, labels: bool = True):
 
 def knot_layers(curve: BSplineCurve, closed: bool = False):
     """Hollow dark-cyan circles at the curve points S(t_j) of the distinct knots of the domain,
-    labelled t_j (index of the knot's first occurrence; on a closed curve the seam is labelled
-    once, t_k = t_{n+k}).
+    labelled t_j (a knot of multiplicity r > 1 by all its indices, t_j = … = t_{j+r−1}, as the
+    text writes the clamped ends; on a closed curve the seam is labelled once, t_k = t_{n+k}).
 
     Each label sits on the curve's normal, on the side away from the nearest control point, so
     it falls off the polygon (inside a closed curve, on the concave side of a bend).
@@ -87,7 +87,17 @@ def knot_layers(curve: BSplineCurve, closed: bool = False):
     points = curve(values)
     tangents = curve.derivative_values(values)
     layers = [Markers(points, color=style.KNOT, size=11, role="knots")]
-    texts = ["t" + subscript(j) for j in first]
+    # a repeated knot names all its indices, as the text states the clamping condition
+    # t₀ = t₁ = … = t_k: "t₀ = … = t₃" (two: "t₃ = t₄")
+    counts = [int(np.count_nonzero(T == u)) for u in values]
+    texts = [
+        "t" + subscript(j)
+        if r == 1
+        else f"t{subscript(j)} = t{subscript(j + 1)}"
+        if r == 2
+        else f"t{subscript(j)} = … = t{subscript(j + r - 1)}"
+        for j, r in zip(first, counts, strict=True)
+    ]
     if closed:
         texts[0] = f"{texts[0]} = {texts[-1]}"
         points, tangents, texts = points[:-1], tangents[:-1], texts[:-1]
@@ -140,7 +150,7 @@ def b_label(i, k) -> str:
     return rf"$B_{{{i},{k}}}$"
 
 
-def sum_series(t, values, label=r"$\sum_i B_{i,k}$") -> Series:
+def sum_series(t, values, label=r"$\Sigma_i\, B_{i,k}$") -> Series:
     """The sum of the basis functions, black and dotted (1 where the basis is complete)."""
     return Series(t, values, label=label, color=style.SUM, linestyle=":", linewidth=2.0, role="sum")
 
@@ -153,7 +163,8 @@ def basis_panel(knots, k: int, xlim, title=None) -> Panel:
         Series(t, B[:, i], label=b_label(i, k), index=i, meta={"i": i, "k": k})
         for i in range(B.shape[1])
     ]
-    series.append(sum_series(t, B.sum(axis=1), rf"$\sum_i B_{{i,{k}}}$"))
+    # \Sigma_i, not \sum_i: mathtext sets \sum's index under it, into the legend's next row
+    series.append(sum_series(t, B.sum(axis=1), rf"$\Sigma_i\, B_{{i,{k}}}$"))
     return Panel(
         series,
         ylabel=rf"$B_{{i,{k}}}(t)$",

@@ -190,8 +190,9 @@ def _derivative_walk() -> Walk:
                 yticks=[-1, -0.5, 0, 0.5, 1], legend_loc="upper center", **common)  # fmt: skip
     derivative = Panel([df_series, legs, s_df], ylabel=r"$f'$, $S_f'$", ylim=(-7.5, 7.5),
                        yticks=[-6, -3, 0, 3, 6], legend_loc="upper left", **common)  # fmt: skip
-    bottom = Panel([error, end_marks], ylabel=r"$f' - S_f'$", ylim=(-1.2 * worst, 1.6 * worst),
-                   legend_loc="upper right", **common)  # fmt: skip
+    # as FIG. 13: no band over the data, the legend between the two end peaks
+    bottom = Panel([error, end_marks], ylabel=r"$f' - S_f'$", ylim=(-1.15 * worst, 1.15 * worst),
+                   legend_loc="upper center", **common)  # fmt: skip
     size = (10.0, 7.4)
     first = graph_frames(Graph([top, derivative], rows=2, size=size), [0, 1, 1, 2, 0, 2, 3], 3)
     # the last step is FIG. 13 itself: f' and S_f' over the error (S_f has done its part)
