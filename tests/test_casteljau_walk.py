@@ -70,7 +70,7 @@ def test_level_names_keep_clear_of_the_magnified_region_and_of_each_other():
     """Every frame: the names of levels s − 1 and s stay REGION_CLEAR px off the grey frame of
     the magnified region (step 7's P₀⁷ sat at its corner) and apart from each other, and the
     polygon's names keep one place through the walk."""
-    from bsviz.figures.walks.casteljau import REGION_CLEAR
+    from bsviz.figures.walks.casteljau import NAME_GAP, REGION_CLEAR
 
     walk = frames()
     places = None
@@ -87,10 +87,10 @@ def test_level_names_keep_clear_of_the_magnified_region_and_of_each_other():
         assert len(levels) == min(s, 2), s
         for lab, c, h in levels:
             assert _gap(c, h, edge_px) >= REGION_CLEAR + region.width / 2, (s, lab.text)
-        if len(levels) == 2:  # the placer's gap between labels (4 px), at least
+        if len(levels) == 2:  # NAME_GAP beyond the placer's 4 px (P₀⁶, P₀⁷ were 5.5 apart)
             (_, c1, h1), (_, c2, h2) = levels
             apart = np.abs(c1 - c2) - h1 - h2
-            assert np.hypot(*np.maximum(apart, 0.0)) >= 4.0, s
+            assert np.hypot(*np.maximum(apart, 0.0)) >= NAME_GAP + 4.0 - 0.5, s
         level_texts = {lab.text for lab, _c, _h in levels}
         # offsets from their points, in pixels (the scale is the same in every frame)
         polygon = {lab.text: tuple(np.round(lab.offset, 6)) for lab, _c, _h in names

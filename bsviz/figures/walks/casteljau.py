@@ -20,7 +20,7 @@ import numpy as np
 
 from bsviz.figures.description import FigureSpec, Label, Markers, Polyline, Scene, Walk
 from bsviz.figures.i18n import Texts, fixed, speaking
-from bsviz.figures.layout import subscript
+from bsviz.figures.layout import Frame2D, label_box, subscript
 from bsviz.figures.polar import bezier_samples, draw_control, view
 from bsviz.figures.recipe import load_json
 from bsviz.figures.sketch import Sketch, text_box
@@ -37,6 +37,7 @@ LEVELS = LEVEL_COLORS[1:]
 PREVIOUS, OLD = 0.5, 0.1  # opacity of the previous level and of those before it (degree 9)
 HIGHLIGHT_WIDTH, HIGHLIGHT_SIZE = 1.7, 1.3  # the new level as layered_frame draws it
 REGION_CLEAR = 8.0  # pixels a name keeps from the magnified region's frame, beyond the placer's 4
+NAME_GAP = 6.0  # pixels the new level's name keeps from the previous level's, beyond the 4
 # FIG. 2's magnifier (data units of cao_polygon10): SOURCE, the region around S(2/5) where levels
 # 8 and 9 lie, drawn MAGNIFY times larger in TARGET, the empty lower right under P₉ (the view
 # reaches DROP further down for it)
@@ -283,13 +284,40 @@ def placed_as_drawn(sub: Sketch, s: int) -> tuple[Scene, list[int]]:
             layer = dataclasses.replace(layer, size=layer.size * HIGHLIGHT_SIZE)
         probe.layers.append(layer)
         probe.step_of.append(k)
-    probe.pending = sub.pending
+    # first the previous level's names, then the new level's, kept NAME_GAP px off them by a
+    # frame drawn round each in the probe only (the placer's own gap between labels is 4 px)
+    probe.pending = [p for p in sub.pending if p.step != s]
+    first, first_steps = probe._scene_and_steps()
+    fr = Frame2D.fit(first.view, first.size, first.title)
+    for layer, k in zip(first.layers, first_steps, strict=True):
+        if isinstance(layer, Label) or layer.role == "leader":
+            probe.layers.append(layer)
+            probe.step_of.append(k)
+            if isinstance(layer, Label) and layer.role == "label" and k == s - 1 > 0:
+                probe.layers.append(_gap_frame(fr, layer))
+                probe.step_of.append(k)
+    probe.pending = [p for p in sub.pending if p.step == s]
     scene, steps = probe._scene_and_steps()
     # the drawn layers are sub's, in the same order (placement keeps every layer that is not a
-    # label); the placed labels and the new leaders, appended after them, are the probe's
+    # label); the placed labels and the leaders, appended after them, are the probe's
     source = iter([layer for layer in sub.layers if not isinstance(layer, Label)])
-    layers = [lay if isinstance(lay, Label) else next(source, lay) for lay in scene.layers]
-    return dataclasses.replace(scene, layers=layers), steps
+    layers, kept = [], []
+    for lay, k in zip(scene.layers, steps, strict=True):
+        if lay.role == "name_gap":
+            continue
+        layers.append(lay if isinstance(lay, Label) else next(source, lay))
+        kept.append(k)
+    return dataclasses.replace(scene, layers=layers), kept
+
+
+def _gap_frame(fr: Frame2D, label: Label) -> Polyline:
+    """A rectangle :data:`NAME_GAP` px round the placed ``label`` (data units of ``fr``)."""
+    a = np.array(fr.to_px(float(label.position[0]), float(label.position[1])))
+    c = a + np.asarray(label.offset, float)
+    half = np.asarray(label_box(label), float) / 2 + NAME_GAP
+    px = c + half * np.array([[-1, -1], [1, -1], [1, 1], [-1, 1]])
+    x, y = fr.to_data(px[:, 0], px[:, 1])
+    return Polyline(np.column_stack([x, y]), GUIDE, 1.0, closed=True, role="name_gap")
 
 
 def level_frame(
