@@ -196,7 +196,7 @@ def test_cao_8_clamped_spline_interpolates_p0_and_p9():
     for d, leg in ((d0, P[1] - P[0]), (d1, P[9] - P[8])):
         cos = np.dot(d, leg) / (np.linalg.norm(d) * np.linalg.norm(leg))
         assert cos > 1 - 1e-5
-    assert {lab.text for lab in scene.of_role("knot_label")} >= {"t₀", "t₁₀"}
+    assert {lab.text for lab in scene.of_role("knot_label")} >= {"t₀ = … = t₃", "t₁₀ = … = t₁₃"}
 
 
 @pytest.mark.parametrize("fid, k", [("cao-9", 2), ("cao-10", 3)])
@@ -322,6 +322,57 @@ def test_cao_14_observed_slopes_and_bound():
     assert graph.panels[0].xscale == graph.panels[0].yscale == "log"
 
 
+@pytest.mark.parametrize("figure_id", ["cao-11", "cao-12", "cao-13"])
+def test_error_panels_have_no_empty_band_for_their_legend(figure_id):
+    """The error panel ends within 20 % of its largest value (it had 3.3 times the bound, or
+    1.6 times the maximum, above the data for the legend)."""
+    bottom = content(figure_id).panels[1]
+    top = max(float(np.abs(s.y).max()) for s in bottom.series)
+    assert top < bottom.ylim[1] < 1.2 * top and -1.2 * top < bottom.ylim[0] < -top * 0.95
+
+
+def test_cao_14_axes_fit_the_data():
+    """No empty band: each axis ends within a decade (top) or 0.2 (ratios) of its data, and the
+    top legend, which no corner of the plot can hold, goes over the plot."""
+    graph = content("cao-14")
+    top, ratios = graph.panels
+    ys = np.concatenate([s.y for s in top.series])
+    assert ys.min() / 10 < top.ylim[0] <= ys.min() and ys.max() < top.ylim[1] < 4 * ys.max()
+    rs = np.concatenate([s.y for s in ratios.series])
+    assert rs.min() - 0.2 < ratios.ylim[0] < rs.min() and rs.max() < ratios.ylim[1] < rs.max() + 0.2
+    assert top.legend_loc == "above" and ratios.legend_loc != "above"
+    labels = [s.label for s in top.series if s.label]  # two columns: the bounds in the first row
+    assert [lab.startswith("majoration") for lab in labels] == [True, False, True, False]
+
+
+@pytest.mark.render
+def test_cao_14_legend_over_the_plot_under_its_title():
+    """The legend above the top plot sits between the plot's frame and the figure's top, headed
+    by the panel title (no separate axes title to collide with it)."""
+    from matplotlib import rc_context
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+    from bsviz.figures import style
+    from bsviz.render.graphs import graph_figure
+
+    graph = content("cao-14")
+    with rc_context(style.MPL_RC):
+        fig = graph_figure(graph)
+        FigureCanvasAgg(fig).draw()
+        renderer = fig.canvas.get_renderer()
+        ax = fig.axes[0]
+        box, frame = ax.get_legend().get_window_extent(renderer), ax.get_window_extent(renderer)
+        lo, hi = ax.get_ylim()
+        ticks = [t for t, v in zip(ax.get_yticklabels(), ax.get_yticks(), strict=True)
+                 if lo <= v <= hi]  # fmt: skip
+        tick_top = max(t.get_window_extent(renderer).y1 for t in ticks)
+        assert box.y0 >= max(frame.y1, tick_top) and box.y1 <= fig.bbox.y1
+        assert box.x0 >= 0 and box.x1 <= fig.bbox.x1
+        assert (
+            ax.get_title() == "" and ax.get_legend().get_title().get_text() == graph.panels[0].title
+        )
+
+
 def test_cao_15_l2_slopes():
     graph = content("cao-15")
     (ef,) = series(graph, "error_f")
@@ -352,7 +403,9 @@ def test_cao_notes_state_the_departures_in_the_image():
         notes = {fid: [lab.text for lab in content(fid).of_role("note")] for fid in
                  ("cao-1", "cao-2", "cao-5", "cao-9", "cao-10")}  # fmt: skip
     assert notes["cao-1"] == ["S′(0) = 3·P₀P₁, not −3·P₀P₁\n(a typo in the text)"]
-    assert notes["cao-2"] == ["S′(1) = 9·P₈P₉\n(the text: 3·Pₙ₋₁Pₙ, a typo)"]
+    assert notes["cao-2"] == [
+        "S′(0) = 9·P₀P₁, S′(1) = 9·P₈P₉\n(the text: −n·P₀P₁ and 3·Pₙ₋₁Pₙ, typos)"
+    ]
     assert notes["cao-9"][0].startswith("n′ = n + k = 7 points")
     assert notes["cao-10"][0].startswith("n′ = n + k = 8 points")
     # the numbers the notes state, from the figures' data
@@ -361,6 +414,8 @@ def test_cao_notes_state_the_departures_in_the_image():
     dt = 1.0 / (len(C) - 1)
     d1 = (3 * C[-1] - 4 * C[-2] + C[-3]) / (2 * dt)
     assert np.allclose(d1, 9 * (P[9] - P[8]), rtol=1e-3)
+    d0 = (-3 * C[0] + 4 * C[1] - C[2]) / (2 * dt)  # the same one-sided difference at t = 0
+    assert np.allclose(d0, 9 * (P[1] - P[0]), rtol=1e-3)  # +n·P₀P₁, not the text's −n·P₀P₁
 
 
 def test_cao_2_moving_one_point_changes_the_whole_curve():
@@ -389,6 +444,34 @@ def test_cao_4_draws_the_unity_zone():
     (total,) = series(graph, "sum")
     inside = (total.x >= 0) & (total.x < 3)
     assert np.allclose(total.y[inside], 1.0) and total.y[total.x > 3].max() < 1
+
+
+def test_cao_4_axes_end_over_the_unity_bar_and_the_legend_goes_above():
+    (panel,) = content("cao-4").panels
+    (unity,) = series(content("cao-4"), "unity")
+    assert unity.y.max() < panel.ylim[1] < unity.y.max() + 0.15  # no empty band over the bar
+    assert panel.legend_loc == "above" and panel.legend_columns == 4
+    (total,) = series(content("cao-4"), "sum")
+    assert r"\sum" not in total.label  # mathtext sets \sum's index under it, into the next row
+
+
+def test_cao_8_names_every_index_of_the_clamped_end_knots():
+    """The knots 0 0 0 0 … 7 7 7 7: S(t₃) = P₀ is labelled t₀ = … = t₃ and S(t₁₀) = P₉
+    t₁₀ = … = t₁₃, the text's clamping condition t₀ = t₁ = … = t_k; single knots keep t_j."""
+    from bsviz.figures.layout import subscript
+
+    scene = content("cao-8")
+    texts = [lab.text for lab in scene.of_role("knot_label")]
+    knots = np.array([0, 0, 0, 0, 1, 2, 3, 4, 5, 6, 7, 7, 7, 7])
+    expected = []
+    for u in np.unique(knots):
+        (idx,) = np.flatnonzero(knots == u)[[0, -1]].reshape(1, 2)
+        a, b = (subscript(int(j)) for j in idx)
+        expected.append(f"t{a}" if a == b else f"t{a} = … = t{b}")
+    assert texts == expected
+    assert texts[0] == "t₀ = … = t₃" and texts[-1] == "t₁₀ = … = t₁₃"
+    for fid in ("cao-6", "cao-7"):  # uniform knots: one index a label
+        assert all("=" not in lab.text for lab in content(fid).of_role("knot_label")), fid
 
 
 def test_cao_10_overlays_the_quadratic_of_fig_9():
