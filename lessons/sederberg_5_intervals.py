@@ -141,17 +141,20 @@ def fig_5_15():
 )
 def fig_5_16():
     P = np.array(intervals_data("fig_5_15")["control_points"], float)
-    v = view((-2, 11), (-2.0, 8.0))
+    v = view((-2, 12.5), (-2.0, 8.0))  # room right of P₁ for (b)'s note (11 wide: a leader)
     double = KnotIntervals(3, [0, 1, 1, 1], periodic=True)
     triple = KnotIntervals(3, [0, 0, 1, 1], periodic=True)
     a = periodic_interval_sketch(P, double, "(a) d₀ = 0: double knot", v=v, **BIG)
     b = periodic_interval_sketch(P, triple, "(b) d₀ = d₁ = 0: triple knot", v=v, **BIG)
     center = P.mean(axis=0)
-    for sk, iv, text in ((a, double, "double knot: C¹"), (b, triple, "triple knot:\nC⁰")):
+    for sk, iv, text in ((a, double, "double knot: C¹"), (b, triple, "triple knot: C⁰")):
         sk.labels_outward(P, [p_name(i) for i in range(len(P))], size=SUBSCRIPT_LABEL)
         q = curve_points(P, iv, [0.0])[0]  # the multiple knot, at the origin of d₀
         sk.points(q, RESULT, size=14, role="multiple_knot")
-        sk.label(q, text, RESULT, 15, prefer=center - q, role="note")
+        if iv is double:  # above the knot, inside the curve
+            sk.label(q, text, RESULT, 15, prefer=center - q, role="note")
+        else:  # beside P₁'s tip, right of the edge P₁P₂, over P₁'s name
+            sk.label(q + (2.15, 0.5), text, RESULT, 15, role="note", distance=0.0)
     return Panels([a.scene(), b.scene()], cols=2)
 
 

@@ -434,15 +434,38 @@ def test_5_16_zero_intervals_are_multiple_knots():
     iv = KnotIntervals(3, [0, 0, 1, 1], periodic=True)
     assert np.allclose(curve_points(P, iv, [0.0])[0], P[1], atol=1e-12)  # triple knot: C^0
     (knot,) = b.of_role("multiple_knot")
-    assert np.allclose(knot.points[0], P[1], atol=1e-12) and texts(b, "note") == [
-        "triple knot:\nC⁰"
-    ]
+    assert np.allclose(knot.points[0], P[1], atol=1e-12)
+    assert texts(b, "note") == ["triple knot: C⁰"]
     double = KnotIntervals(3, [0, 1, 1, 1], periodic=True)
     h = 1e-6
     f = curve_points(P, double, [-h, 0.0, h])
     left, right = (f[1] - f[0]) / h, (f[2] - f[1]) / h
     assert np.allclose(left, right, rtol=1e-3, atol=1e-3)  # C¹ at the double knot, as (a) says
     assert "double knot: C¹" in texts(a, "note")
+
+
+def test_5_16_notes_one_line_beside_their_knot_with_room():
+    """(a)'s and (b)'s notes alike: one line, within 50 px of the multiple knot, 8 px or more
+    clear of every line and marker (at P₁ the two-line note sat 6 px from the edges, cramped
+    in the tip's corner; one line took a leader in the 11-unit-wide view)."""
+    from bsviz.figures.layout import Frame2D, label_box
+    from bsviz.figures.placement import scene_obstacles
+
+    for sc in scenes("sederberg-5.16"):
+        f = Frame2D.fit(sc.view, sc.size, sc.title)
+
+        def px(q, f=f):
+            q = np.asarray(q, float).reshape(-1, 2)
+            return np.column_stack(f.to_px(q[:, 0], q[:, 1]))
+
+        (note,) = [la for la in sc.layers if isinstance(la, Label) and la.role == "note"]
+        c, half = px(note.position)[0] + np.asarray(note.offset), np.asarray(label_box(note)) / 2
+        (knot,) = sc.of_role("multiple_knot")
+        gap = np.hypot(*np.maximum(np.abs(px(knot.points[0])[0] - c) - half, 0.0))
+        drawn = [la for la in sc.layers if not isinstance(la, Label) and la is not knot]
+        obs = scene_obstacles(drawn, px)
+        clear = np.hypot(*np.maximum(np.abs(obs[:, :2] - c) - half, 0.0).T) - obs[:, 2]
+        assert "\n" not in note.text and gap <= 50 and clear.min() >= 8, (note.text, gap, clear)
 
 
 def test_5_17_labels_as_sums_of_intervals():
