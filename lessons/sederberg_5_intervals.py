@@ -319,8 +319,15 @@ def fig_5_19() -> Sketch:
     "Halving every interval of a periodic cubic: a new point on each edge (eq. 5.4), then a new "
     "point for each old vertex (eq. 5.5); the refined polygon defines the same curve.",
     src(20),
+    steps=lambda: sketch_5_20(walk=True).walk(),
 )
 def fig_5_20() -> Sketch:
+    return sketch_5_20()
+
+
+def sketch_5_20(walk: bool = False) -> Sketch:
+    """Eq. 5.4's edge points, then eq. 5.5's vertex points; for a ``walk``, each edge point's
+    step highlights the control polygon edge it divides (as draw_steps(parents=True))."""
     P, iv = periodic_data()
     Q, _ = halve_intervals(P, iv)
     N = len(P)
@@ -344,6 +351,8 @@ def fig_5_20() -> Sketch:
             f"Q{subscript(2 * i + 1)} lies {fraction(f)} of the way from "
             f"{p_name(i)} to {p_name((i + 1) % N)} (eq. 5.4)"
         )
+        if walk:
+            sk.segment(a, b, edge, width=2.4, role="parent_edge")
         sk.points(q, edge, size=13)
         sk.label(
             q, "Q" + subscript(2 * i + 1), edge, SUBSCRIPT_LABEL, prefer=q - center, distance=6.0

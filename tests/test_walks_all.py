@@ -279,6 +279,7 @@ def test_de_casteljau_levels_end_at_the_curve_point():
         "sederberg-5.7",
         "sederberg-5.12",
         "sederberg-5.13",
+        "sederberg-5.20",
         "sederberg-5.25",
         "sederberg-5.26",
     ],
