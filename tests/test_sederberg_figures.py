@@ -534,6 +534,30 @@ def test_5_20_halving_cubic_same_curve():
     _same_periodic_curve(P, iv, Q, qiv)
 
 
+@pytest.mark.xfail(
+    strict=True,
+    reason="Q₀, Q₄, Q₆, Q₈ sit nearer P₀, P₂, P₃, P₄: at 22 px no clear place around Q₆ within "
+    "87 px is nearer it than every other point (the corner at P₃ is too narrow)",
+)
+def test_5_20_each_point_label_nearest_its_own_point():
+    """Every P, Q and M label's box is nearer its own point than any other named point of 5.20
+    (Q₆'s box was 58 px from Q₆ and 20 px from P₃)."""
+    from bsviz.figures.layout import label_box
+
+    (sc,) = scenes("sederberg-5.20")
+    to_px, _, _ = pixel_map(sc.view, sc.size, bool(sc.title))
+    named = [
+        la for la in sc.layers if isinstance(la, Label) and re.fullmatch(r"[PQM][₀-₉]+", la.text)
+    ]
+    points = {la.text: to_px(la.position) for la in named}
+    assert len(points) == 6 + 12 + 6
+    for la in named:
+        c, half = to_px(la.position) + np.asarray(la.offset), np.asarray(label_box(la)) / 2
+        gap = {t: np.hypot(*np.maximum(np.abs(p - c) - half, 0.0)) for t, p in points.items()}
+        nearest = min(gap, key=gap.get)
+        assert nearest == la.text, (la.text, nearest, gap[la.text], gap[nearest])
+
+
 def test_5_21_5_22_elevation_same_curve():
     L = lesson("sederberg-5.14")
     d = load_json("sederberg_intervals.json")["fig_5_21"]
