@@ -398,3 +398,31 @@ def test_the_stamp_follows_every_file_it_lists(tmp_path):
     assert cache.unchanged_build(out, request) is None
     (out / cache.STAMP_NAME).write_text("{not json")
     assert cache.unchanged_build(out, request) is None
+
+
+def test_a_ctrl_c_python_drops_still_stops_the_build(tmp_path, monkeypatch, capsys):
+    """SIGINT arriving in a garbage-collector callback (here a ``__del__``) raises a
+    KeyboardInterrupt Python prints as ignored and drops; a single-process build then ran on to
+    its end (the flaky test_ctrl_c_in_a_single_process_build: status 0). The build stops after
+    the figure in hand, and the dropped exception's traceback stays off the terminal."""
+
+    class Dropped:
+        def __del__(self):
+            os.kill(os.getpid(), signal.SIGINT)  # the handler runs here, inside __del__
+
+    built = []
+
+    def fake_build_one(spec, out, extras=()):
+        Dropped()  # deleted at once: Ctrl-C during it
+        built.append(spec.id)
+        (out / f"{spec.id}.png").write_bytes(b"png")
+        return build_mod.Result(spec.id, True, 0.0, path=str(out / f"{spec.id}.png"))
+
+    monkeypatch.setattr(build_mod, "build_one", fake_build_one)
+    specs = select(["hovey-1.1", "hovey-1.2", "hovey-1.3"])
+    with pytest.raises(build_mod.BuildInterrupted) as stop:
+        build_mod.build(specs, tmp_path, jobs=1, force=True)
+    assert built == ["hovey-1.1"]
+    assert stop.value.line == "interrupted: 1 of 3 figures built"
+    assert "Exception ignored" not in capsys.readouterr().err
+    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler  # put back

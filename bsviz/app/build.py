@@ -342,6 +342,7 @@ def build(
     ``warn(message)`` receives cache problems.
     """
     from bsviz.app import cache
+    from bsviz.app.interrupt import catch_ctrl_c
     from bsviz.figures import style
     from bsviz.figures.i18n import chosen
 
@@ -401,13 +402,16 @@ def build(
         cache.update(out, {result.id: entry}, warn_once)
         if on_done:
             on_done(result)
+        if interrupted:  # a Ctrl-C whose KeyboardInterrupt was swallowed: stop here
+            raise KeyboardInterrupt
 
     try:
-        if jobs <= 1 or len(todo) <= 1:
-            for spec in todo:
-                finished(build_one(spec, out, extras))
-        else:
-            _run_parallel(todo, out, jobs, extras, finished, lang, look)
+        with catch_ctrl_c() as interrupted:
+            if jobs <= 1 or len(todo) <= 1:
+                for spec in todo:
+                    finished(build_one(spec, out, extras))
+            else:
+                _run_parallel(todo, out, jobs, extras, finished, lang, look)
     except KeyboardInterrupt:
         raise BuildInterrupted(results, len(specs)) from None
     order = {s.id: k for k, s in enumerate(specs)}
