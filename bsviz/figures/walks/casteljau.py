@@ -21,7 +21,7 @@ import numpy as np
 from bsviz.figures.description import FigureSpec, Label, Markers, Polyline, Scene, Walk
 from bsviz.figures.i18n import Texts, fixed, speaking
 from bsviz.figures.layout import Frame2D, label_box, subscript
-from bsviz.figures.polar import bezier_samples, draw_control, view
+from bsviz.figures.polar import bezier_samples, clip_polyline, draw_control, view
 from bsviz.figures.recipe import load_json
 from bsviz.figures.sketch import Sketch, text_box
 from bsviz.figures.style import GUIDE, LEVEL_COLORS, NOTE, RESULT
@@ -151,32 +151,6 @@ def _casteljau_walk(spec: FigureSpec) -> Walk:
         return dataclasses.replace(walk, scene=frames[-1], step_of=[], frames=frames)
     frames = [level_frame(sk, walk, s, dense) for s in range(1, walk.count + 1)]
     return dataclasses.replace(walk, scene=frames[-1], step_of=[], frames=frames)
-
-
-def clip_polyline(points: np.ndarray, lo: np.ndarray, hi: np.ndarray) -> list[np.ndarray]:
-    """The pieces of the polyline ``points`` inside the rectangle [lo, hi] (Liang–Barsky on
-    each segment; consecutive pieces joined)."""
-    pieces: list[list[np.ndarray]] = []
-    for a, b in zip(points[:-1], points[1:], strict=True):
-        d = b - a
-        t0, t1 = 0.0, 1.0
-        for p, q in ((-d[0], a[0] - lo[0]), (d[0], hi[0] - a[0]),
-                     (-d[1], a[1] - lo[1]), (d[1], hi[1] - a[1])):  # fmt: skip
-            if abs(p) < 1e-15:
-                if q < 0:
-                    t0, t1 = 1.0, 0.0
-            elif p < 0:
-                t0 = max(t0, q / p)
-            else:
-                t1 = min(t1, q / p)
-        if t0 > t1:
-            continue
-        start, end = a + t0 * d, a + t1 * d
-        if pieces and t0 == 0.0 and np.allclose(pieces[-1][-1], start):
-            pieces[-1].append(end)
-        else:
-            pieces.append([start, end])
-    return [np.array(piece) for piece in pieces if len(piece) > 1]
 
 
 @dataclasses.dataclass

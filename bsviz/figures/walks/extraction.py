@@ -15,6 +15,7 @@ import dataclasses
 import numpy as np
 
 from bsviz.figures.description import FigureSpec, Walk
+from bsviz.figures.polar import clip_polyline
 from bsviz.figures.recipe import load_json
 from bsviz.figures.sketch import Sketch
 from bsviz.figures.style import CONTROL, CURVE, KNOT, LEVEL_COLORS, RESULT, basis_color
@@ -145,25 +146,6 @@ def _inside(P, box) -> np.ndarray:
     return (P[:, 0] >= x0) & (P[:, 0] <= x1) & (P[:, 1] >= y0) & (P[:, 1] <= y1)
 
 
-def _clipped(points, box, per_segment: int = 60) -> list[np.ndarray]:
-    """The runs of a polyline inside ``box`` (x0, x1, y0, y1), each segment sampled densely,
-    so a magnified view draws nothing over its frame."""
-    P = np.asarray(points, float)
-    s = np.linspace(0.0, 1.0, per_segment, endpoint=False)
-    dense = np.vstack([a + s[:, None] * (b - a) for a, b in zip(P[:-1], P[1:], strict=True)]
-                      + [P[-1:]])  # fmt: skip
-    inside = _inside(dense, box)
-    runs, start = [], None
-    for k, ok in enumerate([*inside, False]):
-        if ok and start is None:
-            start = k
-        elif not ok and start is not None:
-            if k - start > 1:
-                runs.append(dense[start:k])
-            start = None
-    return runs
-
-
 def _magnified(view, C, Q, levels, point, name: str, color: str):
     """De Casteljau's levels on one element (Cao eq. 1.3) in a view magnified around them: the
     element's Bézier polygon and the curve faint, each level in its colour, ``point`` named.
@@ -186,9 +168,10 @@ def _magnified(view, C, Q, levels, point, name: str, color: str):
     zview = View2D(box[:2], box[2:], ticks(*box[:2]), ticks(*box[2:]), top_margin=view.top_margin)
     zs = Sketch(zview, (1000, None))
     zs.begin_step("context")
-    for run in _clipped(C, box):
+    lo, hi = (box[0], box[2]), (box[1], box[3])
+    for run in clip_polyline(C, lo, hi):
         zs.curve(run, CURVE, 3.0)
-    for run in _clipped(Q, box):
+    for run in clip_polyline(Q, lo, hi):
         zs.polygon(run, color, dashed=False, markers=False, width=2.6, role="bezier_polygon")
     zs.points(Q[_inside(Q, box)], color, 13.0, hollow=True, role="control_points")
     zs.begin_step("levels")
