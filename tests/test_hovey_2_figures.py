@@ -168,3 +168,31 @@ def test_live_scene_offscreen():
         assert plotter.screenshot(return_img=True).shape[2] == 3
     finally:
         plotter.close()
+
+
+@pytest.mark.render
+def test_live_scene_at_scale_2_draws_what_the_png_at_scale_2_shows():
+    """``bsviz show --scale 2`` (a 4K projector): the window is the PNG's size × 2 and its
+    lines and text are × 2 too, as ``bsviz build --scale 2`` draws them."""
+    from bsviz.figures import style
+    from bsviz.render.live import LiveScene
+    from bsviz.render.scene import live_window_size, make_plotter, scene_image
+
+    scene = content("hovey-2.2")
+    with style.look("light", 1.0):
+        small = live_window_size(scene)
+    with style.look("light", 2.0):
+        size = live_window_size(scene)
+        png = scene_image(scene)
+        plotter = make_plotter(size)
+        try:
+            LiveScene(scene, plotter)
+            window = plotter.screenshot(return_img=True)
+        finally:
+            plotter.close()
+    assert size == (2 * small[0], 2 * small[1])
+    assert window.shape == png.shape
+    dark_window = (window.min(axis=2) < 128).sum()
+    dark_png = (png.min(axis=2) < 128).sum()
+    assert abs(dark_window - dark_png) < 0.05 * dark_png  # lines and text × 2 as well
+    assert np.abs(window.astype(int) - png.astype(int)).mean() < 2.0

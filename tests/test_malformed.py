@@ -198,6 +198,8 @@ def test_csv_files(tmp_path, rows):
         ["view", "/nonexistent.json"],
         ["walk", "hovey-1.1"],
         ["show", "hovey-1.1"],
+        ["show", "hovey-2.2", "--scale", "9"],
+        ["show", "hovey-2.2", "--scale", "2", "--dpi", "200"],
         ["frobnicate"],
         ["build", "-j", "-1"],
     ],

@@ -332,13 +332,15 @@ def _write_view(content, path) -> None:
 def show(
     figure_id: str = typer.Argument(..., help="A figure id, e.g. hovey-2.2."),
     theme: str = typer.Option(None, "--theme", help=THEME_HELP),
+    scale: float = typer.Option(None, "--scale", help=SCALE_HELP),
+    dpi: float = typer.Option(None, "--dpi", help=DPI_HELP),
 ) -> None:
     """Open a figure in a window whose control points can be dragged (needs a display)."""
     from bsviz.app.lessons import select
     from bsviz.figures import style
     from bsviz.render.live import show as show_scene
 
-    with style.look(*checked_look(theme, None, None)):
+    with style.look(*checked_look(theme, scale, dpi)):
         (spec,) = select([figure_id])[:1]
         show_scene(spec.make())
 

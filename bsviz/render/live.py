@@ -76,7 +76,8 @@ class LiveScene:
 
 
 def show(scene: Scene) -> None:
-    """Open ``scene`` in a window with draggable control points."""
+    """Open ``scene`` in a window with draggable control points, at the current ``--scale``
+    (the window is the figure's PNG size × k; plane scenes draw lines and text × k)."""
     if not has_display():
         raise BsvizError(
             "'bsviz show' needs a display and none is set (no DISPLAY); "
@@ -84,10 +85,10 @@ def show(scene: Scene) -> None:
         )
     import pyvista as pv
 
-    from bsviz.render.scene import make_plotter
+    from bsviz.render.scene import live_window_size, make_plotter
 
     pv.OFF_SCREEN = False
-    plotter = make_plotter(scene.size, off_screen=False)
+    plotter = make_plotter(live_window_size(scene), off_screen=False)
     live = LiveScene(scene, plotter)
     live.add_handles()
     plotter.show(title="bsviz show")

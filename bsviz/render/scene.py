@@ -35,6 +35,7 @@ from bsviz.render.primitives import (  # noqa: E402
     lift,
     make_plotter,
     ring_mesh,
+    scaled_size,
     screen_text,
     shared_plotter,
     snapshot,
@@ -43,7 +44,14 @@ from bsviz.render.primitives import (  # noqa: E402
     ticks,
 )
 
-__all__ = ["draw_scene", "make_plotter", "render_panels", "render_scene", "scene_image"]
+__all__ = [
+    "draw_scene",
+    "live_window_size",
+    "make_plotter",
+    "render_panels",
+    "render_scene",
+    "scene_image",
+]
 
 
 def _draw_axes_2d(plotter, frame: Frame2D, view: View2D) -> None:
@@ -199,6 +207,12 @@ def scene_image(scene: Scene) -> np.ndarray:
     plotter = shared_plotter(scene.size)
     draw_scene(scene, plotter)
     return snapshot(plotter)
+
+
+def live_window_size(scene: Scene) -> tuple[int, int]:
+    """The pixels of a live window showing plane ``scene``: its PNG's, at the current ``--scale``
+    (the scene as :func:`scene_image` prepares it, whose canvas may be fitted to its content)."""
+    return scaled_size(prepare_scene(themed_content(scene)).size)
 
 
 def render_scene(scene: Scene, path) -> None:
