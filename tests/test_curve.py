@@ -87,6 +87,29 @@ def test_knot_insertion_keeps_curve(curve, where, times):
 
 
 @FAST
+@given(curves(), st.integers(0, 8), st.integers(1, 3))
+def test_boehm_insertion_equals_the_oslo_pass(curve, where, times):
+    """insert_repeated (Boehm, one knot, the p rows it changes) gives refine's (τ, Q): at a
+    knot, between knots, at both ends of the domain, with repeats."""
+    from bsviz.geometry.refine import insert_repeated, refine
+
+    T, p, P = curve.knots, curve.degree, curve.control_points
+    if p == 0:
+        return
+    a, b = curve.domain
+    inside = T[(T >= a) & (T <= b)]
+    candidates = np.unique(np.concatenate([inside, (inside[:-1] + inside[1:]) / 2]))
+    u = float(candidates[where % candidates.size])
+    times = min(times, p + 1 - int(np.count_nonzero(T == u)))
+    if times < 1:
+        return
+    tau, Q = insert_repeated(T, p, P, u, times)
+    tau_ref, Q_ref = refine(T, p, P, np.full(times, u))
+    assert np.array_equal(tau, tau_ref)
+    assert np.abs(Q - Q_ref).max() <= 1e-12 * max(1.0, np.abs(P).max())
+
+
+@FAST
 @given(curves(rational=True), st.integers(1, 99).map(lambda i: i / 100))
 def test_nurbs_knot_insertion_keeps_curve(curve, where):
     a, b = curve.domain

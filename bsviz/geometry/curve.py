@@ -31,7 +31,7 @@ from bsviz.geometry.knots import (
     validate_knots,
 )
 from bsviz.geometry.knots import format_number as _fmt
-from bsviz.geometry.refine import clamp, refine
+from bsviz.geometry.refine import clamp, insert_repeated, refine
 
 __all__ = ["BSplineCurve"]
 
@@ -492,7 +492,10 @@ class BSplineCurve:
                 f"knot {_fmt(u)} has multiplicity {m}; inserting it {r} more times exceeds the "
                 f"{p + 1} that degree {p} allows"
             )
-        T, A = refine(self._knots, p, self._coefficients(), np.full(r, u))
+        if p == 0:
+            T, A = refine(self._knots, p, self._coefficients(), np.full(r, u))
+        else:
+            T, A = insert_repeated(self._knots, p, self._coefficients(), u, r)
         return self._from_coefficients(T, p, A)
 
     def insert_knots(self, values) -> BSplineCurve:

@@ -7,7 +7,7 @@ import numpy as np
 
 from bsviz.geometry.knots import nonempty_spans, padded_knots
 
-__all__ = ["clamp", "refine"]
+__all__ = ["clamp", "insert_repeated", "refine"]
 
 
 def refine(T: np.ndarray, p: int, A: np.ndarray, X: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -44,6 +44,29 @@ def refine(T: np.ndarray, p: int, A: np.ndarray, X: np.ndarray) -> tuple[np.ndar
         alpha = (taup[i + level] - left) / (Tp[idx + p + 1 - level] - left)
         D = D[:, :-1] + alpha * (D[:, 1:] - D[:, :-1])
     return tau, np.ascontiguousarray(D[:, 0].T)
+
+
+def insert_repeated(
+    T: np.ndarray, p: int, A: np.ndarray, u: float, times: int
+) -> tuple[np.ndarray, np.ndarray]:
+    """Insert the one knot u (in the domain [T_p, T_n]) ``times`` times, one insertion at a time.
+
+    Sederberg §5.8 by polar values (Fig. 5.11, 5.12): with T_k ≤ u < T_{k+1}, the p polar values
+    whose arguments straddle u are replaced by p + 1 that contain it, the others are kept;
+    the new point i is the affine combination Q_i = P_{i−1} + α_i (P_i − P_{i−1}) with
+    α_i = (u − T_i) / (T_{i+p} − T_i), k − p < i ≤ k (Boehm's algorithm). Only those p rows are
+    computed, where :func:`refine` recomputes every blossom; it returns the same (τ, Q). At the
+    domain's end u = T_n the span T_k < u ≤ T_{k+1} is used, which gives the same curve.
+    """
+    for _ in range(times):
+        side = "left" if u == T[A.shape[0]] else "right"
+        k = int(np.searchsorted(T, u, side=side)) - 1
+        i = np.arange(k - p + 1, k + 1)
+        alpha = ((u - T[i]) / (T[i + p] - T[i]))[:, None]
+        new = A[i - 1] + alpha * (A[i] - A[i - 1])
+        A = np.concatenate([A[: k - p + 1], new, A[k:]])
+        T = np.concatenate([T[: k + 1], [u], T[k + 1 :]])
+    return T, A
 
 
 def clamp(T: np.ndarray, p: int, A: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
