@@ -325,14 +325,23 @@ def fig_5_20() -> Sketch:
     return sketch_5_20()
 
 
+def halving_data() -> tuple[np.ndarray, KnotIntervals]:
+    """Figure 5.20's periodic cubic: a pentagon and its knot intervals (bsviz's choice)."""
+    d = intervals_data("fig_5_20")
+    return np.array(d["control_points"], float), KnotIntervals(3, d["intervals"], periodic=True)
+
+
 def sketch_5_20(walk: bool = False) -> Sketch:
     """Eq. 5.4's edge points, then eq. 5.5's vertex points; for a ``walk``, each edge point's
-    step highlights the control polygon edge it divides (as draw_steps(parents=True))."""
-    P, iv = periodic_data()
+    step highlights the control polygon edge it divides (as draw_steps(parents=True)). The
+    pentagon is 5.20's own (``halving_data``): on the hexagon of 5.9 and 5.22 the vertex points
+    Q₀, Q₄, Q₆, Q₈ sat 76–107 px from P₀, P₂, P₃, P₄ at 22 px, too close for a label nearer its
+    own point; on five vertices each corner is sharper and every Qᵢ label finds one."""
+    P, iv = halving_data()
     Q, _ = halve_intervals(P, iv)
     N = len(P)
     title = "Interval halving, periodic cubic (eq. 5.4, 5.5)"
-    sk = Sketch(view((-2, 13), (-2, 10.5)), (1920, None), title)
+    sk = Sketch(view((-1.4, 14.4), (-2, 10)), (1920, None), title)
     curve_with_ticks(sk, interval_curve(P, iv))
     sk.polygon(P, closed=True)
     sk.labels_outward(P, [p_name(i) for i in range(N)], size=SUBSCRIPT_LABEL)
@@ -357,7 +366,7 @@ def sketch_5_20(walk: bool = False) -> Sketch:
         sk.label(
             q, "Q" + subscript(2 * i + 1), edge, SUBSCRIPT_LABEL, prefer=q - center, distance=6.0
         )
-    corners = []
+    corners, ms = [], []
     for i in range(N):  # vertex points, eq. 5.5
         q = Q[2 * i]
         left, right = Q[(2 * i - 1) % (2 * N)], Q[2 * i + 1]
@@ -371,14 +380,18 @@ def sketch_5_20(walk: bool = False) -> Sketch:
         sk.segment(left, right, GUIDE, width=1.2, role="chord")
         sk.segment(P[i], m, vertex, width=1.4, dashed=True, role="construction_line")
         sk.points(m, vertex, size=10, hollow=True, role="auxiliary")
+        ms.append(m)
         sk.label(m, "M" + subscript(i), vertex, SUBSCRIPT_LABEL, prefer=center - m, distance=6.0)
         sk.points(q, vertex, size=13)
         corners.append((q, "Q" + subscript(2 * i), sk.step))
-    sk.begin_step("The new polygon Q₀…Q₁₁ (pink) defines the same curve, every interval halved")
+    last = "Q" + subscript(2 * N - 1)
+    sk.begin_step(f"The new polygon Q₀…{last} (pink) defines the same curve, every interval halved")
     sk.polygon(Q, color=RESULT, closed=True, **NEW)
-    for q, text, step in corners:  # each in its corner of the red and pink polygons, at 22
-        # px it needs 75 px of reach (at 38 it found no room and took a leader)
-        options = dict(ignore={"knots"}, reach=75, cone=0.0)
+    named = np.vstack([P, Q, ms])
+    for q, text, step in corners:  # each in its corner of the red and pink polygons, nearer
+        # its own point than any other named one
+        rivals = named[np.linalg.norm(named - q, axis=1) > 1e-9]
+        options = dict(ignore={"knots"}, reach=75, cone=0.0, rivals=rivals)
         close_label(sk, q, text, vertex, SUBSCRIPT_LABEL, q - center, step, **options)
     return sk
 

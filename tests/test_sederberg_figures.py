@@ -529,19 +529,15 @@ def test_5_19_halving_quadratic_same_curve():
 
 
 def test_5_20_halving_cubic_same_curve():
-    P, iv = lesson("sederberg-5.14").periodic_data()
+    P, iv = lesson("sederberg-5.20").halving_data()
+    assert len(P) == 5 and len(set(iv.d)) > 1  # its own pentagon, non-uniform
     Q, qiv = halve_intervals(P, iv)
     _same_periodic_curve(P, iv, Q, qiv)
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="Q₀, Q₄, Q₆, Q₈ sit nearer P₀, P₂, P₃, P₄: at 22 px no clear place around Q₆ within "
-    "87 px is nearer it than every other point (the corner at P₃ is too narrow)",
-)
 def test_5_20_each_point_label_nearest_its_own_point():
     """Every P, Q and M label's box is nearer its own point than any other named point of 5.20
-    (Q₆'s box was 58 px from Q₆ and 20 px from P₃)."""
+    (on the hexagon of 5.9, Q₆'s box was 58 px from Q₆ and 20 px from P₃)."""
     from bsviz.figures.layout import label_box
 
     (sc,) = scenes("sederberg-5.20")
@@ -550,7 +546,7 @@ def test_5_20_each_point_label_nearest_its_own_point():
         la for la in sc.layers if isinstance(la, Label) and re.fullmatch(r"[PQM][₀-₉]+", la.text)
     ]
     points = {la.text: to_px(la.position) for la in named}
-    assert len(points) == 6 + 12 + 6
+    assert len(points) == 5 + 10 + 5
     for la in named:
         c, half = to_px(la.position) + np.asarray(la.offset), np.asarray(label_box(la)) / 2
         gap = {t: np.hypot(*np.maximum(np.abs(p - c) - half, 0.0)) for t, p in points.items()}
@@ -879,7 +875,7 @@ def test_captions_state_the_figures_numbers():
 @pytest.mark.parametrize("figure_id", [f"sederberg-5.{n}" for n in range(1, 27) if n != 11])
 def test_labels_sit_next_to_their_points_without_leaders(figure_id):
     """A label the placer had to put more than 40 px from its point gets a leader line: no
-    Sederberg figure has one (the last, 5.20's Q₁₀, found room once P₅ moved to (0, 6.5))."""
+    Sederberg figure has one."""
     leaders = [
         layer
         for scene in scenes(figure_id)

@@ -49,7 +49,7 @@ COUNTS = {
     "sederberg-5.13": 6,
     "sederberg-5.18": 4,
     "sederberg-5.19": 9,
-    "sederberg-5.20": 13,
+    "sederberg-5.20": 11,
     "sederberg-5.21": 4,
     "sederberg-5.22": 2,
     "sederberg-5.25": 7,
@@ -204,9 +204,9 @@ def test_sederberg_results_are_announced_and_numbered():
     assert "(t−2)/3 = 5/6" in w13.narration[0]  # (4.5 − 2)/3
     assert "t−4 = 1/2" in w13.narration[-1] and "C(9/2)" in w13.narration[-1]
     w20 = walk("sederberg-5.20")
-    assert "M₁ lies 1/3 of the way from Q₁ to Q₃" in w20.narration[7]  # eq. 5.5's M, named
-    assert "M₁" in visible_texts(frame(w20, 8))
-    assert "M₁" not in visible_texts(frame(w20, 7))
+    assert "M₁ lies 1/3 of the way from Q₁ to Q₃" in w20.narration[6]  # eq. 5.5's M, named
+    assert "M₁" in visible_texts(frame(w20, 7))
+    assert "M₁" not in visible_texts(frame(w20, 6))
     w25 = walk("sederberg-5.25")
     assert "P(2,4,4)" in w25.narration[2] and "P(2,4,4)" in visible_texts(frame(w25, 3))
     assert "P(2,4,4)" not in visible_texts(frame(w25, 2))

@@ -87,7 +87,7 @@ def intervals_data(key: str):
 
 
 def periodic_data() -> tuple[np.ndarray, KnotIntervals]:
-    """The periodic cubic of Figures 5.9, 5.20 and 5.22: its polygon and knot intervals."""
+    """The periodic cubic of Figures 5.9 and 5.22: its polygon and knot intervals."""
     d = intervals_data("periodic")
     return np.array(d["control_points"], float), KnotIntervals(3, d["intervals"], periodic=True)
 
@@ -283,6 +283,7 @@ def close_label(
     ignore=(),
     role="label",
     cone=-1.0,
+    rivals=(),
 ):
     """A label for a point in a crowded corner, drawn within ``reach`` pixels of it: the first
     place, nearest first and then closest to the ``prefer`` direction, whose box keeps
@@ -291,8 +292,9 @@ def close_label(
     near the point is drawn; ``step`` is the walk step it belongs to (default: the current);
     layers of a role in ``ignore`` may be crossed; ``cone`` keeps only the directions whose
     cosine with ``prefer`` is at least that (0: the half-plane of ``prefer``, so no line
-    between the point and its label can part them). Falls back to the placer when no such place
-    exists."""
+    between the point and its label can part them); the box must be nearer ``p`` than every
+    point of ``rivals`` (so it cannot be read as theirs). Falls back to the placer when no such
+    place exists."""
     from bsviz.figures.description import Label
     from bsviz.figures.layout import label_box
     from bsviz.figures.placement import scene_obstacles
@@ -304,6 +306,7 @@ def close_label(
     layers = [la for la in sk.layers if getattr(la, "role", None) not in ignore]
     obs = scene_obstacles(layers, lambda q: to_px(np.asarray(q, float).reshape(-1, 2)))
     a = to_px(lab.position)
+    others = to_px(np.asarray(rivals, float).reshape(-1, 2)) if len(rivals) else np.zeros((0, 2))
     drawn = [  # labels already fixed in place: kept apart as the placer keeps them
         (to_px(la.position) + np.asarray(la.offset), np.asarray(label_box(la)) / 2 + 2.0)
         for la in sk.layers
@@ -325,7 +328,9 @@ def close_label(
             dx = np.maximum(np.abs(obs[:, 0] - c[0]) - half[0], 0.0)
             dy = np.maximum(np.abs(obs[:, 1] - c[1]) - half[1], 0.0)
             apart = all(np.any(np.abs(c - c2) >= half + h2) for c2, h2 in drawn)
-            if apart and (dx * dx + dy * dy >= (obs[:, 2] + clearance) ** 2).all():
+            own = np.hypot(*np.maximum(np.abs(a - c) - half, 0.0))
+            nearest = (np.hypot(*np.maximum(np.abs(others - c) - half, 0.0).T) > own).all()
+            if apart and nearest and (dx * dx + dy * dy >= (obs[:, 2] + clearance) ** 2).all():
                 lab.offset, lab.placed = (float(c[0] - a[0]), float(c[1] - a[1])), True
                 sk.layers.append(lab)
                 sk.step_of.append(sk.step if step is None else step)
