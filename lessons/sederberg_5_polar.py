@@ -269,7 +269,8 @@ def boehm_sketch(first_only: bool, result: bool = True, walk: bool = False) -> S
     knots, n, P = main_cubic()
     con = boehm_steps(knots, n, P, (3, 4))
     title = "First step: the interior points" if first_only else "Second step: the end points"
-    sk = Sketch(view((-1.5, 23.5), (-1.5, 13.5)), (1400, None), title)
+    # 1500 px: the ratios at 15 (were 12 at 1400) find room beside their points
+    sk = Sketch(view((-1.5, 23.5), (-1.5, 13.5)), (1500, None), title)
     c = polar_curve(knots, n, P)
     sk.curve(c(c.sample(48)), width=2.0)
     draw_control(sk, P, control_point_labels(knots, n))
@@ -465,6 +466,10 @@ def fig_5_12() -> Sketch:
     return insertion_sketch()
 
 
+#: Where Figure 5.12's ratio lines start (the first line's centre), under the arch.
+RATIO_LINES_5_12 = np.array([6.5, 1.6])
+
+
 def insertion_sketch(walk: bool = False) -> Sketch:
     """Figure 5.12's knot insertion; for a ``walk``, each step highlights the old polygon edge
     its new point divides."""
@@ -480,7 +485,15 @@ def insertion_sketch(walk: bool = False) -> Sketch:
     center = P.mean(axis=0)
     for lab, p in con.initial:  # the labels that go in red
         sk.label(p, str(lab), TEXT if str(lab) in kept else CONTROL, 15, prefer=p - center)
-    draw_steps(sk, con, parents=walk)
+    draw_steps(sk, con, ratios=False, parents=walk)
+    # the ratios in the empty middle under the arch, a column in the step of each point: beside
+    # the points (at 12 px) they crowded P(0,1,2) and P(1,2,3), and larger took leaders there
+    for k, st in enumerate(con.steps):
+        line = f"{st.label}: {ratio_text(st)} from {st.parents[0]} to {st.parents[1]}"
+        last, sk.step = sk.step, k + 1
+        color = LEVEL_COLORS[st.level % len(LEVEL_COLORS)]
+        sk.label(RATIO_LINES_5_12 - (0, 0.6 * k), line, color, 15, role="ratio", distance=0.0)
+        sk.step = last
     sk.begin_step("The new polygon (pink) P(0,0,0) … P(4,4,4) defines the same curve")
     new = dict(color=RESULT, dashed=False, markers=False, width=2.5, role="new_polygon")
     sk.polygon(con.result, **new)

@@ -248,8 +248,6 @@ def test_5_8_fits_a_1920_px_projector_with_labels_as_large_as_tick_labels():
 
 SUBSCRIPT_DIGITS = "₀₁₂₃₄₅₆₇₈₉₋"
 SUBSCRIPTS = SUBSCRIPT_DIGITS + "ᵢ₊"  # and Sederberg's Pᵢ₊₁, kᵢ₋₂ (5.25, 5.26)
-# ratio labels at 12 px, no subscripts: outside issue #10's subscript rule, left as they are
-RATIOS_AT_12 = {"sederberg-5.6", "sederberg-5.7", "sederberg-5.12"}
 
 
 @pytest.mark.parametrize("figure_id", [i for i in IDS if i != "sederberg-5.11"])
@@ -267,8 +265,7 @@ def test_subscripts_as_large_as_tick_labels_on_a_1920_px_projector(figure_id):
     assert width <= 1920
     for sc in panels:
         for lab in (la for la in sc.layers if isinstance(la, Label)):
-            if not (figure_id in RATIOS_AT_12 and lab.role == "ratio"):
-                assert lab.size >= TICK_SIZE, (figure_id, lab.text)
+            assert lab.size >= TICK_SIZE, (figure_id, lab.text)  # ratios too (were 12)
             if any(ch in SUBSCRIPTS for ch in lab.text):
                 assert lab.size >= SUBSCRIPT_LABEL, (figure_id, lab.text, lab.size)
 

@@ -188,7 +188,7 @@ def draw_steps(
     ratios=True,
     label_size=15,
     narrate=True,
-    ratio_size=12,
+    ratio_size=15,
     values=False,
     prefer: dict | None = None,
     parents: bool = False,
@@ -199,10 +199,11 @@ def draw_steps(
     walks) it is drawn again in the level colour, so the step that uses it highlights it.
 
     Level-1 labels go outside the control polygon, deeper levels inside it (toward the centroid
-    of the initial points), each across the parent segment from its ratio. ``prefer`` maps a
-    label (``"P(4,4,5)"``) to other directions (label, ratio; ``None`` keeps one) where the
-    curve runs too close across the segment: a ratio given a direction is placed before its
-    label, which then finds room around it.
+    of the initial points), each across the parent segment from its ratio, written as large
+    as the label (at 12 px the ratios of 5.6 and 5.7 were smaller than the tick labels).
+    ``prefer`` maps a label (``"P(4,4,5)"``) to other directions (label, ratio; ``None`` keeps
+    one) where the curve runs too close across the segment: a ratio given a direction is placed
+    before its label, which then finds room around it.
     """
     center = np.mean([np.asarray(p, float) for _, p in con.initial], axis=0)
     for st in con.steps if steps is None else steps:
