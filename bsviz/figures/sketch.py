@@ -72,14 +72,17 @@ class Sketch:
         self.layers: list = []
         self.step_of: list[int] = []
         self.narration: list[str] = []
+        self.titles: list[str | None] = []  # a step's short frame title, None: its narration
         self.pending: list[_Pending] = []
         self.step = 0
         self.legend = False
 
     # -- steps ---------------------------------------------------------------------------------
-    def begin_step(self, text: str) -> int:
-        """Start a new construction step narrated by ``text``; later layers belong to it."""
+    def begin_step(self, text: str, title: str | None = None) -> int:
+        """Start a new construction step narrated by ``text``; later layers belong to it.
+        ``title`` heads the step's walk frame instead of ``text`` (:attr:`Walk.titles`)."""
         self.narration.append(text)
+        self.titles.append(title)
         self.step = len(self.narration)
         return self.step
 
@@ -177,4 +180,9 @@ class Sketch:
     def walk(self) -> Walk:
         """The construction step by step: the scene and, per layer, the step that draws it."""
         scene, steps = self._scene_and_steps()
-        return Walk(scene, steps, list(self.narration))
+        titles = None
+        if any(t is not None for t in self.titles):
+            titles = [
+                n if t is None else t for n, t in zip(self.narration, self.titles, strict=True)
+            ]
+        return Walk(scene, steps, list(self.narration), titles=titles)
