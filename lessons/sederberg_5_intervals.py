@@ -66,6 +66,10 @@ from bsviz.geometry.intervals import (
 )
 from bsviz.geometry.knots import format_number as fmt
 
+#: Edges and vertices named in walk-frame titles, which carry no subscripts (at the title's
+#: 18 px a subscript is 11 px tall, under the 13-px tick digits; the narration names them).
+ORDINAL = ("first", "second", "third", "fourth", "fifth", "sixth")
+
 
 def src(n) -> Source:
     return Source("sederberg", f"5.{n}")
@@ -120,7 +124,7 @@ def fig_5_15():
     scenes = []
     for d1, tag in zip(d["d1"], "ab", strict=True):
         iv = KnotIntervals(3, [1, d1, 1, 1], periodic=True)
-        sk = periodic_interval_sketch(P, iv, f"({tag}) d₁ = {d1}", v=v, **BIG)
+        sk = periodic_interval_sketch(P, iv, f"({tag}) right edge’s interval {d1}", v=v, **BIG)
         sk.labels_outward(P, [p_name(i) for i in range(len(P))], size=SUBSCRIPT_LABEL)
         t = np.linspace(iv.d[0], iv.d[0] + d1, 160)  # the segment of d₁ (the knot origin at d₀)
         arc = curve_points(P, iv, t)
@@ -144,8 +148,8 @@ def fig_5_16():
     v = view((-2, 12.5), (-2.0, 8.0))  # room right of P₁ for (b)'s note (11 wide: a leader)
     double = KnotIntervals(3, [0, 1, 1, 1], periodic=True)
     triple = KnotIntervals(3, [0, 0, 1, 1], periodic=True)
-    a = periodic_interval_sketch(P, double, "(a) d₀ = 0: double knot", v=v, **BIG)
-    b = periodic_interval_sketch(P, triple, "(b) d₀ = d₁ = 0: triple knot", v=v, **BIG)
+    a = periodic_interval_sketch(P, double, "(a) one zero interval: double knot", v=v, **BIG)
+    b = periodic_interval_sketch(P, triple, "(b) two zero intervals: triple knot", v=v, **BIG)
     center = P.mean(axis=0)
     for sk, iv, text in ((a, double, "double knot: C¹"), (b, triple, "triple knot: C⁰")):
         sk.labels_outward(P, [p_name(i) for i in range(len(P))], size=SUBSCRIPT_LABEL)
@@ -167,7 +171,7 @@ def fig_5_16():
 def fig_5_17() -> Sketch:
     P = np.array(intervals_data("fig_5_17")["control_points"], float)
     iv = KnotIntervals(3, [1, 1, 1, 1], periodic=True)
-    title = "Knot intervals on the edges, polar labels at the vertices (origin at P₀)"
+    title = "Knot intervals on the edges, polar labels at the vertices"
     x0, y0 = P.min(axis=0)
     x1, y1 = P.max(axis=0)
     sk = Sketch(view((x0 - 1.2, x1 + 1.2), (y0 - 1.0, y1 + 1.0)), (1920, None), title)
@@ -190,7 +194,7 @@ def fig_5_17() -> Sketch:
 def sketch_5_18a() -> Sketch:
     """Each edge split in the proportion d_{i-1} : d_i : d_{i+1}."""
     P, iv, _j, _t = fig_5_18_data()
-    sk = labelled_open_cubic("(a) edges split d₋₁:d₀:d₁, d₀:d₁:d₂, d₁:d₂:d₃")
+    sk = labelled_open_cubic("(a) each edge split in proportion to three intervals")
     center = P.mean(axis=0)
     for e, pts in enumerate(edge_division_points(P, iv)):
         sk.points(pts, LEVEL_COLORS[1], size=10, role="division")
@@ -213,7 +217,7 @@ def sketch_5_18b() -> Sketch:
     """Splitting d_j at t: A, B, C on the three parts labelled d_j replace two points."""
     P, iv, j, t = fig_5_18_data()
     newP, _ = split_interval(P, iv, j, float(t))
-    sk = labelled_open_cubic(f"(b) d₁ split at t = {t}: P₁, P₂ → A, B, C")
+    sk = labelled_open_cubic(f"(b) one interval split at t = {t}: A, B, C")
     center = P.mean(axis=0)
     divisions = edge_division_points(P, iv)
     for pts in divisions:  # the d_{i-1}:d_i:d_{i+1} division points of (a), lightly
@@ -227,7 +231,8 @@ def sketch_5_18b() -> Sketch:
         edge_frac = np.linalg.norm(q - P[e]) / np.linalg.norm(P[e + 1] - P[e])
         sk.begin_step(
             f"{name} lies {t} along the {d_name(j)} part of {p_name(e)}{p_name(e + 1)} "
-            f"({edge_frac:.3g} of the edge)"
+            f"({edge_frac:.3g} of the edge)",
+            f"{name} lies {t} along the split interval’s part of the {ORDINAL[k]} edge",
         )
         sk.segment(a, b, color, width=3.0, role="split_segment")
         sk.points(q, color, size=13)
@@ -239,7 +244,10 @@ def sketch_5_18b() -> Sketch:
         m = 0.5 * (a + b)  # the part it divides, named as in (a)
         text = f"{d_name(j)}={fmt(iv[j])}"
         sk.label(m, text, INTERVAL, SUBSCRIPT_LABEL, prefer=m - center, role="interval")
-    sk.begin_step("A, B, C replace P₁, P₂: P₀ A B C P₃ defines the same curve")
+    sk.begin_step(
+        "A, B, C replace P₁, P₂: P₀ A B C P₃ defines the same curve",
+        "A, B, C replace the two middle points: the same curve",
+    )
     sk.polygon(newP, color=RESULT, **NEW)
     u = sum(iv.d[:j]) + float(t) * iv.d[j]  # the new knot, 1/3 into d_j
     q = curve_points(P, iv, [u])[0]
@@ -289,11 +297,15 @@ def fig_5_19() -> Sketch:
         f = np.linalg.norm(q - a) / np.linalg.norm(b - a)
         sk.begin_step(
             f"Q{subscript(k)} lies {fraction(f)} of the way from "
-            f"{p_name(i)} to {p_name(i + 1)} (eq. 5.3)"
+            f"{p_name(i)} to {p_name(i + 1)} (eq. 5.3)",
+            f"a new point {fraction(f)} of the way along the {ORDINAL[i]} edge (eq. 5.3)",
         )
         sk.points(q, color, size=12)
         sk.label(q, "Q" + subscript(k), color, SUBSCRIPT_LABEL, prefer=center - q)
-    sk.begin_step("The new polygon Q₀…Q₇ defines the same curve, every interval halved")
+    sk.begin_step(
+        "The new polygon Q₀…Q₇ defines the same curve, every interval halved",
+        "The new polygon defines the same curve, every interval halved",
+    )
     sk.polygon(Q, color=RESULT, **NEW)
     s, _ = unwrap(P, iv)
     a, b = interval_curve(P, iv).domain
@@ -358,7 +370,8 @@ def sketch_5_20(walk: bool = False) -> Sketch:
         f = np.linalg.norm(q - a) / np.linalg.norm(b - a)
         sk.begin_step(
             f"Q{subscript(2 * i + 1)} lies {fraction(f)} of the way from "
-            f"{p_name(i)} to {p_name((i + 1) % N)} (eq. 5.4)"
+            f"{p_name(i)} to {p_name((i + 1) % N)} (eq. 5.4)",
+            f"an edge point {fraction(f)} of the way along the {ORDINAL[i]} edge (eq. 5.4)",
         )
         if walk:
             sk.segment(a, b, edge, width=2.4, role="parent_edge")
@@ -375,7 +388,8 @@ def sketch_5_20(walk: bool = False) -> Sketch:
         sk.begin_step(
             f"M{subscript(i)} lies {fraction(dm / (dm + di))} of the way from "
             f"Q{subscript((2 * i - 1) % (2 * N))} to Q{subscript(2 * i + 1)}; "
-            f"Q{subscript(2 * i)} lies halfway from {p_name(i)} to M{subscript(i)} (eq. 5.5)"
+            f"Q{subscript(2 * i)} lies halfway from {p_name(i)} to M{subscript(i)} (eq. 5.5)",
+            f"a vertex point, halfway from the {ORDINAL[i]} vertex to M (eq. 5.5)",
         )
         sk.segment(left, right, GUIDE, width=1.2, role="chord")
         sk.segment(P[i], m, vertex, width=1.4, dashed=True, role="construction_line")
@@ -385,7 +399,10 @@ def sketch_5_20(walk: bool = False) -> Sketch:
         sk.points(q, vertex, size=13)
         corners.append((q, "Q" + subscript(2 * i), sk.step))
     last = "Q" + subscript(2 * N - 1)
-    sk.begin_step(f"The new polygon Q₀…{last} (pink) defines the same curve, every interval halved")
+    sk.begin_step(
+        f"The new polygon Q₀…{last} (pink) defines the same curve, every interval halved",
+        "The new polygon (pink) defines the same curve, every interval halved",
+    )
     sk.polygon(Q, color=RESULT, closed=True, **NEW)
     named = np.vstack([P, Q, ms])
     for q, text, step in corners:  # each in its corner of the red and pink polygons, nearer

@@ -270,6 +270,27 @@ def test_subscripts_as_large_as_tick_labels_on_a_1920_px_projector(figure_id):
                 assert lab.size >= SUBSCRIPT_LABEL, (figure_id, lab.text, lab.size)
 
 
+@pytest.mark.parametrize("figure_id", IDS)
+def test_titles_and_walk_frame_titles_keep_subscripts_as_large_as_tick_digits(figure_id):
+    """A figure's or panel's title and every walk frame's title are drawn at TITLE_SIZE (18),
+    where DejaVu's subscripts are 0.6 of a digit, 11 px (test_subscript_label_size_is_measured:
+    below SUBSCRIPT_LABEL they are shorter than the 13-px tick digits): a title with subscripts
+    would need SUBSCRIPT_LABEL, so Sederberg's titles name points and intervals without them
+    and leave the subscripted names to the labels and the narration (5.15–5.26 had them)."""
+    from bsviz.app.walk import walk_of
+    from bsviz.figures.layout import TITLE_SIZE
+    from bsviz.figures.polar import SUBSCRIPT_LABEL
+
+    (spec,) = select([figure_id])
+    titles = [sc.title for sc in scenes(figure_id) if isinstance(getattr(sc, "title", None), str)]
+    if spec.steps is not None:
+        w = walk_of(spec)
+        titles += [w.heading(s) for s in range(1, w.count + 1)]
+    for title in titles:
+        if any(ch in SUBSCRIPTS for ch in title):
+            assert TITLE_SIZE >= SUBSCRIPT_LABEL, (figure_id, title)
+
+
 @pytest.mark.render
 def test_subscript_label_size_is_measured():
     """At SUBSCRIPT_LABEL the ink of DejaVu Sans's '₀'…'₉' is as tall as that of '0'…'9' at the

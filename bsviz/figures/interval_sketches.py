@@ -94,11 +94,11 @@ def split_scenes(parts, j=0):
     size = SUBSCRIPT_LABEL  # the subscripts as tall as the tick labels' digits
     texts = interval_texts(iv)
     written = ", ".join(fmt(p) for p in parts)
-    a = Sketch(v, SPLIT, f"(a) top edge interval {d_name(j)} = {fmt(iv.d[j])}")
+    a = Sketch(v, SPLIT, f"(a) top edge interval {fmt(iv.d[j])}")
     curve_with_ticks(a, interval_curve(P, iv), size=13)
     a.polygon(P, closed=True)
     interval_label_edges(a, P, texts, size=size)
-    b = Sketch(v, SPLIT, f"(b) {d_name(j)} written {written}")
+    b = Sketch(v, SPLIT, f"(b) top interval written {written}")
     c_b = interval_curve(P, iv)
     curve_with_ticks(b, c_b, size=13)
     b.polygon(P, closed=True)
@@ -110,7 +110,7 @@ def split_scenes(parts, j=0):
     b.points(where, RESULT, size=14, role="new_knot")
     E, e = expand_split_interval(P, iv, j, parts)
     m = len(parts)
-    c = Sketch(v, SPLIT, f"(c) expanded: {d_name(j)} → {written}")
+    c = Sketch(v, SPLIT, f"(c) expanded: {fmt(iv.d[j])} → {written}")
     curve_with_ticks(c, interval_curve(E, e), size=13)
     c.polygon(E, closed=True)
     names = iter(texts[:j] + texts[j + 1 :])
@@ -230,6 +230,27 @@ ZOOM_5_25 = ((4.0, 12.0), (4.4, 9.5))  # the box of Figure 5.25 around its const
 ROW_5_25, ROW_5_26 = 0.3, 0.75
 
 
+#: Edges Pᵢ…Pᵢ₊₃ named in walk-frame titles, which carry no subscripts (at the title's 18 px a
+#: subscript is 11 px tall, under the 13-px tick digits); the narration keeps the names.
+EDGE_ORDINAL = ("first", "middle", "last")
+
+
+def _plain(shown: str, who, ratio: str) -> str:
+    """Figure 5.25's step sentence without subscripts, for its frame title: Q₁ is 'Bézier point
+    1', an edge Pᵢ₊ₖPᵢ₊ₖ₊₁ is 'the first / middle / last edge'."""
+    digits = str.maketrans("₀₁₂₃₄₅₆₇₈₉", "0123456789")
+
+    def name(x, head=False):
+        return (
+            ("Bézier point " if head else "point ") + x[1:].translate(digits) if x[0] == "Q" else x
+        )
+
+    edges = {(p_i(k), p_i(k + 1)): EDGE_ORDINAL[k] for k in range(3)}
+    if tuple(who) in edges:
+        return f"{name(shown, True)} lies {ratio} of the way along the {edges[tuple(who)]} edge"
+    return f"{name(shown, True)} lies {ratio} of the way from {name(who[0])} to {name(who[1])}"
+
+
 def extraction_sketch(walk: bool = False) -> Sketch:
     """Figure 5.25: the i-th Bézier curve of :func:`cubic_525` by the closed forms (eq.
     5.10–5.13), each step naming its equation; for a ``walk``, each level-1 step highlights the
@@ -238,7 +259,7 @@ def extraction_sketch(walk: bool = False) -> Sketch:
     Qs = cubic_bezier_pieces(knots, P)[i - 1]
     a, b = knots[i + 1], knots[i + 2]  # k_i, k_{i+1} (Sederberg numbering from k_{-1})
     con = boehm_steps(knots, 3, P, (a, b))
-    title = f"Bézier curve i over [kᵢ, kᵢ₊₁] = [{fmt(a)}, {fmt(b)}], enlarged"
+    title = f"Bézier curve over [{fmt(a)}, {fmt(b)}], enlarged"
     sk = closed_form_sketch(knots, P, title, size=(1780, None))
     names = {str(lab): f"Q{subscript(j)}" for j, lab in enumerate(con.result_labels)}
     eqs = {"Q₀": "5.11", "Q₁": "5.10", "Q₂": "5.12", "Q₃": "5.13"}
@@ -249,7 +270,8 @@ def extraction_sketch(walk: bool = False) -> Sketch:
         who = [names.get(str(p)) or p_of(p, knots, i) for p in st.parents]
         shown = name or str(st.label)
         text = f"{shown} lies {ratio_text(st)} of the way from {who[0]} to {who[1]}"
-        sk.begin_step(text + (f" (eq. {eqs[name]})" if name else " (an auxiliary point)"))
+        why = f" (eq. {eqs[name]})" if name else " (an auxiliary point)"
+        sk.begin_step(text + why, _plain(shown, who, ratio_text(st)) + why)
         color = LEVEL_COLORS[st.level]
         if st.level > 1:
             sk.segment(pa, pb, color, width=1.6)
@@ -262,7 +284,10 @@ def extraction_sketch(walk: bool = False) -> Sketch:
         size = SUBSCRIPT_LABEL if name else 15  # Q₀…Q₃ carry subscripts, P(2,4,4) none
         sk.label(st.point, shown, color, size, prefer=normal if name else -normal)
         lines.append((color, f"{shown}: {ratio_formula(st)} of {who[0]}→{who[1]}"))
-    sk.begin_step("Q₀…Q₃ is the Bézier curve of the B-spline over [kᵢ, kᵢ₊₁]")
+    sk.begin_step(
+        "Q₀…Q₃ is the Bézier curve of the B-spline over [kᵢ, kᵢ₊₁]",
+        f"The Bézier polygon of the B-spline over [{fmt(a)}, {fmt(b)}]",
+    )
     sk.polygon(Qs, color=RESULT, dashed=False, markers=False, width=2.5, role="bezier_polygon")
     sk.curve(bezier_samples(Qs), color=RESULT, width=5.0, role="bezier_curve")
     (x0, x1), (y0, y1) = ZOOM_5_25
@@ -296,7 +321,7 @@ def insertion_sketch(walk: bool = False) -> Sketch:
     u = float(intervals_data("fig_5_25")["insert"])
     _, newP = cubic_insert_knot(knots, P, u)
     span = f"[{fmt(knots[i + 1])}, {fmt(knots[i + 2])}]"
-    title = f"Inserting the knot {fmt(u)} into [kᵢ, kᵢ₊₁] = {span} (eq. 5.15–5.17)"
+    title = f"Inserting the knot {fmt(u)} into {span} (eq. 5.15–5.17)"
     # 1800 px wide: at 1400 A, B, C, the new knot and four labels crowded one 250-px corner
     sk = closed_form_sketch(knots, P, title, size=(1920, None))
     center = P.mean(axis=0)
@@ -319,7 +344,8 @@ def insertion_sketch(walk: bool = False) -> Sketch:
         f = (u - lo) / (hi - lo)
         q = a + f * (b - a)
         sk.begin_step(
-            f"{name} lies {f:.3g} of the way from {p_i(j - i)} to {p_i(j + 1 - i)} (eq. {eq})"
+            f"{name} lies {f:.3g} of the way from {p_i(j - i)} to {p_i(j + 1 - i)} (eq. {eq})",
+            f"{name} lies {f:.3g} of the way along the {EDGE_ORDINAL[j - i]} edge (eq. {eq})",
         )
         if walk:  # the control polygon edge it divides, as draw_steps(parents=True)
             sk.segment(a, b, color, width=2.4, role="parent_edge")
@@ -332,7 +358,10 @@ def insertion_sketch(walk: bool = False) -> Sketch:
             f"{name} (eq. {eq}): ({fmt(u)}−{fmt(lo)})/({fmt(hi)}−{fmt(lo)}) = {f:.3g} "
             f"of {p_i(j - i)}→{p_i(j + 1 - i)}"
         )
-    sk.begin_step(f"A, B, C replace {p_i(1)} and {p_i(2)}: the new polygon, the same curve")
+    sk.begin_step(
+        f"A, B, C replace {p_i(1)} and {p_i(2)}: the new polygon, the same curve",
+        "A, B, C replace the two middle points: the new polygon, the same curve",
+    )
     sk.polygon(newP, color=RESULT, **NEW)
     knots_line = ", ".join(f"{n}={fmt(x)}" for n, x in zip(KNOT_NAMES, knots[1:7], strict=True))
     last = sk.step
