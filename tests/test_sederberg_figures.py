@@ -901,3 +901,15 @@ def test_labels_sit_next_to_their_points_without_leaders(figure_id):
         if getattr(layer, "role", None) == "leader"
     ]
     assert not leaders, figure_id
+
+
+def test_5_13_walk_frame_titles_fit_one_line():
+    """Each de Boor frame is titled by its step without the point's coordinates (the narration
+    keeps them): one line, where the whole sentence took two and left '(7.17, 10.00)' alone."""
+    from bsviz.app.walk import frame, walk_of
+
+    (spec,) = select(["sederberg-5.13"])
+    w = walk_of(spec)
+    for s in range(1, w.count + 1):
+        assert "\n" not in frame(w, s).title, w.heading(s)
+    assert "(7.17, 10.00)" in w.narration[0] and "C(9/2)" in w.heading(w.count)

@@ -25,13 +25,16 @@ def de_boor_numbers(walk: Walk) -> Walk:
     t = 4.5
     numeric = de_boor_steps(knots, n, P, t, symbol=None)
     symbolic = de_boor_steps(knots, n, P, t, symbol="t")
-    narration = []
+    narration, titles = [], []
     for sym, num in zip(symbolic.steps, numeric.steps, strict=True):
         a, b = sym.parents
+        ratio = f"{sym.ratio_text.replace('-', '−')} = {fraction_text(num.ratio)}"
         narration.append(
-            f"{sym.label} = {num.label} lies {sym.ratio_text.replace('-', '−')} = "
-            f"{fraction_text(num.ratio)} of the "
-            f"way from {a} to {b}: {_pt(num.point)}"
+            f"{sym.label} = {num.label} lies {ratio} of the way from {a} to {b}: {_pt(num.point)}"
         )
+        # the frame's title one line: without the numeric label and the point's coordinates
+        titles.append(f"{sym.label} lies {ratio} of the way from {a} to {b}")
     narration[-1] += f", the curve point C({fraction_text(t)})"
-    return Walk(walk.scene, walk.step_of, narration)
+    last = symbolic.steps[-1].label
+    titles[-1] = titles[-1].replace(f"{last} lies", f"{last} = C({fraction_text(t)}) lies", 1)
+    return Walk(walk.scene, walk.step_of, narration, titles=titles)
