@@ -248,8 +248,6 @@ def test_5_8_fits_a_1920_px_projector_with_labels_as_large_as_tick_labels():
 
 SUBSCRIPT_DIGITS = "₀₁₂₃₄₅₆₇₈₉₋"
 SUBSCRIPTS = SUBSCRIPT_DIGITS + "ᵢ₊"  # and Sederberg's Pᵢ₊₁, kᵢ₋₂ (5.25, 5.26)
-# ratio labels at 12 px, no subscripts: outside issue #10's subscript rule, left as they are
-RATIOS_AT_12 = {"sederberg-5.6", "sederberg-5.7", "sederberg-5.12"}
 
 
 @pytest.mark.parametrize("figure_id", [i for i in IDS if i != "sederberg-5.11"])
@@ -267,10 +265,30 @@ def test_subscripts_as_large_as_tick_labels_on_a_1920_px_projector(figure_id):
     assert width <= 1920
     for sc in panels:
         for lab in (la for la in sc.layers if isinstance(la, Label)):
-            if not (figure_id in RATIOS_AT_12 and lab.role == "ratio"):
-                assert lab.size >= TICK_SIZE, (figure_id, lab.text)
+            assert lab.size >= TICK_SIZE, (figure_id, lab.text)  # ratios too (were 12)
             if any(ch in SUBSCRIPTS for ch in lab.text):
                 assert lab.size >= SUBSCRIPT_LABEL, (figure_id, lab.text, lab.size)
+
+
+@pytest.mark.parametrize("figure_id", IDS)
+def test_titles_and_walk_frame_titles_keep_subscripts_as_large_as_tick_digits(figure_id):
+    """A figure's or panel's title and every walk frame's title are drawn at TITLE_SIZE (18),
+    where DejaVu's subscripts are 0.6 of a digit, 11 px (test_subscript_label_size_is_measured:
+    below SUBSCRIPT_LABEL they are shorter than the 13-px tick digits): a title with subscripts
+    would need SUBSCRIPT_LABEL, so Sederberg's titles name points and intervals without them
+    and leave the subscripted names to the labels and the narration (5.15–5.26 had them)."""
+    from bsviz.app.walk import walk_of
+    from bsviz.figures.layout import TITLE_SIZE
+    from bsviz.figures.polar import SUBSCRIPT_LABEL
+
+    (spec,) = select([figure_id])
+    titles = [sc.title for sc in scenes(figure_id) if isinstance(getattr(sc, "title", None), str)]
+    if spec.steps is not None:
+        w = walk_of(spec)
+        titles += [w.heading(s) for s in range(1, w.count + 1)]
+    for title in titles:
+        if any(ch in SUBSCRIPTS for ch in title):
+            assert TITLE_SIZE >= SUBSCRIPT_LABEL, (figure_id, title)
 
 
 @pytest.mark.render
@@ -529,19 +547,15 @@ def test_5_19_halving_quadratic_same_curve():
 
 
 def test_5_20_halving_cubic_same_curve():
-    P, iv = lesson("sederberg-5.14").periodic_data()
+    P, iv = lesson("sederberg-5.20").halving_data()
+    assert len(P) == 5 and len(set(iv.d)) > 1  # its own pentagon, non-uniform
     Q, qiv = halve_intervals(P, iv)
     _same_periodic_curve(P, iv, Q, qiv)
 
 
-@pytest.mark.xfail(
-    strict=True,
-    reason="Q₀, Q₄, Q₆, Q₈ sit nearer P₀, P₂, P₃, P₄: at 22 px no clear place around Q₆ within "
-    "87 px is nearer it than every other point (the corner at P₃ is too narrow)",
-)
 def test_5_20_each_point_label_nearest_its_own_point():
     """Every P, Q and M label's box is nearer its own point than any other named point of 5.20
-    (Q₆'s box was 58 px from Q₆ and 20 px from P₃)."""
+    (on the hexagon of 5.9, Q₆'s box was 58 px from Q₆ and 20 px from P₃)."""
     from bsviz.figures.layout import label_box
 
     (sc,) = scenes("sederberg-5.20")
@@ -550,7 +564,7 @@ def test_5_20_each_point_label_nearest_its_own_point():
         la for la in sc.layers if isinstance(la, Label) and re.fullmatch(r"[PQM][₀-₉]+", la.text)
     ]
     points = {la.text: to_px(la.position) for la in named}
-    assert len(points) == 6 + 12 + 6
+    assert len(points) == 5 + 10 + 5
     for la in named:
         c, half = to_px(la.position) + np.asarray(la.offset), np.asarray(label_box(la)) / 2
         gap = {t: np.hypot(*np.maximum(np.abs(p - c) - half, 0.0)) for t, p in points.items()}
@@ -879,7 +893,7 @@ def test_captions_state_the_figures_numbers():
 @pytest.mark.parametrize("figure_id", [f"sederberg-5.{n}" for n in range(1, 27) if n != 11])
 def test_labels_sit_next_to_their_points_without_leaders(figure_id):
     """A label the placer had to put more than 40 px from its point gets a leader line: no
-    Sederberg figure has one (the last, 5.20's Q₁₀, found room once P₅ moved to (0, 6.5))."""
+    Sederberg figure has one."""
     leaders = [
         layer
         for scene in scenes(figure_id)
@@ -887,3 +901,15 @@ def test_labels_sit_next_to_their_points_without_leaders(figure_id):
         if getattr(layer, "role", None) == "leader"
     ]
     assert not leaders, figure_id
+
+
+def test_5_13_walk_frame_titles_fit_one_line():
+    """Each de Boor frame is titled by its step without the point's coordinates (the narration
+    keeps them): one line, where the whole sentence took two and left '(7.17, 10.00)' alone."""
+    from bsviz.app.walk import frame, walk_of
+
+    (spec,) = select(["sederberg-5.13"])
+    w = walk_of(spec)
+    for s in range(1, w.count + 1):
+        assert "\n" not in frame(w, s).title, w.heading(s)
+    assert "(7.17, 10.00)" in w.narration[0] and "C(9/2)" in w.heading(w.count)
