@@ -98,3 +98,20 @@ def test_no_raw_s_f_in_the_titles_of_cao_graph_walks(figure_id):
         assert title.count("$") % 2 == 0
         lines = title.split("\n")  # broken here, in the lines the renderer keeps
         assert len(lines) > 1 and not orphans(lines, 82), lines  # 82: wrap_title at 10 in
+
+
+def test_no_break_inside_a_parenthesis_or_after_an_equals_sign():
+    """hovey-3.1 step 3's title broke inside « (5/17 + 9/17 + 14/17)/3 » and after « = »."""
+    text = (
+        "Averaged knots (eq. 3.13): T₄ = (5/17 + 9/17 + 14/17)/3 = 28/51, so T = {0×4, 28/51, 1×4}"
+    )
+    for width in range(30, 90):
+        lines = wrap_narration(text, width)
+        assert " ".join(lines) == text
+        for line in lines:
+            assert line.count("(") == line.count(")"), (width, lines)
+            assert line.count("{") == line.count("}"), (width, lines)
+            assert not line.endswith("="), (width, lines)
+    # a parenthesis wider than the line still breaks, rather than overflow
+    long = "see (" + " ".join(["word"] * 30) + ")"
+    assert max(len(line) for line in wrap_narration(long, 40)) <= 40

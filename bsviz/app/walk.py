@@ -146,14 +146,16 @@ def wrap_narration(text: str, width: float, measure=len) -> list[str]:
     """``text`` in lines no wider than ``width`` (``measure`` of a line: characters for the
     terminal, pixels for a frame's title), broken at ASCII spaces only (a no-break space holds
     « (0,4 ; 1,2) » and « 2/5 : » together), no line ending with a word of one or two
-    characters, and no last line a lone short word (« 1,2) », « à droite »): it takes the word
-    before it from the line above."""
+    characters or with « = », no break inside a parenthesised, bracketed or braced expression that
+    fits on one line (« (5/17 + 9/17 + 14/17)/3 »), and no last line a lone short word (« 1,2) »,
+    « à droite »): it takes the word before it from the line above."""
     units: list[str] = []  # words glued to the next one when short
     for word in text.replace("\n", " ").replace("\t", " ").split(" "):
         if units and len(units[-1].rsplit(" ", 1)[-1]) <= SHORT:
             units[-1] += " " + word  # "à" + "t"
         elif word:
             units.append(word)
+    units = [part for unit in _bracketed(units) for part in _fitting(unit, width, measure)]
     lines: list[list[str]] = []
     for unit in units:
         if lines and measure(" ".join([*lines[-1], unit])) <= width:
@@ -169,6 +171,32 @@ def wrap_narration(text: str, width: float, measure=len) -> list[str]:
         lines[-2].pop()
         lines[-1] = moved
     return [" ".join(line) for line in lines]
+
+
+_OPEN, _CLOSE = "([{", ")]}"
+
+
+def _bracketed(units: list[str]) -> list[list[str]]:
+    """``units`` grouped so that a parenthesised, bracketed or braced expression
+    (« (5/17 + 9/17 + 14/17)/3 », « {0×4, 28/51, 1×4} ») is one group, and a unit ending with
+    « = » one with the next; a group is a list of the units it joins."""
+    groups: list[list[str]] = []
+    depth = 0
+    for unit in units:
+        if depth > 0 or groups and groups[-1][-1].endswith("="):
+            groups[-1].append(unit)
+        else:
+            groups.append([unit])
+        opened = sum(unit.count(c) for c in _OPEN) - sum(unit.count(c) for c in _CLOSE)
+        depth = max(0, depth + opened)
+    return groups
+
+
+def _fitting(group: list[str], width: float, measure) -> list[str]:
+    """A bracketed group as one unit when it fits on a line, else its units (a parenthesis
+    wider than the line breaks where it must)."""
+    joined = " ".join(group)
+    return [joined] if measure(joined) <= width else group
 
 
 def narration_panel(walk: Walk, s: int, figure_id: str, width: int = 80):
