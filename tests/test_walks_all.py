@@ -411,9 +411,38 @@ def test_interpolation_last_step_has_no_leader():
 
 
 def test_interpolation_parameters_sit_by_their_names():
-    """hovey-3.1 steps 2–5: each τ_k label is placed after its sample's name Q_k (one leader at
-    most, for τ₃ among the chords at Q₃; on main there were three or four)."""
+    """hovey-3.1 steps 2 and 3: no leader (on main τ₃ took one, at Q₃ among the chords); each
+    τ_k either follows its name on the name's line, joined by a comma ("Q₂, τ₂ = 9/17"), or sits
+    beside its own sample, nearer it than any other; Q₃'s name is left of its point; step 5
+    (the control points) leaves the τ labels out."""
+    from bsviz.figures.description import Label
+    from bsviz.figures.layout import Frame2D, label_box
+
     w = walk("hovey-3.1")
+    Q = np.array([(0, 0), (3, 4), (-1, 4), (-4, 0), (-4, -3)], float)
     for s in (2, 3, 5):
-        leaders = [la for la in frame(w, s).layers if getattr(la, "role", None) == "leader"]
-        assert len(leaders) <= 1, (s, len(leaders))
+        scene = frame(w, s)
+        leaders = [la for la in scene.layers if getattr(la, "role", None) == "leader"]
+        assert not leaders, (s, len(leaders))
+        scale = Frame2D.fit(scene.view, scene.size, scene.title).scale
+        labels = [la for la in scene.layers if isinstance(la, Label)]
+
+        def centre(la, scale=scale):
+            return np.asarray(la.position[:2], float) + scale * np.asarray(la.offset, float)
+
+        names = {la.text: centre(la) for la in labels if la.role == "sample_label"}
+        assert names["Q₃"][0] < Q[3, 0] - 0.3, names["Q₃"]
+        taus = [la for la in labels if la.role == "parameter"]
+        assert len(taus) == (0 if s == 5 else 5), (s, [la.text for la in taus])
+        for la in taus:
+            k = "₀₁₂₃₄".index(la.text.split("τ")[1][0])
+            c = centre(la)
+            if la.text.startswith(", "):  # on the name's line, right after it
+                name = names[f"Q{'₀₁₂₃₄'[k]}"]
+                name_w = label_box(Label(Q[k], f"Q{'₀₁₂₃₄'[k]}", size=16))[0]
+                start = c[0] - label_box(la)[0] / 2 * scale
+                assert abs(c[1] - name[1]) < 1e-6, la.text
+                assert 0 < (start - (name[0] + name_w / 2 * scale)) / scale < 8, la.text
+            else:
+                d = np.hypot(*(Q - c).T)
+                assert int(np.argmin(d)) == k, (la.text, d)

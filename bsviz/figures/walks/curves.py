@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 from fractions import Fraction
 
 import numpy as np
@@ -28,16 +29,27 @@ def _decimal(p) -> str:
 
 
 STEP_2_ONLY = ("chord", "chord_length", "parameter")
+#: The step that solves for the control points: from it on the τ labels are left out.
+SOLVED = 5
+#: Pixels between a sample's name and the ", τₖ = …" after it (the placer keeps labels 4 apart).
+BESIDE_GAP = 4.05
+#: Pixels a τ label beside its name keeps from its own sample's point (the diamond's half size).
+SAMPLE_CLEAR = 16.0
+#: Q₃'s name left of its point, in the room the chords leave free, beyond the P₂P₃ edge that
+#: passes 0.35 units left of it: at the placer's first ring (a gap of 19 px) it fitted only
+#: to the right, among the chords, where its τ label then needed a leader.
+NAME_SIDE = {3: ((-1.0, 0.6), 32.0)}
 
 
 def _named_parameters(scene, step_of: list[int], last: int):
-    """The walk's labels placed once, in two rounds. First every label but the parameters,
-    against everything drawn; then each τ_k label after its sample's name, on its line
-    ("Q₂ τ₂ = 9/17", anchored at the name's placed centre), against what is drawn while it is
-    shown (not the curve of step ``last``, which leaves it out) and the first round's labels.
-    Placed beside their samples among the chords, three or four τ labels needed leaders."""
-    import dataclasses
-
+    """The walk's labels placed once, in rounds. First every label but the parameters, against
+    everything drawn. Then each τ_k label right after its sample's name, on its line and joined
+    by a comma ("Q₂, τ₂ = 9/17", anchored at the name's placed centre), against what is drawn
+    while it is shown (steps 2 to ``last`` − 1: not the control polygon and curve of the steps
+    from ``last`` on, which leave it out) and the first round's labels. A τ label whose line
+    would run over its own sample (the name is left of it) is placed beside the sample instead;
+    one the placer moved off the name's line loses its comma and is placed again near the name
+    (under it), clear of those kept."""
     from bsviz.figures.layout import Frame2D, label_box
 
     def is_tau(la):
@@ -54,19 +66,48 @@ def _named_parameters(scene, step_of: list[int], last: int):
     scale = Frame2D.fit(a.view, a.size, a.title).scale  # data units per pixel
     names = {at(la): la for la in a.layers if isinstance(la, Label) and la.role == "sample_label"}
 
-    def beside(la):
+    def near_name(la, comma: bool):
         name = names[at(la)]
         centre = np.asarray(name.position[:2], float) + scale * np.asarray(name.offset, float)
-        return dataclasses.replace(la, position=centre, direction=(1.0, 0.0), offset=(0.0, 0.0),
-                                   distance=label_box(name)[0] / 2 + 6.0)  # fmt: skip
+        if not comma:  # under the name
+            return dataclasses.replace(la, position=centre, direction=(0.0, -1.0),
+                                       offset=(0.0, 0.0), distance=label_box(name)[1] / 2
+                                       + BESIDE_GAP)  # fmt: skip
+        return dataclasses.replace(la, text=", " + la.text, position=centre, direction=(1.0, 0.0),
+                                   offset=(0.0, 0.0), distance=label_box(name)[0] / 2
+                                   + BESIDE_GAP)  # fmt: skip
+
+    def over_sample(la, sample) -> bool:
+        """Whether ``la`` (beside its name) would cover ``sample`` (±SAMPLE_CLEAR px)."""
+        w, h = label_box(la)
+        dx, dy = (np.asarray(sample, float) - np.asarray(la.position[:2], float)) / scale
+        start = la.distance  # pixels right of the name's centre where the box starts
+        inside = start - SAMPLE_CLEAR < dx < start + w + SAMPLE_CLEAR
+        return inside and abs(dy) < h / 2 + SAMPLE_CLEAR
+
+    def kept(la) -> bool:
+        """Whether the placer left a τ label where it was wanted, on its name's line."""
+        want = la.distance + label_box(la)[0] / 2
+        return abs(la.offset[0] - want) < 0.5 and abs(la.offset[1]) < 0.5
 
     shown = [la for la, st in zip(a.layers, a_steps, strict=True)
              if st < last and getattr(la, "role", None) != "leader"]  # fmt: skip
+    taus = [la for la in layers if is_tau(la)]
+    wanted = [near_name(la, True) for la in taus]
+    covers = [over_sample(w, at(la)) for w, la in zip(wanted, taus, strict=True)]
+    # beside its sample, on the side of the other samples (its name is on the free side)
+    at_sample = [dataclasses.replace(la, direction=(1.0, 0.1), distance=8.0)
+                 for la, c in zip(taus, covers, strict=True) if c]  # fmt: skip
+    beside = [w for w, c in zip(wanted, covers, strict=True) if not c]
+    b = prepare_scene(dataclasses.replace(scene, layers=shown + beside, size=a.size))
+    good = [la for la in b.layers if is_tau(la) and kept(la)]
+    kept_texts = {la.text for la in good}
+    moved = [near_name(la, False) for la, c in zip(taus, covers, strict=True)
+             if not c and ", " + la.text not in kept_texts]  # fmt: skip
     b = prepare_scene(
-        dataclasses.replace(scene, layers=shown + [beside(la) for la in layers if is_tau(la)],
-                            size=a.size)
-    )  # fmt: skip
-    # the τ labels and any leader the second round drew (its fixed labels have none): step 2
+        dataclasses.replace(scene, layers=shown + good + at_sample + moved, size=a.size)
+    )
+    # the τ labels and any leader the last round drew (its fixed labels have none): step 2
     new = [la for la in b.layers if is_tau(la) or getattr(la, "role", None) == "leader"]
     return dataclasses.replace(a, layers=[*a.layers, *new]), [*a_steps, *[2] * len(new)]
 
@@ -112,7 +153,11 @@ def interpolation_walk(spec: FigureSpec) -> Walk:
         out = q - center
         out = 34 * out / (np.linalg.norm(out) or 1.0)
         offset = (float(out[0]), float(out[1]))
-        add(Label(q, f"Q{sub(k)}", TEXT, 16, offset, role="sample_label"), 1)
+        name = Label(q, f"Q{sub(k)}", TEXT, 16, offset, role="sample_label")
+        if k in NAME_SIDE:
+            direction, gap = NAME_SIDE[k]
+            name = dataclasses.replace(name, direction=direction, distance=gap)
+        add(name, 1)
     for k in range(n - 1):  # step 2: the chords and their lengths
         add(Polyline(Q[k : k + 2], SAMPLE, 1.5, True, role="chord"), 2)
         add(Label(Q[k : k + 2].mean(axis=0), fraction_text(chords[k]), SAMPLE, 15, (0, -18),
@@ -124,26 +169,35 @@ def interpolation_walk(spec: FigureSpec) -> Walk:
         # its own role: a point's name and its parameter are two labels, never "Q₂ = τ₂"
         offset = (float(inward[0]), float(inward[1]))
         add(Label(q, f"τ{sub(k)} = {tau_f[k]}", TEXT, 15, offset, role="parameter"), 2)
-    for j, pj in enumerate(P[1:], start=1):
-        add(Label(pj, f"P{sub(j)}", CONTROL, 15, (18, 14)), 5)
+    for j, pj in enumerate(P[1:], start=1):  # away from the polygon's middle: P₃'s name
+        out = pj - P.mean(axis=0)  # goes below it, not up beside Q₃'s
+        out = 22 * out / (np.linalg.norm(out) or 1.0)
+        add(Label(pj, f"P{sub(j)}", CONTROL, 15, (float(out[0]), float(out[1]))), 5)
     box = np.array([scene.view.xlim[1] - 0.5, scene.view.ylim[0] + 0.6])
     add(Label(box, f"T = {{0×4, {knot_text}, 1×4}}", TEXT, 16, (-150, 0)), 3)
     count = 6
     # every label placed once, against everything the walk will draw: a label stays where it
     # is from step to step (each step placed on its own moved τ₂ and Q₃ as the P_j came in);
-    # the τ labels last, each under its sample's name (_named_parameters)
-    full, step_of = _named_parameters(type(scene)(layers, scene.view, scene.size), step_of, count)
+    # the τ labels last, each after its sample's name or beside it (_named_parameters)
+    full, step_of = _named_parameters(type(scene)(layers, scene.view, scene.size), step_of, SOLVED)
     frames = scene_frames(full, step_of, count)
-    # the last step shows what it states: the curve through the named samples, its control
-    # points and knots. Step 2's chords, their lengths and the τ labels (whose leaders it needed
-    # to clear the chords) are left out, so it has no leader and nothing faint around Q_k
-    keep = [
-        k
-        for k, (la, s) in enumerate(zip(full.layers, step_of, strict=True))
-        if not (getattr(la, "role", None) in STEP_2_ONLY or s == 2 and la.role == "leader")
-    ]
-    last = type(full)([full.layers[k] for k in keep], full.view, full.size, prepared=True)
-    frames[-1] = scene_frames(last, [step_of[k] for k in keep], count)[-1]
+
+    def without(roles, s):
+        """Frame ``s`` with the layers of ``roles`` (and step 2's leaders) left out."""
+        keep = [
+            k
+            for k, (la, st) in enumerate(zip(full.layers, step_of, strict=True))
+            if not (getattr(la, "role", None) in roles or st == 2 and la.role == "leader")
+        ]
+        cut = type(full)([full.layers[k] for k in keep], full.view, full.size, prepared=True)
+        return scene_frames(cut, [step_of[k] for k in keep], count)[s - 1]
+
+    # the control points' step leaves out the τ labels, which steps 2–4 use (placed against
+    # what those steps draw, they would crowd P₀'s name); the last step shows what it states:
+    # the curve through the named samples, its control points and knots, without step 2's
+    # chords, their lengths and the τ labels, so nothing faint is left around Q_k
+    frames[SOLVED - 1] = without(("parameter",), SOLVED)
+    frames[-1] = without(STEP_2_ONLY, count)
 
     N = basis_functions(T, p, tau)
     rows = [
@@ -174,9 +228,12 @@ def interpolation_walk(spec: FigureSpec) -> Walk:
         "The curve C(t) = Σ Nⱼ(t) Pⱼ passes through every Qₖ at τₖ: "
         f"C({tau_f[1]}) = {_point(curve(np.array([tau[1]]))[0])}",
     ]
+    # τ₁'s label as placed: ", τ₁ = 5/17" when it follows Q₁'s name
+    tau_1 = next(la.text for la in full.layers if getattr(la, "role", None) == "parameter"
+                 and la.text.endswith(f"τ₁ = {tau_f[1]}"))  # fmt: skip
     results = [
         [],
-        [f"τ₁ = {tau_f[1]}"],
+        [tau_1],
         [f"T = {{0×4, {knot_text}, 1×4}}"],
         [],
         ["P₀", "control_points"],
