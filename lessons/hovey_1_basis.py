@@ -60,7 +60,7 @@ def fig_1_1():
 
 @figure(
     "Constant basis functions N_3^0, N_4^0, N_5^0",
-    "The remaining constants, drawn with Hovey's strict eq. 1.6 also at T_I = 6, so N_5^0(6) = 0 "
+    "The remaining constants, drawn with Hovey’s strict eq. 1.6 also at T_I = 6, so N_5^0(6) = 0 "
     "(the lone dot at (6, 0)); bsviz elsewhere closes the last span so that the basis sums to "
     "one at T_I.",
     Source(SRC, "1.2", 11),
@@ -232,7 +232,7 @@ def fig_1_13():
 @figure(
     "Left-open, right-periodic modified quadratic Bézier basis",
     "Give the half of B_0 back (eq. 1.27): N̆_0 interpolates P_0 at t = 0, and the three "
-    "functions equal Fig. 1.12's N_0, N_1, N_2 on its first element [0, 1).",
+    "functions equal Fig. 1.12’s N_0, N_1, N_2 on its first element [0, 1).",
     Source(SRC, "1.14", 31),
 )
 def fig_1_14():

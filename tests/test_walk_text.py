@@ -12,6 +12,7 @@ from bsviz.app.lessons import select
 from bsviz.app.walk import frame, math_title, walk_of, wrap_narration
 from bsviz.figures import i18n
 from bsviz.figures.description import Graph
+from bsviz.figures.walks import visible_texts
 
 CAO_WALKS = ["cao-1", "cao-2", "cao-11", "cao-12", "cao-13", "cao-14"]
 BOX = "│"
@@ -115,3 +116,28 @@ def test_no_break_inside_a_parenthesis_or_after_an_equals_sign():
     # a parenthesis wider than the line still breaks, rather than overflow
     long = "see (" + " ".join(["word"] * 30) + ")"
     assert max(len(line) for line in wrap_narration(long, 40)) <= 40
+
+
+# an ASCII apostrophe inside or after a word (element's, B-spline's), or opening a quote, and
+# any ASCII double quote: typography wants ’ and “ ”; inside mathtext ($f'$) it is a prime
+ASCII_QUOTE = re.compile(r"[^\W\d_]'[^\W\d_]|(?<![^\W\d_])'|\"")
+
+
+def test_walk_texts_use_typographic_apostrophes_and_quotes():
+    """Every walk's narration, frame titles and drawn texts, in its document's language:
+    hovey-2.4 wrote "that element's Bézier points" and "the B-spline's own point"."""
+    wrong = []
+    with i18n.choose(None):
+        for spec in select(["*"]):
+            if spec.steps is None:
+                continue
+            w = walk_of(spec)
+            texts = [*w.narration, *(w.titles or [])]
+            for s in range(1, w.count + 1):
+                texts += [t for t in visible_texts(frame(w, s)) if isinstance(t, str)]
+            for text in texts:
+                if ASCII_QUOTE.search(re.sub(r"\$[^$]*\$", "", text)):
+                    wrong.append((spec.id, text))
+    assert not wrong, wrong
+    assert ASCII_QUOTE.search("that element's") and ASCII_QUOTE.search('a "circle"')
+    assert not ASCII_QUOTE.search("that element’s, a “circle”, 2′")

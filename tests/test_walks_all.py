@@ -146,7 +146,9 @@ def test_bezier_extraction_walk_of_the_quartic():
     for (t0, t1, Q), drawn in zip(curve.bezier_segments(), pieces, strict=True):
         assert np.allclose(drawn.points, bezier_curve(Q, s), atol=1e-9)
         assert np.allclose(bezier_curve(Q, s), curve(t0 + s * (t1 - t0)), atol=1e-9)
-    assert "by at most" in w.narration[-1] and float(w.narration[-1].split()[-1]) < 1e-9
+    bound = re.search(r"by at most (\d\.\d) × 10([⁻¹²³⁴⁵⁶⁷⁸⁹⁰]+)$", w.narration[-1])
+    power = int(bound[2].translate(str.maketrans("⁻⁰¹²³⁴⁵⁶⁷⁸⁹", "-0123456789")))
+    assert float(bound[1]) * 10.0**power < 1e-9, w.narration[-1]
 
 
 def test_recursion_narrates_eq_1_8_with_numbers():
@@ -446,3 +448,31 @@ def test_interpolation_parameters_sit_by_their_names():
             else:
                 d = np.hypot(*(Q - c).T)
                 assert int(np.argmin(d)) == k, (la.text, d)
+
+
+def test_extraction_elements_are_named_by_their_polygons_without_leaders():
+    """hovey-2.4 steps 2–5 and 7: each element named as Hovey's Fig. 2.6 does, a circled k in
+    its colour, nearer its own Bézier polygon than any other element's, with no leader ("element
+    2" took one, "element 1" sat on an edge of the original polygon)."""
+    from bsviz.figures.description import Label, Polyline
+    from bsviz.figures.layout import Frame2D
+
+    def gap(c, P):  # distance from c to the polyline P
+        a, b = P[:-1], P[1:]
+        t = np.clip(np.einsum("ij,ij->i", c - a, b - a) / np.einsum("ij,ij->i", b - a, b - a), 0, 1)
+        return float(np.hypot(*(a + t[:, None] * (b - a) - c).T).min())
+
+    w = walk("hovey-2.4")
+    for s in (2, 3, 4, 5, 7):
+        scene = frame(w, s)
+        assert not [la for la in scene.layers if getattr(la, "role", None) == "leader"], s
+        scale = Frame2D.fit(scene.view, scene.size, scene.title).scale
+        polygons = [la.points for la in scene.layers
+                    if isinstance(la, Polyline) and la.role == "bezier_polygon"]  # fmt: skip
+        names = [la for la in scene.layers if isinstance(la, Label) and la.role == "element_label"]
+        assert len(names) == len(polygons) == {2: 1, 3: 2, 4: 3}.get(s, 5), s
+        for la in names:
+            assert la.circled and la.text.isdigit(), la.text
+            c = np.asarray(la.position[:2], float) + scale * np.asarray(la.offset, float)
+            d = [gap(c, np.asarray(P, float)[:, :2]) for P in polygons]
+            assert int(np.argmin(d)) == int(la.text), (s, la.text, d)

@@ -60,6 +60,7 @@ class _Pending:
     step: int
     role: str
     distance: float
+    circled: bool = False
 
 
 class Sketch:
@@ -125,8 +126,19 @@ class Sketch:
         pts = np.array([np.asarray(a, float)[:2], np.asarray(b, float)[:2]])
         return self.add(Polyline(pts, color, width, dashed, False, role))
 
-    def label(self, position, text, color=TEXT, size=16, prefer=None, role="label", distance=10.0):
-        """A label for ``position``, placed later clear of everything; ``prefer`` a direction."""
+    def label(
+        self,
+        position,
+        text,
+        color=TEXT,
+        size=16,
+        prefer=None,
+        role="label",
+        distance=10.0,
+        circled=False,
+    ):
+        """A label for ``position``, placed later clear of everything; ``prefer`` a direction,
+        ``circled`` a ring around it (Hovey's element numbers, Fig. 2.6)."""
         pref = None if prefer is None else np.asarray(prefer, dtype=float)[:2]
         self.pending.append(
             _Pending(
@@ -138,6 +150,7 @@ class Sketch:
                 self.step,
                 role,
                 distance,
+                circled,
             )
         )
 
@@ -164,6 +177,7 @@ class Sketch:
                     role=p.role,
                     direction=tuple(map(float, direction)),
                     distance=p.distance,
+                    circled=p.circled,
                 )
             )
             steps.append(p.step)

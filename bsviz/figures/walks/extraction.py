@@ -36,6 +36,15 @@ def _pt(p) -> str:
     return "(" + ", ".join(f"{float(v):.2f}" for v in p) + ")"
 
 
+def _power(x: float) -> str:
+    """``5.0 × 10⁻¹⁴``: a small number as the text writes one, not ``5.0e-14``."""
+    mantissa, exponent = f"{float(x):.1e}".split("e")
+    return f"{mantissa} × 10" + str(int(exponent)).translate(_EXPONENT)
+
+
+_EXPONENT = str.maketrans("-0123456789", "⁻" + _SUPER)
+
+
 def _knots_text(T) -> str:
     values, counts = np.unique(np.asarray(T, float), return_counts=True)
     parts = [_num(v) + (f"×{c}" if c > 1 else "") for v, c in zip(values, counts, strict=True)]
@@ -84,7 +93,7 @@ def extraction_walk(spec: FigureSpec) -> Walk:
             f"(multiplicity {m} → {p} = p, Boehm): "
             f"{before} → {len(curve.control_points)} control points; the five points over "
             + (f"{names} are the Bézier points of those two elements" if last else
-               f"{names} are that element's Bézier points")
+               f"{names} are that element’s Bézier points")
         )  # fmt: skip
         sk.polygon(curve.control_points, "#808080", width=1.4, size=10.0, role="refined_polygon")
         for s in finished:
@@ -92,7 +101,10 @@ def extraction_walk(spec: FigureSpec) -> Walk:
             pieces.append(s)
             sk.polygon(s[2], basis_color(k), dashed=False, width=2.6, size=13.0,
                        role="bezier_polygon")  # fmt: skip
-            sk.label(s[2].mean(axis=0), f"element {k}", basis_color(k), 15,
+            # Hovey's own element numbers (Fig. 2.6): a circled k in the element's colour, small
+            # enough to sit by its polygon ("element 2" needed a leader, "element 1" sat on
+            # an edge of the original polygon)
+            sk.label(s[2].mean(axis=0), str(k), basis_color(k), 16, circled=True,
                      prefer=s[2].mean(axis=0) - C.mean(axis=0), role="element_label")  # fmt: skip
 
     # the element whose Bézier polygon is largest: its de Casteljau levels are readable
@@ -103,9 +115,9 @@ def extraction_walk(spec: FigureSpec) -> Walk:
     point = levels[-1][0]
     t_mid = t0 + s_half * (t1 - t0)
     casteljau_step = sk.begin_step(
-        f"De Casteljau on element {mid} (t from {_num(t0)} to {_num(t1)}) at s = 1/2: "
+        f"De Casteljau on element\u00a0{mid} (t from {_num(t0)} to {_num(t1)}) at s = 1/2: "
         f"{p} levels, each point halfway along its segment, end at {_pt(point)} = "
-        f"C({_num(t_mid)}), the B-spline's own point"
+        f"C({_num(t_mid)}), the B-spline’s own point"
     )
     for r, level in enumerate(levels[1:], start=1):
         color = LEVEL_COLORS[(r - 1) % len(LEVEL_COLORS)]
@@ -126,7 +138,7 @@ def extraction_walk(spec: FigureSpec) -> Walk:
         sk.curve(B, basis_color(k), 4.0, role="bezier_piece")
     sk.narration[-1] = (
         f"The {_COUNT.get(len(pieces), len(pieces))} Bézier pieces, each drawn by de Casteljau "
-        f"from its five points, are the curve: they differ from C(t) by at most {error:.1e}"
+        f"from its five points, are the curve: they differ from C(t) by at most {_power(error)}"
     )
     walk = sk.walk()
     frames = scene_frames(walk.scene, walk.step_of, walk.count)
