@@ -476,3 +476,21 @@ def test_extraction_elements_are_named_by_their_polygons_without_leaders():
             c = np.asarray(la.position[:2], float) + scale * np.asarray(la.offset, float)
             d = [gap(c, np.asarray(P, float)[:, :2]) for P in polygons]
             assert int(np.argmin(d)) == int(la.text), (s, la.text, d)
+
+
+@pytest.mark.parametrize("figure_id", ["hovey-2.6", "hovey-2.7"])
+def test_periodic_element_steps_show_the_control_points_they_name(figure_id):
+    """Each step's narration names control points ("pulled toward P₁ = (1, 1)"): the frame
+    shows them, named, at the data's coordinates (Hovey's figure has none)."""
+    from bsviz.figures.description import Label
+
+    P = np.array([(1, 0), (1, 1), (0, 1), (-1, 1), (-1, 0), (-1, -1), (0, -1), (1, -1)], float)
+    w = walk(figure_id)
+    for s in range(1, w.count + 1):
+        named = set(re.findall(r"P[₀-₇]", w.narration[s - 1]))
+        assert named, s
+        labels = {la.text: la for la in frame(w, s).layers if isinstance(la, Label)}
+        for name in named:
+            assert name in labels, (s, name)
+            k = "₀₁₂₃₄₅₆₇".index(name[1])
+            assert np.allclose(labels[name].position[:2], P[k]), (s, name)

@@ -7,12 +7,12 @@ from fractions import Fraction
 
 import numpy as np
 
-from bsviz.figures.description import FigureSpec, Label, Polyline, Table, Walk
+from bsviz.figures.description import FigureSpec, Label, Markers, Polyline, Table, Walk
 from bsviz.figures.layout import subscript as sub
 from bsviz.figures.placement import prepare_scene
 from bsviz.figures.recipe import load_json
 from bsviz.figures.style import CONTROL, SAMPLE, TEXT
-from bsviz.figures.walks import fraction_text, scene_frames, walk_for
+from bsviz.figures.walks import faint_color, fraction_text, scene_frames, walk_for
 from bsviz.geometry.basis import basis_functions
 from bsviz.geometry.fit import fit_knots, interpolate, sample_parameters
 
@@ -242,6 +242,10 @@ def interpolation_walk(spec: FigureSpec) -> Walk:
     return Walk(frames[-1], [], narration, frames=frames, results=results)
 
 
+#: Opacity of the control polygon behind the periodic elements' walks.
+BACKDROP = 0.4
+
+
 @walk_for("hovey-2.6", "hovey-2.7")
 def elements_walk(spec: FigureSpec) -> Walk:
     """One periodic modified Bézier element a step (eq. 1.22), its ends computed."""
@@ -275,5 +279,18 @@ def elements_walk(spec: FigureSpec) -> Walk:
             narration.append(
                 f"Element {k} is the side from P{sub(k)} = {_point(a)} to P{sub(j)} = {_point(b)}"
             )
+    # the control points the narration names, faint in the background of every step (Hovey's
+    # figure leaves them out; "pulled toward P₁ = (1, 1)" needs them); no polygon: its sides
+    # would lie on the straight elements (element 3's red under the polygon's red)
+    background = [Markers(P, CONTROL, 11.0, True, "control_points", opacity=BACKDROP)]
+    name_color = faint_color(CONTROL, keep=0.7)
+    for j, pj in enumerate(P):
+        out = 26 * pj / (np.linalg.norm(pj) or 1.0)
+        offset = (float(out[0]), float(out[1]))
+        background.append(Label(pj, f"P{sub(j)}", name_color, 16, offset, role="control_label"))
+    scene, step_of = prepare_scene(
+        dataclasses.replace(scene, layers=[*background, *scene.layers], prepared=False),
+        [0] * len(background) + step_of,
+    )
     frames = scene_frames(scene, step_of, N)
     return Walk(frames[-1], [], narration, frames=frames, results=[[str(k)] for k in range(N)])
