@@ -494,3 +494,12 @@ def test_periodic_element_steps_show_the_control_points_they_name(figure_id):
             assert name in labels, (s, name)
             k = "₀₁₂₃₄₅₆₇".index(name[1])
             assert np.allclose(labels[name].position[:2], P[k]), (s, name)
+
+
+def test_interpolation_system_shows_no_nonzero_entry_as_zero():
+    """hovey-3.1 step 4: N₀(τ₂) = (1 − 27/28)³ = 1/28³ ≈ 0.0000455 is not zero: it is written
+    0.00005, not 0.0000; the zeros of the band are written 0."""
+    table = walk("hovey-3.1").frames[3]
+    assert table.rows[2][1] == "0.00005"
+    cells = [c for row in table.rows for c in row[1:6]]
+    assert "0" in cells and not [c for c in cells if c != "0" and not float(c)]

@@ -23,6 +23,17 @@ def _point(p) -> str:
     return "(" + text.replace("-", "−") + ")"
 
 
+def _entry(v: float) -> str:
+    """A matrix entry of eq. 3.4 to four decimals; a non-zero one that rounds to 0.0000 with
+    the digit that shows it is not zero (N₀(9/17) = (1/28)³ = 0.00005), a zero as ``0``."""
+    if not v:
+        return "0"
+    digits = 4
+    while not float(f"{v:.{digits}f}") and digits < 12:
+        digits += 1
+    return f"{v:.{digits}f}"
+
+
 def _decimal(p) -> str:
     text = ", ".join(f"{float(v):.2f}".replace("-0.00", "0.00") for v in p)
     return "(" + text.replace("-", "−") + ")"
@@ -201,8 +212,7 @@ def interpolation_walk(spec: FigureSpec) -> Walk:
 
     N = basis_functions(T, p, tau)
     rows = [
-        [f"τ{sub(k)} = {tau_f[k]}", *[f"{N[k, j]:.4f}" if N[k, j] else "0" for j in range(n)]]
-        + [_point(q)]
+        [f"τ{sub(k)} = {tau_f[k]}", *[_entry(N[k, j]) for j in range(n)]] + [_point(q)]
         for k, q in enumerate(Q)
     ]
     header = ["", *[f"N{sub(j)}(τ)" for j in range(n)], "Q"]
