@@ -98,7 +98,7 @@ def fig_2_4():
 
 
 @figure(
-    "A quadratic 'circle' through nine control points",
+    "A quadratic “circle” through nine control points",
     "An open knot vector on a closed polygon: the curve starts and ends at P_0 = P_8 = (1, 0), "
     "and its ends are pulled to the corner points, so it is not symmetric about x = 0.",
     Source(SRC, "2.5", 50),
