@@ -373,3 +373,16 @@ def test_recovery_walk_steps_each_name_the_bernstein_circles_once(fid):
     for s, frame in enumerate(frames, start=1):
         labels = [x.label for x in frame.panels[0].series if x.role == "bernstein" and x.label]
         assert labels == [rf"$B_i^{{{p}}}$ (Bernstein)"], s
+
+
+@pytest.mark.parametrize("fid", ["hovey-1.11", "hovey-1.12", "hovey-1.15", "hovey-1.16"])
+def test_a_dashed_last_function_ends_on_ink_at_one(fid):
+    """N_last(T_I) = 1 (eq. 1.6 closed at T_I): its dashed line could end in a gap of its
+    pattern (Fig. 1.15's N_8 stopped on a dot 4 px short of 1), so its last sample interval is
+    drawn solid too, from the same values."""
+    series = content(fid).panels[0].series
+    last = basis_series(content(fid))[-1]
+    end = [s for s in series if s.role == "end"]
+    assert len(end) == 1 and end[0].index == last.index and end[0].linestyle == "-"
+    assert np.array_equal(end[0].x, last.x[-2:]) and np.array_equal(end[0].y, last.y[-2:])
+    assert end[0].y[-1] == pytest.approx(1.0) and end[0].label is None

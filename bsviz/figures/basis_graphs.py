@@ -86,6 +86,11 @@ def all_functions(
     t = span_samples(knots, PER_SPAN)
     N = basis_functions(knots, p, t)
     series = [Series(t, N[:, i], label=n_label(i, p), index=i) for i in range(N.shape[1])]
+    last = N.shape[1] - 1  # N_0 is solid; the last, dashed, may end in a gap of its pattern
+    if style.basis_linestyle(last) != "-" and N[-1, last] > 0.5:
+        # its last sample interval solid, so the line ends on ink at N_last(T_I) = 1 (eq. 1.6
+        # closed at T_I): Fig. 1.15's dash-dot N_8 ended on a dot 4 px short of 1
+        series.append(Series(t[-2:], N[-2:, last], index=last, linestyle="-", role="end"))
     if with_sum:
         series.append(
             Series(
