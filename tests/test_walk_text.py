@@ -12,6 +12,7 @@ from bsviz.app.lessons import select
 from bsviz.app.walk import frame, math_title, walk_of, wrap_narration
 from bsviz.figures import i18n
 from bsviz.figures.description import Graph
+from bsviz.figures.walks import visible_texts
 
 CAO_WALKS = ["cao-1", "cao-2", "cao-11", "cao-12", "cao-13", "cao-14"]
 BOX = "│"
@@ -98,3 +99,56 @@ def test_no_raw_s_f_in_the_titles_of_cao_graph_walks(figure_id):
         assert title.count("$") % 2 == 0
         lines = title.split("\n")  # broken here, in the lines the renderer keeps
         assert len(lines) > 1 and not orphans(lines, 82), lines  # 82: wrap_title at 10 in
+
+
+def test_no_break_inside_a_parenthesis_or_after_an_equals_sign():
+    """hovey-3.1 step 3's title broke inside « (5/17 + 9/17 + 14/17)/3 » and after « = »."""
+    text = (
+        "Averaged knots (eq. 3.13): T₄ = (5/17 + 9/17 + 14/17)/3 = 28/51, so T = {0×4, 28/51, 1×4}"
+    )
+    for width in range(30, 90):
+        lines = wrap_narration(text, width)
+        assert " ".join(lines) == text
+        for line in lines:
+            assert line.count("(") == line.count(")"), (width, lines)
+            assert line.count("{") == line.count("}"), (width, lines)
+            assert not line.endswith("="), (width, lines)
+    # a parenthesis wider than the line still breaks, rather than overflow
+    long = "see (" + " ".join(["word"] * 30) + ")"
+    assert max(len(line) for line in wrap_narration(long, 40)) <= 40
+
+
+# an ASCII apostrophe inside or after a word (element's, B-spline's), or opening a quote, and
+# any ASCII double quote: typography wants ’ and “ ”; inside mathtext ($f'$) it is a prime
+ASCII_QUOTE = re.compile(r"[^\W\d_]'[^\W\d_]|(?<![^\W\d_])'|\"")
+
+
+def test_walk_texts_use_typographic_apostrophes_and_quotes():
+    """Every walk's narration, frame titles and drawn texts, in its document's language:
+    hovey-2.4 wrote "that element's Bézier points" and "the B-spline's own point"."""
+    wrong = []
+    with i18n.choose(None):
+        for spec in select(["*"]):
+            if spec.steps is None:
+                continue
+            w = walk_of(spec)
+            texts = [*w.narration, *(w.titles or [])]
+            for s in range(1, w.count + 1):
+                texts += [t for t in visible_texts(frame(w, s)) if isinstance(t, str)]
+            for text in texts:
+                if ASCII_QUOTE.search(re.sub(r"\$[^$]*\$", "", text)):
+                    wrong.append((spec.id, text))
+    assert not wrong, wrong
+    assert ASCII_QUOTE.search("that element's") and ASCII_QUOTE.search('a "circle"')
+    assert not ASCII_QUOTE.search("that element’s, a “circle”, 2′")
+
+
+def test_hovey_figure_titles_and_captions_use_typographic_quotes():
+    """Hovey chapters 1–3: « Hovey’s strict eq. 1.6 », « Fig. 1.12’s N_0 », « a quadratic
+    “circle” » (they read Hovey's, 1.12's, 'circle'); mathtext ($f'$) aside."""
+    wrong = []
+    for spec in select(["hovey-1.*", "hovey-2.*", "hovey-3.*"]):
+        for text in (spec.title, spec.caption):
+            if ASCII_QUOTE.search(re.sub(r"\$[^$]*\$", "", text or "")):
+                wrong.append((spec.id, text))
+    assert not wrong, wrong

@@ -146,7 +146,9 @@ def test_bezier_extraction_walk_of_the_quartic():
     for (t0, t1, Q), drawn in zip(curve.bezier_segments(), pieces, strict=True):
         assert np.allclose(drawn.points, bezier_curve(Q, s), atol=1e-9)
         assert np.allclose(bezier_curve(Q, s), curve(t0 + s * (t1 - t0)), atol=1e-9)
-    assert "by at most" in w.narration[-1] and float(w.narration[-1].split()[-1]) < 1e-9
+    bound = re.search(r"by at most (\d\.\d) × 10([⁻¹²³⁴⁵⁶⁷⁸⁹⁰]+)$", w.narration[-1])
+    power = int(bound[2].translate(str.maketrans("⁻⁰¹²³⁴⁵⁶⁷⁸⁹", "-0123456789")))
+    assert float(bound[1]) * 10.0**power < 1e-9, w.narration[-1]
 
 
 def test_recursion_narrates_eq_1_8_with_numbers():
@@ -411,9 +413,93 @@ def test_interpolation_last_step_has_no_leader():
 
 
 def test_interpolation_parameters_sit_by_their_names():
-    """hovey-3.1 steps 2–5: each τ_k label is placed after its sample's name Q_k (one leader at
-    most, for τ₃ among the chords at Q₃; on main there were three or four)."""
+    """hovey-3.1 steps 2 and 3: no leader (on main τ₃ took one, at Q₃ among the chords); each
+    τ_k either follows its name on the name's line, joined by a comma ("Q₂, τ₂ = 9/17"), or sits
+    beside its own sample, nearer it than any other; Q₃'s name is left of its point; step 5
+    (the control points) leaves the τ labels out."""
+    from bsviz.figures.description import Label
+    from bsviz.figures.layout import Frame2D, label_box
+
     w = walk("hovey-3.1")
+    Q = np.array([(0, 0), (3, 4), (-1, 4), (-4, 0), (-4, -3)], float)
     for s in (2, 3, 5):
-        leaders = [la for la in frame(w, s).layers if getattr(la, "role", None) == "leader"]
-        assert len(leaders) <= 1, (s, len(leaders))
+        scene = frame(w, s)
+        leaders = [la for la in scene.layers if getattr(la, "role", None) == "leader"]
+        assert not leaders, (s, len(leaders))
+        scale = Frame2D.fit(scene.view, scene.size, scene.title).scale
+        labels = [la for la in scene.layers if isinstance(la, Label)]
+
+        def centre(la, scale=scale):
+            return np.asarray(la.position[:2], float) + scale * np.asarray(la.offset, float)
+
+        names = {la.text: centre(la) for la in labels if la.role == "sample_label"}
+        assert names["Q₃"][0] < Q[3, 0] - 0.3, names["Q₃"]
+        taus = [la for la in labels if la.role == "parameter"]
+        assert len(taus) == (0 if s == 5 else 5), (s, [la.text for la in taus])
+        for la in taus:
+            k = "₀₁₂₃₄".index(la.text.split("τ")[1][0])
+            c = centre(la)
+            if la.text.startswith(", "):  # on the name's line, right after it
+                name = names[f"Q{'₀₁₂₃₄'[k]}"]
+                name_w = label_box(Label(Q[k], f"Q{'₀₁₂₃₄'[k]}", size=16))[0]
+                start = c[0] - label_box(la)[0] / 2 * scale
+                assert abs(c[1] - name[1]) < 1e-6, la.text
+                assert 0 < (start - (name[0] + name_w / 2 * scale)) / scale < 8, la.text
+            else:
+                d = np.hypot(*(Q - c).T)
+                assert int(np.argmin(d)) == k, (la.text, d)
+
+
+def test_extraction_elements_are_named_by_their_polygons_without_leaders():
+    """hovey-2.4 steps 2–5 and 7: each element named as Hovey's Fig. 2.6 does, a circled k in
+    its colour, nearer its own Bézier polygon than any other element's, with no leader ("element
+    2" took one, "element 1" sat on an edge of the original polygon)."""
+    from bsviz.figures.description import Label, Polyline
+    from bsviz.figures.layout import Frame2D
+
+    def gap(c, P):  # distance from c to the polyline P
+        a, b = P[:-1], P[1:]
+        t = np.clip(np.einsum("ij,ij->i", c - a, b - a) / np.einsum("ij,ij->i", b - a, b - a), 0, 1)
+        return float(np.hypot(*(a + t[:, None] * (b - a) - c).T).min())
+
+    w = walk("hovey-2.4")
+    for s in (2, 3, 4, 5, 7):
+        scene = frame(w, s)
+        assert not [la for la in scene.layers if getattr(la, "role", None) == "leader"], s
+        scale = Frame2D.fit(scene.view, scene.size, scene.title).scale
+        polygons = [la.points for la in scene.layers
+                    if isinstance(la, Polyline) and la.role == "bezier_polygon"]  # fmt: skip
+        names = [la for la in scene.layers if isinstance(la, Label) and la.role == "element_label"]
+        assert len(names) == len(polygons) == {2: 1, 3: 2, 4: 3}.get(s, 5), s
+        for la in names:
+            assert la.circled and la.text.isdigit(), la.text
+            c = np.asarray(la.position[:2], float) + scale * np.asarray(la.offset, float)
+            d = [gap(c, np.asarray(P, float)[:, :2]) for P in polygons]
+            assert int(np.argmin(d)) == int(la.text), (s, la.text, d)
+
+
+@pytest.mark.parametrize("figure_id", ["hovey-2.6", "hovey-2.7"])
+def test_periodic_element_steps_show_the_control_points_they_name(figure_id):
+    """Each step's narration names control points ("pulled toward P₁ = (1, 1)"): the frame
+    shows them, named, at the data's coordinates (Hovey's figure has none)."""
+    from bsviz.figures.description import Label
+
+    P = np.array([(1, 0), (1, 1), (0, 1), (-1, 1), (-1, 0), (-1, -1), (0, -1), (1, -1)], float)
+    w = walk(figure_id)
+    for s in range(1, w.count + 1):
+        named = set(re.findall(r"P[₀-₇]", w.narration[s - 1]))
+        assert named, s
+        labels = {la.text: la for la in frame(w, s).layers if isinstance(la, Label)}
+        for name in named:
+            assert name in labels, (s, name)
+            k = "₀₁₂₃₄₅₆₇".index(name[1])
+            assert np.allclose(labels[name].position[:2], P[k]), (s, name)
+
+
+def test_interpolation_system_shows_no_nonzero_entry_as_zero():
+    """hovey-3.1 step 4: N₀(τ₂) = (1 − 27/28)³ = 1/28³ ≈ 0.0000455 is not zero: it is written
+    0.00005, not 0.0000; the zeros of the band are written 0."""
+    table = walk("hovey-3.1").frames[3]
+    assert table.rows[2][1] == "0.00005"
+    cells = [c for row in table.rows for c in row[1:6]]
+    assert "0" in cells and not [c for c in cells if c != "0" and not float(c)]
