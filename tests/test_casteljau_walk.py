@@ -66,11 +66,12 @@ def _gap(c, half, points) -> float:
     return float(np.hypot(d[:, 0], d[:, 1]).min())
 
 
-def test_level_names_keep_clear_of_the_magnified_region_and_of_each_other():
-    """Every frame: the names of levels s − 1 and s stay REGION_CLEAR px off the grey frame of
-    the magnified region (step 7's P₀⁷ sat at its corner) and apart from each other, and the
-    polygon's names keep one place through the walk."""
-    from bsviz.figures.walks.casteljau import NAME_GAP, REGION_CLEAR
+def test_level_names_are_one_per_frame_clear_of_the_magnified_region_and_leaderless():
+    """Every frame names only its new level's P₀ˢ (the previous level's name sat beside it on
+    a leader across the curve at steps 5–7), REGION_CLEAR px off the grey frame of the
+    magnified region; P₀⁸, inside the region, is named in the magnifier only; no name in the
+    frame or the magnifier takes a leader; the polygon's names keep one place through the walk."""
+    from bsviz.figures.walks.casteljau import REGION_CLEAR
 
     walk = frames()
     places = None
@@ -84,13 +85,13 @@ def test_level_names_keep_clear_of_the_magnified_region_and_of_each_other():
         names = [(lab, c, h) for lab, c, h in boxes if lab.role == "label"]
         levels = [(lab, c, h) for lab, c, h in names if lab.text.startswith("P₀") and
                   any(ch in lab.text for ch in "¹²³⁴⁵⁶⁷⁸⁹")]  # fmt: skip
-        assert len(levels) == min(s, 2), s
+        expected = [] if s == 8 else ["P₀" + "¹²³⁴⁵⁶⁷⁸⁹"[s - 1]]
+        assert [lab.text for lab, _c, _h in levels] == expected, s
         for lab, c, h in levels:
             assert _gap(c, h, edge_px) >= REGION_CLEAR + region.width / 2, (s, lab.text)
-        if len(levels) == 2:  # NAME_GAP beyond the placer's 4 px (P₀⁶, P₀⁷ were 5.5 apart)
-            (_, c1, h1), (_, c2, h2) = levels
-            apart = np.abs(c1 - c2) - h1 - h2
-            assert np.hypot(*np.maximum(apart, 0.0)) >= NAME_GAP + 4.0 - 0.5, s
+        assert frame.of_role("leader") == [], s
+        loupe = {lab.text for lab in frame.of_role("magnified_label")}
+        assert s != 8 or {"P₀⁸", "P₁⁸"} <= loupe
         level_texts = {lab.text for lab, _c, _h in levels}
         # offsets from their points, in pixels (the scale is the same in every frame)
         polygon = {lab.text: tuple(np.round(lab.offset, 6)) for lab, _c, _h in names

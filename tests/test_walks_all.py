@@ -362,8 +362,9 @@ def test_derivative_walk_builds_s_f_prime_from_the_slopes_of_the_polygon():
 
 
 def test_de_casteljau_of_degree_9_reads_two_levels_at_a_time():
-    """Cao FIG. 2's walk: step s names only levels s and s − 1, draws the levels before them at
-    OLD opacity, never uses the polygon's red for a level, and ends in the one result colour."""
+    """Cao FIG. 2's walk: step s names only level s (P₀⁸, inside the magnified region, in the
+    magnifier only), draws levels s − 1 half strong and those before it at OLD opacity, never
+    uses the polygon's red for a level, and ends in the one result colour."""
     from bsviz.figures.description import Label, Markers, Polyline
     from bsviz.figures.style import CONTROL, LEVEL_COLORS, RESULT
     from bsviz.figures.walks.casteljau import OLD, PREVIOUS, cao_name
@@ -376,7 +377,7 @@ def test_de_casteljau_of_degree_9_reads_two_levels_at_a_time():
             for lay in fr.layers
             if isinstance(lay, Label) and len(lay.text) == 3 and lay.role != "magnified_label"
         }  # fmt: skip  (the magnifier names its own)
-        assert named == {cao_name(0, s)} | ({cao_name(0, s - 1)} if s > 1 else set()), s
+        assert named == (set() if s == 8 else {cao_name(0, s)}), s
         drawn = [lay for lay in fr.layers if getattr(lay, "role", "") == "construction_line"]
         assert [lay.opacity for lay in drawn] == [OLD] * max(s - 2, 0) + [PREVIOUS] * (s > 1) + [
             1.0

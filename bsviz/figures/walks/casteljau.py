@@ -20,7 +20,7 @@ import numpy as np
 
 from bsviz.figures.description import FigureSpec, Label, Markers, Polyline, Scene, Walk
 from bsviz.figures.i18n import Texts, fixed, speaking
-from bsviz.figures.layout import Frame2D, label_box, subscript
+from bsviz.figures.layout import subscript
 from bsviz.figures.polar import bezier_samples, clip_polyline, draw_control, view
 from bsviz.figures.recipe import load_json
 from bsviz.figures.sketch import Sketch, text_box
@@ -37,7 +37,6 @@ LEVELS = LEVEL_COLORS[1:]
 PREVIOUS, OLD = 0.5, 0.1  # opacity of the previous level and of those before it (degree 9)
 HIGHLIGHT_WIDTH, HIGHLIGHT_SIZE = 1.7, 1.3  # the new level as layered_frame draws it
 REGION_CLEAR = 8.0  # pixels a name keeps from the magnified region's frame, beyond the placer's 4
-NAME_GAP = 6.0  # pixels the new level's name keeps from the previous level's, beyond the 4
 # FIG. 2's magnifier (data units of cao_polygon10): SOURCE, the region around S(2/5) where levels
 # 8 and 9 lie, drawn MAGNIFY times larger in TARGET, the empty lower right under P₉ (the view
 # reaches DROP further down for it)
@@ -178,11 +177,15 @@ class Magnifier:
         return bool(np.all(p >= lo + EDGE) and np.all(p <= hi - EDGE))
 
     def add_to(self, sub: Sketch, s: int) -> None:
-        """The magnified copies of ``sub``'s lines and points (each in its step, so it fades
-        as its original does), the two rectangles, and the names of level ``s``'s points."""
+        """The magnified copies of ``sub``'s lines and points of the polygon, the curve and
+        levels s − 1 and s (each in its step, so it fades as its original does; the older
+        levels, at opacity OLD, would only crowd the names), the two rectangles, and the names
+        of the points of levels s − 1 and s."""
         lo, hi = self.source
         copies, steps = [], []
         for layer, k in zip(sub.layers, sub.step_of, strict=True):
+            if 0 < k < s - 1:  # the older levels, barely there in the frame, are left out
+                continue
             if isinstance(layer, Polyline):
                 points = (
                     layer.points
@@ -258,40 +261,16 @@ def placed_as_drawn(sub: Sketch, s: int) -> tuple[Scene, list[int]]:
             layer = dataclasses.replace(layer, size=layer.size * HIGHLIGHT_SIZE)
         probe.layers.append(layer)
         probe.step_of.append(k)
-    # first the previous level's names, then the new level's, kept NAME_GAP px off them by a
-    # frame drawn round each in the probe only (the placer's own gap between labels is 4 px)
-    probe.pending = [p for p in sub.pending if p.step != s]
-    first, first_steps = probe._scene_and_steps()
-    fr = Frame2D.fit(first.view, first.size, first.title)
-    for layer, k in zip(first.layers, first_steps, strict=True):
-        if isinstance(layer, Label) or layer.role == "leader":
-            probe.layers.append(layer)
-            probe.step_of.append(k)
-            if isinstance(layer, Label) and layer.role == "label" and k == s - 1 > 0:
-                probe.layers.append(_gap_frame(fr, layer))
-                probe.step_of.append(k)
-    probe.pending = [p for p in sub.pending if p.step == s]
+    probe.pending = list(sub.pending)
     scene, steps = probe._scene_and_steps()
     # the drawn layers are sub's, in the same order (placement keeps every layer that is not a
     # label); the placed labels and the leaders, appended after them, are the probe's
     source = iter([layer for layer in sub.layers if not isinstance(layer, Label)])
     layers, kept = [], []
     for lay, k in zip(scene.layers, steps, strict=True):
-        if lay.role == "name_gap":
-            continue
         layers.append(lay if isinstance(lay, Label) else next(source, lay))
         kept.append(k)
     return dataclasses.replace(scene, layers=layers), kept
-
-
-def _gap_frame(fr: Frame2D, label: Label) -> Polyline:
-    """A rectangle :data:`NAME_GAP` px round the placed ``label`` (data units of ``fr``)."""
-    a = np.array(fr.to_px(float(label.position[0]), float(label.position[1])))
-    c = a + np.asarray(label.offset, float)
-    half = np.asarray(label_box(label), float) / 2 + NAME_GAP
-    px = c + half * np.array([[-1, -1], [1, -1], [1, 1], [-1, 1]])
-    x, y = fr.to_data(px[:, 0], px[:, 1])
-    return Polyline(np.column_stack([x, y]), GUIDE, 1.0, closed=True, role="name_gap")
 
 
 def level_frame(
@@ -301,8 +280,8 @@ def level_frame(
     highlighted), the previous level half strong (the segments the new points divide), the
     older ones faint, every label where the whole construction placed it. ``dense`` (degree 9):
     the older levels barely there, the polygon's labels where the whole construction placed
-    them, and only the labels of levels s − 1 and s, placed for this frame (no leader runs
-    across hidden labels' places): two levels are read at a time."""
+    them, and only the name of level s placed for this frame (no leader runs across hidden
+    labels' places); the magnifier names levels s − 1 and s: two levels are read at a time."""
     scene, step_of = walk.scene, walk.step_of
     if dense:
         sub = Sketch(sk.view, sk.size, sk.title)
@@ -317,7 +296,12 @@ def level_frame(
             if k == 0 and (isinstance(layer, Label) or layer.role == "leader"):
                 sub.layers.append(layer)
                 sub.step_of.append(0)
-        sub.pending = [p for p in sk.pending if p.step in (s - 1, s) and p.step > 0]
+        # only the new level is named (P₀ˢ): the previous one is read in its faint colour; a
+        # P₀ˢ inside the magnified region is named in the magnifier only (beside the region
+        # the name sat past its frame, on a leader), but for S(t), the construction's result
+        last = max(sk.step_of)
+        in_loupe = lambda p: magnifier is not None and magnifier.inside(p.position)  # noqa: E731
+        sub.pending = [p for p in sk.pending if p.step == s and (s == last or not in_loupe(p))]
         if magnifier is not None:
             magnifier.add_to(sub, s)
         scene, step_of = placed_as_drawn(sub, s)
