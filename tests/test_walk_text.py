@@ -98,3 +98,28 @@ def test_no_raw_s_f_in_the_titles_of_cao_graph_walks(figure_id):
         assert title.count("$") % 2 == 0
         lines = title.split("\n")  # broken here, in the lines the renderer keeps
         assert len(lines) > 1 and not orphans(lines, 82), lines  # 82: wrap_title at 10 in
+
+
+S_F_FORMS = re.compile(r"S[_{}$\\\u0300-\u036f]*[fƒ𝑓]")  # S_f, $S_f$, S_{f}, Sƒ, S𝑓, S + marks
+
+
+@pytest.mark.parametrize("lang", ["fr", "en"])
+def test_the_terminal_writes_s_f_as_the_walk_list_does(lang, capsys, monkeypatch):
+    """Unicode has no subscript f, so plain text keeps Cao's S_f (TeX's own notation, which a
+    student reads as S sub f) in the narration of ``bsviz walk`` and in ``bsviz walk --list``
+    alike: never ``$S_f$``, ``S_{f}``, a look-alike (ƒ, 𝑓) or a combining mark; the PNG titles
+    set it in mathtext (the test above)."""
+    from bsviz.app.cli import list_walkthroughs
+    from bsviz.figures.notation import to_unicode
+
+    monkeypatch.setenv("COLUMNS", "200")
+    with i18n.choose(lang):
+        list_walkthroughs()
+        listed = [row for row in capsys.readouterr().out.splitlines() if "│ cao-" in row]
+        texts = [to_unicode(t) for spec in select(["cao-11", "cao-13", "cao-14"])
+                 for t in walk_of(spec).narration]  # fmt: skip
+    assert len(listed) == 6
+    for text in [*listed, *texts]:
+        assert set(S_F_FORMS.findall(text)) <= {"S_f"} and "$" not in text, text
+    assert sum("S_f" in row for row in listed) == 4  # cao-11 to 14
+    assert all("S_f" in text for text in texts[:4])  # each step of cao-11
