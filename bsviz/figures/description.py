@@ -268,6 +268,9 @@ class View2D:
     # pixels above the plot rectangle (under any title); None: layout.MARGIN["top"]. A view
     # whose plot top carries only tick labels keeps just their half height and the air below.
     top_margin: float | None = None
+    # labels placed off the horizontal grid lines too (a grid line through a label's middle
+    # reads as a strike-through); the vertical ones, across a word, are left to cross it
+    labels_off_grid: bool = False
 
 
 @dataclass

@@ -15,6 +15,8 @@ from bsviz.figures.layout import Frame2D, label_box, text_size, title_band
 MAX_KNOT_LABELS = 24
 #: Pixels a label keeps from lines and markers, and from other labels.
 CLEARANCE, LABEL_GAP = 4.0, 4.0
+#: Pixels a label keeps from a horizontal grid line (View2D.labels_off_grid).
+GRID_CLEARANCE = 1.5
 _DIRECTIONS = 16
 _RADII = 14  # gaps d + 0, 7, …, 49, then 56, 80, … 176 pixels
 
@@ -228,6 +230,19 @@ def scene_obstacles(layers, to_px) -> np.ndarray:
     return np.concatenate(out)
 
 
+def grid_obstacles(view, to_px) -> np.ndarray:
+    """The horizontal grid lines of ``view`` (one per y tick inside it, 1.2 px as the renderer
+    draws them) as obstacle circles, for a view with ``labels_off_grid``: a light line need
+    only miss the text, so a label keeps :data:`GRID_CLEARANCE` px from it, not the
+    :data:`CLEARANCE` of content lines (the circles' radius is the difference)."""
+    ys = [y for y in (view.yticks or []) if view.ylim[0] <= y <= view.ylim[1]]
+    out = [np.zeros((0, 3))]
+    for y in ys:
+        P = to_px(np.array([[view.xlim[0], y], [view.xlim[1], y]]))
+        out.append(line_obstacles(P, 0.6 + GRID_CLEARANCE - CLEARANCE))
+    return np.concatenate(out)
+
+
 def prepare_scene(scene, steps: list[int] | None = None):
     """Place a plane scene's labels once and fit its canvas; returns the prepared scene.
 
@@ -279,6 +294,8 @@ def prepare_scene(scene, steps: list[int] | None = None):
     else:
         bounds = (4, 4, size[0] - 4, size[1] - 4 - title_band(scene.title))
     obstacles = scene_obstacles([la for la in layers if not isinstance(la, Label)], to_px)
+    if view.axes and view.labels_off_grid:
+        obstacles = np.vstack([obstacles, grid_obstacles(view, to_px)])
     boxes = np.array([label_box(labels[k]) for k in keep]).reshape(-1, 2)
     prefs, gaps = [], []
     for k, box in zip(keep, boxes, strict=True):
