@@ -2,10 +2,10 @@
 
 The spline approximation S_f = Σ f(t_i*) B_{i,k} of f(x) = cos(2πx) on uniform clamped knots
 (:func:`bsviz.geometry.fit.spline_approximation`), its derivative, and its error against the
-mesh h next to the text's bound h²‖f''‖∞/(2k²). That bound holds for k ≤ 2 and fails for k ≥ 3
+mesh h next to the text’s bound h²‖f''‖∞/(2k²). That bound holds for k ≤ 2 and fails for k ≥ 3
 (review, section 4.5); the valid one drawn is (k+1)h²‖f''‖∞/24, for k ≥ 2 (for k = 1 it is
 h²‖f''‖∞/8, max(k+1, 3)/24 in general). FIG. 1–10 are the lesson ``cao_courbes``. Every text is
-in the document's French by default (:mod:`bsviz.figures.i18n`).
+in the document’s French by default (:mod:`bsviz.figures.i18n`).
 Run on its own: ``python lessons/cao_approximation.py --out DIR``.
 """
 
@@ -57,14 +57,14 @@ def valid_label(value: float | None = None) -> str:
 
 
 def printed_label(value: float | None = None) -> str:
-    """The legend of the text's bound: it holds for k ≤ 2 and fails for k ≥ 3."""
+    """The legend of the text’s bound: it holds for k ≤ 2 and fails for k ≥ 3."""
     if value is None:
-        return _("text's bound {formula} (fails for k ≥ 3)", formula=PRINTED_TEX)
-    return _("text's bound {formula} = {bound} (fails for k ≥ 3)", formula=PRINTED_TEX, bound=value)
+        return _("text’s bound {formula} (fails for k ≥ 3)", formula=PRINTED_TEX)
+    return _("text’s bound {formula} = {bound} (fails for k ≥ 3)", formula=PRINTED_TEX, bound=value)
 
 
 def knot_series(s, y_of) -> Series:
-    """The knots t_j as points (t_j, S(t_j)) on a curve, as cao's scenes mark them: no
+    """The knots t_j as points (t_j, S(t_j)) on a curve, as cao’s scenes mark them: no
     vertical lines (n = 20 would make a curtain of them)."""
     t = np.unique(s.knots)
     return Series(
@@ -273,7 +273,7 @@ def convergence_graph(norm: str) -> Graph:
             Series(
                 h,
                 e_f / printed,
-                label=_("error / text's bound"),
+                label=_("error / text’s bound"),
                 color=PRINTED_COLOR,
                 marker="o",
                 linestyle=":",
@@ -295,7 +295,7 @@ def convergence_graph(norm: str) -> Graph:
     N_(
         "S_f = Σ f(t_i*) B_{i,3}, t_i* the mean of 3 knots, for f(x) = cos(2πx) on [0, 1] "
         "(dotted). Its error 0.127 stays under the valid bound (k+1)h²‖f″‖∞/24 = 0.134 (for "
-        "k ≥ 2; h²‖f″‖∞/6 for k = 3; below, dashed) but not under the text's h²‖f″‖∞/(2k²) = "
+        "k ≥ 2; h²‖f″‖∞/6 for k = 3; below, dashed) but not under the text’s h²‖f″‖∞/(2k²) = "
         "0.0448 (dotted), which holds for k ≤ 2 and fails for k ≥ 3: here it is 2.84 times too "
         "small, and 3 times for f = x², which attains the valid bound with error exactly h²/3 "
         "for n ≥ 7."
@@ -311,7 +311,7 @@ def fig_11():
     N_(
         "Doubling n to 20 for f(x) = cos(2πx) cuts the mesh h from 1/7 to 1/17 and the error "
         "from 0.127 to 0.0226, close to the factor (17/7)² ≈ 5.9 of an h² method; the error is "
-        "again under the valid bound 0.0228 (k ≥ 2) and above the text's 0.00759, which fails "
+        "again under the valid bound 0.0228 (k ≥ 2) and above the text’s 0.00759, which fails "
         "for k ≥ 3."
     ),
     Source(SRC, "12"),
@@ -323,7 +323,7 @@ def fig_12():
 @figure(
     N_("Derivatives f′ and S_f′ of f(x) = cos(2πx) and its cubic approximation, n = 20"),
     N_(
-        "S_f′ from the text's formula Σ k (f(t_i*) − f(t_{i−1}*))/(t_{i+k} − t_i) B_{i,k−1}: "
+        "S_f′ from the text’s formula Σ k (f(t_i*) − f(t_{i−1}*))/(t_{i+k} − t_i) B_{i,k−1}: "
         "a quadratic spline close to f′ = −2π sin(2πx) inside, with its largest error 0.387 at "
         "the clamped ends, where it shrinks only like h."
     ),
@@ -395,7 +395,7 @@ def fig_13():
         "For f(x) = cos(2πx) and k = 3 the error of S_f falls like h² (slope 1.99) and that of "
         "S_f′ like h (slope 1.00: its boundary layer at the clamped ends). The valid bound "
         "(k+1)h²‖f″‖∞/24 (k ≥ 2) holds: the error is 0.948 to 1.00 of it (below), the bound is "
-        "sharp. The text's h²‖f″‖∞/(2k²), true for k ≤ 2, is below the measured error for "
+        "sharp. The text’s h²‖f″‖∞/(2k²), true for k ≤ 2, is below the measured error for "
         "every h: it fails for k = 3, by a factor 2.84 to 3.00 here, 3 for f = x²."
     ),
     Source(SRC, "14"),
@@ -408,7 +408,7 @@ def fig_14():
     N_("L2 error of S_f and S_f′ against the mesh h"),
     N_(
         "In the mean square, for f(x) = cos(2πx), S_f converges like h² (slope 1.93) and S_f′ "
-        "like h^1.5 (slope 1.56): the derivative's O(h) error lives only in a boundary layer of "
+        "like h^1.5 (slope 1.56): the derivative’s O(h) error lives only in a boundary layer of "
         "width about h."
     ),
     Source(SRC, "15"),

@@ -1,8 +1,8 @@
 """Cao, « Courbes pour la CAO : courbes de Bézier et B-splines » (FIG. 1–10).
 
 Bézier curves, B-spline basis functions B_{i,k} on knots t_0 ≤ … ≤ t_m, and B-spline curves
-(open, clamped, periodic). The text gives no coordinates: the control polygons are bsviz's
-choice, in ``data/cao_*.json``. Notation is the text's: B_{i,k} of degree k, knots t_i, points
+(open, clamped, periodic). The text gives no coordinates: the control polygons are bsviz’s
+choice, in ``data/cao_*.json``. Notation is the text’s: B_{i,k} of degree k, knots t_i, points
 P_i. The scenes are drawn by :mod:`bsviz.figures.plane`; the approximation S_f (FIG. 11–15) is
 the lesson ``cao_approximation``.
 Run on its own: ``python lessons/cao_courbes.py --out DIR``.
@@ -41,7 +41,7 @@ from bsviz.geometry.knots import uniform_knots
 from bsviz.geometry.periodic import periodic_curve
 
 SRC = "cao"
-_ = Texts(SRC)  # every text in the document's French by default (msgids English: bsviz/locale)
+_ = Texts(SRC)  # every text in the document’s French by default (msgids English: bsviz/locale)
 BEZIER_SAMPLES = 400
 HULL = style.GUIDE  # the convex hull, and the Bézier curve drawn for comparison
 
@@ -66,7 +66,7 @@ def note(where, text: str) -> Label:
     N_("Elementary cubic Bézier curve and its control polygon"),
     N_(
         "The cubic Bézier curve starts at P₀ and ends at P₃, tangent there to P₀P₁ and P₂P₃ "
-        "(S′(0) = 3·P₀P₁, S′(1) = 3·P₂P₃; the text's minus sign is a typo), and stays inside "
+        "(S′(0) = 3·P₀P₁, S′(1) = 3·P₂P₃; the text’s minus sign is a typo), and stays inside "
         "the convex hull of its four control points."
     ),
     Source(SRC, "1"),
@@ -92,7 +92,7 @@ MOVED_TO = (9.6, 5.4)
         "With 10 control points the Bézier curve has degree 9: it passes through P₀ and P₉ "
         "only, stays in the convex hull (grey) of the polygon, and moving one point (P₇, orange) "
         "changes the whole curve. Its end tangents are S′(0) = 9·P₀P₁ and S′(1) = 9·P₈P₉: the "
-        "text's general S′(0) = −n·P₀P₁ and S′(1) = 3·P_{n−1}P_n are typos for n·P₀P₁ and "
+        "text’s general S′(0) = −n·P₀P₁ and S′(1) = 3·P_{n−1}P_n are typos for n·P₀P₁ and "
         "n·P_{n−1}P_n."
     ),
     Source(SRC, "2"),
@@ -105,8 +105,8 @@ def fig_2():
     # P₈P₉) the red dashes run on a grey band instead of mixing with a grey line into mud
     hull = Polyline(H, color=style.BOUND, width=6.0, closed=True, role="hull")
     top = int(np.argmax(H[:, 1]))
-    # 2/5 along the hull's edge from its highest vertex: clear of P₂'s label on the left and
-    # of the moved point's dashes on the right
+    # 2/5 along the hull’s edge from its highest vertex: clear of P₂'s label on the left and
+    # of the moved point’s dashes on the right
     edge = H[top] + 0.4 * (H[top - 1] - H[top])
     name = Label(edge, _("convex hull"), color=HULL, size=14, offset=(0, 24), role="hull_label")
     moved = P.copy()
@@ -125,7 +125,7 @@ def fig_2():
         *polygon_layers(P),
         curve_layer(bezier_curve(P, t), role="curve"),
         name,
-        # both end derivatives of the text's general statement are misprinted (−n·P₀P₁, 3·…)
+        # both end derivatives of the text’s general statement are misprinted (−n·P₀P₁, 3·…)
         note(
             (4.2, -1.95),
             _("S′(0) = 9·P₀P₁, S′(1) = 9·P₈P₉\n(the text: −n·P₀P₁ and 3·Pₙ₋₁Pₙ, typos)"),
@@ -279,7 +279,7 @@ def key_entry(at, text: str, color: str, length: float = 0.8):
 
 
 def periodic_note(k: int) -> Label:
-    """cao-9/10: the figure wraps n + k points, not the text's n' = n + k + 1."""
+    """cao-9/10: the figure wraps n + k points, not the text’s n' = n + k + 1."""
     text = _("n′ = n + k = {wrapped} points\n(the text: n + k + 1)", wrapped=5 + k)
     return note((2.4, 1.3), text)
 
@@ -289,7 +289,7 @@ def periodic_note(k: int) -> Label:
     N_(
         "The closed quadratic spline touches the midpoint of every side of the pentagon and is "
         "C¹. With P_{i+n} = P_i the uniform spline closes on itself after n = 5 pieces. (The "
-        "text's n′ = n + k + 1 wrapped points would run one piece past the period; n + k close "
+        "text’s n′ = n + k + 1 wrapped points would run one piece past the period; n + k close "
         "it once.)"
     ),
     Source(SRC, "9"),
@@ -310,7 +310,7 @@ def fig_9():
     N_(
         "The closed cubic spline is C² everywhere, the join included, and keeps further inside "
         "the polygon than the quadratic of FIG. 9 (thin green). With P_{i+n} = P_i the uniform "
-        "spline closes on itself after n = 5 pieces. (The text's n′ = n + k + 1 wrapped points "
+        "spline closes on itself after n = 5 pieces. (The text’s n′ = n + k + 1 wrapped points "
         "would run one piece past the period; n + k close it once.)"
     ),
     Source(SRC, "10"),

@@ -258,7 +258,7 @@ def test_cao_11_12_error_within_the_valid_bound_not_the_printed_one(fid, n):
     assert f"{err:.3g}" in caption
     # the valid bound is stated for k ≥ 2 only, the text's is said to fail for k ≥ 3 (not "false")
     assert legends[1].startswith("valid bound (k ≥ 2)") and f"= {valid:.3g}" in legends[1]
-    assert legends[2].startswith("text's bound") and legends[2].endswith("(fails for k ≥ 3)")
+    assert legends[2].startswith("text’s bound") and legends[2].endswith("(fails for k ≥ 3)")
     assert f"= {printed:.3g}" in legends[2] and "false" not in " ".join(legends)
     assert all(r"\frac" not in t for t in legends)  # \dfrac: fractions at full size
     assert content(fid).panels[0].knots is None  # knots as points on S_f, not a curtain of lines

@@ -1,11 +1,11 @@
-"""Cao's approximation S_f as the mesh h is refined (FIG. 11, 12, 14), and its derivative (FIG. 13).
+"""Cao’s approximation S_f as the mesh h is refined (FIG. 11, 12, 14), and its derivative (FIG. 13).
 
 f(x) = cos(2πx), the function of the lesson ``cao_approximation``; k = 3. The refinement walk
 draws f and S_f for one n a step (earlier n faint) and states the measured error beside the valid
-bound (k+1)h²‖f″‖∞/24 (k ≥ 2) and the text's h²‖f″‖∞/(2k²), which fails for k = 3. The derivative
-walk (FIG. 13, n = 20) builds S_f' by the text's formula S_f' = Σ k (f(t_i*) − f(t_{i−1}*))/(t_{i+k}
-− t_i) B_{i,k−1}: its coefficients are the slopes of the legs of S_f's control polygon. Narrated
-in the document's French by default (catalogue ``cao``), numbers with the decimal comma.
+bound (k+1)h²‖f″‖∞/24 (k ≥ 2) and the text’s h²‖f″‖∞/(2k²), which fails for k = 3. The derivative
+walk (FIG. 13, n = 20) builds S_f' by the text’s formula S_f' = Σ k (f(t_i*) − f(t_{i−1}*))/(t_{i+k}
+− t_i) B_{i,k−1}: its coefficients are the slopes of the legs of S_f’s control polygon. Narrated
+in the document’s French by default (catalogue ``cao``), numbers with the decimal comma.
 """
 
 from __future__ import annotations
@@ -20,18 +20,18 @@ from bsviz.geometry.fit import spline_approximation
 from bsviz.geometry.knots import span_samples
 
 DEGREE = 3
-STEPS_N = [10, 20, 40, 80]  # n ≥ 7, as the lesson's convergence figures
+STEPS_N = [10, 20, 40, 80]  # n ≥ 7, as the lesson’s convergence figures
 F2_SUP = 4 * np.pi**2  # ‖f''‖∞ of cos(2πx) on [0, 1]
 _ = Texts("cao")
 
 
 def f(x):
-    """cos(2πx), the lesson's function."""
+    """cos(2πx), the lesson’s function."""
     return np.cos(2 * np.pi * x)
 
 
 def refinement(n: int):
-    """(S_f, x, measured max |f − S_f|, valid bound, the text's bound) for n functions."""
+    """(S_f, x, measured max |f − S_f|, valid bound, the text’s bound) for n functions."""
     s = spline_approximation(f, degree=DEGREE, n=n, interval=(0.0, 1.0))
     x = span_samples(s.knots, 32)
     err = float(np.abs(f(x) - s(x)).max())
@@ -40,7 +40,7 @@ def refinement(n: int):
 
 @walk_for("cao-11", "cao-12", "cao-14")
 def approximation_walk(spec: FigureSpec) -> Walk:
-    """n = 10, 20, 40, 80: S_f closes on f, the error falls as h² (ratio ≈ 4 a halving); Cao's
+    """n = 10, 20, 40, 80: S_f closes on f, the error falls as h² (ratio ≈ 4 a halving); Cao’s
     bound ‖f − S_f‖∞ ≤ h²‖f''‖∞/(2k²) against the valid (k+1)h²‖f''‖∞/24."""
     with speaking(spec.source.document):
         return _approximation_walk()
@@ -59,7 +59,7 @@ def _approximation_walk() -> Walk:
         top.append(Series(x, s(x), label=rf"$S_f$, $n = {n}$", color=color, role="S_f"))
         bottom.append(Series(x, np.abs(f(x) - s(x)), label=rf"$|f - S_f|$, $n = {n}$",
                              color=color, role="error"))  # fmt: skip
-        # the valid bound of this n: the error's maximum reaches it (the bound is sharp)
+        # the valid bound of this n: the error’s maximum reaches it (the bound is sharp)
         bottom.append(Series(x[[0, -1]], [valid, valid], label=_("valid bound, $n = {n}$", n=n),
                              color=color, linestyle="--", linewidth=1.4, role="bound"))  # fmt: skip
         step_of_top.append(step)
@@ -71,13 +71,13 @@ def _approximation_walk() -> Walk:
         if err > printed:
             text = _(
                 "n = {n}, h = {h}: max |f − S_f| = {err} ≤ (k+1)h²‖f″‖∞/24 = {valid} (k ≥ 2); "
-                "the text's h²‖f″‖∞/(2k²) = {printed} is exceeded",
+                "the text’s h²‖f″‖∞/(2k²) = {printed} is exceeded",
                 **values,
             )
         else:
             text = _(
                 "n = {n}, h = {h}: max |f − S_f| = {err} ≤ (k+1)h²‖f″‖∞/24 = {valid} (k ≥ 2); "
-                "the text's h²‖f″‖∞/(2k²) = {printed} holds",
+                "the text’s h²‖f″‖∞/(2k²) = {printed} holds",
                 **values,
             )
         if previous is not None:
@@ -122,8 +122,8 @@ DERIVATIVE_N = 20  # FIG. 13's n
 def derivative_coefficients(s) -> tuple[np.ndarray, np.ndarray]:
     """(abscissae, values) of the control polygon of S_f' (Cao, the derivative formula).
 
-    The values are the text's k (f(t_i*) − f(t_{i−1}*))/(t_{i+k} − t_i), i = 1..n − 1, written as
-    the slopes (f(t_i*) − f(t_{i−1}*))/(t_i* − t_{i−1}*) of the legs of S_f's control polygon:
+    The values are the text’s k (f(t_i*) − f(t_{i−1}*))/(t_{i+k} − t_i), i = 1..n − 1, written as
+    the slopes (f(t_i*) − f(t_{i−1}*))/(t_i* − t_{i−1}*) of the legs of S_f’s control polygon:
     the same numbers, since t_i* − t_{i−1}* = (t_{i+k} − t_i)/k. Each sits at the mean of the
     k − 1 knots t_{i+1} … t_{i+k−1}, the t_i* of the degree k − 1 (so the polygon is drawn in the
     plane of S_f' as that of S_f is in the plane of f).
@@ -138,7 +138,7 @@ def derivative_coefficients(s) -> tuple[np.ndarray, np.ndarray]:
 @walk_for("cao-13")
 def derivative_walk(spec: FigureSpec) -> Walk:
     """FIG. 13 built step by step for n = 20: S_f and its control polygon, the slopes of its
-    legs (the coefficients of the text's S_f' = Σ k (f(t_i*) − f(t_{i−1}*))/(t_{i+k} − t_i)
+    legs (the coefficients of the text’s S_f' = Σ k (f(t_i*) − f(t_{i−1}*))/(t_{i+k} − t_i)
     B_{i,k−1}), the quadratic spline S_f' against f', and the error f' − S_f', largest at the
     clamped ends where S_f'(a) is the slope of the first leg."""
     with speaking(spec.source.document):
@@ -172,7 +172,7 @@ def _derivative_walk() -> Walk:
                        linestyle=":", linewidth=2.2, role="f'")  # fmt: skip
     control = Series(s.greville, s.coefficients, label=polygon, color=style.CONTROL, marker="o",
                      linestyle="--", linewidth=1.2, role="control")  # fmt: skip
-    # step 2 reads the slopes off the polygon's legs: the polygon again, strong, over faint S_f
+    # step 2 reads the slopes off the polygon’s legs: the polygon again, strong, over faint S_f
     again = Series(s.greville, s.coefficients, color=style.CONTROL, marker="o", linestyle="--",
                    linewidth=1.2, role="control_legs")  # fmt: skip
     s_f = Series(x, s(x), label=rf"$S_f$, $n = {n}$, $k = {k}$", color=style.CURVE,

@@ -1,14 +1,14 @@
-"""De Casteljau with all its levels on Cao's curves (FIG. 1 and 2), as a construction sketch.
+"""De Casteljau with all its levels on Cao’s curves (FIG. 1 and 2), as a construction sketch.
 
-Cao's control points (``data/cao_*.json``), t = 2/5: each new point lies t of the way along its
+Cao’s control points (``data/cao_*.json``), t = 2/5: each new point lies t of the way along its
 parent segment (levels in the construction colours); the last level is the curve point S(t), in
-the one result colour. Narrated in the document's French by default (catalogue ``cao``,
+the one result colour. Narrated in the document’s French by default (catalogue ``cao``,
 :mod:`bsviz.figures.i18n`), coordinates with the decimal comma. The degree 9 of FIG. 2 has nine
 levels of 45 points: there each step shows its level strongly, the one before it faint (the
 segments it divides) and the older ones barely, without their labels, on a wider canvas; the
 last levels converge into a small area, so every frame has a magnifier: the region around S(t)
 (a grey rectangle) drawn 2.5 times larger in the empty lower right, with the names of the
-points of the step's level that lie in it.
+points of the step’s level that lie in it.
 """
 
 from __future__ import annotations
@@ -32,19 +32,19 @@ T = Fraction(2, 5)
 DATA = {"cao-1": "cao_bezier_cubic", "cao-2": "cao_polygon10"}
 _ = Texts("cao")
 SUPERSCRIPTS = str.maketrans("0123456789", "⁰¹²³⁴⁵⁶⁷⁸⁹")
-# level r's colour: the construction colours without red, the control polygon's (LEVEL_COLORS[0])
+# level r’s colour: the construction colours without red, the control polygon’s (LEVEL_COLORS[0])
 LEVELS = LEVEL_COLORS[1:]
 PREVIOUS, OLD = 0.5, 0.1  # opacity of the previous level and of those before it (degree 9)
 HIGHLIGHT_WIDTH, HIGHLIGHT_SIZE = 1.7, 1.3  # the new level as layered_frame draws it
-REGION_CLEAR = 8.0  # pixels a name keeps from the magnified region's frame, beyond the placer's 4
+REGION_CLEAR = 8.0  # pixels a name keeps from the magnified region’s frame, beyond the placer’s 4
 # FIG. 2's magnifier (data units of cao_polygon10): SOURCE, the region around S(2/5) where levels
 # 8 and 9 lie, drawn MAGNIFY times larger in TARGET, the empty lower right under P₉ (the view
 # reaches DROP further down for it)
 MAGNIFY = 2.5
 SOURCE_HALF = np.array([0.82, 0.70])
-TARGET = np.array([10.85, -0.85])  # the target's centre
+TARGET = np.array([10.85, -0.85])  # the target’s centre
 DROP = 1.2
-EDGE = 0.06  # a point this close to the region's sides is not repeated in the magnifier
+EDGE = 0.06  # a point this close to the region’s sides is not repeated in the magnifier
 
 
 def _pt(p) -> str:
@@ -55,13 +55,13 @@ def _pt(p) -> str:
 @walk_for("cao-1", "cao-2")
 def casteljau_walk(spec: FigureSpec) -> Walk:
     """One step per level r = 1..n: every point P_i^r = (1 − t) P_i^(r−1) + t P_(i+1)^(r−1)
-    (Cao, de Casteljau's algorithm), narrated in the document's language."""
+    (Cao, de Casteljau’s algorithm), narrated in the document’s language."""
     with speaking(spec.source.document):
         return _casteljau_walk(spec)
 
 
 def cao_name(i: int, r: int) -> str:
-    """The name of de Casteljau's point P_i^r in Cao's notation of control points, ``P₀³``:
+    """The name of de Casteljau’s point P_i^r in Cao’s notation of control points, ``P₀³``:
     no polar label P(0,0,t), which the decimal comma of the French text would make ambiguous."""
     return f"P{subscript(i)}{str(r).translate(SUPERSCRIPTS)}"
 
@@ -84,8 +84,8 @@ def magnifier_text(level: int, n: int) -> str:
 
 
 def level_color(level: int) -> str:
-    """The colour of de Casteljau's level ``level`` (1, 2, …): green, purple, orange, brown,
-    then again; two consecutive levels always differ, and none is the polygon's red."""
+    """The colour of de Casteljau’s level ``level`` (1, 2, …): green, purple, orange, brown,
+    then again; two consecutive levels always differ, and none is the polygon’s red."""
     return LEVELS[(level - 1) % len(LEVELS)]
 
 
@@ -124,7 +124,7 @@ def _casteljau_walk(spec: FigureSpec) -> Walk:
         if dense:
             text += magnifier_text(level, n)
         sk.begin_step(text)
-        # the level's points in its colour, joined: the segments the next level divides
+        # the level’s points in its colour, joined: the segments the next level divides
         color = RESULT if last else level_color(level)
         points = np.array([st.point for st in steps], float)
         if len(points) > 1:
@@ -263,8 +263,8 @@ def placed_as_drawn(sub: Sketch, s: int) -> tuple[Scene, list[int]]:
         probe.step_of.append(k)
     probe.pending = list(sub.pending)
     scene, steps = probe._scene_and_steps()
-    # the drawn layers are sub's, in the same order (placement keeps every layer that is not a
-    # label); the placed labels and the leaders, appended after them, are the probe's
+    # the drawn layers are sub’s, in the same order (placement keeps every layer that is not a
+    # label); the placed labels and the leaders, appended after them, are the probe’s
     source = iter([layer for layer in sub.layers if not isinstance(layer, Label)])
     layers, kept = [], []
     for lay, k in zip(scene.layers, steps, strict=True):
@@ -279,7 +279,7 @@ def level_frame(
     """Step ``s``: the layers of steps 0..s drawn by :func:`layered_frame` (the new level
     highlighted), the previous level half strong (the segments the new points divide), the
     older ones faint, every label where the whole construction placed it. ``dense`` (degree 9):
-    the older levels barely there, the polygon's labels where the whole construction placed
+    the older levels barely there, the polygon’s labels where the whole construction placed
     them, and only the name of level s placed for this frame (no leader runs across hidden
     labels' places); the magnifier names levels s − 1 and s: two levels are read at a time."""
     scene, step_of = walk.scene, walk.step_of
@@ -289,7 +289,7 @@ def level_frame(
             if k <= s:  # the same layer objects: layered_frame copies what it changes
                 sub.layers.append(layer)
                 sub.step_of.append(k)
-        # the polygon's names where the whole construction put them, the same in every frame
+        # the polygon’s names where the whole construction put them, the same in every frame
         # (placed against every level, they keep their places when the old levels stop
         # pushing labels away); the names of levels s − 1 and s placed around them
         for layer, k in zip(walk.scene.layers, walk.step_of, strict=True):
@@ -298,7 +298,7 @@ def level_frame(
                 sub.step_of.append(0)
         # only the new level is named (P₀ˢ): the previous one is read in its faint colour; a
         # P₀ˢ inside the magnified region is named in the magnifier only (beside the region
-        # the name sat past its frame, on a leader), but for S(t), the construction's result
+        # the name sat past its frame, on a leader), but for S(t), the construction’s result
         last = max(sk.step_of)
         in_loupe = lambda p: magnifier is not None and magnifier.inside(p.position)  # noqa: E731
         sub.pending = [p for p in sk.pending if p.step == s and (s == last or not in_loupe(p))]
