@@ -53,7 +53,8 @@ def control_points(name: str) -> np.ndarray:
 
 def note(where, text: str) -> Label:
     """A departure from the document, stated in the image itself (not only in the caption)."""
-    # centred on ``where``, chosen in the empty part of the plot: not moved by the label placer
+    # centred on ``where``, chosen in the empty part of the plot between two horizontal grid
+    # lines (tests/test_cao_figures.py): not moved by the label placer
     return Label(
         np.asarray(where, dtype=float), text, color=style.NOTE, size=14, role="note", placed=True
     )
@@ -77,7 +78,7 @@ def fig_1():
     layers = [
         *polygon_layers(P),
         curve_layer(bezier_curve(P, t), role="curve"),
-        note((3.0, 0.8), _("S′(0) = 3·P₀P₁, not −3·P₀P₁\n(a typo in the text)")),
+        note((3.0, 0.5), _("S′(0) = 3·P₀P₁, not −3·P₀P₁\n(a typo in the text)")),
     ]
     return Scene(layers, plane_view((-0.6, 5.8), (-0.6, 4.2)))
 
@@ -104,11 +105,11 @@ def fig_2():
     # broad and light under the polygon: where a hull edge is a leg of the polygon (P₀P₁, P₁P₂,
     # P₈P₉) the red dashes run on a grey band instead of mixing with a grey line into mud
     hull = Polyline(H, color=style.BOUND, width=6.0, closed=True, role="hull")
-    top = int(np.argmax(H[:, 1]))
-    # 2/5 along the hull’s edge from its highest vertex: clear of P₂'s label on the left and
-    # of the moved point’s dashes on the right
-    edge = H[top] + 0.4 * (H[top - 1] - H[top])
-    name = Label(edge, _("convex hull"), color=HULL, size=14, offset=(0, 24), role="hull_label")
+    # over the hull’s top edge, under the grid line y = 5, 3 px from each (left of the moved
+    # point’s dashes): the placer found no place there clear of both, and the one cell under
+    # the edge P₀P₅ is narrower than the name
+    name = Label(np.array([6.8, 4.73]), _("convex hull"), color=HULL, size=14, role="hull_label",
+                 placed=True)  # fmt: skip
     moved = P.copy()
     moved[MOVED] = MOVED_TO
     ghost = [
@@ -126,12 +127,12 @@ def fig_2():
         curve_layer(bezier_curve(P, t), role="curve"),
         name,
         # both end derivatives of the text’s general statement are misprinted (−n·P₀P₁, 3·…)
-        note(
-            (4.2, -1.95),
+        note(  # between the grid lines y = −3 and −2
+            (4.2, -2.5),
             _("S′(0) = 9·P₀P₁, S′(1) = 9·P₈P₉\n(the text: −n·P₀P₁ and 3·Pₙ₋₁Pₙ, typos)"),
         ),  # fmt: skip
     ]
-    return Scene(layers, plane_view((-1.6, 13.0), (-2.6, 6.0)), size=(1000, 700))
+    return Scene(layers, plane_view((-1.6, 13.0), (-3.1, 6.0)), size=(1000, 700))
 
 
 # -- Les B-Splines ------------------------------------------------------------------------------
@@ -208,7 +209,7 @@ def fig_5():
     curve = BSplineCurve(config["knot_vector_t"], config["degree_t"], config["control_points"])
     count = len(config["knot_vector_t"])
     text = _("{count} knots t = 0, 1, …, {last} (the text says 7)", last=count - 1, count=count)
-    return spline_scene(curve, plane_view((-0.6, 5.6), (-0.6, 3.9)), extra=[note((2.5, 1.0), text)])
+    return spline_scene(curve, plane_view((-0.6, 5.6), (-0.6, 3.9)), extra=[note((2.5, 0.5), text)])
 
 
 @figure(
@@ -262,7 +263,10 @@ def fig_8():
         *key_entry((-0.8, 5.75), _("Bézier curve (FIG. 2)"), HULL, 0.6),  # a row above the data
         *key_entry((5.9, 5.75), _("uniform knots (FIG. 7)"), green, 0.6),
     ]
-    return spline_scene(curve, plane_view((-1.0, 13.0), (-1.5, 6.0)), size=(1000, 620), extra=extra)
+    # off the grid lines, t₀ = … = t₃ and t₈ would take leaders and t₅ leave its point: the
+    # thirteen names of FIG. 8 keep the placer’s places (t₀ and t₅ lie on the lines y = 0, 3)
+    view = plane_view((-1.0, 13.0), (-1.5, 6.0), labels_off_grid=False)
+    return spline_scene(curve, view, size=(1000, 620), extra=extra)
 
 
 def key_entry(at, text: str, color: str, length: float = 0.8):
@@ -281,7 +285,7 @@ def key_entry(at, text: str, color: str, length: float = 0.8):
 def periodic_note(k: int) -> Label:
     """cao-9/10: the figure wraps n + k points, not the text’s n' = n + k + 1."""
     text = _("n′ = n + k = {wrapped} points\n(the text: n + k + 1)", wrapped=5 + k)
-    return note((2.4, 1.3), text)
+    return note((2.4, 1.5), text)  # between the grid lines y = 1 and 2
 
 
 @figure(
@@ -299,6 +303,7 @@ def fig_9():
     return spline_scene(
         curve,
         plane_view((-2.2, 7.2), (-2.0, 6.0)),
+        size=(1000, 766),  # the plot 896 px wide, as with the 60-px top band and 800 px
         closed=True,
         n_labels=5,
         extra=[periodic_note(2)],
@@ -327,7 +332,12 @@ def fig_10():
         periodic_note(3),
     ]  # fmt: skip
     return spline_scene(
-        curve, plane_view((-2.2, 7.2), (-2.0, 6.0)), closed=True, n_labels=5, extra=extra
+        curve,
+        plane_view((-2.2, 7.2), (-2.0, 6.0)),
+        size=(1000, 766),
+        closed=True,
+        n_labels=5,
+        extra=extra,
     )
 
 

@@ -629,3 +629,28 @@ def test_scene_keys_cover_no_plotted_line(figure_id):
                 a, b = item
                 apart = np.any(b <= lo) or np.any(a >= hi)
                 assert apart, f"{figure_id}: {what!r} over the label {name!r}"
+
+
+@pytest.mark.parametrize(
+    "figure_id", ["cao-1", "cao-2", "cao-5", "cao-6", "cao-7", "cao-9", "cao-10"]
+)
+def test_no_horizontal_grid_line_runs_through_a_label_or_a_note(figure_id):
+    """The notes sit between two grid lines (cao-5's ran through its middle, cao-2's through its
+    second line) and the placer keeps every name GRID_CLEARANCE px off the lines y = k (cao-10's
+    t₄ and P₂ sat on y = 2, cao-2's P₅ on y = −1); FIG. 8 keeps its places (lesson)."""
+    from bsviz.app.lessons import select
+    from bsviz.figures.description import Label
+    from bsviz.figures.layout import Frame2D, label_box
+    from bsviz.figures.placement import GRID_CLEARANCE, prepare_scene
+
+    (spec,) = select([figure_id])
+    scene = prepare_scene(spec.make())
+    assert scene.view.labels_off_grid
+    fr = Frame2D.fit(scene.view, scene.size, scene.title)
+    lines = [fr.to_px(0.0, y)[1] for y in scene.view.yticks]
+    for lab in scene.layers:
+        if isinstance(lab, Label):
+            cy = fr.to_px(float(lab.position[0]), float(lab.position[1]))[1] + lab.offset[1]
+            half = label_box(lab)[1] / 2
+            gap = min(abs(cy - y) - half for y in lines)
+            assert gap >= GRID_CLEARANCE + 0.6 - 0.01, (lab.text, round(gap, 1))

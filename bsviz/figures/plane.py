@@ -115,14 +115,28 @@ def curve_layer(points: np.ndarray, **kw) -> Polyline:
     return Polyline(points, color=kw.pop("color", style.CURVE), width=kw.pop("width", 3.0), **kw)
 
 
-def plane_view(xlim, ylim, step: float = 1.0) -> View2D:
-    """A plane view with ticks every ``step`` inside the limits."""
+#: Pixels over the plot of a titleless plane view: the air a marker or label on the plot's top
+#: edge needs, as Hovey's curves keep (``curves.TOP_MARGIN``), not the default 60-px white band.
+TOP_MARGIN = 26
+
+
+def plane_view(xlim, ylim, step: float = 1.0, labels_off_grid: bool = True) -> View2D:
+    """A plane view with ticks every ``step`` inside the limits, :data:`TOP_MARGIN` px of air
+    over it (every label is placed inside the plot), its labels placed off the horizontal grid
+    lines unless ``labels_off_grid`` is false."""
 
     def ticks(lim):
         lo, hi = np.ceil(lim[0] / step) * step, np.floor(lim[1] / step) * step
         return [float(v) for v in np.arange(lo, hi + step / 2, step)]
 
-    return View2D(xlim=xlim, ylim=ylim, xticks=ticks(xlim), yticks=ticks(ylim))
+    return View2D(
+        xlim=xlim,
+        ylim=ylim,
+        xticks=ticks(xlim),
+        yticks=ticks(ylim),
+        top_margin=TOP_MARGIN,
+        labels_off_grid=labels_off_grid,
+    )
 
 
 def spline_scene(
