@@ -260,13 +260,26 @@ def fig_8():
     extra = [
         Polyline(bezier, color=HULL, width=2.2, role="compare_bezier"),
         Polyline(uniform(uniform.sample(PER_SPAN)), color=green, width=2.2, role="compare_uniform"),
-        *key_entry((-0.8, 5.75), _("Bézier curve (FIG. 2)"), HULL, 0.6),  # a row above the data
-        *key_entry((5.9, 5.75), _("uniform knots (FIG. 7)"), green, 0.6),
+        *key_entry((-0.8, 5.7), _("Bézier curve (FIG. 2)"), HULL, 0.6),  # a row above the data
+        *key_entry((5.9, 5.7), _("uniform knots (FIG. 7)"), green, 0.6),
     ]
-    # off the grid lines, t₀ = … = t₃ and t₈ would take leaders and t₅ leave its point: the
-    # thirteen names of FIG. 8 keep the placer’s places (t₀ and t₅ lie on the lines y = 0, 3)
-    view = plane_view((-1.0, 13.0), (-1.5, 6.0), labels_off_grid=False)
-    return spline_scene(curve, view, size=(1000, 620), extra=extra)
+    # off the grid lines (P₀ and S(t₃) lie on y = 0): P₀ named over the line, t₀ = … = t₃ under
+    # it to the right; t₅ and t₈ where the placer’s 16 directions miss the one clear spot
+    view = plane_view((-1.0, 13.0), (-1.5, 6.0))
+    scene = spline_scene(curve, view, size=(1000, 620), extra=extra)
+    for lab in scene.layers:
+        if isinstance(lab, Label) and lab.text == "P₀":
+            lab.offset = (-28.0, 22.0)
+        elif isinstance(lab, Label) and lab.text.startswith("t₀"):
+            lab.offset = (90.0, -18.0)
+        elif isinstance(lab, Label) and lab.text in HAND_PLACED:
+            lab.offset, lab.placed = HAND_PLACED[lab.text], True
+    return scene
+
+
+#: FIG. 8's knot names put by hand (pixel offsets), each the nearest spot clear of the lines,
+#: the markers, the other names and the grid lines y = k, found by a scan 4 px apart
+HAND_PLACED = {"t₅": (-28.0, 4.0), "t₈": (-40.0, -4.0)}
 
 
 def key_entry(at, text: str, color: str, length: float = 0.8):

@@ -632,12 +632,13 @@ def test_scene_keys_cover_no_plotted_line(figure_id):
 
 
 @pytest.mark.parametrize(
-    "figure_id", ["cao-1", "cao-2", "cao-5", "cao-6", "cao-7", "cao-9", "cao-10"]
+    "figure_id", ["cao-1", "cao-2", "cao-5", "cao-6", "cao-7", "cao-8", "cao-9", "cao-10"]
 )
 def test_no_horizontal_grid_line_runs_through_a_label_or_a_note(figure_id):
     """The notes sit between two grid lines (cao-5's ran through its middle, cao-2's through its
     second line) and the placer keeps every name GRID_CLEARANCE px off the lines y = k (cao-10's
-    t₄ and P₂ sat on y = 2, cao-2's P₅ on y = −1); FIG. 8 keeps its places (lesson)."""
+    t₄ and P₂ sat on y = 2, cao-2's P₅ on y = −1, cao-8's t₀ = … = t₃ on y = 0): 40 of the
+    102 labels of these figures were, none is."""
     from bsviz.app.lessons import select
     from bsviz.figures.description import Label
     from bsviz.figures.layout import Frame2D, label_box
