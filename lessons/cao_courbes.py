@@ -132,6 +132,7 @@ def fig_2():
             _("S′(0) = 9·P₀P₁, S′(1) = 9·P₈P₉\n(the text: −n·P₀P₁ and 3·Pₙ₋₁Pₙ, typos)"),
         ),  # fmt: skip
     ]
+    placed_by_hand(layers, {"P₆": (-36.0, 12.0)})  # inside the hull (the placer put it across)
     return Scene(layers, plane_view((-1.6, 13.0), (-3.1, 6.0)), size=(1000, 700))
 
 
@@ -272,14 +273,17 @@ def fig_8():
             lab.offset = (-28.0, 22.0)
         elif isinstance(lab, Label) and lab.text.startswith("t₀"):
             lab.offset = (90.0, -18.0)
-        elif isinstance(lab, Label) and lab.text in HAND_PLACED:
-            lab.offset, lab.placed = HAND_PLACED[lab.text], True
+    placed_by_hand(scene.layers, {"t₅": (-28.0, 4.0), "t₈": (-40.0, -4.0)})
     return scene
 
 
-#: FIG. 8's knot names put by hand (pixel offsets), each the nearest spot clear of the lines,
-#: the markers, the other names and the grid lines y = k, found by a scan 4 px apart
-HAND_PLACED = {"t₅": (-28.0, 4.0), "t₈": (-40.0, -4.0)}
+def placed_by_hand(layers, offsets: dict) -> None:
+    """The labels named in ``offsets`` fixed at those pixel offsets from their points: each the
+    nearest spot clear of the lines, the markers, the other names and the grid lines y = k that
+    a scan 3–4 px apart finds, where the placer’s 16 directions miss it."""
+    for lab in layers:
+        if isinstance(lab, Label) and lab.text in offsets:
+            lab.offset, lab.placed = offsets[lab.text], True
 
 
 def key_entry(at, text: str, color: str, length: float = 0.8):

@@ -120,10 +120,10 @@ def curve_layer(points: np.ndarray, **kw) -> Polyline:
 TOP_MARGIN = 26
 
 
-def plane_view(xlim, ylim, step: float = 1.0, labels_off_grid: bool = True) -> View2D:
+def plane_view(xlim, ylim, step: float = 1.0) -> View2D:
     """A plane view with ticks every ``step`` inside the limits, :data:`TOP_MARGIN` px of air
     over it (every label is placed inside the plot), its labels placed off the horizontal grid
-    lines unless ``labels_off_grid`` is false."""
+    lines."""
 
     def ticks(lim):
         lo, hi = np.ceil(lim[0] / step) * step, np.floor(lim[1] / step) * step
@@ -135,7 +135,7 @@ def plane_view(xlim, ylim, step: float = 1.0, labels_off_grid: bool = True) -> V
         xticks=ticks(xlim),
         yticks=ticks(ylim),
         top_margin=TOP_MARGIN,
-        labels_off_grid=labels_off_grid,
+        labels_off_grid=True,
     )
 
 
