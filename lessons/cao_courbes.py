@@ -1,8 +1,8 @@
 """Cao, « Courbes pour la CAO : courbes de Bézier et B-splines » (FIG. 1–10).
 
 Bézier curves, B-spline basis functions B_{i,k} on knots t_0 ≤ … ≤ t_m, and B-spline curves
-(open, clamped, periodic). The text gives no coordinates: the control polygons are bsviz's
-choice, in ``data/cao_*.json``. Notation is the text's: B_{i,k} of degree k, knots t_i, points
+(open, clamped, periodic). The text gives no coordinates: the control polygons are bsviz’s
+choice, in ``data/cao_*.json``. Notation is the text’s: B_{i,k} of degree k, knots t_i, points
 P_i. The scenes are drawn by :mod:`bsviz.figures.plane`; the approximation S_f (FIG. 11–15) is
 the lesson ``cao_approximation``.
 Run on its own: ``python lessons/cao_courbes.py --out DIR``.
@@ -41,7 +41,7 @@ from bsviz.geometry.knots import uniform_knots
 from bsviz.geometry.periodic import periodic_curve
 
 SRC = "cao"
-_ = Texts(SRC)  # every text in the document's French by default (msgids English: bsviz/locale)
+_ = Texts(SRC)  # every text in the document’s French by default (msgids English: bsviz/locale)
 BEZIER_SAMPLES = 400
 HULL = style.GUIDE  # the convex hull, and the Bézier curve drawn for comparison
 
@@ -53,7 +53,8 @@ def control_points(name: str) -> np.ndarray:
 
 def note(where, text: str) -> Label:
     """A departure from the document, stated in the image itself (not only in the caption)."""
-    # centred on ``where``, chosen in the empty part of the plot: not moved by the label placer
+    # centred on ``where``, chosen in the empty part of the plot between two horizontal grid
+    # lines (tests/test_cao_figures.py): not moved by the label placer
     return Label(
         np.asarray(where, dtype=float), text, color=style.NOTE, size=14, role="note", placed=True
     )
@@ -66,7 +67,7 @@ def note(where, text: str) -> Label:
     N_("Elementary cubic Bézier curve and its control polygon"),
     N_(
         "The cubic Bézier curve starts at P₀ and ends at P₃, tangent there to P₀P₁ and P₂P₃ "
-        "(S′(0) = 3·P₀P₁, S′(1) = 3·P₂P₃; the text's minus sign is a typo), and stays inside "
+        "(S′(0) = 3·P₀P₁, S′(1) = 3·P₂P₃; the text’s minus sign is a typo), and stays inside "
         "the convex hull of its four control points."
     ),
     Source(SRC, "1"),
@@ -77,7 +78,7 @@ def fig_1():
     layers = [
         *polygon_layers(P),
         curve_layer(bezier_curve(P, t), role="curve"),
-        note((3.0, 0.8), _("S′(0) = 3·P₀P₁, not −3·P₀P₁\n(a typo in the text)")),
+        note((3.0, 0.5), _("S′(0) = 3·P₀P₁, not −3·P₀P₁\n(a typo in the text)")),
     ]
     return Scene(layers, plane_view((-0.6, 5.8), (-0.6, 4.2)))
 
@@ -92,7 +93,7 @@ MOVED_TO = (9.6, 5.4)
         "With 10 control points the Bézier curve has degree 9: it passes through P₀ and P₉ "
         "only, stays in the convex hull (grey) of the polygon, and moving one point (P₇, orange) "
         "changes the whole curve. Its end tangents are S′(0) = 9·P₀P₁ and S′(1) = 9·P₈P₉: the "
-        "text's general S′(0) = −n·P₀P₁ and S′(1) = 3·P_{n−1}P_n are typos for n·P₀P₁ and "
+        "text’s general S′(0) = −n·P₀P₁ and S′(1) = 3·P_{n−1}P_n are typos for n·P₀P₁ and "
         "n·P_{n−1}P_n."
     ),
     Source(SRC, "2"),
@@ -104,11 +105,11 @@ def fig_2():
     # broad and light under the polygon: where a hull edge is a leg of the polygon (P₀P₁, P₁P₂,
     # P₈P₉) the red dashes run on a grey band instead of mixing with a grey line into mud
     hull = Polyline(H, color=style.BOUND, width=6.0, closed=True, role="hull")
-    top = int(np.argmax(H[:, 1]))
-    # 2/5 along the hull's edge from its highest vertex: clear of P₂'s label on the left and
-    # of the moved point's dashes on the right
-    edge = H[top] + 0.4 * (H[top - 1] - H[top])
-    name = Label(edge, _("convex hull"), color=HULL, size=14, offset=(0, 24), role="hull_label")
+    # over the hull’s top edge, under the grid line y = 5, 3 px from each (left of the moved
+    # point’s dashes): the placer found no place there clear of both, and the one cell under
+    # the edge P₀P₅ is narrower than the name
+    name = Label(np.array([6.8, 4.73]), _("convex hull"), color=HULL, size=14, role="hull_label",
+                 placed=True)  # fmt: skip
     moved = P.copy()
     moved[MOVED] = MOVED_TO
     ghost = [
@@ -125,13 +126,14 @@ def fig_2():
         *polygon_layers(P),
         curve_layer(bezier_curve(P, t), role="curve"),
         name,
-        # both end derivatives of the text's general statement are misprinted (−n·P₀P₁, 3·…)
-        note(
-            (4.2, -1.95),
+        # both end derivatives of the text’s general statement are misprinted (−n·P₀P₁, 3·…)
+        note(  # between the grid lines y = −3 and −2
+            (4.2, -2.5),
             _("S′(0) = 9·P₀P₁, S′(1) = 9·P₈P₉\n(the text: −n·P₀P₁ and 3·Pₙ₋₁Pₙ, typos)"),
         ),  # fmt: skip
     ]
-    return Scene(layers, plane_view((-1.6, 13.0), (-2.6, 6.0)), size=(1000, 700))
+    placed_by_hand(layers, {"P₆": (-36.0, 12.0)})  # inside the hull (the placer put it across)
+    return Scene(layers, plane_view((-1.6, 13.0), (-3.1, 6.0)), size=(1000, 700))
 
 
 # -- Les B-Splines ------------------------------------------------------------------------------
@@ -208,7 +210,7 @@ def fig_5():
     curve = BSplineCurve(config["knot_vector_t"], config["degree_t"], config["control_points"])
     count = len(config["knot_vector_t"])
     text = _("{count} knots t = 0, 1, …, {last} (the text says 7)", last=count - 1, count=count)
-    return spline_scene(curve, plane_view((-0.6, 5.6), (-0.6, 3.9)), extra=[note((2.5, 1.0), text)])
+    return spline_scene(curve, plane_view((-0.6, 5.6), (-0.6, 3.9)), extra=[note((2.5, 0.5), text)])
 
 
 @figure(
@@ -259,10 +261,29 @@ def fig_8():
     extra = [
         Polyline(bezier, color=HULL, width=2.2, role="compare_bezier"),
         Polyline(uniform(uniform.sample(PER_SPAN)), color=green, width=2.2, role="compare_uniform"),
-        *key_entry((-0.8, 5.75), _("Bézier curve (FIG. 2)"), HULL, 0.6),  # a row above the data
-        *key_entry((5.9, 5.75), _("uniform knots (FIG. 7)"), green, 0.6),
+        *key_entry((-0.8, 5.7), _("Bézier curve (FIG. 2)"), HULL, 0.6),  # a row above the data
+        *key_entry((5.9, 5.7), _("uniform knots (FIG. 7)"), green, 0.6),
     ]
-    return spline_scene(curve, plane_view((-1.0, 13.0), (-1.5, 6.0)), size=(1000, 620), extra=extra)
+    # off the grid lines (P₀ and S(t₃) lie on y = 0): P₀ named over the line, t₀ = … = t₃ under
+    # it to the right; t₅ and t₈ where the placer’s 16 directions miss the one clear spot
+    view = plane_view((-1.0, 13.0), (-1.5, 6.0))
+    scene = spline_scene(curve, view, size=(1000, 620), extra=extra)
+    for lab in scene.layers:
+        if isinstance(lab, Label) and lab.text == "P₀":
+            lab.offset = (-28.0, 22.0)
+        elif isinstance(lab, Label) and lab.text.startswith("t₀"):
+            lab.offset = (90.0, -18.0)
+    placed_by_hand(scene.layers, {"t₅": (-28.0, 4.0), "t₈": (-40.0, -4.0)})
+    return scene
+
+
+def placed_by_hand(layers, offsets: dict) -> None:
+    """The labels named in ``offsets`` fixed at those pixel offsets from their points: each the
+    nearest spot clear of the lines, the markers, the other names and the grid lines y = k that
+    a scan 3–4 px apart finds, where the placer’s 16 directions miss it."""
+    for lab in layers:
+        if isinstance(lab, Label) and lab.text in offsets:
+            lab.offset, lab.placed = offsets[lab.text], True
 
 
 def key_entry(at, text: str, color: str, length: float = 0.8):
@@ -279,9 +300,9 @@ def key_entry(at, text: str, color: str, length: float = 0.8):
 
 
 def periodic_note(k: int) -> Label:
-    """cao-9/10: the figure wraps n + k points, not the text's n' = n + k + 1."""
+    """cao-9/10: the figure wraps n + k points, not the text’s n' = n + k + 1."""
     text = _("n′ = n + k = {wrapped} points\n(the text: n + k + 1)", wrapped=5 + k)
-    return note((2.4, 1.3), text)
+    return note((2.4, 1.5), text)  # between the grid lines y = 1 and 2
 
 
 @figure(
@@ -289,7 +310,7 @@ def periodic_note(k: int) -> Label:
     N_(
         "The closed quadratic spline touches the midpoint of every side of the pentagon and is "
         "C¹. With P_{i+n} = P_i the uniform spline closes on itself after n = 5 pieces. (The "
-        "text's n′ = n + k + 1 wrapped points would run one piece past the period; n + k close "
+        "text’s n′ = n + k + 1 wrapped points would run one piece past the period; n + k close "
         "it once.)"
     ),
     Source(SRC, "9"),
@@ -299,6 +320,7 @@ def fig_9():
     return spline_scene(
         curve,
         plane_view((-2.2, 7.2), (-2.0, 6.0)),
+        size=(1000, 766),  # the plot 896 px wide, as with the 60-px top band and 800 px
         closed=True,
         n_labels=5,
         extra=[periodic_note(2)],
@@ -310,7 +332,7 @@ def fig_9():
     N_(
         "The closed cubic spline is C² everywhere, the join included, and keeps further inside "
         "the polygon than the quadratic of FIG. 9 (thin green). With P_{i+n} = P_i the uniform "
-        "spline closes on itself after n = 5 pieces. (The text's n′ = n + k + 1 wrapped points "
+        "spline closes on itself after n = 5 pieces. (The text’s n′ = n + k + 1 wrapped points "
         "would run one piece past the period; n + k close it once.)"
     ),
     Source(SRC, "10"),
@@ -327,7 +349,12 @@ def fig_10():
         periodic_note(3),
     ]  # fmt: skip
     return spline_scene(
-        curve, plane_view((-2.2, 7.2), (-2.0, 6.0)), closed=True, n_labels=5, extra=extra
+        curve,
+        plane_view((-2.2, 7.2), (-2.0, 6.0)),
+        size=(1000, 766),
+        closed=True,
+        n_labels=5,
+        extra=extra,
     )
 
 

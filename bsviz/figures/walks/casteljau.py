@@ -1,14 +1,14 @@
-"""De Casteljau with all its levels on Cao's curves (FIG. 1 and 2), as a construction sketch.
+"""De Casteljau with all its levels on Cao’s curves (FIG. 1 and 2), as a construction sketch.
 
-Cao's control points (``data/cao_*.json``), t = 2/5: each new point lies t of the way along its
+Cao’s control points (``data/cao_*.json``), t = 2/5: each new point lies t of the way along its
 parent segment (levels in the construction colours); the last level is the curve point S(t), in
-the one result colour. Narrated in the document's French by default (catalogue ``cao``,
+the one result colour. Narrated in the document’s French by default (catalogue ``cao``,
 :mod:`bsviz.figures.i18n`), coordinates with the decimal comma. The degree 9 of FIG. 2 has nine
 levels of 45 points: there each step shows its level strongly, the one before it faint (the
 segments it divides) and the older ones barely, without their labels, on a wider canvas; the
 last levels converge into a small area, so every frame has a magnifier: the region around S(t)
 (a grey rectangle) drawn 2.5 times larger in the empty lower right, with the names of the
-points of the step's level that lie in it.
+points of the step’s level that lie in it.
 """
 
 from __future__ import annotations
@@ -20,7 +20,7 @@ import numpy as np
 
 from bsviz.figures.description import FigureSpec, Label, Markers, Polyline, Scene, Walk
 from bsviz.figures.i18n import Texts, fixed, speaking
-from bsviz.figures.layout import Frame2D, label_box, subscript
+from bsviz.figures.layout import subscript
 from bsviz.figures.polar import bezier_samples, clip_polyline, draw_control, view
 from bsviz.figures.recipe import load_json
 from bsviz.figures.sketch import Sketch, text_box
@@ -32,20 +32,19 @@ T = Fraction(2, 5)
 DATA = {"cao-1": "cao_bezier_cubic", "cao-2": "cao_polygon10"}
 _ = Texts("cao")
 SUPERSCRIPTS = str.maketrans("0123456789", "⁰¹²³⁴⁵⁶⁷⁸⁹")
-# level r's colour: the construction colours without red, the control polygon's (LEVEL_COLORS[0])
+# level r’s colour: the construction colours without red, the control polygon’s (LEVEL_COLORS[0])
 LEVELS = LEVEL_COLORS[1:]
 PREVIOUS, OLD = 0.5, 0.1  # opacity of the previous level and of those before it (degree 9)
 HIGHLIGHT_WIDTH, HIGHLIGHT_SIZE = 1.7, 1.3  # the new level as layered_frame draws it
-REGION_CLEAR = 8.0  # pixels a name keeps from the magnified region's frame, beyond the placer's 4
-NAME_GAP = 6.0  # pixels the new level's name keeps from the previous level's, beyond the 4
+REGION_CLEAR = 8.0  # pixels a name keeps from the magnified region’s frame, beyond the placer’s 4
 # FIG. 2's magnifier (data units of cao_polygon10): SOURCE, the region around S(2/5) where levels
 # 8 and 9 lie, drawn MAGNIFY times larger in TARGET, the empty lower right under P₉ (the view
 # reaches DROP further down for it)
 MAGNIFY = 2.5
 SOURCE_HALF = np.array([0.82, 0.70])
-TARGET = np.array([10.85, -0.85])  # the target's centre
+TARGET = np.array([10.85, -0.85])  # the target’s centre
 DROP = 1.2
-EDGE = 0.06  # a point this close to the region's sides is not repeated in the magnifier
+EDGE = 0.06  # a point this close to the region’s sides is not repeated in the magnifier
 
 
 def _pt(p) -> str:
@@ -56,13 +55,13 @@ def _pt(p) -> str:
 @walk_for("cao-1", "cao-2")
 def casteljau_walk(spec: FigureSpec) -> Walk:
     """One step per level r = 1..n: every point P_i^r = (1 − t) P_i^(r−1) + t P_(i+1)^(r−1)
-    (Cao, de Casteljau's algorithm), narrated in the document's language."""
+    (Cao, de Casteljau’s algorithm), narrated in the document’s language."""
     with speaking(spec.source.document):
         return _casteljau_walk(spec)
 
 
 def cao_name(i: int, r: int) -> str:
-    """The name of de Casteljau's point P_i^r in Cao's notation of control points, ``P₀³``:
+    """The name of de Casteljau’s point P_i^r in Cao’s notation of control points, ``P₀³``:
     no polar label P(0,0,t), which the decimal comma of the French text would make ambiguous."""
     return f"P{subscript(i)}{str(r).translate(SUPERSCRIPTS)}"
 
@@ -85,8 +84,8 @@ def magnifier_text(level: int, n: int) -> str:
 
 
 def level_color(level: int) -> str:
-    """The colour of de Casteljau's level ``level`` (1, 2, …): green, purple, orange, brown,
-    then again; two consecutive levels always differ, and none is the polygon's red."""
+    """The colour of de Casteljau’s level ``level`` (1, 2, …): green, purple, orange, brown,
+    then again; two consecutive levels always differ, and none is the polygon’s red."""
     return LEVELS[(level - 1) % len(LEVELS)]
 
 
@@ -125,7 +124,7 @@ def _casteljau_walk(spec: FigureSpec) -> Walk:
         if dense:
             text += magnifier_text(level, n)
         sk.begin_step(text)
-        # the level's points in its colour, joined: the segments the next level divides
+        # the level’s points in its colour, joined: the segments the next level divides
         color = RESULT if last else level_color(level)
         points = np.array([st.point for st in steps], float)
         if len(points) > 1:
@@ -178,11 +177,15 @@ class Magnifier:
         return bool(np.all(p >= lo + EDGE) and np.all(p <= hi - EDGE))
 
     def add_to(self, sub: Sketch, s: int) -> None:
-        """The magnified copies of ``sub``'s lines and points (each in its step, so it fades
-        as its original does), the two rectangles, and the names of level ``s``'s points."""
+        """The magnified copies of ``sub``'s lines and points of the polygon, the curve and
+        levels s − 1 and s (each in its step, so it fades as its original does; the older
+        levels, at opacity OLD, would only crowd the names), the two rectangles, and the names
+        of the points of levels s − 1 and s."""
         lo, hi = self.source
         copies, steps = [], []
         for layer, k in zip(sub.layers, sub.step_of, strict=True):
+            if 0 < k < s - 1:  # the older levels, barely there in the frame, are left out
+                continue
             if isinstance(layer, Polyline):
                 points = (
                     layer.points
@@ -258,40 +261,16 @@ def placed_as_drawn(sub: Sketch, s: int) -> tuple[Scene, list[int]]:
             layer = dataclasses.replace(layer, size=layer.size * HIGHLIGHT_SIZE)
         probe.layers.append(layer)
         probe.step_of.append(k)
-    # first the previous level's names, then the new level's, kept NAME_GAP px off them by a
-    # frame drawn round each in the probe only (the placer's own gap between labels is 4 px)
-    probe.pending = [p for p in sub.pending if p.step != s]
-    first, first_steps = probe._scene_and_steps()
-    fr = Frame2D.fit(first.view, first.size, first.title)
-    for layer, k in zip(first.layers, first_steps, strict=True):
-        if isinstance(layer, Label) or layer.role == "leader":
-            probe.layers.append(layer)
-            probe.step_of.append(k)
-            if isinstance(layer, Label) and layer.role == "label" and k == s - 1 > 0:
-                probe.layers.append(_gap_frame(fr, layer))
-                probe.step_of.append(k)
-    probe.pending = [p for p in sub.pending if p.step == s]
+    probe.pending = list(sub.pending)
     scene, steps = probe._scene_and_steps()
-    # the drawn layers are sub's, in the same order (placement keeps every layer that is not a
-    # label); the placed labels and the leaders, appended after them, are the probe's
+    # the drawn layers are sub’s, in the same order (placement keeps every layer that is not a
+    # label); the placed labels and the leaders, appended after them, are the probe’s
     source = iter([layer for layer in sub.layers if not isinstance(layer, Label)])
     layers, kept = [], []
     for lay, k in zip(scene.layers, steps, strict=True):
-        if lay.role == "name_gap":
-            continue
         layers.append(lay if isinstance(lay, Label) else next(source, lay))
         kept.append(k)
     return dataclasses.replace(scene, layers=layers), kept
-
-
-def _gap_frame(fr: Frame2D, label: Label) -> Polyline:
-    """A rectangle :data:`NAME_GAP` px round the placed ``label`` (data units of ``fr``)."""
-    a = np.array(fr.to_px(float(label.position[0]), float(label.position[1])))
-    c = a + np.asarray(label.offset, float)
-    half = np.asarray(label_box(label), float) / 2 + NAME_GAP
-    px = c + half * np.array([[-1, -1], [1, -1], [1, 1], [-1, 1]])
-    x, y = fr.to_data(px[:, 0], px[:, 1])
-    return Polyline(np.column_stack([x, y]), GUIDE, 1.0, closed=True, role="name_gap")
 
 
 def level_frame(
@@ -300,9 +279,9 @@ def level_frame(
     """Step ``s``: the layers of steps 0..s drawn by :func:`layered_frame` (the new level
     highlighted), the previous level half strong (the segments the new points divide), the
     older ones faint, every label where the whole construction placed it. ``dense`` (degree 9):
-    the older levels barely there, the polygon's labels where the whole construction placed
-    them, and only the labels of levels s − 1 and s, placed for this frame (no leader runs
-    across hidden labels' places): two levels are read at a time."""
+    the older levels barely there, the polygon’s labels where the whole construction placed
+    them, and only the name of level s placed for this frame (no leader runs across hidden
+    labels' places); the magnifier names levels s − 1 and s: two levels are read at a time."""
     scene, step_of = walk.scene, walk.step_of
     if dense:
         sub = Sketch(sk.view, sk.size, sk.title)
@@ -310,14 +289,19 @@ def level_frame(
             if k <= s:  # the same layer objects: layered_frame copies what it changes
                 sub.layers.append(layer)
                 sub.step_of.append(k)
-        # the polygon's names where the whole construction put them, the same in every frame
+        # the polygon’s names where the whole construction put them, the same in every frame
         # (placed against every level, they keep their places when the old levels stop
         # pushing labels away); the names of levels s − 1 and s placed around them
         for layer, k in zip(walk.scene.layers, walk.step_of, strict=True):
             if k == 0 and (isinstance(layer, Label) or layer.role == "leader"):
                 sub.layers.append(layer)
                 sub.step_of.append(0)
-        sub.pending = [p for p in sk.pending if p.step in (s - 1, s) and p.step > 0]
+        # only the new level is named (P₀ˢ): the previous one is read in its faint colour; a
+        # P₀ˢ inside the magnified region is named in the magnifier only (beside the region
+        # the name sat past its frame, on a leader), but for S(t), the construction’s result
+        last = max(sk.step_of)
+        in_loupe = lambda p: magnifier is not None and magnifier.inside(p.position)  # noqa: E731
+        sub.pending = [p for p in sk.pending if p.step == s and (s == last or not in_loupe(p))]
         if magnifier is not None:
             magnifier.add_to(sub, s)
         scene, step_of = placed_as_drawn(sub, s)
