@@ -226,8 +226,9 @@ def test_side_by_side_labels_of_two_axes_are_pushed_apart_equal_ones_too():
 
 @pytest.mark.parametrize("figure_id", ["hovey-5.1", "hovey-5.5", "hovey-5.13"])
 def test_every_tick_of_the_documents_3d_views_keeps_its_label(figure_id, monkeypatch, tmp_path):
-    """The corners where two axes meet (5.1: y 0 with x 0, z −2 with y 8; 5.5: y 1 with x 1;
-    5.13: z 0 with y 0) keep both labels, as Hovey's figures do: nothing is dropped."""
+    """The corners where two axes meet (5.1: y 0 with x 0; 5.5: y 1 with x 1; 5.13: z 0 with
+    y 0) keep both labels, as Hovey's figures do: no pile-up is dropped (5.1's y "8", stacked
+    under z's "−2", goes before that, by ``corner_ends``)."""
     import bsviz.render.axis_texts as axis_texts
     import bsviz.render.scene3d as scene3d
     from bsviz.app.lessons import select
@@ -342,3 +343,59 @@ def test_one_of_two_equal_end_ticks_stacked_at_a_corner_is_kept():
     assert one_per_value([y1, z0]) == [y1, z0]
     beside = tick(1, "0", 960, 231)
     assert one_per_value([beside, z0]) == [beside, z0]
+
+
+def test_an_end_tick_at_a_corner_stacked_on_another_axis_goes_if_its_axis_keeps_three():
+    """hovey-5.1: y's "8" at the corner the z axis starts from, z's "−2" just above it (not at
+    the corner: z starts at −3.3): "8" goes, y keeps 0, 2, 4, 6. Both labels at the corner
+    ("0" over "1", 5.6), or an axis of fewer ticks, keep both."""
+    from bsviz.render.axis_texts import corner_ends
+
+    def tick(axis, text, y, corner):
+        lab = AxisText(axis, False, text, np.array([80.0, y]), np.array([13.0, 20.0]), 10, True)
+        lab.at_corner = corner
+        return lab
+
+    y8, z2 = tick(1, "8", 540, True), tick(2, "−2", 560, False)
+    ys = [tick(1, t, 540 - 120 * k, False) for k, t in enumerate("642", 1)]
+    assert corner_ends([y8, z2, *ys]) == [z2, *ys]
+    assert corner_ends([y8, z2, *ys[:2]]) == [y8, z2, *ys[:2]]  # y would keep two
+    z0 = tick(2, "0", 560, True)
+    assert corner_ends([y8, z0, *ys]) == [y8, z0, *ys]
+
+
+def _axis_labels(figure_id):
+    """The axis texts of a figure's 3-D view as placed (fitted as its PNG is)."""
+    from bsviz.app.lessons import select
+    from bsviz.render.primitives import shared_plotter
+    from bsviz.render.scene3d import (
+        _draw_axes_3d,
+        covering_view,
+        fit_frame,
+        fitted_scene,
+        marker_obstacles,
+    )
+
+    (spec,) = select([figure_id])
+    scene = fitted_scene(spec.make())
+    frame = Frame3D(covering_view(scene.view, scene.layers), scene.size)
+    frame.obstacles = marker_obstacles([scene])
+    plotter = shared_plotter(scene.size)
+    fit_frame(plotter, frame, True, scene.title)
+    return _draw_axes_3d(plotter, frame, draw=False)
+
+
+@pytest.mark.parametrize("figure_id", ["hovey-5.1", "hovey-5.4"])
+def test_no_two_axes_tick_labels_stack_into_one_column(figure_id):
+    """Tick labels of two axes one over the other (centres within a label width across) keep
+    at least a label's height between their boxes: on main z's "−2" sat 10 px over y's "8"
+    and the two read as the end of z's column "6, 4, 2, 0, −2"."""
+    ticks = [lab for lab in _axis_labels(figure_id) if not lab.title]
+    for i, p in enumerate(ticks):
+        for q in ticks[i + 1 :]:
+            if p.axis == q.axis:
+                continue
+            dx, dy = np.abs(p.centre - q.centre)
+            if dx < max(p.size[0], q.size[0]):
+                gap = dy - (p.size[1] + q.size[1]) / 2
+                assert gap >= p.size[1], (p.text, q.text, gap)

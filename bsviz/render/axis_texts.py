@@ -30,6 +30,7 @@ class AxisText:
     out: np.ndarray | None = None  # unit screen direction away from the box
     half: float = 0.0  # the text's half extent along ``out``
     anchor: np.ndarray | None = None  # a tick label's tick, on the axis line (pixels)
+    at_corner: bool = False  # its tick is at an end of the axis line, a corner of the box
 
     def __post_init__(self):
         self.base = np.asarray(self.centre, dtype=float).copy()  # where it was first placed
@@ -137,6 +138,30 @@ def unpiled(labels: list[AxisText], pad=6.0) -> list[AxisText]:
     for lab in order:
         others = [o for o in kept if o is not lab and o.axis != lab.axis]
         if any(overlap(lab, o, pad) for o in others):
+            kept.remove(lab)
+    return kept
+
+
+def corner_ends(labels: list[AxisText], pad=CORNER_PAD, keep: int = 3) -> list[AxisText]:
+    """The axis labels without an end tick's label that sits at a corner of the box, stacked
+    against (closer than ``pad``) the label of another axis whose tick is not at that corner,
+    when its own axis keeps at least ``keep`` other tick labels. hovey-5.1–5.4: y's "8" at the
+    corner where the z axis starts and z's "−2" just above it (z runs from −3.3 to cover
+    P_02) read as one column "0, −2, 8" of z; without the "8" the z column ends at "−2" and
+    the y axis reads 0, 2, 4, 6 up to its tick at 8. Two labels both at the corner (the "0"
+    over "1" of a box's two-tick axes, 5.6) are left to :func:`relaxed`."""
+    kept = list(labels)
+    ticks = [lab for lab in labels if not lab.title]
+    for lab in ticks:
+        if not lab.at_corner or lab not in kept:
+            continue
+        others = sum(1 for o in kept if o.axis == lab.axis and not o.title and o is not lab)
+        if others < keep:
+            continue
+        if any(
+            o.axis != lab.axis and not o.title and not o.at_corner and overlap(lab, o, pad)
+            for o in kept
+        ):
             kept.remove(lab)
     return kept
 

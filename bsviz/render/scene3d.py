@@ -38,6 +38,7 @@ from bsviz.figures.description import Label, Markers, Polyline, Scene, Surface, 
 from bsviz.render.axis_texts import (
     MAX_PUSH,
     AxisText,
+    corner_ends,
     hits_disc,
     one_per_value,
     relaxed,
@@ -345,6 +346,7 @@ def _draw_axes_3d(plotter, frame: Frame3D, draw: bool = True) -> list:
             at_end = abs(v - ticks[k][0]) < 1e-12 or abs(v - ticks[k][-1]) < 1e-12
             label = AxisText(k, False, text, p_px + d * out, size, TICK_FONT, at_end)
             label.out, label.half, label.anchor = out, half, p_px
+            label.at_corner = min(p[k], B[k] - p[k]) <= 1e-9 * B[k]
             labels.append(label)
         # the title goes between two ticks (the gap nearest the axis's middle), never beside
         # a tick label where it would read as one text with it ("z 0.5")
@@ -356,7 +358,7 @@ def _draw_axes_3d(plotter, frame: Frame3D, draw: bool = True) -> list:
         title.half = abs(out[0]) * size[0] / 2 + abs(out[1]) * size[1] / 2
         titles.append((title, anchor, out))
     discs = _obstacles(plotter, frame)
-    labels = relaxed(labels, discs)
+    labels = relaxed(corner_ends(labels), discs)
     for title, anchor, out in titles:
         mine = [lab for lab in labels if lab.axis == title.axis]
         # the furthest extent of this axis's tick labels from the axis line (pixels)
