@@ -116,6 +116,11 @@ def frame(walk: Walk, s: int) -> Scene:
     return _titled(scene, walk.heading(s))
 
 
+#: The font size a 3-D frame draws its wrapped title at (``render.scene3d.NARRATION_FONT``):
+#: the title is wrapped to the width it has at that size, not at a plane title's 18.
+NARRATION_3D = 14
+
+
 def _titled_scene(scene: Scene, title: str) -> Scene:
     """``scene`` with ``title`` wrapped to its width; the image grows by the title's extra lines
     so the plot keeps its scale and its labels their places."""
@@ -123,7 +128,8 @@ def _titled_scene(scene: Scene, title: str) -> Scene:
     from bsviz.figures.layout import TITLE_SIZE, text_size, title_band
 
     W, H = scene.size
-    measure = lambda line: text_size(line, TITLE_SIZE)[0]  # noqa: E731
+    font = TITLE_SIZE if isinstance(scene.view, View2D) else NARRATION_3D
+    measure = lambda line: text_size(line, font)[0]  # noqa: E731
     text = "\n".join(wrap_narration(title, W - 24, measure))
     if not isinstance(scene.view, View2D):
         scene.title = text

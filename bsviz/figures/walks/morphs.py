@@ -16,33 +16,45 @@ NB = "\u00a0"  # a no-break space: a wrapped narration never splits a point or a
 
 def _pt(p) -> str:
     """``(0, 0.95, 0)`` with no-break spaces: a wrapped narration never splits a point."""
-    return "(" + f",{NB}".join(f"{float(v):.3g}" for v in p) + ")"
+    return "(" + f",{NB}".join(f"{float(v):.6g}" for v in p) + ")"
+
+
+def _held(text: str) -> str:
+    """``text`` with no-break spaces only: a frame title wraps around it, never inside it."""
+    return text.replace(" ", NB)
 
 
 @walk_for("hovey-5.9", "hovey-5.14")
 def morph_walk(spec: FigureSpec) -> Walk:
-    """Frame i at s = i/20, with the control point that moves most and where it is at s."""
+    """Frame i at s = i/20, with the control point that moves most and where it is at s.
+
+    The narration is the whole sentence; each frame's title (``Walk.titles``) keeps only the
+    formulas, each held whole by no-break spaces, so a title breaks between them, never inside
+    one (Hovey's morphs move every control point linearly in s, eq. 5.8 at each s)."""
     animation = spec.make()
     count = len(animation.frames)
-    narration = []
+    narration, titles = [], []
     for i in range(count):
         s = Fraction(i, count - 1)
+        head = _held(f"s = {s}:")
         if spec.id == "hovey-5.9":
             net = square_to_triangle_net(float(s))
             start, end = square_to_triangle_net(0.0)[2, 0], square_to_triangle_net(1.0)[2, 0]
-            text = (
-                f"s = {s}: every control point moves linearly in s; "
-                f"P(2,0) = (1{NB}−{NB}s)·{_pt(start)} + s·{_pt(end)} = {_pt(net[2, 0])}"
-            )
+            formula = f"P(2,0) = (1{NB}−{NB}s)·{_pt(start)} + s·{_pt(end)} = {_pt(net[2, 0])}"
+            text = f"s = {s}: every control point moves linearly in s; {formula}"
+            title = f"{head} {_held(formula)}"
         else:
             A, _ = half_cylinder_to_sphere_nets(float(s))
-            text = (
-                f"s = {s}: row 1 at x = 1{NB}−{NB}s/4 = {float(1 - s / 4):g}, row 2 at "
-                f"x = 2{NB}−{NB}5s/4 = {float(2 - 5 * s / 4):g}; P(2,0){NB}={NB}{_pt(A[2, 0])}"
-            )
+            row1 = f"row 1 at x = 1{NB}−{NB}s/4 = {float(1 - s / 4):g}"
+            row2 = f"row 2 at x = 2{NB}−{NB}5s/4 = {float(2 - 5 * s / 4):g}"
+            point = f"P(2,0){NB}={NB}{_pt(A[2, 0])}"
+            text = f"s = {s}: {row1}, {row2}; {point}"
+            title = f"{head} {_held(row1 + ',')} {_held(row2 + ';')} {point}"
             if s == 1:
-                text += ": row 2 has coalesced at the pole"
+                text += f": row{NB}2 has coalesced at the pole"
+                title += f": row{NB}2 has coalesced at the pole"
         narration.append(text)
+        titles.append(title)
     # the control-point rings of every step, carried by each step as a layer that is fitted,
     # not drawn (role "extent", bsviz.render.scene3d): every step has one camera and its axis
     # texts keep clear of the rings of all steps, so nothing moves but the net
@@ -61,4 +73,4 @@ def morph_walk(spec: FigureSpec) -> Walk:
         # object stays put from step to step, as in the movie
         scene.prepared = True
         frames.append(scene)
-    return Walk(frames[-1], [], narration, frames=frames)
+    return Walk(frames[-1], [], narration, frames=frames, titles=titles)
