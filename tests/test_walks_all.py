@@ -261,6 +261,25 @@ def test_morph_frame_titles_break_between_formulas_not_inside_one(figure_id):
         assert all(n in w.heading(s) for n in numbers)  # one value, one spelling
 
 
+@pytest.mark.parametrize("figure_id", ["hovey-5.9", "hovey-5.14"])
+def test_morph_frames_ring_the_point_their_title_follows(figure_id):
+    """P(2,0), whose coordinates each title gives, is ringed in the result colour at them."""
+    from bsviz.figures.description import Markers
+    from bsviz.figures.style import RESULT
+
+    w = walk(figure_id)
+    for s in range(1, w.count + 1):
+        text = w.heading(s).replace("\u00a0", " ")
+        xyz = re.findall(r"P\(2,0\) = [^;:]*?= \(([^)]*)\)$|P\(2,0\) = \(([^)]*)\)", text)
+        point = [float(v) for v in next(a or b for a, b in xyz).split(",")]
+        rings = [
+            layer
+            for layer in w.frames[s - 1].layers
+            if isinstance(layer, Markers) and layer.color == RESULT
+        ]
+        assert len(rings) == 1 and np.allclose(rings[0].points, [point], atol=1e-9)
+
+
 @pytest.mark.render
 @pytest.mark.slow
 @pytest.mark.parametrize(

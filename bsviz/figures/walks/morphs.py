@@ -8,9 +8,11 @@ from fractions import Fraction
 import numpy as np
 
 from bsviz.figures.description import FigureSpec, Markers, Walk
+from bsviz.figures.style import RESULT
 from bsviz.figures.walks import walk_for
 from bsviz.geometry.shapes import half_cylinder_to_sphere_nets, square_to_triangle_net
 
+MOVING = 27.0  # pixels: the ring round the control point a step's title follows, P(2,0)
 NB = "\u00a0"  # a no-break space: a wrapped narration never splits a point or a difference
 
 
@@ -33,7 +35,7 @@ def morph_walk(spec: FigureSpec) -> Walk:
     one (Hovey's morphs move every control point linearly in s, eq. 5.8 at each s)."""
     animation = spec.make()
     count = len(animation.frames)
-    narration, titles = [], []
+    narration, titles, moving = [], [], []
     for i in range(count):
         s = Fraction(i, count - 1)
         head = _held(f"s = {s}:")
@@ -43,11 +45,13 @@ def morph_walk(spec: FigureSpec) -> Walk:
             formula = f"P(2,0) = (1{NB}−{NB}s)·{_pt(start)} + s·{_pt(end)} = {_pt(net[2, 0])}"
             text = f"s = {s}: every control point moves linearly in s; {formula}"
             title = f"{head} {_held(formula)}"
+            moving.append(net[2, 0])
         else:
             A, _ = half_cylinder_to_sphere_nets(float(s))
             row1 = f"row 1 at x = 1{NB}−{NB}s/4 = {float(1 - s / 4):g}"
             row2 = f"row 2 at x = 2{NB}−{NB}5s/4 = {float(2 - 5 * s / 4):g}"
             point = f"P(2,0){NB}={NB}{_pt(A[2, 0])}"
+            moving.append(A[2, 0])
             text = f"s = {s}: {row1}, {row2}; {point}"
             title = f"{head} {_held(row1 + ',')} {_held(row2 + ';')} {point}"
             if s == 1:
@@ -63,11 +67,14 @@ def morph_walk(spec: FigureSpec) -> Walk:
         for layer in scene.layers:
             if isinstance(layer, Markers) and len(layer.points):
                 rings.setdefault(float(layer.size), []).append(np.asarray(layer.points, float))
+    rings[MOVING] = [np.asarray(moving, float)]
     extent = [Markers(np.vstack(P), "#000000", size, True, "extent") for size, P in rings.items()]
     frames = []
-    for scene in animation.frames:  # larger than the flip-book's cells: room for the sentence
+    for scene, point in zip(animation.frames, moving, strict=True):  # larger than the cells
         scene = copy.copy(scene)
-        scene.layers = [*scene.layers, *extent]
+        # P(2,0), whose coordinates the title gives, ringed in the result colour
+        ring = Markers(np.asarray([point], float), RESULT, MOVING, True, "moving_point")
+        scene.layers = [*scene.layers, ring, *extent]
         scene.size = (2 * scene.size[0], 2 * scene.size[1])
         # one canvas for every step (not each fitted to its own narration's width): the
         # object stays put from step to step, as in the movie
