@@ -286,3 +286,28 @@ def test_view_fills_its_canvas_without_a_band(tmp_path, name):
     h, w = a.shape[:2]
     air = {"top": ys.min(), "bottom": h - 1 - ys.max(), "left": xs.min(), "right": w - 1 - xs.max()}
     assert max(air.values()) <= BAND, air
+
+
+def _leaders(scene) -> int:
+    from bsviz.figures.placement import prepare_scene
+
+    prepared = prepare_scene(scene)
+    return sum(getattr(layer, "role", None) == "leader" for layer in prepared.layers)
+
+
+def test_a_tall_view_gets_a_taller_canvas_where_its_knot_labels_need_no_leader():
+    """sin_x_full_cycle.json (x 0–1, y −1–1, equal scales) drawn 800 px high was 515 px wide
+    and two of its 22 knot labels took leaders; ``view`` gives limits more than 1.25 times
+    taller than wide a canvas taller in proportion (at most 1000 px): none then. A square
+    view (circle_curve_9_points.json) keeps the default canvas."""
+    from bsviz.app.cli import TALL_HEIGHT, tall_canvas
+    from bsviz.figures.config import read_config
+    from bsviz.figures.curves import config_content
+
+    cfg = read_config(ROOT / "data" / "sin_x_full_cycle.json")
+    default = config_content(cfg)
+    size = tall_canvas(default)
+    assert size == (default.size[0], TALL_HEIGHT)
+    assert _leaders(default) >= 1 and _leaders(config_content(cfg, size)) == 0
+    square = config_content(read_config(ROOT / "data" / "circle_curve_9_points.json"))
+    assert tall_canvas(square) is None

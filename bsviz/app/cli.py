@@ -277,12 +277,34 @@ def _view(file: str, out) -> None:
     for warning in cfg.warnings:
         print(f"bsviz: warning: {printable(warning, 300)}", file=sys.stderr)
     content = config_content(cfg)
+    size = tall_canvas(content)
+    if size is not None:
+        content = config_content(cfg, size)
     path = _view_target(out, cfg.name, prepare_out_dir)
     _write_view(content, path)
     print(f"wrote {printable(path, 300)}")
 
 
 DEFAULT_OUT = "out"
+#: A plane view whose limits are this much taller than wide (data units) gets a taller canvas,
+#: up to TALL_HEIGHT pixels: at 800 px high, sin_x_full_cycle.json (x 0–1, y −1–1, equal
+#: scales) was 515 px wide and two of its 22 knot labels took leaders.
+TALL, TALL_HEIGHT = 1.25, 1000
+
+
+def tall_canvas(content) -> tuple[int, int] | None:
+    """The canvas of a tall plane view (height / width of its limits over ``TALL``): as wide,
+    taller in proportion up to ``TALL_HEIGHT``; ``None`` for any other content."""
+    from bsviz.figures.description import Scene, View2D
+
+    if not isinstance(content, Scene) or not isinstance(content.view, View2D):
+        return None
+    (x0, x1), (y0, y1) = content.view.xlim, content.view.ylim
+    ratio = (y1 - y0) / max(x1 - x0, 1e-300)
+    if ratio <= TALL:
+        return None
+    w, h = content.size
+    return w, int(min(TALL_HEIGHT, round(h * ratio / TALL)))
 
 
 def _view_target(out, name: str, prepare_out_dir):

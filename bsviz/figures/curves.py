@@ -165,8 +165,9 @@ def curvefit_scene(samples, degree: int, method: str = "chord", **view) -> Scene
     return scene
 
 
-def config_content(cfg: ViewConfig):
-    """The figure of one ``view_bspline`` file (classes basis, curve, curvefit, surface)."""
+def config_content(cfg: ViewConfig, size: tuple[int, int] | None = None):
+    """The figure of one ``view_bspline`` file (classes basis, curve, curvefit, surface);
+    ``size``, if given, the canvas of a curve or curvefit scene (default: ``curve_scene``'s)."""
     view = {
         "nbi": cfg.nbi,
         "xlim": cfg.xlim,
@@ -177,6 +178,8 @@ def config_content(cfg: ViewConfig):
         "control_points_shown": cfg.control_points_shown,
         "title": cfg.title,
     }
+    if size is not None:
+        view["size"] = tuple(size)
     if cfg.kind == "basis":
         graph = basis_graph(cfg.knots, cfg.degree, cfg.nbi)
         panel = graph.panels[0]
