@@ -399,3 +399,12 @@ def test_no_two_axes_tick_labels_stack_into_one_column(figure_id):
             if dx < max(p.size[0], q.size[0]):
                 gap = dy - (p.size[1] + q.size[1]) / 2
                 assert gap >= p.size[1], (p.text, q.text, gap)
+
+
+def test_a_3d_walk_title_is_wrapped_at_the_font_it_is_drawn_at():
+    """app.walk wraps a 3-D frame's title (without importing the renderer) at NARRATION_3D:
+    it must be the font the renderer draws it at."""
+    from bsviz.app.walk import NARRATION_3D
+    from bsviz.render.scene3d import NARRATION_FONT
+
+    assert NARRATION_3D == NARRATION_FONT

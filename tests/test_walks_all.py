@@ -241,7 +241,7 @@ def test_morph_steps_are_one_per_s():
 def test_morph_frame_titles_break_between_formulas_not_inside_one(figure_id):
     """Each step's frame title keeps every formula on one line (on main the title was the
     narration, wrapped at a plane title's font 18 though drawn at 14: "(1 − s)·(0, 1, 0) |
-    + s·(0, 0, 0)" and "x = 1 − s/4 | = 1" were split), and fits the four lines whose band
+    + s·(0, 0, 0)" and "x = 1 − s/4 | = 1" were split), and fits the three lines whose band
     every step keeps (one camera), each line within the frame at the font it is drawn at."""
     from bsviz.app.walk import NARRATION_3D
     from bsviz.figures.layout import text_size
@@ -250,7 +250,7 @@ def test_morph_frame_titles_break_between_formulas_not_inside_one(figure_id):
     for s in range(1, w.count + 1):
         scene = frame(w, s)
         lines = scene.title.split("\n")
-        assert 2 <= len(lines) <= 4, lines
+        assert 2 <= len(lines) <= 3, lines  # render.scene3d.NARRATION_LINES: one band
         formulas = re.findall(r"P\(2,0\)[^:;]*\)|x = [^,;]*[,;]", w.heading(s))
         assert formulas
         for formula in formulas:
