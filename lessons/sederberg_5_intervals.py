@@ -18,6 +18,7 @@ import numpy as np
 
 from bsviz.figures import Panels, Source, figure
 from bsviz.figures.interval_sketches import (
+    INSET_5_24,
     NEW,
     aligned_row,
     elevated_scene,
@@ -29,6 +30,7 @@ from bsviz.figures.interval_sketches import (
     insertion_sketch,
     knot_ruler,
     labelled_open_cubic,
+    magnify,
     split_scenes,
 )
 from bsviz.figures.layout import subscript
@@ -485,7 +487,7 @@ def fig_5_23():
 )
 def fig_5_24():
     d = intervals_data("fig_5_24")
-    sketches, (P, iv), (E, _e, fresh, where) = split_scenes(d["parts"], d["split"])
+    sketches, (P, iv), (E, _e, fresh, where) = split_scenes(d["parts"], d["split"], drop=6.0)
     point = where[0]  # the triple knot t: 1 into the top interval
     b, c = sketches[1], sketches[2]
     b.label(point, "triple\nknot t", RESULT, 14, prefer=(0, -1), role="knot")
@@ -505,10 +507,18 @@ def fig_5_24():
     c.points(np.array(level1), LEVEL_COLORS[1], size=12, role="construction")
     c.segment(level2[0], level2[-1], LEVEL_COLORS[2], width=1.8, role="construction_line")
     c.points(np.array(level2), LEVEL_COLORS[2], size=12, role="construction")
-    close_pending(c, "0", (0, -1))  # the two zero intervals beside their short edges
-    # on its point's side of the green and purple lines, inside the curve: the nearest free
-    # place (up and left) had the green level-1 line between the label and its point
-    close_label(c, point, label, LEVEL_COLORS[3], 16, (0, -1), reach=60, cone=0.0)
+    # the two zero intervals and P(t,t,t) in a view of the triple knot's corner magnified 3×
+    # under the square (in the full view they crowded the curve round P(t,t,t))
+    zeros = [p for p in c.pending if p.text == "0"]
+    c.pending = [p for p in c.pending if p.text != "0"]
+    box = magnify(c, *INSET_5_24)
+    for z in zeros:
+        at = box.to_target(z.position)
+        close_label(c, at, "0", z.color, z.size, z.prefer, role=z.role, cone=0.0)
+    # the 2 outside the curve, above its edge (the placer put it inside, round P(t,t,t))
+    close_pending(c, "2", cone=0.0)
+    # under its point inside the curve, clear of the lines that meet there
+    close_label(c, box.to_target(point), label, LEVEL_COLORS[3], 16, (0, -1), cone=0.7)
     return Panels(aligned_row(sketches), cols=3)
 
 

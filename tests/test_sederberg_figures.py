@@ -746,8 +746,8 @@ def test_5_23_5_24_split_names_new_points_and_de_boor_levels():
     P, iv = square_data()
     assert np.allclose(knot.points[0], curve_points(P, iv, [1.0])[0], atol=1e-12)
     a, b, c = scenes("sederberg-5.24")
-    # the zeros are drawn first, beside their short edges (the placer had no room for one)
-    assert texts(c, "interval") == ["0", "0", "1", "2", "d₁=1", "d₂=1", "d₃=1"]
+    # the zeros in the magnified view, the 2 above its edge, then the placer's
+    assert texts(c, "interval") == ["0", "0", "2", "1", "d₁=1", "d₂=1", "d₃=1"]
     (pt,) = c.of_role("de_boor_point")
     level1, level2 = c.of_role("construction")
     assert len(level1.points) == 3 and len(level2.points) == 2
@@ -784,7 +784,7 @@ def _crosses(a, b, c, d) -> bool:
 
 def test_5_24_no_construction_line_between_p_ttt_and_its_label():
     """P(t,t,t)'s label sits on its point's side of the level-1 and level-2 lines (it was up
-    and left, across the green line from its point)."""
+    and left, across the green line from its point), in the magnified view that names it."""
     from bsviz.figures.layout import Frame2D
 
     c = scenes("sederberg-5.24")[2]
@@ -792,12 +792,12 @@ def test_5_24_no_construction_line_between_p_ttt_and_its_label():
     (lab,) = [la for la in c.layers if isinstance(la, Label) and la.text == "P(t,t,t)"]
     a = np.array(f.to_px(*lab.position[:2]))
     centre = a + np.asarray(lab.offset)
-    lines = [la for la in c.layers if la.role == "construction_line"]
+    lines = [la for la in c.layers if la.role == "magnified_construction_line"]
     assert len(lines) == 3
     for line in lines:
-        p, q = (np.array(f.to_px(*x[:2])) for x in line.points)
+        p, q = (np.array(f.to_px(*x[:2])) for x in line.points[[0, -1]])
         u = (q - p) / np.linalg.norm(q - p)
-        if abs(np.cross(u, a - p)) < 3.0:
+        if abs(u[0] * (a - p)[1] - u[1] * (a - p)[0]) < 3.0:
             continue  # the level-2 line the point lies on
         assert not _crosses(a, centre, p, q)
     assert centre[1] < a[1] and np.linalg.norm(centre - a) < 80  # below it, near

@@ -4,11 +4,13 @@ closed-form constructions with their ratio formulas."""
 
 from __future__ import annotations
 
+import dataclasses
 from collections import Counter
 from fractions import Fraction
 
 import numpy as np
 
+from bsviz.figures.description import Label, Markers, Polyline
 from bsviz.figures.layout import Frame2D, subscript
 from bsviz.figures.placement import prepare_scene
 from bsviz.figures.polar import (
@@ -31,8 +33,8 @@ from bsviz.figures.polar import (
     view,
     zoom,
 )
-from bsviz.figures.sketch import Sketch
-from bsviz.figures.style import INTERVAL, KNOT, LEVEL_COLORS, NOTE, RESULT, TEXT
+from bsviz.figures.sketch import Sketch, text_box
+from bsviz.figures.style import GUIDE, INTERVAL, KNOT, LEVEL_COLORS, NOTE, RESULT, TEXT
 from bsviz.geometry.blossom import polar_curve
 from bsviz.geometry.constructions import boehm_steps, cubic_bezier_pieces, cubic_insert_knot
 from bsviz.geometry.intervals import (
@@ -48,6 +50,9 @@ from bsviz.geometry.knots import format_number as fmt
 NEW = dict(dashed=False, markers=False, width=2.0, role="new_polygon")  # a construction's result
 SPLIT = (680, None)  # Figures 5.23, 5.24: three panels in a row, cropped to ≤ 1920 px in all
 SPLIT_X = (-3.6, 11.6)  # room beside the square for the 22-px side intervals
+# Figure 5.24 (c): the box round its triple knot t (P(t,t,t), the two level-2 points, the level-1
+# point on the old edge), magnified 3× under the square around the centre given
+INSET_5_24 = ((1.2, 4.45), (4.8, 6.2), (4.0, -3.95), 3.0)
 KNOT_NAMES = ["kᵢ₋₂", "kᵢ₋₁", "kᵢ", "kᵢ₊₁", "kᵢ₊₂", "kᵢ₊₃"]  # knots[1:7] for piece i = 2
 
 
@@ -85,10 +90,11 @@ def elevated_scene(P, iv, title, v, closed, **options):
     return sk.scene()
 
 
-def split_scenes(parts, j=0):
+def split_scenes(parts, j=0, drop=0.0):
     """(a) the curve, (b) interval j written as ``parts`` with the knots they add marked on the
     curve, (c) the expanded form: the parts as bare numbers, the other intervals keep their
-    names, the new control points marked in the result colour."""
+    names, the new control points marked in the result colour; (c)'s view reaches ``drop``
+    further down (room for an :class:`Inset`)."""
     P, iv = square_data()
     v = view(SPLIT_X, (-1.6, 7.8))
     size = SUBSCRIPT_LABEL  # the subscripts as tall as the tick labels' digits
@@ -110,7 +116,8 @@ def split_scenes(parts, j=0):
     b.points(where, RESULT, size=14, role="new_knot")
     E, e = expand_split_interval(P, iv, j, parts)
     m = len(parts)
-    c = Sketch(v, SPLIT, f"(c) expanded: {fmt(iv.d[j])} → {written}")
+    v_c = view(SPLIT_X, (-1.6 - drop, 7.8))
+    c = Sketch(v_c, SPLIT, f"(c) expanded: {fmt(iv.d[j])} → {written}")
     curve_with_ticks(c, interval_curve(E, e), size=13)
     c.polygon(E, closed=True)
     names = iter(texts[:j] + texts[j + 1 :])
@@ -125,13 +132,83 @@ def split_scenes(parts, j=0):
     return [a, b, c], (P, iv), (E, e, fresh, where)
 
 
+@dataclasses.dataclass(frozen=True)
+class Inset:
+    """The box ``lo``–``hi`` of a sketch drawn ``magnify`` times larger around ``centre``."""
+
+    lo: np.ndarray
+    hi: np.ndarray
+    centre: np.ndarray
+    magnify: float
+
+    def to_target(self, p) -> np.ndarray:
+        """Where the inset shows ``p``: centre + magnify (p − the box's centre)."""
+        mid = (self.lo + self.hi) / 2
+        return self.centre + self.magnify * (np.asarray(p, float)[..., :2] - mid)
+
+    def inside(self, p) -> bool:
+        """Whether ``p`` lies in the box."""
+        p = np.asarray(p, float)[:2]
+        return bool(np.all(p >= self.lo) and np.all(p <= self.hi))
+
+
+def magnify(sk: Sketch, lo, hi, centre, factor: float, size: int = 14) -> Inset:
+    """A magnified view of the box ``lo``–``hi`` of ``sk``, drawn around ``centre`` (an empty
+    part of the canvas): ``sk``'s lines clipped to the box and its points inside it, ``factor``
+    times larger (lines ×1.25, curves and points ×1.5 wider), the box framed in grey in both
+    places, the inset captioned "grey box magnified ×f" under it. Call it once the box's lines
+    and points are drawn; name the points in the inset with :meth:`Inset.to_target`."""
+    box = Inset(np.asarray(lo, float), np.asarray(hi, float), np.asarray(centre, float), factor)
+    copies = []
+    for layer in list(sk.layers):
+        if isinstance(layer, Polyline):
+            P = np.asarray(layer.points, float)[:, :2]
+            P = np.vstack([P, P[:1]]) if layer.closed else P
+            wide = 1.5 if layer.role == "curve" else 1.25
+            for piece in clip_polyline(P, box.lo, box.hi):
+                copies.append(
+                    dataclasses.replace(
+                        layer,
+                        points=box.to_target(piece),
+                        closed=False,
+                        width=layer.width * wide,
+                        label=None,
+                        role=f"magnified_{layer.role}",
+                    )
+                )
+        elif isinstance(layer, Markers):
+            keep = [p for p in np.asarray(layer.points, float) if box.inside(p)]
+            if keep:
+                copies.append(
+                    dataclasses.replace(
+                        layer,
+                        points=box.to_target(np.array(keep)),
+                        size=layer.size * 1.5,
+                        label=None,
+                        role=f"magnified_{layer.role}",
+                    )
+                )
+    for a, b, role in ((box.lo, box.hi, "magnified_region"), (None, None, "magnifier")):
+        if a is None:
+            a, b = box.to_target(box.lo), box.to_target(box.hi)
+        corners = np.array([a, (b[0], a[1]), b, (a[0], b[1])])
+        sk.add(Polyline(corners, GUIDE, 1.5, closed=True, role=role))
+    for layer in copies:
+        sk.add(layer)
+    text = f"grey box magnified ×{fmt(factor)}"
+    bottom = box.to_target(box.lo)[1]
+    _w, h = text_box(text, size)
+    mid = box.to_target((box.lo + box.hi) / 2)[0]
+    sk.add(Label(np.array([mid, bottom]), text, NOTE, size, offset=(0.0, -h / 2 - 6),
+                 role="magnifier_caption", placed=True))  # fmt: skip
+    return box
+
+
 def aligned_row(sketches) -> list:
     """The finished scenes of one row of panels drawn at one scale, each cropped to what it
     draws and then extended to the row's common data height: one y falls on one pixel row in
     every panel, so the shared polygon sits level across (a), (b), (c) (a panel cropped alone is
     shorter and would sit high, its top at the row's top)."""
-    import dataclasses
-
     scenes = [prepare_scene(sk.scene()) for sk in sketches]
     lo = min(sc.view.ylim[0] for sc in scenes)
     hi = max(sc.view.ylim[1] for sc in scenes)
