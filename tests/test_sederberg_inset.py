@@ -92,3 +92,42 @@ def test_5_24_triple_knot_corner_magnified_labels_beside_their_points_outside_th
             assert not _inside(back(q) if magnified else q, curve.points[:, :2]), la.text
     assert zeros == 2  # the two zero intervals, named in the magnified view
     assert m >= 3.0 and np.all(lab.position >= tlo) and np.all(lab.position <= thi)
+
+
+def test_5_24_each_top_interval_nearest_its_own_edge():
+    """The expanded top edges carry 1, 0, 0, 2 (the text's split of the interval 3): each of
+    these labels is nearer its own edge than any other, in the view that draws it (the zeros in
+    the magnified one), and the two zeros name the two different zero edges."""
+    from bsviz.figures.interval_sketches import square_data
+    from bsviz.figures.layout import Frame2D, label_box
+    from bsviz.geometry.intervals import expand_split_interval
+
+    P, iv = square_data()
+    E, e = expand_split_interval(P, iv, 0, [1, 0, 0, 2])
+    assert list(e.d[:4]) == [1, 0, 0, 2]
+    c = panel_c()
+    f = Frame2D.fit(c.view, c.size, c.title)
+    _back, m, (tlo, thi) = _magnifier_map(c)
+    lo = np.min([r.points.min(axis=0) for r in c.of_role("magnified_region")] or [[0, 0]], axis=0)
+
+    def px(p, magnified):
+        q = tlo + (np.asarray(p, float) - lo) * m if magnified else np.asarray(p, float)
+        return np.array(f.to_px(*q[:2]))
+
+    s = np.linspace(0.0, 1.0, 201)[:, None]
+    nearest = []
+    for la in c.layers:
+        if not (isinstance(la, Label) and la.role == "interval" and la.text in "012"):
+            continue
+        magnified = bool(np.all(la.position >= tlo) and np.all(la.position <= thi))
+        centre = px(la.position, False) + np.asarray(la.offset)
+        half = np.asarray(label_box(la)) / 2
+        gaps = []
+        for k in range(4):
+            a, b = px(E[k], magnified), px(E[k + 1], magnified)
+            along = a + s * (b - a)
+            gaps.append(np.hypot(*np.maximum(np.abs(along - centre) - half, 0.0).T).min())
+        k = int(np.argmin(gaps))
+        assert e.d[k] == float(la.text), (la.text, gaps)
+        nearest.append(k)
+    assert sorted(nearest) == [0, 1, 2, 3]
