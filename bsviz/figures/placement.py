@@ -18,7 +18,44 @@ CLEARANCE, LABEL_GAP = 4.0, 4.0
 #: Pixels a label keeps from a horizontal grid line (View2D.labels_off_grid).
 GRID_CLEARANCE = 1.5
 _DIRECTIONS = 16
+LEADER_GAP = 40.0  # a label this many pixels from its anchor gets a thin leader line
 _RADII = 14  # gaps d + 0, 7, …, 49, then 56, 80, … 176 pixels
+#: A label the 16 directions put more than FAR_GAP px from its point (within a ring of a leader),
+#: or nowhere, gets a finer scan: every 5° (_FINE_DIRECTIONS), gaps 3 px apart (_FINE_STEP),
+#: nearest first; its spot is taken if it is _NEARER px nearer and within 60° of the preferred
+#: direction (_CONE, a cosine; a leader's replacement may lie on any side, leaderless).
+FAR_GAP, _NEARER, _CONE = 35.0, 7.0, 0.5
+_FINE_DIRECTIONS, _FINE_STEP = 72, 3.0
+
+
+def _ring_gap(ring: int) -> float:
+    """Pixels beyond the preferred gap of the ring ``ring`` (0, 7, …, 49, 56, 80, … 176)."""
+    return 7.0 * ring if ring < 8 else 56.0 + 24.0 * (ring - 8)
+
+
+def _reach(half, d) -> float:
+    """Pixels from a box's centre to its edge along the unit direction ``d``."""
+    return min(
+        half[0] / abs(d[0]) if abs(d[0]) > 1e-9 else np.inf,
+        half[1] / abs(d[1]) if abs(d[1]) > 1e-9 else np.inf,
+    )
+
+
+def _finer_spot(a, half, p, gap, limit, fits, cone: float = -1.0):
+    """The nearest centre clear of everything on a finer set of spots than the 16 directions:
+    gaps from ``gap`` up to ``limit`` every :data:`_FINE_STEP` px, at each gap the
+    :data:`_FINE_DIRECTIONS` directions whose cosine with ``p`` is at least ``cone``, in order
+    of their angle from ``p``; None if none fits."""
+    ang = np.linspace(0.0, 2 * np.pi, _FINE_DIRECTIONS, endpoint=False)
+    dirs = np.column_stack([np.cos(ang), np.sin(ang)])
+    dirs = dirs[np.argsort(1.0 - dirs @ p, kind="stable")]
+    dirs = dirs[dirs @ p >= cone - 1e-9]
+    for r in np.arange(gap, limit + 1e-9, _FINE_STEP):
+        for d in dirs:
+            c = a + d * (_reach(half, d) + r)
+            if fits(c, half, True):
+                return c
+    return None
 
 
 def _fits(c, half, tree, obs, rmax, boxes, grid, bounds, clearance, label_gap):
@@ -77,8 +114,12 @@ def place_boxes(
     from (lines as dense samples, markers); ``bounds`` (x0, y0, x1, y1) the rectangle every box
     stays inside with its whole text. Greedy and deterministic, in the given order: a label
     takes the first candidate, in order of (distance ring, angle from its preferred direction),
-    that fits; if none does, the first that keeps clear of the other labels only; failing that,
-    its preferred candidate moved inside the bounds.
+    that fits. One the 16 directions leave more than :data:`FAR_GAP` px out, with a leader, or
+    nowhere, takes instead the nearest clear spot of a finer scan (:func:`_finer_spot`: 5° and
+    3 px apart), if it has one :data:`_NEARER` px nearer within 60° of its preferred direction,
+    or any leaderless one in place of a leader. If none fits, the first candidate that keeps
+    clear of the other labels only; failing that, its preferred candidate moved inside the
+    bounds.
     Obstacles sit in a KD-tree and placed boxes in a grid, so each test looks only at what is
     near: O(n log n) for n labels and obstacles.
     """
@@ -99,6 +140,11 @@ def place_boxes(
             grid.setdefault(key, []).append(len(placed))
         placed.append((np.asarray(c, dtype=float), np.asarray(half, dtype=float)))
     out = np.zeros_like(A)
+
+    def fits(c, half, strict: bool) -> bool:
+        obstacles = tree if strict else None
+        return _fits(c, half, obstacles, obs, rmax, placed, grid, bounds, clearance, label_gap)
+
     for k, a in enumerate(A):
         half = B[k] / 2
         p = np.asarray(preferred[k], dtype=float)
@@ -109,25 +155,10 @@ def place_boxes(
         best = found = None
         for strict in (True, False):  # then: clear of labels only, lines and markers ignored
             for ring in range(_RADII):
-                r = float(distances[k]) + (7.0 * ring if ring < 8 else 56.0 + 24.0 * (ring - 8))
+                r = float(distances[k]) + _ring_gap(ring)
                 for d in cand_dirs:
-                    reach = min(
-                        half[0] / abs(d[0]) if abs(d[0]) > 1e-9 else np.inf,
-                        half[1] / abs(d[1]) if abs(d[1]) > 1e-9 else np.inf,
-                    )
-                    c = a + d * (reach + r)
-                    if _fits(
-                        c,
-                        half,
-                        tree if strict else None,
-                        obs,
-                        rmax,
-                        placed,
-                        grid,
-                        bounds,
-                        clearance,
-                        label_gap,
-                    ):
+                    c = a + d * (_reach(half, d) + r)
+                    if fits(c, half, strict):
                         found = c
                         break
                     if best is None:
@@ -139,6 +170,14 @@ def place_boxes(
                         )
                 if found is not None:
                     break
+            if strict and (found is None or r > FAR_GAP):
+                # the 16 directions left it far out, with a leader, or nowhere: the nearest
+                # clear spot of a finer scan, if it has one nearer (and leaderless)
+                far = found is not None and r <= LEADER_GAP
+                limit = r - _NEARER if far else LEADER_GAP
+                cone = _CONE if far else -1.0
+                finer = _finer_spot(a, half, p, float(distances[k]), limit, fits, cone)
+                found = finer if finer is not None else found
             if found is not None:
                 break
         c = found if found is not None else best
@@ -161,9 +200,6 @@ def line_obstacles(points_px, half_width: float, spacing: float = 3.0) -> np.nda
     k = np.concatenate([np.arange(m) for m in n])
     pts = np.vstack([start + step * k[:, None], P[-1:]])
     return np.column_stack([pts, np.full(len(pts), half_width)])
-
-
-LEADER_GAP = 40.0  # a label this many pixels from its anchor gets a thin leader line
 
 
 def _preference(label, half) -> tuple[np.ndarray, float]:
