@@ -118,7 +118,7 @@ def fig_2():
         Markers(moved[[MOVED]], color=style.COMPARE, size=12, role="moved_point"),
         Polyline(bezier_curve(moved, t), color=style.COMPARE, width=2.0, role="moved_curve"),
         Label(moved[MOVED], _("P₇ moved: the whole curve changes"), color=style.COMPARE,
-              size=14, offset=(-270, 8), role="moved_label"),
+              size=14, direction=(-1.0, 0.0), distance=24.0, role="moved_label"),
     ]  # fmt: skip
     layers = [
         hull,
@@ -132,7 +132,7 @@ def fig_2():
             _("S′(0) = 9·P₀P₁, S′(1) = 9·P₈P₉\n(the text: −n·P₀P₁ and 3·Pₙ₋₁Pₙ, typos)"),
         ),  # fmt: skip
     ]
-    placed_by_hand(layers, {"P₆": (-36.0, 12.0)})  # inside the hull (the placer put it across)
+    prefer(layers, {"P₆": (-1.0, 0.3)})  # inside the hull, not across its edge P₅P₉
     return Scene(layers, plane_view((-1.6, 13.0), (-3.1, 6.0)), size=(1000, 700))
 
 
@@ -264,26 +264,19 @@ def fig_8():
         *key_entry((-0.8, 5.7), _("Bézier curve (FIG. 2)"), HULL, 0.6),  # a row above the data
         *key_entry((5.9, 5.7), _("uniform knots (FIG. 7)"), green, 0.6),
     ]
-    # off the grid lines (P₀ and S(t₃) lie on y = 0): P₀ named over the line, t₀ = … = t₃ under
-    # it to the right; t₅ and t₈ where the placer’s 16 directions miss the one clear spot
+    # off the grid lines (P₀ and S(t₃) lie on y = 0)
     view = plane_view((-1.0, 13.0), (-1.5, 6.0))
     scene = spline_scene(curve, view, size=(1000, 620), extra=extra)
-    for lab in scene.layers:
-        if isinstance(lab, Label) and lab.text == "P₀":
-            lab.offset = (-28.0, 22.0)
-        elif isinstance(lab, Label) and lab.text.startswith("t₀"):
-            lab.offset = (90.0, -18.0)
-    placed_by_hand(scene.layers, {"t₅": (-28.0, 4.0), "t₈": (-40.0, -4.0)})
+    prefer(scene.layers, {"t₅": (-1.0, 0.0)})  # inside the bend, clear of the leg P₃P₄
     return scene
 
 
-def placed_by_hand(layers, offsets: dict) -> None:
-    """The labels named in ``offsets`` fixed at those pixel offsets from their points: each the
-    nearest spot clear of the lines, the markers, the other names and the grid lines y = k that
-    a scan 3–4 px apart finds, where the placer’s 16 directions miss it."""
+def prefer(layers, directions: dict) -> None:
+    """The labels named in ``directions`` placed preferably on that side (dx, dy) of their
+    points; the placer still finds the nearest spot clear of everything there."""
     for lab in layers:
-        if isinstance(lab, Label) and lab.text in offsets:
-            lab.offset, lab.placed = offsets[lab.text], True
+        if isinstance(lab, Label) and lab.text in directions:
+            lab.direction = directions[lab.text]
 
 
 def key_entry(at, text: str, color: str, length: float = 0.8):
