@@ -126,16 +126,16 @@ def _elements_scene(degree: int) -> Scene:
         )
         mids.append(element(0.5)[0])
     mids = np.array(mids)
-    # labels inside the loop, like Hovey's: pushed toward the centre
-    offsets = [(-x, -y) for x, y in outward_offsets(mids, center=(0.0, 0.0), distance=30.0)]
-    for k, (m, off) in enumerate(zip(mids, offsets, strict=True)):
+    # labels inside the loop, like Hovey's: toward the centre
+    inward = [(-x, -y) for x, y in outward_offsets(mids, center=(0.0, 0.0), distance=1.0)]
+    for k, (m, side) in enumerate(zip(mids, inward, strict=True)):
         layers.append(
             Label(
                 m,
                 str(k),
                 color=basis_color(k),
                 size=16,
-                offset=off,
+                direction=side,
                 circled=True,
                 role="element_label",
             )

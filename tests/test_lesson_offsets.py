@@ -22,7 +22,7 @@ TEXT_ROWS = {"key_label"}
 #: lessons not converted yet, with the reason: hovey-2.6/2.7's circled element numbers are 30 px
 #: toward the loop's centre (a legacy offset the placer reads as a direction and a gap of
 #: 30 px minus the box's reach); a direction with one gap moves them 1–3 px (hovey5's lesson)
-NOT_YET = {"hovey_2_curves.py": ["133: Label(..., offset=off)"]}
+NOT_YET: dict[str, list[str]] = {}
 
 
 def _keyword(call: ast.Call, name: str):
