@@ -298,7 +298,7 @@ def test_knot_insertion_figure_5_11():
 def test_insertion_keeps_curve(spl, frac):
     s, n, P, _ = spl
     lo, hi = domain(s, n)
-    u = lo + frac * (hi - lo)
+    u = min(lo + frac * (hi - lo), hi)  # lo + 1.0·(hi − lo) can round 1 ulp past hi
     if np.count_nonzero(s == u) >= n:
         return
     knots2, P2 = insert_knot(s, n, P, u)
@@ -314,7 +314,7 @@ def test_insertion_keeps_curve(spl, frac):
 def test_de_boor_point_equals_curve(spl, frac):
     s, n, P, _ = spl
     lo, hi = domain(s, n)
-    t = lo + frac * (hi - lo)
+    t = min(lo + frac * (hi - lo), hi)
     con = de_boor_steps(s, n, P, t)
     assert str(con.result_labels[0]) == "P(" + ",".join(["t"] * n) + ")"
     assert len(con.steps) == n * (n + 1) // 2
