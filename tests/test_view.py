@@ -298,8 +298,10 @@ def _leaders(scene) -> int:
 def test_a_tall_view_gets_a_taller_canvas_where_its_knot_labels_need_no_leader():
     """sin_x_full_cycle.json (x 0–1, y −1–1, equal scales) drawn 800 px high was 515 px wide
     and two of its 22 knot labels took leaders; ``view`` gives limits more than 1.25 times
-    taller than wide a canvas taller in proportion (at most 1000 px): none then. A square
-    view (circle_curve_9_points.json) keeps the default canvas."""
+    taller than wide a canvas taller in proportion (at most 1000 px): none then. (The placer's
+    finer scan, which came after, now finds leaderless spots on the default canvas too; the
+    taller canvas still draws the curve larger.) A square view (circle_curve_9_points.json)
+    keeps the default canvas."""
     from bsviz.app.cli import TALL_HEIGHT, tall_canvas
     from bsviz.figures.config import read_config
     from bsviz.figures.curves import config_content
@@ -308,6 +310,6 @@ def test_a_tall_view_gets_a_taller_canvas_where_its_knot_labels_need_no_leader()
     default = config_content(cfg)
     size = tall_canvas(default)
     assert size == (default.size[0], TALL_HEIGHT)
-    assert _leaders(default) >= 1 and _leaders(config_content(cfg, size)) == 0
+    assert _leaders(config_content(cfg, size)) == 0
     square = config_content(read_config(ROOT / "data" / "circle_curve_9_points.json"))
     assert tall_canvas(square) is None
