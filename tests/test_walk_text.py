@@ -9,9 +9,9 @@ import sys
 import pytest
 
 from bsviz.app.lessons import select
-from bsviz.app.walk import frame, math_title, walk_of, wrap_narration
+from bsviz.app.walk import GLUED, RELATIONS, frame, math_title, walk_of, wrap_narration
 from bsviz.figures import i18n
-from bsviz.figures.description import Graph
+from bsviz.figures.description import Graph, Panels, Scene, View2D
 from bsviz.figures.walks import visible_texts
 
 CAO_WALKS = ["cao-1", "cao-2", "cao-11", "cao-12", "cao-13", "cao-14"]
@@ -53,8 +53,9 @@ def test_a_one_letter_word_and_a_coordinate_stay_together():
         lines = wrap_narration(text, width)
         assert not [line for line in lines if line.endswith((" à", " t", " =", " de", " le"))]
         assert any(line.endswith(f"(4,19{nb};{nb}2,4)") for line in lines)
-    # « t » goes with « à », « = » with its value, the last line takes its name
-    assert wrap_narration(text, 28)[1] == "à t = 2/5 le long de son"
+    # « t » goes with « à », « = » with its value, « son » with « segment », the last line
+    # takes its name
+    assert wrap_narration(text, 28)[1] == "à t = 2/5 le long"
     assert wrap_narration(text, 79)[-1] == f"P₀⁸ = (4,19{nb};{nb}2,4)"  # not « 2,4) » alone
 
 
@@ -177,3 +178,49 @@ def test_the_terminal_writes_s_f_as_the_walk_list_does(lang, capsys, monkeypatch
         assert set(S_F_FORMS.findall(text)) <= {"S_f"} and "$" not in text, text
     assert sum("S_f" in row for row in listed) == 4  # cao-11 to 14
     assert all("S_f" in text for text in texts[:4])  # each step of cao-11
+
+
+def frame_titles():
+    """(id, step, frame) of every walk's frames, in each document's language."""
+    with i18n.choose(None):
+        for spec in select(["*"]):
+            if spec.steps is not None:
+                w = walk_of(spec)
+                for s in range(1, w.count + 1):
+                    f = frame(w, s)
+                    yield spec.id, s, f.scenes[0] if isinstance(f, Panels) else f
+
+
+def test_frame_title_lines_never_start_with_a_relation_nor_end_with_an_article():
+    """hovey-2.6 began a line with « = (1, 1/2) », hovey-2.4's step 6 with « = C(0.9) », cao-11
+    with « ≤ (k+1)h²‖f″‖∞/24 », sederberg-5.12 with « … P(4,4,4) »; hovey-1.17 ended one on
+    « its » and sederberg-5.12 on « the »."""
+    wrong = []
+    for figure_id, s, f in frame_titles():
+        lines = f.title.split("\n")
+        for k, line in enumerate(lines):
+            if k > 0 and line.split(" ")[0] in RELATIONS:
+                wrong.append((figure_id, s, line))
+            if k < len(lines) - 1 and line.rsplit(" ", 1)[-1] in GLUED:
+                wrong.append((figure_id, s, line))
+    assert not wrong, wrong
+
+
+def test_plane_frame_titles_are_balanced():
+    """A centred title takes the narrowest width that needs no more lines than a greedy fill:
+    cao-2's steps 2–7 put all but « P₀² = (0,96 ; 2,16) » on a first line 1300 px wide."""
+    from bsviz.figures.layout import TITLE_SIZE, text_size
+
+    measure = lambda line: text_size(line, TITLE_SIZE)[0]  # noqa: E731
+    widths = {}
+    for figure_id, s, f in frame_titles():
+        lines = f.title.split("\n")
+        if not isinstance(f, Scene) or not isinstance(f.view, View2D) or len(lines) < 2:
+            continue
+        greedy = wrap_narration(" ".join(lines), f.size[0] - 24, measure)
+        assert len(lines) == len(greedy), (figure_id, s, lines, greedy)
+        widest = max(map(measure, lines))
+        assert widest <= max(map(measure, greedy)) + 0.5, (figure_id, s, lines, greedy)
+        widths[figure_id, s] = widest / max(map(measure, greedy))
+    for s in range(2, 8):  # the two lines of cao-2's steps 2–7 are even
+        assert widths["cao-2", s] < 0.8, (s, widths["cao-2", s])

@@ -73,7 +73,7 @@ def graph_lines(title: str, width_in: float) -> str:
     from bsviz.figures import style
 
     chars = max(20, int((width_in - 0.5) * 72 / (0.55 * (style.FONT_SIZE + 2))))
-    return "\n".join(wrap_narration(title, chars))
+    return "\n".join(wrap_narration(title, chars, balance=True))
 
 
 def math_title(text: str) -> str:
@@ -130,7 +130,7 @@ def _titled_scene(scene: Scene, title: str) -> Scene:
     W, H = scene.size
     font = TITLE_SIZE if isinstance(scene.view, View2D) else NARRATION_3D
     measure = lambda line: text_size(line, font)[0]  # noqa: E731
-    text = "\n".join(wrap_narration(title, W - 24, measure))
+    text = "\n".join(wrap_narration(title, W - 24, measure, balance=True))
     if not isinstance(scene.view, View2D):
         scene.title = text
         return scene
@@ -145,23 +145,44 @@ def _titled_scene(scene: Scene, title: str) -> Scene:
 #: A word of the narration this short never ends a line (« à », « de », « = »): it goes with
 #: the next one.
 SHORT = 2
+#: Words that never end a line either: articles and possessives go with their noun.
+GLUED = frozenset({"the", "its", "their", "les", "des", "son", "ses", "leur", "une", "aux"})
+#: A relation sign (or « … », « × ») written as a word never starts or ends a line: it stays
+#: with the terms either side.
+RELATIONS = frozenset({"=", "≤", "≥", "<", ">", "≈", "≠", "→", "…", "×"})
 LAST_LINE = 0.2  # a last line of one word narrower than this part of the width takes another
 
 
-def wrap_narration(text: str, width: float, measure=len) -> list[str]:
+def wrap_narration(text: str, width: float, measure=len, balance: bool = False) -> list[str]:
     """``text`` in lines no wider than ``width`` (``measure`` of a line: characters for the
     terminal, pixels for a frame's title), broken at ASCII spaces only (a no-break space holds
     « (0,4 ; 1,2) » and « 2/5 : » together), no line ending with a word of one or two
-    characters or with « = », no break inside a parenthesised, bracketed or braced expression that
-    fits on one line (« (5/17 + 9/17 + 14/17)/3 »), and no last line a lone short word (« 1,2) »,
-    « à droite »): it takes the word before it from the line above."""
-    units: list[str] = []  # words glued to the next one when short
-    for word in text.replace("\n", " ").replace("\t", " ").split(" "):
-        if units and len(units[-1].rsplit(" ", 1)[-1]) <= SHORT:
-            units[-1] += " " + word  # "à" + "t"
-        elif word:
-            units.append(word)
-    units = [part for unit in _bracketed(units) for part in _fitting(unit, width, measure)]
+    characters, with an article or possessive (« the », « its », « les »: :data:`GLUED`) or
+    with « = », no line starting with a relation sign (« = », « ≤ »: it stays with the term
+    before it, « (45.41, 57.37) = C(0.9) »), no break inside a parenthesised, bracketed or
+    braced expression that fits on one line (« (5/17 + 9/17 + 14/17)/3 »), and no last line a
+    lone short word (« 1,2) », « à droite »): it takes the word before it from the line above.
+    With ``balance`` (a centred title) the lines are as even as the same number of lines
+    allows: the narrowest width that still needs no more lines than ``width`` does."""
+    units = _units(
+        [w for w in text.replace("\n", " ").replace("\t", " ").split(" ") if w], width, measure
+    )
+    lines = _filled(units, width, measure)
+    if balance and len(lines) > 1:
+        low, high = 0.0, float(width)  # the narrowest width giving as many lines
+        for _ in range(12):
+            mid = (low + high) / 2
+            if len(_filled(units, mid, measure)) == len(lines):
+                high = mid
+            else:
+                low = mid
+        lines = _filled(units, high, measure)
+    return [" ".join(line) for line in lines]
+
+
+def _filled(units: list[str], width: float, measure) -> list[list[str]]:
+    """``units`` filled greedily into lines no wider than ``width``, a lone short last word
+    taking the one before it (:func:`wrap_narration`)."""
     lines: list[list[str]] = []
     for unit in units:
         if lines and measure(" ".join([*lines[-1], unit])) <= width:
@@ -176,33 +197,62 @@ def wrap_narration(text: str, width: float, measure=len) -> list[str]:
             break
         lines[-2].pop()
         lines[-1] = moved
-    return [" ".join(line) for line in lines]
+    return lines
 
 
 _OPEN, _CLOSE = "([{", ")]}"
 
 
-def _bracketed(units: list[str]) -> list[list[str]]:
-    """``units`` grouped so that a parenthesised, bracketed or braced expression
-    (« (5/17 + 9/17 + 14/17)/3 », « {0×4, 28/51, 1×4} ») is one group, and a unit ending with
-    « = » one with the next; a group is a list of the units it joins."""
-    groups: list[list[str]] = []
-    depth = 0
-    for unit in units:
-        if depth > 0 or groups and groups[-1][-1].endswith("="):
-            groups[-1].append(unit)
-        else:
-            groups.append([unit])
-        opened = sum(unit.count(c) for c in _OPEN) - sum(unit.count(c) for c in _CLOSE)
-        depth = max(0, depth + opened)
-    return groups
+def _units(words: list[str], width: float, measure) -> list[str]:
+    """``words`` joined into the pieces a line may not break inside: a short (not a closing
+    « 1) ») or :data:`GLUED` word with the next, a word ending with « = » with the next, a
+    relation sign (:data:`RELATIONS`) with the words either side, and a parenthesised,
+    bracketed or braced expression that fits on one line (« (5/17 + 9/17 + 14/17)/3 »,
+    « {0×4, 28/51, 1×4} »); a wider one breaks where it must, and a chain of relations wider
+    than the line breaks at them (before « ≤ », after « = »)."""
+    depth, depths = 0, []  # the brackets still open after each word
+    for word in words:
+        depth = max(0, depth + sum(map(word.count, _OPEN)) - sum(map(word.count, _CLOSE)))
+        depths.append(depth)
+    held = [False] * len(words)  # held[i]: no break between words i and i + 1
+    for i, word in enumerate(words[:-1]):
+        nxt = words[i + 1]
+        held[i] = (
+            len(word) <= SHORT
+            and not word.rstrip(",;:.").endswith(tuple(_CLOSE))
+            or word in GLUED
+            or word.endswith("=")
+            or word in RELATIONS
+            or nxt in RELATIONS
+        )
+    for i in range(len(words)):
+        before = depths[i - 1] if i else 0
+        if depths[i] <= before:
+            continue  # no bracket opens here
+        k = next((k for k in range(i, len(words)) if depths[k] <= before), len(words) - 1)
+        if measure(" ".join(words[i : k + 1])) <= width:
+            held[i:k] = [True] * (k - i)  # the whole expression on one line
+    units: list[str] = []
+    for i, end in _pieces(held, 0, len(words)):
+        if measure(" ".join(words[i:end])) <= width:
+            units.append(" ".join(words[i:end]))
+            continue
+        # a chain of relations wider than the line breaks at them, as a last resort: before
+        # « = » or « ≤ », and only where that is not enough after « = »
+        for j in range(i, end - 1):
+            held[j] = held[j] and not (words[j + 1] in RELATIONS and depths[j] == 0)
+        for a, b in _pieces(held, i, end):
+            if measure(" ".join(words[a:b])) > width:
+                for j in range(a, b - 1):
+                    held[j] = held[j] and not (words[j].endswith("=") and depths[j] == 0)
+            units += [" ".join(words[c:d]) for c, d in _pieces(held, a, b)]
+    return units
 
 
-def _fitting(group: list[str], width: float, measure) -> list[str]:
-    """A bracketed group as one unit when it fits on a line, else its units (a parenthesis
-    wider than the line breaks where it must)."""
-    joined = " ".join(group)
-    return [joined] if measure(joined) <= width else group
+def _pieces(held: list[bool], start: int, end: int) -> list[tuple[int, int]]:
+    """The (first, past-last) word indices of the runs of ``start:end`` that ``held`` joins."""
+    cuts = [j for j in range(start, end) if j == start or not held[j - 1]]
+    return list(zip(cuts, [*cuts[1:], end], strict=True))
 
 
 def narration_panel(walk: Walk, s: int, figure_id: str, width: int = 80):
