@@ -233,9 +233,11 @@ def subdivision_sketch(walk: bool = False) -> Sketch:
     draw_control(sk, P, bezier_labels(3))
     con = de_casteljau_steps(P, d["t"], symbol="t")
     draw_steps(sk, con, ratios=False, parents=walk)
+    left, right = "P(0,0,0) P(0,0,t) P(0,t,t) P(t,t,t)", "P(t,t,t) P(t,t,1) P(t,1,1) P(1,1,1)"
+    nb = "\u00a0"  # no-break spaces: a wrapped title never splits a polygon
     sk.begin_step(
-        "The two halves: P(0,0,0) P(0,0,t) P(0,t,t) P(t,t,t) and P(t,t,t) P(t,t,1) "
-        "P(t,1,1) P(1,1,1) are the Bézier polygons of the two pieces"
+        f"The Bézier polygons of the two halves: {left.replace(' ', nb)} and "
+        f"{right.replace(' ', nb)}"
     )
     pt = {str(lab): np.asarray(p, float) for lab, p in con.initial}
     pt |= {str(st.label): np.asarray(st.point, float) for st in con.steps}

@@ -224,3 +224,13 @@ def test_plane_frame_titles_are_balanced():
         widths[figure_id, s] = widest / max(map(measure, greedy))
     for s in range(2, 8):  # the two lines of cao-2's steps 2–7 are even
         assert widths["cao-2", s] < 0.8, (s, widths["cao-2", s])
+
+
+def test_a_polygon_named_point_by_point_stays_on_one_line():
+    """sederberg-5.5's last step split the left half's polygon after « P(0,0,t) »."""
+    (spec,) = select(["sederberg-5.5"])
+    w = walk_of(spec)
+    lines = frame(w, w.count).title.replace("\u00a0", " ").split("\n")
+    for polygon in ("P(0,0,0) P(0,0,t) P(0,t,t) P(t,t,t)", "P(t,t,t) P(t,t,1) P(t,1,1) P(1,1,1)"):
+        assert any(polygon in line for line in lines), lines
+    assert len(lines) == 3, lines
