@@ -234,3 +234,15 @@ def test_a_polygon_named_point_by_point_stays_on_one_line():
     for polygon in ("P(0,0,0) P(0,0,t) P(0,t,t) P(t,t,t)", "P(t,t,t) P(t,t,1) P(t,1,1) P(1,1,1)"):
         assert any(polygon in line for line in lines), lines
     assert len(lines) == 3, lines
+
+
+def test_balanced_titles_break_after_a_clause_where_it_costs_little():
+    """The narrowest-width balancing split « 9 control | points » (hovey-2.4, step 1) and
+    « agrandis en bas | à droite : » (cao-2, step 8); breaking after « : » keeps them whole."""
+    (spec,) = select(["hovey-2.4"])
+    lines = frame(walk_of(spec), 1).title.split("\n")
+    assert lines[0].endswith("of Fig. 2.4:") and lines[1].startswith("9 control points,"), lines
+    with i18n.choose(None):
+        (spec,) = select(["cao-2"])
+        lines = frame(walk_of(spec), 8).title.split("\n")
+    assert lines[1].endswith("en bas à droite\u00a0:"), lines

@@ -162,22 +162,54 @@ def wrap_narration(text: str, width: float, measure=len, balance: bool = False) 
     before it, « (45.41, 57.37) = C(0.9) »), no break inside a parenthesised, bracketed or
     braced expression that fits on one line (« (5/17 + 9/17 + 14/17)/3 »), and no last line a
     lone short word (« 1,2) », « à droite »): it takes the word before it from the line above.
-    With ``balance`` (a centred title) the lines are as even as the same number of lines
-    allows: the narrowest width that still needs no more lines than ``width`` does."""
+    With ``balance`` (a centred title) the lines, as many as a greedy fill takes, are as even
+    as they can be, broken after a clause where that costs little (:func:`_balanced`)."""
     units = _units(
         [w for w in text.replace("\n", " ").replace("\t", " ").split(" ") if w], width, measure
     )
     lines = _filled(units, width, measure)
     if balance and len(lines) > 1:
-        low, high = 0.0, float(width)  # the narrowest width giving as many lines
-        for _ in range(12):
-            mid = (low + high) / 2
-            if len(_filled(units, mid, measure)) == len(lines):
-                high = mid
-            else:
-                low = mid
-        lines = _filled(units, high, measure)
+        lines = _balanced(units, len(lines), width, measure) or lines
     return [" ".join(line) for line in lines]
+
+
+#: What a line ending at a clause (« , », « ; », « : ») is worth in :func:`_balanced`, against
+#: the squares of the lines' widths (as parts of the line's width).
+CLAUSE_BREAK = 0.04
+
+
+def _balanced(units: list[str], count: int, width: float, measure) -> list[list[str]] | None:
+    """``units`` in ``count`` lines no wider than ``width``, as even as they can be (the least
+    sum of the squared widths) and broken after a clause where that costs little
+    (:data:`CLAUSE_BREAK`); a last line of one short word is refused. None if none fits."""
+    m = len(units)
+    size = [[0.0] * (m + 1) for _ in range(m + 1)]  # size[i][j]: units i..j-1 on one line
+    for i in range(m):
+        for j in range(i + 1, m + 1):
+            size[i][j] = measure(" ".join(units[i:j]))
+    inf = float("inf")
+    best = [[inf] * (m + 1) for _ in range(count + 1)]  # best[k][j]: units :j in k lines
+    cut = [[0] * (m + 1) for _ in range(count + 1)]
+    best[0][0] = 0.0
+    for k in range(1, count + 1):
+        for j in range(1, m + 1):
+            for i in range(j):
+                if best[k - 1][i] == inf or size[i][j] > width:
+                    continue
+                cost = best[k - 1][i] + (size[i][j] / width) ** 2
+                if j < m and units[j - 1].endswith((",", ";", ":")):
+                    cost -= CLAUSE_BREAK
+                if j == m and j - i == 1 and k > 1 and size[i][j] < LAST_LINE * width:
+                    continue  # a lone short word last
+                if cost < best[k][j]:
+                    best[k][j], cut[k][j] = cost, i
+    if best[count][m] == inf:
+        return None
+    lines, j = [], m
+    for k in range(count, 0, -1):
+        lines.insert(0, units[cut[k][j] : j])
+        j = cut[k][j]
+    return lines
 
 
 def _filled(units: list[str], width: float, measure) -> list[list[str]]:
