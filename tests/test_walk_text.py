@@ -9,7 +9,15 @@ import sys
 import pytest
 
 from bsviz.app.lessons import select
-from bsviz.app.walk import GLUED, RELATIONS, frame, math_title, walk_of, wrap_narration
+from bsviz.app.walk import (
+    GLUED,
+    INEQUALITIES,
+    RELATIONS,
+    frame,
+    math_title,
+    walk_of,
+    wrap_narration,
+)
 from bsviz.figures import i18n
 from bsviz.figures.description import Graph, Panels, Scene, View2D
 from bsviz.figures.walks import visible_texts
@@ -195,15 +203,27 @@ def test_frame_title_lines_never_start_with_a_relation_nor_end_with_an_article()
     """hovey-2.6 began a line with « = (1, 1/2) », hovey-2.4's step 6 with « = C(0.9) », cao-11
     with « ≤ (k+1)h²‖f″‖∞/24 », sederberg-5.12 with « … P(4,4,4) »; hovey-1.17 ended one on
     « its » and sederberg-5.12 on « the »."""
+    from bsviz.figures import style
+
     wrong = []
     for figure_id, s, f in frame_titles():
         lines = f.title.split("\n")
         for k, line in enumerate(lines):
             if k > 0 and line.split(" ")[0] in RELATIONS:
+                if isinstance(f, Graph) and line.split(" ")[0] in INEQUALITIES:
+                    # a graph keeps its size: an inequality may start a line, if holding it
+                    # to the term before costs a line (cao-11's steps 2–4)
+                    chars = int((f.size[0] - 0.5) * 72 / (0.55 * (style.FONT_SIZE + 2)))
+                    held = wrap_narration(" ".join(lines), chars, balance=True)
+                    if len(held) > len(lines):
+                        continue
                 wrong.append((figure_id, s, line))
             if k < len(lines) - 1 and line.rsplit(" ", 1)[-1] in GLUED:
                 wrong.append((figure_id, s, line))
     assert not wrong, wrong
+    (spec,) = select(["cao-11"])
+    for s in (1, 2, 3, 4):  # three lines, as before: a fourth squeezed the plots
+        assert len(frame(walk_of(spec), s).title.split("\n")) == 3
 
 
 def test_plane_frame_titles_are_balanced():

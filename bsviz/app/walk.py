@@ -69,11 +69,15 @@ def graph_lines(title: str, width_in: float) -> str:
     """``title`` broken by :func:`wrap_narration` into the lines the graph renderer keeps: its
     budget of characters for a figure ``width_in`` inches wide (``render.graphs.wrap_title``:
     0.55 em a character, half an inch of margin, at the title's FONT_SIZE + 2), so that no line
-    ends on « à » and no number is left alone on the last one."""
+    ends on « à » and no number is left alone on the last one. The graph keeps its size, so a
+    line more squeezes the plot: an inequality (« ≤ (k+1)h²‖f″‖∞/24 ») starts a line when
+    holding it to the term before costs one (cao-11's steps 2–4 took 4 lines and lost ticks)."""
     from bsviz.figures import style
 
     chars = max(20, int((width_in - 0.5) * 72 / (0.55 * (style.FONT_SIZE + 2))))
-    return "\n".join(wrap_narration(title, chars, balance=True))
+    lines = wrap_narration(title, chars, balance=True)
+    looser = wrap_narration(title, chars, balance=True, loose=INEQUALITIES)
+    return "\n".join(looser if len(looser) < len(lines) else lines)
 
 
 def math_title(text: str) -> str:
@@ -149,11 +153,14 @@ SHORT = 2
 GLUED = frozenset({"the", "its", "their", "les", "des", "son", "ses", "leur", "une", "aux"})
 #: A relation sign (or « … », « × ») written as a word never starts or ends a line: it stays
 #: with the terms either side.
+INEQUALITIES = frozenset({"≤", "≥", "<", ">"})
 RELATIONS = frozenset({"=", "≤", "≥", "<", ">", "≈", "≠", "→", "…", "×"})
 LAST_LINE = 0.2  # a last line of one word narrower than this part of the width takes another
 
 
-def wrap_narration(text: str, width: float, measure=len, balance: bool = False) -> list[str]:
+def wrap_narration(
+    text: str, width: float, measure=len, balance: bool = False, loose=frozenset()
+) -> list[str]:
     """``text`` in lines no wider than ``width`` (``measure`` of a line: characters for the
     terminal, pixels for a frame's title), broken at ASCII spaces only (a no-break space holds
     « (0,4 ; 1,2) » and « 2/5 : » together), no line ending with a word of one or two
@@ -163,10 +170,10 @@ def wrap_narration(text: str, width: float, measure=len, balance: bool = False) 
     braced expression that fits on one line (« (5/17 + 9/17 + 14/17)/3 »), and no last line a
     lone short word (« 1,2) », « à droite »): it takes the word before it from the line above.
     With ``balance`` (a centred title) the lines, as many as a greedy fill takes, are as even
-    as they can be, broken after a clause where that costs little (:func:`_balanced`)."""
-    units = _units(
-        [w for w in text.replace("\n", " ").replace("\t", " ").split(" ") if w], width, measure
-    )
+    as they can be, broken after a clause where that costs little (:func:`_balanced`). The
+    signs of ``loose`` may start a line (:func:`graph_lines`: « ≤ » rather than a line more)."""
+    words = [w for w in text.replace("\n", " ").replace("\t", " ").split(" ") if w]
+    units = _units(words, width, measure, loose)
     lines = _filled(units, width, measure)
     if balance and len(lines) > 1:
         lines = _balanced(units, len(lines), width, measure) or lines
@@ -235,7 +242,7 @@ def _filled(units: list[str], width: float, measure) -> list[list[str]]:
 _OPEN, _CLOSE = "([{", ")]}"
 
 
-def _units(words: list[str], width: float, measure) -> list[str]:
+def _units(words: list[str], width: float, measure, loose=frozenset()) -> list[str]:
     """``words`` joined into the pieces a line may not break inside: a short (not a closing
     « 1) ») or :data:`GLUED` word with the next, a word ending with « = » with the next, a
     relation sign (:data:`RELATIONS`) with the words either side, and a parenthesised,
@@ -255,7 +262,7 @@ def _units(words: list[str], width: float, measure) -> list[str]:
             or word in GLUED
             or word.endswith("=")
             or word in RELATIONS
-            or nxt in RELATIONS
+            or nxt in RELATIONS - loose
         )
     for i in range(len(words)):
         before = depths[i - 1] if i else 0
