@@ -69,11 +69,15 @@ def graph_lines(title: str, width_in: float) -> str:
     """``title`` broken by :func:`wrap_narration` into the lines the graph renderer keeps: its
     budget of characters for a figure ``width_in`` inches wide (``render.graphs.wrap_title``:
     0.55 em a character, half an inch of margin, at the title's FONT_SIZE + 2), so that no line
-    ends on « à » and no number is left alone on the last one."""
+    ends on « à » and no number is left alone on the last one. The graph keeps its size, so a
+    line more squeezes the plot: an inequality (« ≤ (k+1)h²‖f″‖∞/24 ») starts a line when
+    holding it to the term before costs one (cao-11's steps 2–4 took 4 lines and lost ticks)."""
     from bsviz.figures import style
 
     chars = max(20, int((width_in - 0.5) * 72 / (0.55 * (style.FONT_SIZE + 2))))
-    return "\n".join(wrap_narration(title, chars))
+    lines = wrap_narration(title, chars, balance=True)
+    looser = wrap_narration(title, chars, balance=True, loose=INEQUALITIES)
+    return "\n".join(looser if len(looser) < len(lines) else lines)
 
 
 def math_title(text: str) -> str:
@@ -130,7 +134,7 @@ def _titled_scene(scene: Scene, title: str) -> Scene:
     W, H = scene.size
     font = TITLE_SIZE if isinstance(scene.view, View2D) else NARRATION_3D
     measure = lambda line: text_size(line, font)[0]  # noqa: E731
-    text = "\n".join(wrap_narration(title, W - 24, measure))
+    text = "\n".join(wrap_narration(title, W - 24, measure, balance=True))
     if not isinstance(scene.view, View2D):
         scene.title = text
         return scene
@@ -145,23 +149,79 @@ def _titled_scene(scene: Scene, title: str) -> Scene:
 #: A word of the narration this short never ends a line (« à », « de », « = »): it goes with
 #: the next one.
 SHORT = 2
+#: Words that never end a line either: articles and possessives go with their noun.
+GLUED = frozenset({"the", "its", "their", "les", "des", "son", "ses", "leur", "une", "aux"})
+#: A relation sign (or « … », « × ») written as a word never starts or ends a line: it stays
+#: with the terms either side.
+INEQUALITIES = frozenset({"≤", "≥", "<", ">"})
+RELATIONS = frozenset({"=", "≤", "≥", "<", ">", "≈", "≠", "→", "…", "×"})
 LAST_LINE = 0.2  # a last line of one word narrower than this part of the width takes another
 
 
-def wrap_narration(text: str, width: float, measure=len) -> list[str]:
+def wrap_narration(
+    text: str, width: float, measure=len, balance: bool = False, loose=frozenset()
+) -> list[str]:
     """``text`` in lines no wider than ``width`` (``measure`` of a line: characters for the
     terminal, pixels for a frame's title), broken at ASCII spaces only (a no-break space holds
     « (0,4 ; 1,2) » and « 2/5 : » together), no line ending with a word of one or two
-    characters or with « = », no break inside a parenthesised, bracketed or braced expression that
-    fits on one line (« (5/17 + 9/17 + 14/17)/3 »), and no last line a lone short word (« 1,2) »,
-    « à droite »): it takes the word before it from the line above."""
-    units: list[str] = []  # words glued to the next one when short
-    for word in text.replace("\n", " ").replace("\t", " ").split(" "):
-        if units and len(units[-1].rsplit(" ", 1)[-1]) <= SHORT:
-            units[-1] += " " + word  # "à" + "t"
-        elif word:
-            units.append(word)
-    units = [part for unit in _bracketed(units) for part in _fitting(unit, width, measure)]
+    characters, with an article or possessive (« the », « its », « les »: :data:`GLUED`) or
+    with « = », no line starting with a relation sign (« = », « ≤ »: it stays with the term
+    before it, « (45.41, 57.37) = C(0.9) »), no break inside a parenthesised, bracketed or
+    braced expression that fits on one line (« (5/17 + 9/17 + 14/17)/3 »), and no last line a
+    lone short word (« 1,2) », « à droite »): it takes the word before it from the line above.
+    With ``balance`` (a centred title) the lines, as many as a greedy fill takes, are as even
+    as they can be, broken after a clause where that costs little (:func:`_balanced`). The
+    signs of ``loose`` may start a line (:func:`graph_lines`: « ≤ » rather than a line more)."""
+    words = [w for w in text.replace("\n", " ").replace("\t", " ").split(" ") if w]
+    units = _units(words, width, measure, loose)
+    lines = _filled(units, width, measure)
+    if balance and len(lines) > 1:
+        lines = _balanced(units, len(lines), width, measure) or lines
+    return [" ".join(line) for line in lines]
+
+
+#: What a line ending at a clause (« , », « ; », « : ») is worth in :func:`_balanced`, against
+#: the squares of the lines' widths (as parts of the line's width).
+CLAUSE_BREAK = 0.04
+
+
+def _balanced(units: list[str], count: int, width: float, measure) -> list[list[str]] | None:
+    """``units`` in ``count`` lines no wider than ``width``, as even as they can be (the least
+    sum of the squared widths) and broken after a clause where that costs little
+    (:data:`CLAUSE_BREAK`); a last line of one short word is refused. None if none fits."""
+    m = len(units)
+    size = [[0.0] * (m + 1) for _ in range(m + 1)]  # size[i][j]: units i..j-1 on one line
+    for i in range(m):
+        for j in range(i + 1, m + 1):
+            size[i][j] = measure(" ".join(units[i:j]))
+    inf = float("inf")
+    best = [[inf] * (m + 1) for _ in range(count + 1)]  # best[k][j]: units :j in k lines
+    cut = [[0] * (m + 1) for _ in range(count + 1)]
+    best[0][0] = 0.0
+    for k in range(1, count + 1):
+        for j in range(1, m + 1):
+            for i in range(j):
+                if best[k - 1][i] == inf or size[i][j] > width:
+                    continue
+                cost = best[k - 1][i] + (size[i][j] / width) ** 2
+                if j < m and units[j - 1].endswith((",", ";", ":")):
+                    cost -= CLAUSE_BREAK
+                if j == m and j - i == 1 and k > 1 and size[i][j] < LAST_LINE * width:
+                    continue  # a lone short word last
+                if cost < best[k][j]:
+                    best[k][j], cut[k][j] = cost, i
+    if best[count][m] == inf:
+        return None
+    lines, j = [], m
+    for k in range(count, 0, -1):
+        lines.insert(0, units[cut[k][j] : j])
+        j = cut[k][j]
+    return lines
+
+
+def _filled(units: list[str], width: float, measure) -> list[list[str]]:
+    """``units`` filled greedily into lines no wider than ``width``, a lone short last word
+    taking the one before it (:func:`wrap_narration`)."""
     lines: list[list[str]] = []
     for unit in units:
         if lines and measure(" ".join([*lines[-1], unit])) <= width:
@@ -176,33 +236,62 @@ def wrap_narration(text: str, width: float, measure=len) -> list[str]:
             break
         lines[-2].pop()
         lines[-1] = moved
-    return [" ".join(line) for line in lines]
+    return lines
 
 
 _OPEN, _CLOSE = "([{", ")]}"
 
 
-def _bracketed(units: list[str]) -> list[list[str]]:
-    """``units`` grouped so that a parenthesised, bracketed or braced expression
-    (« (5/17 + 9/17 + 14/17)/3 », « {0×4, 28/51, 1×4} ») is one group, and a unit ending with
-    « = » one with the next; a group is a list of the units it joins."""
-    groups: list[list[str]] = []
-    depth = 0
-    for unit in units:
-        if depth > 0 or groups and groups[-1][-1].endswith("="):
-            groups[-1].append(unit)
-        else:
-            groups.append([unit])
-        opened = sum(unit.count(c) for c in _OPEN) - sum(unit.count(c) for c in _CLOSE)
-        depth = max(0, depth + opened)
-    return groups
+def _units(words: list[str], width: float, measure, loose=frozenset()) -> list[str]:
+    """``words`` joined into the pieces a line may not break inside: a short (not a closing
+    « 1) ») or :data:`GLUED` word with the next, a word ending with « = » with the next, a
+    relation sign (:data:`RELATIONS`) with the words either side, and a parenthesised,
+    bracketed or braced expression that fits on one line (« (5/17 + 9/17 + 14/17)/3 »,
+    « {0×4, 28/51, 1×4} »); a wider one breaks where it must, and a chain of relations wider
+    than the line breaks at them (before « ≤ », after « = »)."""
+    depth, depths = 0, []  # the brackets still open after each word
+    for word in words:
+        depth = max(0, depth + sum(map(word.count, _OPEN)) - sum(map(word.count, _CLOSE)))
+        depths.append(depth)
+    held = [False] * len(words)  # held[i]: no break between words i and i + 1
+    for i, word in enumerate(words[:-1]):
+        nxt = words[i + 1]
+        held[i] = (
+            len(word) <= SHORT
+            and not word.rstrip(",;:.").endswith(tuple(_CLOSE))
+            or word in GLUED
+            or word.endswith("=")
+            or word in RELATIONS
+            or nxt in RELATIONS - loose
+        )
+    for i in range(len(words)):
+        before = depths[i - 1] if i else 0
+        if depths[i] <= before:
+            continue  # no bracket opens here
+        k = next((k for k in range(i, len(words)) if depths[k] <= before), len(words) - 1)
+        if measure(" ".join(words[i : k + 1])) <= width:
+            held[i:k] = [True] * (k - i)  # the whole expression on one line
+    units: list[str] = []
+    for i, end in _pieces(held, 0, len(words)):
+        if measure(" ".join(words[i:end])) <= width:
+            units.append(" ".join(words[i:end]))
+            continue
+        # a chain of relations wider than the line breaks at them, as a last resort: before
+        # « = » or « ≤ », and only where that is not enough after « = »
+        for j in range(i, end - 1):
+            held[j] = held[j] and not (words[j + 1] in RELATIONS and depths[j] == 0)
+        for a, b in _pieces(held, i, end):
+            if measure(" ".join(words[a:b])) > width:
+                for j in range(a, b - 1):
+                    held[j] = held[j] and not (words[j].endswith("=") and depths[j] == 0)
+            units += [" ".join(words[c:d]) for c, d in _pieces(held, a, b)]
+    return units
 
 
-def _fitting(group: list[str], width: float, measure) -> list[str]:
-    """A bracketed group as one unit when it fits on a line, else its units (a parenthesis
-    wider than the line breaks where it must)."""
-    joined = " ".join(group)
-    return [joined] if measure(joined) <= width else group
+def _pieces(held: list[bool], start: int, end: int) -> list[tuple[int, int]]:
+    """The (first, past-last) word indices of the runs of ``start:end`` that ``held`` joins."""
+    cuts = [j for j in range(start, end) if j == start or not held[j - 1]]
+    return list(zip(cuts, [*cuts[1:], end], strict=True))
 
 
 def narration_panel(walk: Walk, s: int, figure_id: str, width: int = 80):
