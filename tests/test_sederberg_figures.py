@@ -913,3 +913,29 @@ def test_5_13_walk_frame_titles_fit_one_line():
     for s in range(1, w.count + 1):
         assert "\n" not in frame(w, s).title, w.heading(s)
     assert "(7.17, 10.00)" in w.narration[0] and "C(9/2)" in w.heading(w.count)
+
+
+@pytest.mark.parametrize("figure_id", ["sederberg-5.5", "sederberg-5.13"])
+def test_p_ttt_is_drawn_in_the_result_colour(figure_id):
+    """P(t,t,t), the construction's result (the curve point), has its marker and label in the
+    result colour, as cao-1/2 and hovey-2.4 draw theirs (it was its level's orange), in the
+    figure and in its walk; the other new points keep their level colours."""
+    from bsviz.figures.description import Markers
+    from bsviz.figures.style import LEVEL_COLORS, RESULT
+
+    (spec,) = select([figure_id])
+    for sc in (content(figure_id), spec.steps().scene):
+        (lab,) = [la for la in sc.layers if isinstance(la, Label) and la.text == "P(t,t,t)"]
+        assert lab.color == RESULT
+        here = [
+            m
+            for m in sc.layers
+            if isinstance(m, Markers)
+            and len(m.points) == 1
+            and np.allclose(m.points[0][:2], lab.position[:2], atol=1e-9)
+        ]
+        assert here and all(m.color == RESULT for m in here)
+        others = [  # the level-2 points: P(0,t,t), P(t,t,1) or P(4,t,t), P(t,t,5)
+            la for la in sc.layers if isinstance(la, Label) and la.text.count("t") == 2
+        ]
+        assert len(others) == 2 and all(la.color == LEVEL_COLORS[2] for la in others)

@@ -16,7 +16,7 @@ from bsviz.figures.description import View2D
 from bsviz.figures.layout import subscript
 from bsviz.figures.recipe import load_json
 from bsviz.figures.sketch import Sketch, fit_height
-from bsviz.figures.style import CONTROL, GUIDE, INTERVAL, KNOT, LEVEL_COLORS, TEXT
+from bsviz.figures.style import CONTROL, GUIDE, INTERVAL, KNOT, LEVEL_COLORS, RESULT, TEXT
 from bsviz.geometry.blossom import control_point_labels
 from bsviz.geometry.casteljau import bezier_curve
 from bsviz.geometry.constructions import Construction, Step
@@ -195,6 +195,9 @@ def draw_steps(
 ) -> None:
     """One construction step per Step: parent segment, new point and label in the level colour.
 
+    When the construction's result is its last step alone (P(t,t,t), the curve point of the de
+    Casteljau and de Boor algorithms, §5.1.1 and §5.9), that point and its label are drawn in
+    the result colour, as every construction's result is (its segment keeps the level colour).
     A level-1 parent is an edge of the control polygon, drawn already; with ``parents`` (for
     walks) it is drawn again in the level colour, so the step that uses it highlights it.
 
@@ -206,15 +209,17 @@ def draw_steps(
     before its label, which then finds room around it.
     """
     center = np.mean([np.asarray(p, float) for _, p in con.initial], axis=0)
+    final = [str(x) for x in con.result_labels] == [str(con.steps[-1].label)]
     for st in con.steps if steps is None else steps:
         if narrate:
             sk.begin_step(st.narrate())
-        color = LEVEL_COLORS[st.level % len(LEVEL_COLORS)]
+        line = LEVEL_COLORS[st.level % len(LEVEL_COLORS)]
+        color = RESULT if final and st is con.steps[-1] else line
         a, b = (np.asarray(con.point(p), float) for p in st.parents)
         if st.level > 1:
-            sk.segment(a, b, color, width=1.6)
+            sk.segment(a, b, line, width=1.6)
         elif parents:
-            sk.segment(a, b, color, width=2.4, role="parent_edge")
+            sk.segment(a, b, line, width=2.4, role="parent_edge")
         sk.points(st.point, color, size=12)
         normal = np.array([-(b - a)[1], (b - a)[0]])
         inward = normal @ (center - np.asarray(st.point, float)) > 0
