@@ -493,7 +493,8 @@ def fig_5_24():
     b.label(point, "triple\nknot t", RESULT, 14, prefer=(0, -1), role="knot")
     label = str(PolarLabel.of("t", "t", "t"))
     (k,) = [k for k in fresh if np.allclose(E[k], point)]
-    c.points(point, LEVEL_COLORS[3], size=15, role="de_boor_point")
+    # P(t,t,t), the construction's result, in the result colour (as the triple knot in (b), 5.13)
+    c.points(point, RESULT, size=15, role="de_boor_point")
     # the de Boor construction the expanded form performs: one insertion of t puts three
     # level-1 points on the old edges, the second two level-2 points, the third P(t,t,t)
     j, parts = d["split"], d["parts"]
@@ -518,7 +519,7 @@ def fig_5_24():
     # the 2 outside the curve, above its edge (the placer put it inside, round P(t,t,t))
     close_pending(c, "2", cone=0.0)
     # under its point inside the curve, clear of the lines that meet there
-    close_label(c, box.to_target(point), label, LEVEL_COLORS[3], 16, (0, -1), cone=0.7)
+    close_label(c, box.to_target(point), label, RESULT, 16, (0, -1), cone=0.7)
     return Panels(aligned_row(sketches), cols=3)
 
 

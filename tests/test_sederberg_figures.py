@@ -939,3 +939,15 @@ def test_p_ttt_is_drawn_in_the_result_colour(figure_id):
             la for la in sc.layers if isinstance(la, Label) and la.text.count("t") == 2
         ]
         assert len(others) == 2 and all(la.color == LEVEL_COLORS[2] for la in others)
+
+
+def test_5_24_p_ttt_in_the_result_colour_as_the_triple_knot():
+    """5.24 (c)'s P(t,t,t), the de Boor curve point, is drawn (marker and label) in the result
+    colour of (b)'s triple knot t, the same point (it was level 3's orange)."""
+    from bsviz.figures.style import RESULT
+
+    _a, b, c = scenes("sederberg-5.24")
+    (knot,) = [la for la in b.layers if isinstance(la, Label) and la.role == "knot"]
+    (lab,) = [la for la in c.layers if isinstance(la, Label) and la.text == "P(t,t,t)"]
+    assert knot.color == lab.color == RESULT
+    assert [m.color for m in c.of_role("de_boor_point")] == [RESULT]
