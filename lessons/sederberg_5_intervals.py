@@ -440,6 +440,13 @@ def fig_5_21():
     )
 
 
+#: Figure 5.22 (b)'s key: the centre of each line, the curve's widest part (in its walk too).
+KEY_5_22 = (
+    ((5.35, 4.15), LEVEL_COLORS[1], "green: edge points Pᵢ,ᵢ₊₁"),
+    ((5.05, 3.35), LEVEL_COLORS[2], "purple: vertex points Qᵢ"),
+)
+
+
 @figure(
     "Degree elevating a degree three B-spline",
     "Degree elevation of a periodic cubic to degree 4: a new point for each edge and one for "
@@ -455,11 +462,10 @@ def fig_5_22():
     vertex, edge = Q[0::2], Q[1::2]  # Qᵢ (interval 0) and P_{i,i+1} (interval dᵢ)
     b.points(vertex, LEVEL_COLORS[2], size=12, role="vertex_points")
     b.points(edge, LEVEL_COLORS[1], size=12, role="edge_points")
-    for y, color, text in (  # the key inside the curve, one line each
-        (5.2, LEVEL_COLORS[1], "green: edge points Pᵢ,ᵢ₊₁"),
-        (4.0, LEVEL_COLORS[2], "purple: vertex points Qᵢ"),
-    ):
-        b.label((5.5, y), text, color, SUBSCRIPT_LABEL, role="note", distance=0.0)
+    # the key inside the curve, one line each, centred exactly (the placer had pushed both
+    # lines onto the curve) where the curve is widest: 19 px clear of it and of the polygon
+    for where, color, text in KEY_5_22:
+        corner_label(b, where, text, (0, 0), color, SUBSCRIPT_LABEL, role="note")
     return Panels([elevation_scene(P, iv, "(a) degree 3", v, True, **BIG), b.scene()], cols=2)
 
 

@@ -951,3 +951,25 @@ def test_5_24_p_ttt_in_the_result_colour_as_the_triple_knot():
     (lab,) = [la for la in c.layers if isinstance(la, Label) and la.text == "P(t,t,t)"]
     assert knot.color == lab.color == RESULT
     assert [m.color for m in c.of_role("de_boor_point")] == [RESULT]
+
+
+def test_5_22_key_clear_of_the_curve_and_polygon():
+    """Both lines of 5.22 (b)'s key ("green: edge points …", "purple: vertex points …") keep
+    15 px from the curve and the control polygon, their boxes widened 4 % as measured text is
+    (the placer had pushed them to 7 and 11 px, and the walk's step 2 showed the curve crossing
+    the green line's end)."""
+    from bsviz.figures.layout import label_box
+    from bsviz.figures.placement import line_obstacles
+
+    _a, sc = scenes("sederberg-5.22")
+    to_px, _, _ = pixel_map(sc.view, sc.size, bool(sc.title))
+    lines = [lay for lay in sc.layers if lay.role in ("curve", "control_polygon")]
+    obs = np.vstack([line_obstacles(to_px(lay.points), 0, 1.0)[:, :2] for lay in lines])
+    notes = [lay for lay in sc.layers if isinstance(lay, Label) and lay.role == "note"]
+    assert [n.text.split(":")[0] for n in notes] == ["green", "purple"] and len(lines) == 2
+    for lay in notes:
+        c = to_px(lay.position) + np.array(lay.offset)
+        half = np.array(label_box(lay)) / 2 * (1.04, 1.0)
+        dx = np.maximum(np.abs(obs[:, 0] - c[0]) - half[0], 0.0)
+        dy = np.maximum(np.abs(obs[:, 1] - c[1]) - half[1], 0.0)
+        assert np.hypot(dx, dy).min() >= 15, lay.text
