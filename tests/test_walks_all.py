@@ -41,7 +41,7 @@ COUNTS = {
     "cao-11": 4,
     "cao-12": 4,
     "cao-13": 4,
-    "cao-14": 4,
+    "cao-14": 6,
     "sederberg-5.5": 7,
     "sederberg-5.6": 3,
     "sederberg-5.7": 7,
@@ -230,6 +230,40 @@ def test_approximation_steps_state_error_and_bounds():
         assert f"{err:.4g}" != f"{valid:.4g}"  # four digits tell the sharp bound from the error
         assert f"n = {n}, maille h = 1/{n - 3}" in fr and "est dépassée" in fr
         assert f"= {err:.4g} ≤".replace(".", ",") in fr
+
+
+def test_convergence_walk_adds_one_mesh_a_step_and_ends_on_fig_14():
+    from bsviz.figures import i18n
+
+    (spec,) = select(["cao-14"])
+    with i18n.choose("en"):
+        figure = spec.make()
+    by_role = {s.role: s for p in figure.panels for s in p.series}
+    h, ns = by_role["error_f"].x, by_role["error_f"].meta["n"]
+    assert ns == [10, 20, 40, 80, 160, 320]
+    with i18n.choose("en"):
+        w = walk("cao-14")
+    assert w.count == len(ns)
+    for s in range(1, w.count + 1):
+        shown = {x.role: x for p in frame(w, s).panels for x in p.series}
+        assert len(shown["error_f"].x) == s  # the earlier meshes kept
+        assert shown["new_error_f"].x[-1] == h[s - 1]  # this one highlighted
+        assert f"n = {ns[s - 1]}, h = 1/{ns[s - 1] - 3}:" in w.narration[s - 1]
+        assert ("slopes so far" in w.narration[s - 1]) == (s > 1)
+    last = frame(w, w.count)
+    for fig_panel, panel in zip(figure.panels, last.panels, strict=True):  # FIG. 14's content
+        kept = [x for x in panel.series if not x.role.startswith("new_")]
+        assert [x.role for x in kept] == [x.role for x in fig_panel.series]
+        for a, b in zip(kept, fig_panel.series, strict=True):
+            assert np.array_equal(a.x, b.x) and np.array_equal(a.y, b.y)
+            assert (a.label, a.color, a.linestyle) == (b.label, b.color, b.linestyle)
+        assert (panel.xlim, panel.ylim) == (fig_panel.xlim, fig_panel.ylim)
+    # the catalogue's numbers: slopes 1.99 (S_f) and 1.00 (S_f'), the text's bound exceeded
+    # 2.84 (n = 10) to 3.00 (n = 320) times
+    assert "slopes so far 1.99 (S_f) and 1.00 (S_f′)" in w.narration[-1]
+    assert "is exceeded 2.84×" in w.narration[0] and "is exceeded 3.00×" in w.narration[-1]
+    french = walk("cao-14").narration[-1].replace("\u00a0", " ")
+    assert "pentes jusqu’ici 1,99 (S_f) et 1,00 (S_f′)" in french and "dépassée 3,00 fois" in french
 
 
 def test_morph_steps_are_one_per_s():

@@ -38,7 +38,7 @@ def refinement(n: int):
     return s, x, err, s.error_bound(F2_SUP), s.printed_error_bound(F2_SUP)
 
 
-@walk_for("cao-11", "cao-12", "cao-14")
+@walk_for("cao-11", "cao-12")
 def approximation_walk(spec: FigureSpec) -> Walk:
     """n = 10, 20, 40, 80: S_f closes on f, the error falls as h² (ratio ≈ 4 a halving); Cao’s
     bound ‖f − S_f‖∞ ≤ h²‖f''‖∞/(2k²) against the valid (k+1)h²‖f''‖∞/24."""
@@ -232,4 +232,111 @@ def _derivative_walk() -> Walk:
     ]
     results = [[polygon], [slope_label], [s_label], [err_label]]
     return Walk(last, [], narration, frames=[*first, last], results=results,
+                step_title=_("Step {s}/{count}: {text}"))  # fmt: skip
+
+
+@walk_for("cao-14")
+def convergence_walk(spec: FigureSpec) -> Walk:
+    """FIG. 14 one mesh a step: n = 10 … 320, each adding its h's L∞ errors of S_f and S_f′, the
+    valid bound (k+1)h²‖f″‖∞/24 (k ≥ 2), the text's h²‖f″‖∞/(2k²) and their ratios to the
+    log-log graph; the narration states them, and from the second step the errors' fall from
+    the previous h and the least-squares slopes of log e against log h so far (h² and h)."""
+    with speaking(spec.source.document):
+        return _convergence_walk(spec.make())
+
+
+# the legend names of the measured errors (the figure's labels add the slope to them)
+ERROR_NAMES = {"error_f": r"$\|f - S_f\|_\infty$", "error_derivative": r"$\|f' - S_f'\|_\infty$"}
+
+
+def slope_so_far(h, e) -> float:
+    """Least-squares slope of log e against log h: the order p of e ≈ C hᵖ (FIG. 14's slopes)."""
+    return float(np.polyfit(np.log(h), np.log(e), 1)[0])
+
+
+def _autoscaled(x, margin: float = 0.05) -> tuple[float, float]:
+    """The x range matplotlib gives log axes over ``x`` (a 5 % margin in log x): the earlier
+    frames keep the last one's axes, so the points do not move as the later ones come."""
+    a, b = np.log10(min(x)), np.log10(max(x))
+    return 10.0 ** (a - margin * (b - a)), 10.0 ** (b + margin * (b - a))
+
+
+def _convergence_walk(figure: Graph) -> Walk:
+    import copy
+
+    top, ratios = figure.panels
+    by_role = {s.role: s for p in figure.panels for s in p.series}
+    h = np.asarray(by_role["error_f"].x)
+    ns = list(by_role["error_f"].meta["n"])
+    e_f, e_d = by_role["error_f"].y, by_role["error_derivative"].y
+    valid, printed = by_role["bound"].y, by_role["printed_bound"].y
+    count = len(h)
+    xlim = _autoscaled(h)
+    frames, narration = [], []
+    for s in range(1, count + 1):
+        g = copy.copy(figure)
+        g.panels = []
+        for k, panel in enumerate(figure.panels):
+            p = copy.copy(panel)
+            p.series, new = [], []
+            for series in panel.series:
+                if series.role == "one":  # the line at ratio 1: background, whole
+                    p.series.append(series)
+                    continue
+                kept = copy.copy(series)
+                kept.x, kept.y = np.asarray(series.x)[:s], np.asarray(series.y)[:s]
+                if series.role in ERROR_NAMES:
+                    name = ERROR_NAMES[series.role]
+                    kept.label = name if s == 1 else _(
+                        "{name}, slope {slope}", name=name,
+                        slope=fixed(slope_so_far(kept.x, kept.y), 2),
+                    )  # fmt: skip
+                p.series.append(kept)
+                # this h's point, and the leg from the previous one, highlighted over it
+                lit = copy.copy(kept)
+                lit.x, lit.y = kept.x[max(0, s - 2) :], kept.y[max(0, s - 2) :]
+                lit.label, lit.role = None, "new_" + series.role
+                lit.linewidth = (series.linewidth or 2.0) * (1.0 if series.role == "bound" else 1.6)
+                if s == 1:  # a single point: a line of one point would not show
+                    lit.marker = "o"
+                new.append(lit)
+            p.series += new
+            if s < count:  # the last frame is the figure's, its axes autoscaled to these
+                # the ratio panel's limits a hair wider: the panels keep their own x labels,
+                # as the figure's do (equal limits would make the renderer share the x axis)
+                p.xlim = xlim if k == 0 else (xlim[0], xlim[1] * (1 + 1e-9))
+            g.panels.append(p)
+        frames.append(g)
+        values = {
+            "n": ns[s - 1], "h": fraction_text(h[s - 1]), "ef": number(e_f[s - 1], 3),
+            "ed": number(e_d[s - 1], 3), "valid": number(valid[s - 1], 3),
+            "rv": fixed(e_f[s - 1] / valid[s - 1], 3), "printed": number(printed[s - 1], 3),
+            "rp": fixed(e_f[s - 1] / printed[s - 1], 2),
+        }  # fmt: skip
+        if e_f[s - 1] > printed[s - 1]:
+            text = _(
+                "n = {n}, h = {h}: ‖f − S_f‖∞ = {ef}, ‖f′ − S_f′‖∞ = {ed}; valid bound "
+                "(k+1)h²‖f″‖∞/24 = {valid} (error / bound {rv}); the text’s "
+                "h²‖f″‖∞/(2k²) = {printed} is exceeded {rp}×",
+                **values,
+            )
+        else:
+            text = _(
+                "n = {n}, h = {h}: ‖f − S_f‖∞ = {ef}, ‖f′ − S_f′‖∞ = {ed}; valid bound "
+                "(k+1)h²‖f″‖∞/24 = {valid} (error / bound {rv}); the text’s "
+                "h²‖f″‖∞/(2k²) = {printed} holds",
+                **values,
+            )
+        if s > 1:
+            text += _(
+                "; from h = {previous} the errors fell {qf}× and {qd}×: slopes so far {sf} "
+                "(S_f) and {sd} (S_f′)",
+                previous=fraction_text(h[s - 2]),
+                qf=fixed(e_f[s - 2] / e_f[s - 1], 2),
+                qd=fixed(e_d[s - 2] / e_d[s - 1], 2),
+                sf=fixed(slope_so_far(h[:s], e_f[:s]), 2),
+                sd=fixed(slope_so_far(h[:s], e_d[:s]), 2),
+            )
+        narration.append(text)
+    return Walk(frames[-1], [], narration, frames=frames,
                 step_title=_("Step {s}/{count}: {text}"))  # fmt: skip
