@@ -469,6 +469,26 @@ def test_de_casteljau_of_degree_9_reads_two_levels_at_a_time():
     assert not [lay for lay in last.layers if isinstance(lay, Polyline) and lay.color == RESULT]
 
 
+def test_de_casteljau_of_degree_9_names_each_point_on_its_side_of_the_curve():
+    """Cao FIG. 2's walk, steps 4-7: P₀ˢ's name lies off its point on the point's side of the
+    curve (step 4's sat across the curve and read as the curve's). Step 3's P₀³ still sits
+    across it: the two levels through P₀³ and P₁P₂ leave no room on its side."""
+    from bsviz.figures.description import Label
+    from bsviz.figures.walks.casteljau import cao_name
+
+    w = walk("cao-2")
+    curve = next(lay for lay in w.frames[-1].layers if getattr(lay, "role", "") == "curve")
+    q = np.asarray(curve.points, float)[:, :2]
+    for s in range(4, 8):
+        label = next(
+            lay for lay in w.frames[s - 1].layers
+            if isinstance(lay, Label) and lay.text == cao_name(0, s)
+        )  # fmt: skip
+        p = np.asarray(label.position, float)[:2]
+        side = p - q[np.argmin(np.linalg.norm(q - p, axis=1))]  # from the curve to the point
+        assert np.dot(np.asarray(label.offset, float)[:2], side) > 0, s
+
+
 def test_extraction_de_casteljau_step_is_magnified_without_leaders():
     """hovey-2.4 step 6: the levels in a view about twice the full one's scale, every level
     point inside it, nothing drawn outside it, and no label needing a leader."""

@@ -83,6 +83,15 @@ def magnifier_text(level: int, n: int) -> str:
     return ""
 
 
+def curve_side(curve, point) -> np.ndarray | None:
+    """The direction from the curve's nearest sample to ``point``: the side of the curve the
+    point lies on (None on the curve, S(t))."""
+    q = np.asarray(curve, float)[:, :2]
+    p = np.asarray(point, float)[:2]
+    side = p - q[np.argmin(np.linalg.norm(q - p, axis=1))]
+    return side if np.linalg.norm(side) > 1e-9 else None
+
+
 def level_color(level: int) -> str:
     """The colour of de Casteljau’s level ``level`` (1, 2, …): green, purple, orange, brown,
     then again; two consecutive levels always differ, and none is the polygon’s red."""
@@ -98,7 +107,8 @@ def _casteljau_walk(spec: FigureSpec) -> Walk:
     if dense:  # room for the magnifier under P₉
         lo[1] -= DROP
     sk = Sketch(view((lo[0], hi[0]), (lo[1], hi[1])), (1400 if dense else 1000, None))
-    sk.curve(bezier_samples(P), width=2.0)
+    curve = bezier_samples(P)
+    sk.curve(curve, width=2.0)
     draw_control(sk, P, [f"P{subscript(i)}" for i in range(n + 1)], size=14 if dense else 16)
     by_level: dict[int, list] = {}
     for st in con.steps:
@@ -137,9 +147,8 @@ def _casteljau_walk(spec: FigureSpec) -> Walk:
         if not dense:  # every point named; degree 9 (45 points) names the first of each level
             for i, q in enumerate(points):
                 sk.label(q, cao_name(i, level), color, 15)
-        else:  # away from S(t), where the levels converge: P₀ʳ⁻¹'s name beyond P₀ʳ's
-            away = np.asarray(first.point, float) - np.asarray(con.steps[-1].point, float)
-            sk.label(first.point, name, color, 17, prefer=away if np.any(away) else None)
+        else:  # on its point's side of the curve (the name across it reads as the curve's)
+            sk.label(first.point, name, color, 17, prefer=curve_side(curve, first.point))
     walk = dataclasses.replace(sk.walk(), step_title=_("Step {s}/{count}: {text}"))
     walk.results = [[name] for name in names]
     if dense:
@@ -253,7 +262,11 @@ def placed_as_drawn(sub: Sketch, s: int) -> tuple[Scene, list[int]]:
     Returns the scene with ``sub``'s own layers (highlighted later) and the step of each."""
     probe = Sketch(sub.view, sub.size, sub.title)
     for layer, k in zip(sub.layers, sub.step_of, strict=True):
-        if layer.role == "magnified_region":
+        if 0 < k < s - 1 and isinstance(layer, Polyline | Markers):
+            # the older levels, barely drawn (OLD), are no obstacle: a name may lie over them
+            # on its point's side of the curve rather than across the curve
+            layer = dataclasses.replace(layer, points=np.zeros((0, 2)))
+        elif layer.role == "magnified_region":
             layer = dataclasses.replace(layer, width=layer.width + 2 * REGION_CLEAR)
         elif k == s and isinstance(layer, Polyline):
             layer = dataclasses.replace(layer, width=layer.width * HIGHLIGHT_WIDTH)
