@@ -1,4 +1,5 @@
-"""Cao’s approximation S_f as the mesh h is refined (FIG. 11, 12, 14), and its derivative (FIG. 13).
+"""Cao’s approximation S_f as the mesh h is refined (FIG. 11, 12), its derivative (FIG. 13) and
+its L∞ convergence against h (FIG. 14, one mesh a step on the log-log graph).
 
 f(x) = cos(2πx), the function of the lesson ``cao_approximation``; k = 3. The refinement walk
 draws f and S_f for one n a step (earlier n faint) and states the measured error beside the valid
