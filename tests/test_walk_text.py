@@ -110,6 +110,20 @@ def test_no_raw_s_f_in_the_titles_of_cao_graph_walks(figure_id):
         assert len(lines) > 1 and not orphans(lines, 82), lines  # 82: wrap_title at 10 in
 
 
+def test_cao_14_frames_are_titled_by_what_the_step_adds():
+    """cao-14's frame titles were its whole narration, five lines over the graph; now two at
+    most: n, h, the error and the text's bound's factor, the slopes so far; the narration keeps
+    the rest (both errors, the valid bound, the fall from the previous h)."""
+    (spec,) = select(["cao-14"])
+    walk = walk_of(spec)
+    assert walk.titles is not None and len(walk.titles) == walk.count == 6
+    for s in range(1, walk.count + 1):
+        lines = frame(walk, s).title.split("\n")
+        assert len(lines) <= 2, lines
+        assert len(walk.titles[s - 1]) < len(walk.narration[s - 1])
+    assert "1,99" in walk.titles[-1] and "1,00" in walk.titles[-1]  # FIG. 14's slopes
+
+
 def test_no_break_inside_a_parenthesis_or_after_an_equals_sign():
     """hovey-3.1 step 3's title broke inside « (5/17 + 9/17 + 14/17)/3 » and after « = »."""
     text = (

@@ -273,7 +273,7 @@ def _convergence_walk(figure: Graph) -> Walk:
     valid, printed = by_role["bound"].y, by_role["printed_bound"].y
     count = len(h)
     xlim = _autoscaled(h)
-    frames, narration = [], []
+    frames, narration, titles = [], [], []
     for s in range(1, count + 1):
         g = copy.copy(figure)
         g.panels = []
@@ -339,5 +339,12 @@ def _convergence_walk(figure: Graph) -> Walk:
                 sd=fixed(slope_so_far(h[:s], e_d[:s]), 2),
             )
         narration.append(text)
-    return Walk(frames[-1], [], narration, frames=frames,
+        # the frame's title: what this step adds to the graph; the narration keeps the rest
+        title = _("n = {n}, h = {h}: ‖f − S_f‖∞ = {ef}, {rp}× the text’s bound", **values)
+        if s > 1:
+            title += _("; slopes so far {sf} and {sd}",
+                       sf=fixed(slope_so_far(h[:s], e_f[:s]), 2),
+                       sd=fixed(slope_so_far(h[:s], e_d[:s]), 2))  # fmt: skip
+        titles.append(title)
+    return Walk(frames[-1], [], narration, frames=frames, titles=titles,
                 step_title=_("Step {s}/{count}: {text}"))  # fmt: skip
