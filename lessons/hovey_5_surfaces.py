@@ -264,7 +264,7 @@ def half_cylinder_to_sphere_5_14():
 
 @figure(
     "Quarter circle: polynomial arc against NURBS",
-    "The quadratic arc of Figure 5.10's cross-section, control points (1, 0), (1, 1), (0, 1). "
+    "The quadratic arc of Figure 5.10’s cross-section, control points (1, 0), (1, 1), (0, 1). "
     "With weights 1, 1, 1 (a B-spline) it bulges to radius 3√2/4 ≈ 1.061 at t = ½; with "
     "weights 1, √2/2, 1 (eq. 4.2–4.3) it is the exact unit quarter circle.",
     Source("extra", "nurbs-circle"),

@@ -276,7 +276,7 @@ def fraction(x) -> Fraction:
 
 @figure(
     "Interval halving for a non-uniform quadratic B-spline curve",
-    "Cutting every knot interval in half generalises Chaikin's algorithm: each edge gets two new "
+    "Cutting every knot interval in half generalises Chaikin’s algorithm: each edge gets two new "
     "points whose positions depend on the intervals of its two ends (eq. 5.3).",
     src(19),
 )
@@ -471,7 +471,7 @@ def fig_5_22():
 
 @figure(
     "Cubic B-spline with two knot intervals on one edge",
-    "Split-interval notation: the top edge's interval 3 is written as 1, 2; the expanded form "
+    "Split-interval notation: the top edge’s interval 3 is written as 1, 2; the expanded form "
     "performs the knot insertion and gives the same curve.",
     src(23),
 )
@@ -543,7 +543,7 @@ def fig_5_25() -> Sketch:
 
 @figure(
     "Knot insertion",
-    "Cubic knot insertion in closed form: the text's P_A, P_B, P_C (A, B, C here) on three "
+    "Cubic knot insertion in closed form: the text’s P_A, P_B, P_C (A, B, C here) on three "
     "consecutive edges (eq. 5.15–5.17) replace P_{i+1} and P_{i+2}, and the curve does not change.",
     src(26),
     steps=lambda: insertion_sketch(walk=True).walk(),

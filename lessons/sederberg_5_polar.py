@@ -81,7 +81,7 @@ def src(n) -> Source:
 
 @figure(
     "Spline and ducks",
-    "A draftsman's spline threaded between weights is the natural cubic interpolating spline "
+    "A draftsman’s spline threaded between weights is the natural cubic interpolating spline "
     "through the duck positions; its curvature comb is continuous at every duck (κ = M/EI).",
     src(1),
 )
@@ -459,7 +459,7 @@ def fig_5_11():
 
 @figure(
     "Knot insertion",
-    "Knot insertion at t = 2: the new control points lie on the old polygon's edges at "
+    "Knot insertion at t = 2: the new control points lie on the old polygon’s edges at "
     "the ratios the affine rule gives, and the new polygon defines the same curve.",
     src(12),
     steps=lambda: insertion_sketch(walk=True).walk(),

@@ -166,11 +166,12 @@ def test_walk_texts_use_typographic_apostrophes_and_quotes():
     assert not ASCII_QUOTE.search("that element’s, a “circle”, 2′")
 
 
-def test_hovey_figure_titles_and_captions_use_typographic_quotes():
-    """Hovey chapters 1–3: « Hovey’s strict eq. 1.6 », « Fig. 1.12’s N_0 », « a quadratic
-    “circle” » (they read Hovey's, 1.12's, 'circle'); mathtext ($f'$) aside."""
+def test_figure_titles_and_captions_use_typographic_quotes():
+    """Every figure, in its document's language: « Hovey’s strict eq. 1.6 », « Fig. 1.12’s
+    N_0 », « a quadratic “circle” », « Chaikin’s algorithm » (they read Hovey's, 1.12's,
+    'circle', Chaikin's); mathtext ($f'$) aside."""
     wrong = []
-    for spec in select(["hovey-1.*", "hovey-2.*", "hovey-3.*"]):
+    for spec in select(["*"]):
         for text in (spec.title, spec.caption):
             if ASCII_QUOTE.search(re.sub(r"\$[^$]*\$", "", text or "")):
                 wrong.append((spec.id, text))
