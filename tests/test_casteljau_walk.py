@@ -7,8 +7,9 @@ from bsviz.app.lessons import select
 from bsviz.app.walk import walk_of
 from bsviz.figures import i18n
 from bsviz.figures.description import Label, Markers
+from bsviz.figures.polar import clip_polyline
 from bsviz.figures.recipe import load_json
-from bsviz.figures.walks.casteljau import MAGNIFY, TARGET, clip_polyline
+from bsviz.figures.walks.casteljau import MAGNIFY, TARGET
 
 
 def frames():

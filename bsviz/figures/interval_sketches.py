@@ -10,7 +10,7 @@ from fractions import Fraction
 
 import numpy as np
 
-from bsviz.figures.description import Label, Markers, Polyline
+from bsviz.figures.description import Label
 from bsviz.figures.layout import Frame2D, subscript
 from bsviz.figures.placement import prepare_scene
 from bsviz.figures.polar import (
@@ -26,6 +26,8 @@ from bsviz.figures.polar import (
     interval_labels,
     interval_texts,
     intervals_data,
+    magnified_copies,
+    magnifier_frames,
     p_i,
     p_name,
     p_of,
@@ -34,7 +36,7 @@ from bsviz.figures.polar import (
     zoom,
 )
 from bsviz.figures.sketch import Sketch, text_box
-from bsviz.figures.style import GUIDE, INTERVAL, KNOT, LEVEL_COLORS, NOTE, RESULT, TEXT
+from bsviz.figures.style import INTERVAL, KNOT, LEVEL_COLORS, NOTE, RESULT, TEXT
 from bsviz.geometry.blossom import polar_curve
 from bsviz.geometry.constructions import boehm_steps, cubic_bezier_pieces, cubic_insert_knot
 from bsviz.geometry.intervals import (
@@ -159,40 +161,13 @@ def magnify(sk: Sketch, lo, hi, centre, factor: float, size: int = 14) -> Inset:
     places, the inset captioned "grey box magnified ×f" under it. Call it once the box's lines
     and points are drawn; name the points in the inset with :meth:`Inset.to_target`."""
     box = Inset(np.asarray(lo, float), np.asarray(hi, float), np.asarray(centre, float), factor)
-    copies = []
-    for layer in list(sk.layers):
-        if isinstance(layer, Polyline):
-            P = np.asarray(layer.points, float)[:, :2]
-            P = np.vstack([P, P[:1]]) if layer.closed else P
-            wide = 1.5 if layer.role == "curve" else 1.25
-            for piece in clip_polyline(P, box.lo, box.hi):
-                copies.append(
-                    dataclasses.replace(
-                        layer,
-                        points=box.to_target(piece),
-                        closed=False,
-                        width=layer.width * wide,
-                        label=None,
-                        role=f"magnified_{layer.role}",
-                    )
-                )
-        elif isinstance(layer, Markers):
-            keep = [p for p in np.asarray(layer.points, float) if box.inside(p)]
-            if keep:
-                copies.append(
-                    dataclasses.replace(
-                        layer,
-                        points=box.to_target(np.array(keep)),
-                        size=layer.size * 1.5,
-                        label=None,
-                        role=f"magnified_{layer.role}",
-                    )
-                )
-    for a, b, role in ((box.lo, box.hi, "magnified_region"), (None, None, "magnifier")):
-        if a is None:
-            a, b = box.to_target(box.lo), box.to_target(box.hi)
-        corners = np.array([a, (b[0], a[1]), b, (a[0], b[1])])
-        sk.add(Polyline(corners, GUIDE, 1.5, closed=True, role=role))
+    copies = [
+        c
+        for layer in list(sk.layers)
+        for c in magnified_copies(layer, box.lo, box.hi, box.to_target, box.inside)
+    ]
+    for frame in magnifier_frames(box.lo, box.hi, box.to_target):
+        sk.add(frame)
     for layer in copies:
         sk.add(layer)
     text = f"grey box magnified ×{fmt(factor)}"

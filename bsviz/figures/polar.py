@@ -33,6 +33,8 @@ __all__ = [
     "bezier_samples",
     "bounds_view",
     "clip_polyline",
+    "magnified_copies",
+    "magnifier_frames",
     "close_label",
     "close_pending",
     "corner_label",
@@ -436,6 +438,45 @@ def clip_polyline(points, lo, hi) -> list[np.ndarray]:
     if len(cur) > 1:
         pieces.append(np.array(cur))
     return pieces
+
+
+def magnified_copies(layer, lo, hi, to_target, inside) -> list:
+    """The copies of ``layer`` a magnified view draws of the box [lo, hi]: a polyline clipped to
+    the box (curves 1.5, other lines 1.25 times wider), a marker layer's points for which
+    ``inside`` holds (1.5 times larger), each moved by ``to_target``; none of another kind."""
+    import dataclasses
+
+    from bsviz.figures.description import Markers, Polyline
+
+    role = f"magnified_{layer.role}"
+    if isinstance(layer, Polyline):
+        P = np.asarray(layer.points, float)[:, :2]
+        P = np.vstack([P, P[:1]]) if layer.closed else P
+        width = layer.width * (1.5 if layer.role == "curve" else 1.25)
+        return [
+            dataclasses.replace(
+                layer, points=to_target(piece), closed=False, width=width, label=None, role=role
+            )  # fmt: skip
+            for piece in clip_polyline(P, lo, hi)
+        ]
+    if isinstance(layer, Markers):
+        keep = [p for p in np.asarray(layer.points, float) if inside(p)]
+        if keep:
+            return [dataclasses.replace(layer, points=to_target(np.array(keep)),
+                                        size=layer.size * 1.5, label=None, role=role)]  # fmt: skip
+    return []
+
+
+def magnifier_frames(lo, hi, to_target) -> list:
+    """The grey rectangles round the box [lo, hi] and round its magnified view."""
+    from bsviz.figures.description import Polyline
+
+    def rectangle(a, b, role):
+        corners = np.array([a, (b[0], a[1]), b, (a[0], b[1])])
+        return Polyline(corners, GUIDE, 1.5, closed=True, role=role)
+
+    return [rectangle(lo, hi, "magnified_region"),
+            rectangle(to_target(lo), to_target(hi), "magnifier")]  # fmt: skip
 
 
 def zoom(sk: Sketch, xlim, ylim) -> None:

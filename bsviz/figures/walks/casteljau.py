@@ -21,10 +21,16 @@ import numpy as np
 from bsviz.figures.description import FigureSpec, Label, Markers, Polyline, Scene, Walk
 from bsviz.figures.i18n import Texts, fixed, speaking
 from bsviz.figures.layout import subscript
-from bsviz.figures.polar import bezier_samples, clip_polyline, draw_control, view
+from bsviz.figures.polar import (
+    bezier_samples,
+    draw_control,
+    magnified_copies,
+    magnifier_frames,
+    view,
+)
 from bsviz.figures.recipe import load_json
 from bsviz.figures.sketch import Sketch, text_box
-from bsviz.figures.style import GUIDE, LEVEL_COLORS, NOTE, RESULT
+from bsviz.figures.style import LEVEL_COLORS, NOTE, RESULT
 from bsviz.figures.walks import FAINT, layered_frame, walk_for
 from bsviz.geometry.constructions import de_casteljau_steps
 
@@ -195,44 +201,10 @@ class Magnifier:
         for layer, k in zip(sub.layers, sub.step_of, strict=True):
             if 0 < k < s - 1:  # the older levels, barely there in the frame, are left out
                 continue
-            if isinstance(layer, Polyline):
-                points = (
-                    layer.points
-                    if not layer.closed
-                    else np.vstack([layer.points, layer.points[:1]])
-                )
-                for piece in clip_polyline(points, lo, hi):
-                    width = layer.width * (1.5 if layer.role == "curve" else 1.25)
-                    copies.append(
-                        dataclasses.replace(
-                            layer,
-                            points=self.to_target(piece),
-                            closed=False,
-                            width=width,
-                            label=None,
-                            role=f"magnified_{layer.role}",
-                        )
-                    )
-                    steps.append(k)
-            elif isinstance(layer, Markers):
-                keep = [p for p in layer.points if self.inside(p)]
-                if keep:
-                    copies.append(
-                        dataclasses.replace(
-                            layer,
-                            points=self.to_target(np.array(keep)),
-                            size=layer.size * 1.5,
-                            label=None,
-                            role=f"magnified_{layer.role}",
-                        )
-                    )
-                    steps.append(k)
-        corners = lambda a, b: np.array([a, (b[0], a[1]), b, (a[0], b[1])])  # noqa: E731
-        frames = [
-            Polyline(corners(lo, hi), GUIDE, 1.5, closed=True, role="magnified_region"),
-            Polyline(corners(self.to_target(lo), self.to_target(hi)), GUIDE, 1.5, closed=True,
-                     role="magnifier"),
-        ]  # fmt: skip
+            made = magnified_copies(layer, lo, hi, self.to_target, self.inside)
+            copies += made
+            steps += [k] * len(made)
+        frames = magnifier_frames(lo, hi, self.to_target)
         sub.layers[:0] = frames
         sub.step_of[:0] = [0, 0]
         sub.layers += copies
