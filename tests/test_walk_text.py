@@ -257,8 +257,26 @@ def test_plane_frame_titles_are_balanced():
         widest = max(map(measure, lines))
         assert widest <= max(map(measure, greedy)) + 0.5, (figure_id, s, lines, greedy)
         widths[figure_id, s] = widest / max(map(measure, greedy))
-    for s in range(2, 8):  # the two lines of cao-2's steps 2–7 are even
-        assert widths["cao-2", s] < 0.8, (s, widths["cao-2", s])
+    assert widths  # the frames of two lines or more were measured
+
+
+def test_cao_casteljau_frame_titles_keep_their_phrases_whole():
+    """cao-1's titles took three lines, broken « le long | de son segment » (and cao-2's steps 1
+    and 8): each frame is titled by its level's points « aux 2/5 de leur segment », a phrase
+    never broken, and its first point; cao-1's steps 1–2 take two lines, cao-2's 2–7 one."""
+    for lang, phrase in ((None, "aux 2/5 de leur segment"), ("en", "at 2/5 of their segments")):
+        with i18n.choose(lang):
+            for figure_id, one_line in (("cao-1", ()), ("cao-2", range(2, 8))):
+                (spec,) = select([figure_id])
+                walk = walk_of(spec)
+                for s in range(1, walk.count):
+                    lines = frame(walk, s).title.replace("\u00a0", " ").split("\n")
+                    assert any(phrase in line for line in lines), (figure_id, s, lines)
+                    assert len(lines) == (1 if s in one_line else 2 if figure_id == "cao-1"
+                                          else len(lines)), (figure_id, s, lines)  # fmt: skip
+                    assert "P₀" + "¹²³⁴⁵⁶⁷⁸"[s - 1] in " ".join(lines), (figure_id, s, lines)
+                # the narration keeps the long form
+                assert "2/5" in walk.narration[0] and walk.narration[0] != walk.heading(1)
 
 
 def test_a_polygon_named_point_by_point_stays_on_one_line():
@@ -280,4 +298,21 @@ def test_balanced_titles_break_after_a_clause_where_it_costs_little():
     with i18n.choose(None):
         (spec,) = select(["cao-2"])
         lines = frame(walk_of(spec), 8).title.split("\n")
-    assert lines[1].endswith("en bas à droite\u00a0:"), lines
+    assert lines[1].replace("\u00a0", " ").endswith("en bas à droite :"), lines
+
+
+def test_cao_11_frame_titles_break_only_between_clauses():
+    """cao-11's steps 2–4 broke « ‖f − S_f‖∞ = 0,02256 | ≤ (k+1)… » and « la majoration | du
+    texte »: each frame title now keeps the error, « ≤ » and the valid bound on one line and the
+    text's bound in one phrase; the narration keeps the long form."""
+    for lang, phrase in ((None, "la majoration du texte"), ("en", "the text’s bound")):
+        with i18n.choose(lang):
+            (spec,) = select(["cao-11"])
+            walk = walk_of(spec)
+            for s in range(1, walk.count + 1):
+                lines = frame(walk, s).title.replace("\u00a0", " ").split("\n")
+                (formula,) = [line for line in lines if "≤" in line]
+                assert "‖f − $S_{f}$‖∞ = " in formula and "/24 = " in formula, (s, lines)
+                assert not formula.startswith("≤"), (s, lines)
+                assert any(line.startswith(phrase) for line in lines), (s, lines)
+                assert len(lines) <= 3, (s, lines)

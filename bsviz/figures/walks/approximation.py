@@ -53,7 +53,7 @@ def _approximation_walk() -> Walk:
                   linestyle=":", linewidth=2.2, role="f")]  # fmt: skip
     bottom = []
     step_of_top, step_of_bottom = [0], []
-    narration, previous = [], None
+    narration, titles, previous = [], [], None
     for step, n in enumerate(STEPS_N, start=1):
         s, x, err, valid, printed = refinement(n)
         color = style.basis_color(step - 1)
@@ -61,8 +61,9 @@ def _approximation_walk() -> Walk:
         bottom.append(Series(x, np.abs(f(x) - s(x)), label=rf"$|f - S_f|$, $n = {n}$",
                              color=color, role="error"))  # fmt: skip
         # the valid bound of this n: the error’s maximum reaches it (the bound is sharp)
-        bottom.append(Series(x[[0, -1]], [valid, valid], label=_("valid bound, $n = {n}$", n=n),
-                             color=color, linestyle="--", linewidth=1.4, role="bound"))  # fmt: skip
+        bound = _("valid bound (k ≥ 2), $n = {n}$", n=n)  # the French legend said (k ≥ 2)
+        bottom.append(Series(x[[0, -1]], [valid, valid], label=bound, color=color,
+                             linestyle="--", linewidth=1.4, role="bound"))  # fmt: skip
         step_of_top.append(step)
         step_of_bottom += [step, step]
         h = fraction_text(s.mesh)
@@ -84,6 +85,7 @@ def _approximation_walk() -> Walk:
         if previous is not None:
             text += _("; the error fell {ratio}×", ratio=fixed(previous / err, 2))
         narration.append(text)
+        titles.append(refinement_title(values, err > printed, previous and previous / err))
         previous = err
     graph = Graph(
         [
@@ -113,8 +115,30 @@ def _approximation_walk() -> Walk:
     )
     frames = graph_frames(graph, step_of_top + step_of_bottom, len(STEPS_N))
     results = [[rf"$S_f$, $n = {n}$"] for n in STEPS_N]
-    return Walk(frames[-1], [], narration, frames=frames, results=results,
+    return Walk(frames[-1], [], narration, frames=frames, results=results, titles=titles,
                 step_title=_("Step {s}/{count}: {text}"))  # fmt: skip
+
+
+def held(text: str) -> str:
+    """``text`` with no-break spaces: a formula or phrase a title never breaks."""
+    return text.replace(" ", "\u00a0")
+
+
+def refinement_title(values: dict, exceeded: bool, fall: float | None) -> str:
+    """The frame title of one n of FIG. 11's walk, shorter than its narration and broken only
+    between its clauses: n and h (and the error's fall), the measured error against the valid
+    bound (k+1)h²‖f″‖∞/24 as one unbroken formula, and whether the text's bound holds (the
+    titles broke « ‖f − S_f‖∞ = 0,02256 | ≤ (k+1)… » and « la majoration | du texte »)."""
+    formula = held("‖f − S_f‖∞ = {err} ≤ (k+1)h²‖f″‖∞/24 = {valid}".format(**values))
+    if fall is None:
+        head = _("n = {n}, h = {h}", **values)
+    else:
+        head = _("n = {n}, h = {h}, the error fell {ratio}×", ratio=fixed(fall, 2), **values)
+    if exceeded:
+        tail = held(_("the text’s bound, {printed}, is exceeded", **values))
+    else:
+        tail = held(_("the text’s bound, {printed}, holds", **values))
+    return _("{head}: {formula}; {tail}", head=head, formula=formula, tail=tail)
 
 
 DERIVATIVE_N = 20  # FIG. 13's n

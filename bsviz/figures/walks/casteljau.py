@@ -89,6 +89,28 @@ def magnifier_text(level: int, n: int) -> str:
     return ""
 
 
+def held(text: str) -> str:
+    """``text`` with no-break spaces: a phrase a title never breaks (« à t = 2/5 | de leur
+    segment » read as two)."""
+    return text.replace(" ", "\u00a0")
+
+
+def level_title(level: int, n: int, count: int, name: str, point: str) -> str:
+    """The frame title of de Casteljau's ``level`` (of ``n``): its ``count`` points, each t of
+    the way along its segment, and the first one, ``name`` = ``point``; at the last level that
+    point on the segment of the level before, S(t). Shorter than the narration, its phrases
+    unbroken (:func:`held`), so that a frame of FIG. 1 takes two lines, not three broken
+    « le long | de son segment »."""
+    if level == n:
+        segment = cao_name(0, n - 1) + cao_name(1, n - 1)
+        where = held(_("at {t} of {segment}", t=str(T), segment=segment))
+        what = held(_("the curve point"))
+        return _("{name} = {point}, {where}, is S({t}), {what}", name=name, point=point,
+                 where=where, t=str(T), what=what)  # fmt: skip
+    where = held(_("{count} points at {t} of their segments", count=count, t=str(T)))
+    return _("{where}; {name} = {point}", where=where, name=name, point=point)
+
+
 def curve_side(curve, point) -> np.ndarray | None:
     """The direction from the curve's nearest sample to ``point``: the side of the curve the
     point lies on (None on the curve, S(t))."""
@@ -137,9 +159,13 @@ def _casteljau_walk(spec: FigureSpec) -> Walk:
                 "{name} = {point}",
                 level=level, count=len(steps), t=str(T), name=name, point=point,
             )  # fmt: skip
+        # the frame's title, shorter than the narration: the title of three lines broke
+        # « le long | de son segment » (cao-1, cao-2 steps 1 and 8)
+        title = level_title(level, n, len(steps), name, point)
         if dense:
             text += magnifier_text(level, n)
-        sk.begin_step(text)
+            title += magnifier_text(level, n)
+        sk.begin_step(text, title=title)
         # the level’s points in its colour, joined: the segments the next level divides
         color = RESULT if last else level_color(level)
         points = np.array([st.point for st in steps], float)
