@@ -316,3 +316,19 @@ def test_cao_11_frame_titles_break_only_between_clauses():
                 assert not formula.startswith("≤"), (s, lines)
                 assert any(line.startswith(phrase) for line in lines), (s, lines)
                 assert len(lines) <= 3, (s, lines)
+
+
+def test_cao_13_frame_titles_are_two_lines_without_indexed_formulas():
+    """cao-13's frames were titled by their whole narration, up to four lines of tᵢ₋₁* and Bᵢ,₃
+    (Unicode subscripts smaller than the tick digits): each now says what its step adds in two
+    lines, without an indexed term; the narration keeps the formulas."""
+    subscripts = set("ᵢₖ₀₁₂₃₄₅₆₇₈₉₋₊")
+    for lang in (None, "en"):
+        with i18n.choose(lang):
+            (spec,) = select(["cao-13"])
+            walk = walk_of(spec)
+            for s in range(1, walk.count + 1):
+                title = frame(walk, s).title
+                assert len(title.split("\n")) == 2, (s, title)
+                assert not subscripts & set(title), (s, title)
+            assert subscripts & set(walk.narration[1])  # the formula of the coefficients

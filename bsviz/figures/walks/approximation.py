@@ -255,8 +255,22 @@ def _derivative_walk() -> Walk:
             estimate=float(F2_SUP * h / 6),
         ),  # fmt: skip
     ]
+    # the frames' titles: what each step adds, in two lines broken between clauses, without
+    # the narration's indexed formulas (four lines of tᵢ₋₁* and Bᵢ,₃ at subscript size)
+    legs_slopes = held(_("the slopes of the polygon’s legs"))
+    titles = [
+        _("S_f for n = {n}, h = {h}, and its control polygon; below, f′ = −2π sin 2πx, which "
+          "S_f′ is to approach", **values),
+        _("The coefficients of S_f′: {slopes}, from {first} (i = 1) to {last} (i = {i})",
+          slopes=legs_slopes, first=float(slopes[0]), last=float(slopes[-1]), i=n - 1),
+        _("S_f′, a quadratic spline on the same knots, follows f′ closely: at x = 1/4, "
+          "S_f′ = {value} against f′ = −2π = {exact}",
+          value=float(s.derivative(np.array([quarter]))[0]), exact=float(df(quarter))),
+        _("|f′ − S_f′| is largest at the clamped ends, {err} at x = 0 and 1: it falls only "
+          "like h (FIG. 14)", err=worst),
+    ]  # fmt: skip
     results = [[polygon], [slope_label], [s_label], [err_label]]
-    return Walk(last, [], narration, frames=[*first, last], results=results,
+    return Walk(last, [], narration, frames=[*first, last], results=results, titles=titles,
                 step_title=_("Step {s}/{count}: {text}"))  # fmt: skip
 
 
