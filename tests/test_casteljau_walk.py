@@ -84,9 +84,9 @@ def test_level_names_are_one_per_frame_clear_of_the_magnified_region_and_leaderl
                           for a, b in zip(corners[:-1], corners[1:], strict=True)])  # fmt: skip
         edge_px = np.column_stack(fr.to_px(edge[:, 0], edge[:, 1]))
         names = [(lab, c, h) for lab, c, h in boxes if lab.role == "label"]
-        levels = [(lab, c, h) for lab, c, h in names if lab.text.startswith("P₀") and
-                  any(ch in lab.text for ch in "¹²³⁴⁵⁶⁷⁸⁹")]  # fmt: skip
-        expected = [] if s == 8 else ["P₀" + "¹²³⁴⁵⁶⁷⁸⁹"[s - 1]]
+        levels = [(lab, c, h) for lab, c, h in names
+                  if any(ch in lab.text for ch in "¹²³⁴⁵⁶⁷⁸⁹")]  # fmt: skip
+        expected = [] if s == 8 else ["P₁³" if s == 3 else "P₀" + "¹²³⁴⁵⁶⁷⁸⁹"[s - 1]]
         assert [lab.text for lab, _c, _h in levels] == expected, s
         for lab, c, h in levels:
             assert _gap(c, h, edge_px) >= REGION_CLEAR + region.width / 2, (s, lab.text)
@@ -99,3 +99,22 @@ def test_level_names_are_one_per_frame_clear_of_the_magnified_region_and_leaderl
                    if lab.text not in level_texts}  # fmt: skip
         assert places is None or polygon == places, s
         places = polygon
+
+
+def test_each_level_name_lies_on_its_points_side_of_the_curve():
+    """P₀³'s name sat across the curve (the level before runs through P₀³ and the edges P₀P₁,
+    P₁P₂ close the wedge above it: no clean spot within a leader's reach), where it read as the
+    curve's; step 3 names P₁³ instead, above its point, and says so in its title and narration.
+    Every other step names P₀ˢ, on its point's side (S(2/5), on the curve, has no side)."""
+    from bsviz.figures.polar import bezier_samples
+    from bsviz.figures.walks.casteljau import curve_side
+
+    walk = frames()
+    curve = bezier_samples(np.asarray(load_json("cao_polygon10.json")["control_points"], float))
+    for s, frame in enumerate(walk.frames, start=1):
+        for lab in frame.of_role("label"):
+            if lab.text[-1] in "¹²³⁴⁵⁶⁷⁸":
+                side = curve_side(curve, lab.position)
+                assert float(np.dot(lab.offset, side)) > 0, (s, lab.text, lab.offset, side)
+    assert "P₁³ = " in walk.narration[2] and "P₁³ = " in walk.heading(3)
+    assert "P₀⁴ = " in walk.narration[3]

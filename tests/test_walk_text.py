@@ -274,7 +274,8 @@ def test_cao_casteljau_frame_titles_keep_their_phrases_whole():
                     assert any(phrase in line for line in lines), (figure_id, s, lines)
                     assert len(lines) == (1 if s in one_line else 2 if figure_id == "cao-1"
                                           else len(lines)), (figure_id, s, lines)  # fmt: skip
-                    assert "P₀" + "¹²³⁴⁵⁶⁷⁸"[s - 1] in " ".join(lines), (figure_id, s, lines)
+                    first = "P₁³" if (figure_id, s) == ("cao-2", 3) else "P₀" + "¹²³⁴⁵⁶⁷⁸"[s - 1]
+                    assert first in " ".join(lines), (figure_id, s, lines)
                 # the narration keeps the long form
                 assert "2/5" in walk.narration[0] and walk.narration[0] != walk.heading(1)
 

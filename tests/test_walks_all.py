@@ -456,7 +456,8 @@ def test_de_casteljau_of_degree_9_reads_two_levels_at_a_time():
             for lay in fr.layers
             if isinstance(lay, Label) and len(lay.text) == 3 and lay.role != "magnified_label"
         }  # fmt: skip  (the magnifier names its own)
-        assert named == (set() if s == 8 else {cao_name(0, s)}), s
+        # step 3 names P₁³: P₀³'s name had no room on its side of the curve
+        assert named == (set() if s == 8 else {cao_name(int(s == 3), s)}), s
         drawn = [lay for lay in fr.layers if getattr(lay, "role", "") == "construction_line"]
         assert [lay.opacity for lay in drawn] == [OLD] * max(s - 2, 0) + [PREVIOUS] * (s > 1) + [
             1.0
@@ -471,8 +472,8 @@ def test_de_casteljau_of_degree_9_reads_two_levels_at_a_time():
 
 def test_de_casteljau_of_degree_9_names_each_point_on_its_side_of_the_curve():
     """Cao FIG. 2's walk, steps 4-7: P₀ˢ's name lies off its point on the point's side of the
-    curve (step 4's sat across the curve and read as the curve's). Step 3's P₀³ still sits
-    across it: the two levels through P₀³ and P₁P₂ leave no room on its side."""
+    curve (step 4's sat across the curve and read as the curve's). Step 3's P₀³ had no room on
+    its side (the two levels through it and P₁P₂): that step names P₁³ (test_casteljau_walk)."""
     from bsviz.figures.description import Label
     from bsviz.figures.walks.casteljau import cao_name
 

@@ -127,6 +127,39 @@ def level_color(level: int) -> str:
 
 
 def _casteljau_walk(spec: FigureSpec) -> Walk:
+    """The walk, each frame of FIG. 2's naming its level's first point whose name has a clean
+    spot on its side of the curve: P₀ʳ, unless the placer could only put P₀ʳ's name across the
+    curve (P₀³, wedged between the level before, which runs through it, and the edges P₀P₁,
+    P₁P₂: no spot within a leader's reach), then the next point of the level that has one."""
+    named: dict[int, int] = {}
+    walk = _built(spec, named)
+    if walk.frames is None or len(walk.frames) < 4:  # FIG. 1: every point is named
+        return walk
+    curve = bezier_samples(np.asarray(load_json(f"{DATA[spec.id]}.json")["control_points"]))
+    for s, shown in enumerate(walk.frames[:-1], start=1):
+        if name_on_its_side(shown, curve):
+            continue
+        for i in range(1, len(walk.frames) - s + 1):  # level s has n − s + 1 points
+            trial = _built(spec, {**named, s: i})
+            if name_on_its_side(trial.frames[s - 1], curve, required=True):
+                named[s], walk = i, trial
+                break
+    return walk
+
+
+def name_on_its_side(shown: Scene, curve, required: bool = False) -> bool:
+    """Whether the frame's level name (P_iʳ, role ``label``) lies on its point's side of the
+    curve (its pixel offset and the point's side agree); a frame naming its level in the
+    magnifier only passes unless the name is ``required`` in the frame."""
+    for lab in shown.of_role("label"):
+        if lab.text[-1] in "¹²³⁴⁵⁶⁷⁸⁹":
+            side = curve_side(curve, lab.position)
+            return side is None or float(np.dot(lab.offset, side)) > 0.0
+    return not required
+
+
+def _built(spec: FigureSpec, named: dict[int, int]) -> Walk:
+    """The walk, level r naming its point ``named.get(r, 0)``."""
     P = np.asarray(load_json(f"{DATA[spec.id]}.json")["control_points"], float)
     n = len(P) - 1
     dense = n > 3  # FIG. 2: nine levels
@@ -144,8 +177,8 @@ def _casteljau_walk(spec: FigureSpec) -> Walk:
     names = []
     for level, steps in sorted(by_level.items()):
         last = level == n
-        first = steps[0]
-        name, point = cao_name(0, level), _pt(first.point)
+        first = steps[named.get(level, 0)]  # the point the frame names (P₀ʳ, or P_iʳ)
+        name, point = cao_name(named.get(level, 0), level), _pt(first.point)
         names.append(name)
         if last:
             text = _(
