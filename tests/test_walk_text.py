@@ -333,3 +333,15 @@ def test_cao_13_frame_titles_are_two_lines_without_indexed_formulas():
                 assert len(title.split("\n")) == 2, (s, title)
                 assert not subscripts & set(title), (s, title)
             assert subscripts & set(walk.narration[1])  # the formula of the coefficients
+
+
+def test_cao_14_frames_name_only_the_meshes_computed_so_far():
+    """cao-14's frames kept the figure's panel title « n = 10, 20, 40, 80, 160, 320 » from the
+    first step, naming meshes not yet on the graph: frame s names the first s."""
+    (spec,) = select(["cao-14"])
+    walk = walk_of(spec)
+    ns = [10, 20, 40, 80, 160, 320]
+    for s, graph in enumerate(walk.frames, start=1):
+        title = graph.panels[0].title
+        assert title.endswith("$n$ = " + ", ".join(map(str, ns[:s]))), (s, title)
+    assert spec.make().panels[0].title.endswith("160, 320")  # the figure keeps all six

@@ -340,6 +340,8 @@ def _convergence_walk(figure: Graph) -> Walk:
                     lit.marker = "o"
                 new.append(lit)
             p.series += new
+            if p.title and "$n$ = " in p.title:  # the meshes computed so far, not all six
+                p.title = p.title.split("$n$ = ")[0] + "$n$ = " + ", ".join(map(str, ns[:s]))
             if s < count:  # the last frame is the figure's, its axes autoscaled to these
                 # the ratio panel's limits a hair wider: the panels keep their own x labels,
                 # as the figure's do (equal limits would make the renderer share the x axis)
