@@ -275,9 +275,29 @@ def test_balanced_titles_break_after_a_clause_where_it_costs_little():
     """The narrowest-width balancing split « 9 control | points » (hovey-2.4, step 1) and
     « agrandis en bas | à droite : » (cao-2, step 8); breaking after « : » keeps them whole."""
     (spec,) = select(["hovey-2.4"])
-    lines = frame(walk_of(spec), 1).title.split("\n")
+    lines = frame(walk_of(spec), 1).title.replace("\u00a0", " ").split("\n")
     assert lines[0].endswith("of Fig. 2.4:") and lines[1].startswith("9 control points,"), lines
     with i18n.choose(None):
         (spec,) = select(["cao-2"])
         lines = frame(walk_of(spec), 8).title.split("\n")
     assert lines[1].endswith("en bas à droite\u00a0:"), lines
+
+
+#: Unicode sub- and superscripts: in a frame title (VTK, 18 pt) such a digit is 15 px tall,
+#: under the 19 px of the tick digits (measured in the PNGs of hovey-2.4, 2.6)
+SCRIPTS = re.compile("[₀-ₜᵢ-ᵪⱼ⁰-ⁿ¹²³]")
+
+
+@pytest.mark.parametrize("figure_id", ["hovey-2.4"])
+def test_hovey_walk_titles_carry_no_unicode_scripts(figure_id):
+    """hovey-2.4's titles said « C³ » (step 1) and « 5.0 × 10⁻¹⁴ » (step 7); the narration
+    keeps them, the frame titles say them in words; « 18 → 21 control points » stays whole."""
+    (spec,) = select([figure_id])
+    w = walk_of(spec)
+    assert any(SCRIPTS.search(text) for text in w.narration)
+    for s in range(1, w.count + 1):
+        title = frame(w, s).title
+        assert not SCRIPTS.search(title), (s, title)
+        if figure_id == "hovey-2.4" and 2 <= s <= 5:
+            lines = title.replace("\u00a0", " ").split("\n")
+            assert any(re.search(r"\d+ → \d+ control points", line) for line in lines), lines

@@ -503,6 +503,11 @@ def test_extraction_de_casteljau_step_is_magnified_without_leaders():
         assert np.all((P[:, 0] >= x0) & (P[:, 0] <= x1) & (P[:, 1] >= y0) & (P[:, 1] <= y1))
     assert not [la for la in w.frames[5].layers if getattr(la, "role", None) == "leader"]
     assert "C(0.9)" in visible_texts(frame(w, 6))
+    # the panel takes the levels’ aspect: no empty band above or below them (a 5 : 3 box left
+    # the levels 45 % of its height)
+    levels = [la for la in w.frames[5].layers if getattr(la, "role", None) == "construction_line"]
+    ys = np.vstack([np.atleast_2d(la.points) for la in levels])[:, 1]
+    assert np.ptp(ys) / (y1 - y0) > 0.55, (np.ptp(ys), y0, y1)
 
 
 def test_interpolation_last_step_has_no_leader():

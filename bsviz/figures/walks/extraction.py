@@ -26,6 +26,13 @@ from bsviz.geometry.curve import BSplineCurve
 _SUPER = "⁰¹²³⁴⁵⁶⁷⁸⁹"
 _COUNT = {5: "five"}
 _WORDS = {1: "once", 2: "twice", 3: "three times", 4: "four times"}
+_ORDINAL = {1: "first", 2: "second", 3: "third", 4: "fourth", 5: "fifth"}
+NB = "\u00a0"  # a no-break space: a frame title never breaks inside what it holds
+
+
+def _held(text: str) -> str:
+    """``text`` with no-break spaces: a frame title breaks around it, never inside it."""
+    return text.replace(" ", NB)
 
 
 def _num(x: float) -> str:
@@ -66,10 +73,16 @@ def extraction_walk(spec: FigureSpec) -> Walk:
     C = curve(t)
 
     sk = Sketch(figure.view, (1000, None))
+    n = len(curve.control_points)
+    knots = f"T = {_knots_text(T0)}, {len(inner) + 1} elements; "
+    # the frame's title says C³ in words (a superscript there is smaller than the tick digits)
+    # and holds « 9 control points » whole
     sk.begin_step(
-        f"The quartic (p = {p}) of Fig. 2.4: {len(curve.control_points)} control points, "
-        f"T = {_knots_text(T0)}, {len(inner) + 1} elements; at each interior knot it is "
-        f"C{_SUPER[p - 1]}, one polynomial piece per element"
+        f"The quartic (p = {p}) of Fig. 2.4: {n} control points, {knots}at each interior knot "
+        f"it is C{_SUPER[p - 1]}, one polynomial piece per element",
+        title=f"The quartic (p = {p}) of Fig. 2.4: {n}{NB}control{NB}points, "
+        f"T = {_knots_text(T0)}, {len(inner) + 1} elements, one polynomial piece each, joined "
+        f"with continuous derivatives up to the {_ORDINAL[p - 1]}",
     )
     sk.curve(C, CURVE, 3.0)
     sk.polygon(curve.control_points, CONTROL, width=1.8, size=13.0)
@@ -88,13 +101,24 @@ def extraction_walk(spec: FigureSpec) -> Walk:
         new = [s for s in segments if s[0] >= u - 1e-12] if last else []
         finished = done + new
         names = ", ".join(f"[{_num(s[0])}, {_num(s[1])}]" for s in finished)
-        sk.begin_step(
-            f"Insert t = {_num(u)} {_WORDS.get(p - m, f'{p - m} times')} "
-            f"(multiplicity {m} → {p} = p, Boehm): "
-            f"{before} → {len(curve.control_points)} control points; the five points over "
-            + (f"{names} are the Bézier points of those two elements" if last else
-               f"{names} are that element’s Bézier points")
-        )  # fmt: skip
+        count = f"{before} → {len(curve.control_points)} control points"
+        head = (f"Insert t = {_num(u)} {_WORDS.get(p - m, f'{p - m} times')} "
+                f"(multiplicity {m} → {p} = p, Boehm): ")  # fmt: skip
+        over = [f"over{NB}[{_num(e[0])}, {_num(e[1])}]" for e in finished]
+        tail = (
+            f"the five points over {names} are the Bézier points of those two elements"
+            if last
+            else f"the five points over {names} are that element’s Bézier points"
+        )
+        # the frame's title holds the count whole (it broke « 18 → 21 control | points ») and
+        # names each element's five points (« the five points over [0.6, 0.8], [0.8, 1] »)
+        short = (
+            f"the five points {over[0]} and {_held(f'the five {over[1]}')} are those "
+            "two elements’ Bézier points"
+            if last
+            else tail
+        )
+        sk.begin_step(f"{head}{count}; {tail}", title=f"{head}{count.replace(' ', NB)}; {short}")
         sk.polygon(curve.control_points, "#808080", width=1.4, size=10.0, role="refined_polygon")
         for s in finished:
             k = len(pieces)
@@ -136,10 +160,16 @@ def extraction_walk(spec: FigureSpec) -> Walk:
         B = bezier_curve(P, s)
         error = max(error, float(np.abs(B - curve(u0 + s * (u1 - u0))).max()))
         sk.curve(B, basis_color(k), 4.0, role="bezier_piece")
-    sk.narration[-1] = (
+    head = (
         f"The {_COUNT.get(len(pieces), len(pieces))} Bézier pieces, each drawn by de Casteljau "
-        f"from its five points, are the curve: they differ from C(t) by at most {_power(error)}"
+        "from its five points, are the curve: "
     )
+    sk.narration[-1] = head + f"they differ from C(t) by at most {_power(error)}"
+    # the frame's title without 10⁻¹⁴'s superscripts (smaller than the tick digits): the
+    # decimal places to which the pieces and C(t) agree (their difference is under half a unit
+    # of the last one)
+    places = int(np.floor(-np.log10(2.0 * error)))
+    sk.titles[-1] = head + f"they agree with C(t) to {places} decimal places"
     walk = sk.walk()
     frames = scene_frames(walk.scene, walk.step_of, walk.count)
     frames[casteljau_step - 1] = zoom  # the levels magnified: the full view crowds them
@@ -148,9 +178,10 @@ def extraction_walk(spec: FigureSpec) -> Walk:
     rest = dataclasses.replace(walk.scene, layers=[walk.scene.layers[k] for k in keep])
     frames[-1] = layered_frame(rest, [walk.step_of[k] for k in keep], walk.count)
     walk.narration[casteljau_step - 1] += f" (magnified {zoom.magnification:.1f}×)"
+    walk.titles[casteljau_step - 1] = walk.narration[casteljau_step - 1]
     results = [[] for _ in walk.narration]
     results[casteljau_step - 1] = [f"C({_num(t_mid)})"]  # no earlier step shows it
-    return Walk(frames[-1], [], walk.narration, frames=frames, results=results)
+    return Walk(frames[-1], [], walk.narration, frames=frames, results=results, titles=walk.titles)
 
 
 def _inside(P, box) -> np.ndarray:
@@ -162,8 +193,10 @@ def _magnified(view, C, Q, levels, point, name: str, color: str):
     """De Casteljau's levels on one element (Cao eq. 1.3) in a view magnified around them: the
     element's Bézier polygon and the curve faint, each level in its colour, ``point`` named.
 
-    The box is that of the level points with a margin, widened to 5 : 3, so its tick labels
-    and the levels keep the full view's pixel sizes (≥ 13 px text) at about twice the scale.
+    The box is that of the level points with a margin; the panel takes the box's own aspect
+    (equal scales, 1000 px wide), so no empty band is left above or below the levels (a box
+    widened to 5 : 3 left one, a fifth of the panel, over and under them), and the tick labels
+    and the levels keep the full view's pixel sizes at about twice the scale.
     """
     from bsviz.figures.description import Scene, View2D
 
@@ -172,7 +205,7 @@ def _magnified(view, C, Q, levels, point, name: str, color: str):
     pad = 0.12 * (hi - lo).max()
     lo, hi = lo - pad, hi + pad
     width = hi[0] - lo[0]
-    height = max(hi[1] - lo[1], 0.6 * width)
+    height = max(hi[1] - lo[1], 0.3 * width)  # at least two y ticks, 5 apart
     mid_y = (lo[1] + hi[1]) / 2
     box = (float(lo[0]), float(hi[0]), float(mid_y - height / 2), float(mid_y + height / 2))
     step = 5.0 if width > 25 else 2.0
