@@ -288,16 +288,24 @@ def test_balanced_titles_break_after_a_clause_where_it_costs_little():
 SCRIPTS = re.compile("[₀-ₜᵢ-ᵪⱼ⁰-ⁿ¹²³]")
 
 
-@pytest.mark.parametrize("figure_id", ["hovey-2.4"])
+@pytest.mark.parametrize("figure_id", ["hovey-2.4", "hovey-2.6", "hovey-2.7"])
 def test_hovey_walk_titles_carry_no_unicode_scripts(figure_id):
-    """hovey-2.4's titles said « C³ » (step 1) and « 5.0 × 10⁻¹⁴ » (step 7); the narration
-    keeps them, the frame titles say them in words; « 18 → 21 control points » stays whole."""
+    """hovey-2.4's titles said « C³ » (step 1) and « 5.0 × 10⁻¹⁴ » (step 7), 2.6's and 2.7's
+    « P₀ = (1, 0) »; the narration keeps them, the frame titles say them in words or by
+    coordinates; « 18 → 21 control points » stays whole; a label with a subscript (P₀) is
+    drawn at SUBSCRIPT_LABEL, its subscript as tall as the tick digits (it was 16: 13 px)."""
+    from bsviz.figures.description import Label
+    from bsviz.figures.polar import SUBSCRIPT_LABEL
+
     (spec,) = select([figure_id])
     w = walk_of(spec)
     assert any(SCRIPTS.search(text) for text in w.narration)
     for s in range(1, w.count + 1):
         title = frame(w, s).title
         assert not SCRIPTS.search(title), (s, title)
+        for la in frame(w, s).layers:
+            if isinstance(la, Label) and SCRIPTS.search(la.text) and figure_id != "hovey-2.4":
+                assert la.size >= SUBSCRIPT_LABEL, (s, la.text, la.size)
         if figure_id == "hovey-2.4" and 2 <= s <= 5:
             lines = title.replace("\u00a0", " ").split("\n")
             assert any(re.search(r"\d+ → \d+ control points", line) for line in lines), lines

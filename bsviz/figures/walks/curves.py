@@ -10,6 +10,7 @@ import numpy as np
 from bsviz.figures.description import FigureSpec, Label, Markers, Polyline, Table, Walk
 from bsviz.figures.layout import subscript as sub
 from bsviz.figures.placement import prepare_scene
+from bsviz.figures.polar import SUBSCRIPT_LABEL
 from bsviz.figures.recipe import load_json
 from bsviz.figures.style import CONTROL, SAMPLE, TEXT
 from bsviz.figures.walks import faint_color, fraction_text, scene_frames, walk_for
@@ -252,6 +253,14 @@ def interpolation_walk(spec: FigureSpec) -> Walk:
     return Walk(frames[-1], [], narration, frames=frames, results=results)
 
 
+NB = "\u00a0"  # a no-break space: a frame title never breaks inside a noun phrase
+
+
+def _held(text: str) -> str:
+    """``text`` with no-break spaces: a frame title breaks around it, never inside it."""
+    return text.replace(" ", NB)
+
+
 #: Opacity of the control polygon behind the periodic elements' walks.
 BACKDROP = 0.4
 
@@ -274,20 +283,30 @@ def elements_walk(spec: FigureSpec) -> Walk:
             k_label += 1
             step_of.append(k_label)
     elements = [layer.points for layer in scene.layers if getattr(layer, "role", None) == "element"]
-    narration = []
+    narration, titles = [], []
     for k, points in enumerate(elements):
         a, b = points[0], points[-1]  # the element's ends, as the geometry computed them
         j, m = (k + 1) % N, (k + 2) % N
+        # the frame titles name the points by their coordinates only: a subscript there (P₀)
+        # is smaller than the tick digits; the narration and the frame's labels name them
         if spec.id == "hovey-2.6":
+            middle = _point(points[len(points) // 2])
             narration.append(
                 f"Element {k} runs from (P{sub(k)} + P{sub(j)})/2 = {_point(a)} to "
                 f"(P{sub(j)} + P{sub(m)})/2 = {_point(b)}, pulled toward P{sub(j)} = "
-                f"{_point(P[j])}; its middle is "
-                f"{_point(points[len(points) // 2])}"
+                f"{_point(P[j])}; its middle is {middle}"
             )
+            titles.append(
+                _held(f"Element {k} runs") + " " + _held(f"from {_point(a)} to {_point(b)},")
+                + " " + _held(f"pulled toward the control point {_point(P[j])};") + " "
+                + _held(f"its middle is {middle}")
+            )  # fmt: skip
         else:
             narration.append(
                 f"Element {k} is the side from P{sub(k)} = {_point(a)} to P{sub(j)} = {_point(b)}"
+            )
+            titles.append(
+                f"Element {k} is the{NB}polygon’s{NB}side from {_point(a)} to {_point(b)}"
             )
     # the control points the narration names, faint in the background of every step (Hovey's
     # figure leaves them out; "pulled toward P₁ = (1, 1)" needs them); no polygon: its sides
@@ -295,12 +314,15 @@ def elements_walk(spec: FigureSpec) -> Walk:
     background = [Markers(P, CONTROL, 11.0, True, "control_points", opacity=BACKDROP)]
     name_color = faint_color(CONTROL, keep=0.7)
     for j, pj in enumerate(P):
-        out = 26 * pj / (np.linalg.norm(pj) or 1.0)
+        out = 32 * pj / (np.linalg.norm(pj) or 1.0)  # clear of its ring at SUBSCRIPT_LABEL
         offset = (float(out[0]), float(out[1]))
-        background.append(Label(pj, f"P{sub(j)}", name_color, 16, offset, role="control_label"))
+        background.append(
+            Label(pj, f"P{sub(j)}", name_color, SUBSCRIPT_LABEL, offset, role="control_label")
+        )  # its subscript as tall as the tick digits
     scene, step_of = prepare_scene(
         dataclasses.replace(scene, layers=[*background, *scene.layers], prepared=False),
         [0] * len(background) + step_of,
     )
     frames = scene_frames(scene, step_of, N)
-    return Walk(frames[-1], [], narration, frames=frames, results=[[str(k)] for k in range(N)])
+    results = [[str(k)] for k in range(N)]
+    return Walk(frames[-1], [], narration, frames=frames, results=results, titles=titles)
