@@ -19,7 +19,7 @@ from bsviz.app.walk import (
     wrap_narration,
 )
 from bsviz.figures import i18n
-from bsviz.figures.description import Graph, Panels, Scene, View2D
+from bsviz.figures.description import Graph, Panels, Scene, Table, View2D
 from bsviz.figures.walks import visible_texts
 
 CAO_WALKS = ["cao-1", "cao-2", "cao-11", "cao-12", "cao-13", "cao-14"]
@@ -288,7 +288,7 @@ def test_balanced_titles_break_after_a_clause_where_it_costs_little():
 SCRIPTS = re.compile("[₀-ₜᵢ-ᵪⱼ⁰-ⁿ¹²³]")
 
 
-@pytest.mark.parametrize("figure_id", ["hovey-2.4", "hovey-2.6", "hovey-2.7"])
+@pytest.mark.parametrize("figure_id", ["hovey-2.4", "hovey-2.6", "hovey-2.7", "hovey-3.1"])
 def test_hovey_walk_titles_carry_no_unicode_scripts(figure_id):
     """hovey-2.4's titles said « C³ » (step 1) and « 5.0 × 10⁻¹⁴ » (step 7), 2.6's and 2.7's
     « P₀ = (1, 0) »; the narration keeps them, the frame titles say them in words or by
@@ -301,11 +301,17 @@ def test_hovey_walk_titles_carry_no_unicode_scripts(figure_id):
     w = walk_of(spec)
     assert any(SCRIPTS.search(text) for text in w.narration)
     for s in range(1, w.count + 1):
-        title = frame(w, s).title
-        assert not SCRIPTS.search(title), (s, title)
-        for la in frame(w, s).layers:
-            if isinstance(la, Label) and SCRIPTS.search(la.text) and figure_id != "hovey-2.4":
+        f = frame(w, s)
+        assert not SCRIPTS.search(f.title), (s, f.title)
+        if isinstance(f, Table):  # hovey-3.1 step 4: « j = 0 », « τ = 5/17 », not N₀(τ), τ₁
+            cells = [*f.header, *(c for row in f.rows for c in row)]
+            assert not [c for c in cells if SCRIPTS.search(c)], (s, cells)
+            continue
+        for la in f.layers:
+            # a walk's own label with a subscript is drawn at SUBSCRIPT_LABEL (3.1's knot
+            # labels T₀, T₄, T₅ are the figure's own, as in its PNG)
+            if isinstance(la, Label) and SCRIPTS.search(la.text) and la.role != "knot_label":
                 assert la.size >= SUBSCRIPT_LABEL, (s, la.text, la.size)
         if figure_id == "hovey-2.4" and 2 <= s <= 5:
-            lines = title.replace("\u00a0", " ").split("\n")
+            lines = f.title.replace("\u00a0", " ").split("\n")
             assert any(re.search(r"\d+ → \d+ control points", line) for line in lines), lines

@@ -121,7 +121,7 @@ def test_interpolation_narrates_chord_parameters_and_averaged_knot():
     assert "5 + 4 + 5 + 3 = 17" in w.narration[1]
     assert "C(5/17) = (3, 4)" in w.narration[-1]
     table = w.frames[3]
-    assert table.rows[1][0] == "τ₁ = 5/17"
+    assert table.rows[1][0] == "τ = 5/17"
     assert sum(float(v) for v in table.rows[1][1:6]) == pytest.approx(1.0, abs=1e-3)
 
 
@@ -536,15 +536,16 @@ def test_interpolation_parameters_sit_by_their_names():
             return np.asarray(la.position[:2], float) + scale * np.asarray(la.offset, float)
 
         names = {la.text: centre(la) for la in labels if la.role == "sample_label"}
+        sizes = {la.text: la.size for la in labels if la.role == "sample_label"}
         assert names["Q₃"][0] < Q[3, 0] - 0.3, names["Q₃"]
         taus = [la for la in labels if la.role == "parameter"]
         assert len(taus) == (0 if s == 5 else 5), (s, [la.text for la in taus])
-        for la in taus:
-            k = "₀₁₂₃₄".index(la.text.split("τ")[1][0])
+        for la in taus:  # « τ = 9/17 »: the sample k by its parameter's value
+            k = ["0", "5/17", "9/17", "14/17", "1"].index(la.text.split("τ = ")[1])
             c = centre(la)
             if la.text.startswith(", "):  # on the name's line, right after it
                 name = names[f"Q{'₀₁₂₃₄'[k]}"]
-                name_w = label_box(Label(Q[k], f"Q{'₀₁₂₃₄'[k]}", size=16))[0]
+                name_w = label_box(Label(Q[k], f"Q{'₀₁₂₃₄'[k]}", size=sizes[f"Q{'₀₁₂₃₄'[k]}"]))[0]
                 start = c[0] - label_box(la)[0] / 2 * scale
                 assert abs(c[1] - name[1]) < 1e-6, la.text
                 assert 0 < (start - (name[0] + name_w / 2 * scale)) / scale < 8, la.text

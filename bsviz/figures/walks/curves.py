@@ -17,6 +17,13 @@ from bsviz.figures.walks import faint_color, fraction_text, scene_frames, walk_f
 from bsviz.geometry.basis import basis_functions
 from bsviz.geometry.fit import fit_knots, interpolate, sample_parameters
 
+NB = "\u00a0"  # a no-break space: a frame title never breaks inside a noun phrase
+
+
+def _held(text: str) -> str:
+    """``text`` with no-break spaces: a frame title breaks around it, never inside it."""
+    return text.replace(" ", NB)
+
 
 def _point(p) -> str:
     """``(−1/2, 1)``: exact fractions, with a minus sign, not a hyphen."""
@@ -106,7 +113,14 @@ def _named_parameters(scene, step_of: list[int], last: int):
              if st < last and getattr(la, "role", None) != "leader"]  # fmt: skip
     taus = [la for la in layers if is_tau(la)]
     wanted = [near_name(la, True) for la in taus]
-    covers = [over_sample(w, at(la)) for w, la in zip(wanted, taus, strict=True)]
+    # a name set left of its sample (NAME_SIDE) has its sample on its line: the τ label goes
+    # beside the sample (at SUBSCRIPT_LABEL, Q₃'s name pushed its τ label off the line)
+    left = {
+        at(la)
+        for la in layers
+        if getattr(la, "role", None) == "sample_label" and la.direction is not None
+    }  # fmt: skip  (only NAME_SIDE's names have one)
+    covers = [over_sample(w, at(la)) or at(la) in left for w, la in zip(wanted, taus, strict=True)]
     # beside its sample, on the side of the other samples (its name is on the free side)
     at_sample = [dataclasses.replace(la, direction=(1.0, 0.1), distance=8.0)
                  for la, c in zip(taus, covers, strict=True) if c]  # fmt: skip
@@ -160,12 +174,12 @@ def interpolation_walk(spec: FigureSpec) -> Walk:
     P = curve.control_points
     # P₀ lies on Q₀ and T₀: placed first, it gets the room beside them (placed last, 45 px off
     # with a leader); the other P_j, clear of the samples, last
-    add(Label(P[0], "P₀", CONTROL, 15, (18, 14)), 5)
+    add(Label(P[0], "P₀", CONTROL, SUBSCRIPT_LABEL, (22, 18)), 5)
     for k, q in enumerate(Q):
         out = q - center
         out = 34 * out / (np.linalg.norm(out) or 1.0)
         offset = (float(out[0]), float(out[1]))
-        name = Label(q, f"Q{sub(k)}", TEXT, 16, offset, role="sample_label")
+        name = Label(q, f"Q{sub(k)}", TEXT, SUBSCRIPT_LABEL, offset, role="sample_label")
         if k in NAME_SIDE:
             direction, gap = NAME_SIDE[k]
             name = dataclasses.replace(name, direction=direction, distance=gap)
@@ -180,11 +194,13 @@ def interpolation_walk(spec: FigureSpec) -> Walk:
         inward = -1.6 * out if k not in (0, n - 1) else np.array([60.0, 0.0])
         # its own role: a point's name and its parameter are two labels, never "Q₂ = τ₂"
         offset = (float(inward[0]), float(inward[1]))
-        add(Label(q, f"τ{sub(k)} = {tau_f[k]}", TEXT, 15, offset, role="parameter"), 2)
+        # « τ = 5/17 » beside (or under) its sample's name: no subscript, which at a label's
+        # size is smaller than the tick digits, and at SUBSCRIPT_LABEL crowds the chords
+        add(Label(q, f"τ = {tau_f[k]}", TEXT, 15, offset, role="parameter"), 2)
     for j, pj in enumerate(P[1:], start=1):  # away from the polygon's middle: P₃'s name
         out = pj - P.mean(axis=0)  # goes below it, not up beside Q₃'s
         out = 22 * out / (np.linalg.norm(out) or 1.0)
-        add(Label(pj, f"P{sub(j)}", CONTROL, 15, (float(out[0]), float(out[1]))), 5)
+        add(Label(pj, f"P{sub(j)}", CONTROL, SUBSCRIPT_LABEL, (float(out[0]), float(out[1]))), 5)
     box = np.array([scene.view.xlim[1] - 0.5, scene.view.ylim[0] + 0.6])
     add(Label(box, f"T = {{0×4, {knot_text}, 1×4}}", TEXT, 16, (-150, 0)), 3)
     count = 6
@@ -212,11 +228,13 @@ def interpolation_walk(spec: FigureSpec) -> Walk:
     frames[-1] = without(STEP_2_ONLY, count)
 
     N = basis_functions(T, p, tau)
+    # rows named by their parameter, columns by j (« τ₁ = 5/17 », « N₀(τ) » set subscripts
+    # 10 px tall beside the 18-px digits of the entries); the title says what a cell holds
     rows = [
-        [f"τ{sub(k)} = {tau_f[k]}", *[_entry(N[k, j]) for j in range(n)]] + [_point(q)]
+        [f"τ = {tau_f[k]}", *[_entry(N[k, j]) for j in range(n)]] + [_point(q)]
         for k, q in enumerate(Q)
     ]
-    header = ["", *[f"N{sub(j)}(τ)" for j in range(n)], "Q"]
+    header = ["", *[f"j = {j}" for j in range(n)], "Q"]
     frames[3] = Table(
         header,
         rows,
@@ -239,9 +257,23 @@ def interpolation_walk(spec: FigureSpec) -> Walk:
         "The curve C(t) = Σ Nⱼ(t) Pⱼ passes through every Qₖ at τₖ: "
         f"C({tau_f[1]}) = {_point(curve(np.array([tau[1]]))[0])}",
     ]
-    # τ₁'s label as placed: ", τ₁ = 5/17" when it follows Q₁'s name
+    # the frame titles without subscripts (at the title's size one is 15 px tall, under the
+    # 19-px tick digits): the samples and control points by their coordinates
+    titles = [
+        "The five samples to interpolate: " + ", ".join(_point(q) for q in Q),
+        narration[1],
+        f"Averaged knots (eq. 3.13): the{NB}inner{NB}knot "
+        f"({' + '.join(map(str, tau_f[1 : p + 1]))})/{p} = {knot_text}, "
+        f"so T = {{0×4, {knot_text}, 1×4}}",
+        f"The banded system N P = Q (eq. 3.4): in row τ, column j, the cubic basis function "
+        f"j at τ; at most {p + 1} non-zeros a row",
+        "Solving it gives the control points " + ", ".join(_decimal(pj) for pj in P),
+        "The curve passes through every sample at its parameter: "
+        f"C({tau_f[1]}) = {_point(curve(np.array([tau[1]]))[0])}",
+    ]
+    # τ₁'s label as placed: ", τ = 5/17" when it follows Q₁'s name
     tau_1 = next(la.text for la in full.layers if getattr(la, "role", None) == "parameter"
-                 and la.text.endswith(f"τ₁ = {tau_f[1]}"))  # fmt: skip
+                 and la.text.endswith(f"τ = {tau_f[1]}"))  # fmt: skip
     results = [
         [],
         [tau_1],
@@ -250,15 +282,7 @@ def interpolation_walk(spec: FigureSpec) -> Walk:
         ["P₀", "control_points"],
         ["curve", "knots"],
     ]
-    return Walk(frames[-1], [], narration, frames=frames, results=results)
-
-
-NB = "\u00a0"  # a no-break space: a frame title never breaks inside a noun phrase
-
-
-def _held(text: str) -> str:
-    """``text`` with no-break spaces: a frame title breaks around it, never inside it."""
-    return text.replace(" ", NB)
+    return Walk(frames[-1], [], narration, frames=frames, results=results, titles=titles)
 
 
 #: Opacity of the control polygon behind the periodic elements' walks.
