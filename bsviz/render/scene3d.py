@@ -35,6 +35,7 @@ from vtkmodules.vtkRenderingCore import vtkTextProperty, vtkTextRenderer
 
 from bsviz.figures import style
 from bsviz.figures.description import Label, Markers, Polyline, Scene, Surface, View3D
+from bsviz.figures.layout import TITLE_LINE_SPACING
 from bsviz.render.axis_texts import (
     MAX_PUSH,
     AxisText,
@@ -107,7 +108,8 @@ def title_band(size, title=None) -> float:
     if isinstance(title, str) and "\n" in title:
         lines = max(title.count("\n") + 1, NARRATION_LINES)
         text = "\n".join([title] + ["Ag"] * (lines - title.count("\n") - 1))
-        band = max(band, text_extent(text, NARRATION_FONT)[1] + NARRATION_TOP + 10 - FIT_MARGIN)
+        height = text_extent(text, NARRATION_FONT, TITLE_LINE_SPACING)[1]
+        band = max(band, height + NARRATION_TOP + 10 - FIT_MARGIN)
     return band
 
 
@@ -144,13 +146,16 @@ def covering_view(view: View3D, layers) -> View3D:
     return dataclasses.replace(view, **changes) if changes else view
 
 
-def text_extent(text: str, size: int) -> tuple[float, float]:
+def text_extent(text: str, size: int, line_spacing: float | None = None) -> tuple[float, float]:
     """Width and height in pixels of ``text`` drawn by :func:`screen_text` at ``size``
-    (PyVista's ``add_text`` sets the VTK font size to twice its ``font_size``)."""
+    (PyVista's ``add_text`` sets the VTK font size to twice its ``font_size``) and
+    ``line_spacing`` (None: VTK's 1.1)."""
     prop = vtkTextProperty()
     prop.SetFontFamilyAsString("File")
     prop.SetFontFile(FONT_FILE)
     prop.SetFontSize(int(size * 2))
+    if line_spacing is not None:
+        prop.SetLineSpacing(line_spacing)
     bbox = [0, 0, 0, 0]
     vtkTextRenderer.GetInstance().GetBoundingBox(prop, text, bbox, 72)
     return float(bbox[1] - bbox[0] + 1), float(bbox[3] - bbox[2] + 1)
@@ -501,9 +506,9 @@ def draw_layers_3d(scene: Scene, plotter: pv.Plotter, frame: Frame3D) -> list[st
         _draw_layer_3d(plotter, layer, frame)
     if scene.title and "\n" in scene.title:  # a walk step's narration, wrapped: smaller, on top
         W, H = scene.size
-        screen_text(
-            plotter, scene.title, W / 2, H - NARRATION_TOP, NARRATION_FONT, style.TEXT, valign="top"
-        )
+        # at a plane title's line pitch: VTK's 1.1 left 7 px between the lines (20-px digits)
+        screen_text(plotter, scene.title, W / 2, H - NARRATION_TOP, NARRATION_FONT, style.TEXT,
+                    valign="top", line_spacing=TITLE_LINE_SPACING)  # fmt: skip
     elif scene.title:
         font = title_font(scene.size)
         y = scene.size[1] - FIT_MARGIN - 0.9 * font  # its centre, 30 px down at font size 18
