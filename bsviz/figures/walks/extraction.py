@@ -111,12 +111,13 @@ def extraction_walk(spec: FigureSpec) -> Walk:
             else f"the five points over {names} are that element’s Bézier points"
         )
         # the frame's title holds the count whole (it broke « 18 → 21 control | points ») and
-        # names each element's five points (« the five points over [0.6, 0.8], [0.8, 1] »)
+        # names each element's five points (« the five points over [0.6, 0.8], [0.8, 1] »),
+        # « over [0, 0.2] » held whole
         short = (
             f"the five points {over[0]} and {_held(f'the five {over[1]}')} are those "
             "two elements’ Bézier points"
             if last
-            else tail
+            else f"the five points {over[0]} are that element’s Bézier points"
         )
         sk.begin_step(f"{head}{count}; {tail}", title=f"{head}{count.replace(' ', NB)}; {short}")
         sk.polygon(curve.control_points, "#808080", width=1.4, size=10.0, role="refined_polygon")
