@@ -308,9 +308,9 @@ def test_hovey_walk_titles_carry_no_unicode_scripts(figure_id):
             assert not [c for c in cells if SCRIPTS.search(c)], (s, cells)
             continue
         for la in f.layers:
-            # a walk's own label with a subscript is drawn at SUBSCRIPT_LABEL (3.1's knot
-            # labels T₀, T₄, T₅ are the figure's own, as in its PNG)
-            if isinstance(la, Label) and SCRIPTS.search(la.text) and la.role != "knot_label":
+            # a label with a subscript is drawn at SUBSCRIPT_LABEL (3.1's knot labels T₀, T₄,
+            # T₅ too, which the figure draws at 17)
+            if isinstance(la, Label) and SCRIPTS.search(la.text):
                 assert la.size >= SUBSCRIPT_LABEL, (s, la.text, la.size)
         if figure_id == "hovey-2.4" and 2 <= s <= 5:
             lines = f.title.replace("\u00a0", " ").split("\n")

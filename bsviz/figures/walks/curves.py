@@ -163,6 +163,8 @@ def interpolation_walk(spec: FigureSpec) -> Walk:
     layers, step_of = [], []
     for layer in scene.layers:
         role = getattr(layer, "role", None)
+        if role == "knot_label":  # T₀, T₄, T₅ beside the walk's names, their subscripts as tall
+            layer = dataclasses.replace(layer, size=SUBSCRIPT_LABEL, placed=False)  # as the ticks
         layers.append(layer)
         step_of.append(role_step.get(role, 6))  # the curve, its knots and their labels: last
     center = Q.mean(axis=0)
