@@ -297,6 +297,16 @@ def test_morph_frame_titles_break_between_formulas_not_inside_one(figure_id):
         assert all(n in w.heading(s) for n in numbers)  # one value, one spelling
 
 
+def test_square_to_triangle_titles_fill_the_band_every_step_keeps():
+    """hovey-5.9's titles had two lines in a band of three (render.scene3d.NARRATION_LINES),
+    an empty line over every step; they now give the rule the formula follows as well."""
+    w = walk("hovey-5.9")
+    for s in range(1, w.count + 1):
+        lines = frame(w, s).title.replace("\u00a0", " ").split("\n")
+        assert len(lines) == 3, lines
+        assert "every control point moves linearly in s;" in lines, lines
+
+
 @pytest.mark.parametrize("figure_id", ["hovey-5.9", "hovey-5.14"])
 def test_morph_frames_ring_the_point_their_title_follows(figure_id):
     """P(2,0), whose coordinates each title gives, is ringed in the result colour at them."""

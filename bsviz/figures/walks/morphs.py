@@ -44,7 +44,9 @@ def morph_walk(spec: FigureSpec) -> Walk:
             start, end = square_to_triangle_net(0.0)[2, 0], square_to_triangle_net(1.0)[2, 0]
             formula = f"P(2,0) = (1{NB}−{NB}s)·{_pt(start)} + s·{_pt(end)} = {_pt(net[2, 0])}"
             text = f"s = {s}: every control point moves linearly in s; {formula}"
-            title = f"{head} {_held(formula)}"
+            # the rule as well as the formula: three lines, the band every step keeps
+            # (render.scene3d.NARRATION_LINES), with no empty line under two
+            title = f"{head} {_held('every control point moves linearly in s;')} {_held(formula)}"
             moving.append(net[2, 0])
         else:
             A, _ = half_cylinder_to_sphere_nets(float(s))
