@@ -19,7 +19,7 @@ from bsviz.app.walk import (
     wrap_narration,
 )
 from bsviz.figures import i18n
-from bsviz.figures.description import Graph, Panels, Scene, View2D
+from bsviz.figures.description import Graph, Panels, Scene, Table, View2D
 from bsviz.figures.walks import visible_texts
 
 CAO_WALKS = ["cao-1", "cao-2", "cao-11", "cao-12", "cao-13", "cao-14"]
@@ -294,7 +294,7 @@ def test_balanced_titles_break_after_a_clause_where_it_costs_little():
     """The narrowest-width balancing split « 9 control | points » (hovey-2.4, step 1) and
     « agrandis en bas | à droite : » (cao-2, step 8); breaking after « : » keeps them whole."""
     (spec,) = select(["hovey-2.4"])
-    lines = frame(walk_of(spec), 1).title.split("\n")
+    lines = frame(walk_of(spec), 1).title.replace("\u00a0", " ").split("\n")
     assert lines[0].endswith("of Fig. 2.4:") and lines[1].startswith("9 control points,"), lines
     with i18n.choose(None):
         (spec,) = select(["cao-2"])
@@ -345,3 +345,37 @@ def test_cao_14_frames_name_only_the_meshes_computed_so_far():
         title = graph.panels[0].title
         assert title.endswith("$n$ = " + ", ".join(map(str, ns[:s]))), (s, title)
     assert spec.make().panels[0].title.endswith("160, 320")  # the figure keeps all six
+
+
+#: Unicode sub- and superscripts: in a frame title (VTK, 18 pt) such a digit is 15 px tall,
+#: under the 19 px of the tick digits (measured in the PNGs of hovey-2.4, 2.6)
+SCRIPTS = re.compile("[₀-ₜᵢ-ᵪⱼ⁰-ⁿ¹²³]")
+
+
+@pytest.mark.parametrize("figure_id", ["hovey-2.4", "hovey-2.6", "hovey-2.7", "hovey-3.1"])
+def test_hovey_walk_titles_carry_no_unicode_scripts(figure_id):
+    """hovey-2.4's titles said « C³ » (step 1) and « 5.0 × 10⁻¹⁴ » (step 7), 2.6's and 2.7's
+    « P₀ = (1, 0) »; the narration keeps them, the frame titles say them in words or by
+    coordinates; « 18 → 21 control points » stays whole; a label with a subscript (P₀) is
+    drawn at SUBSCRIPT_LABEL, its subscript as tall as the tick digits (it was 16: 13 px)."""
+    from bsviz.figures.description import Label
+    from bsviz.figures.polar import SUBSCRIPT_LABEL
+
+    (spec,) = select([figure_id])
+    w = walk_of(spec)
+    assert any(SCRIPTS.search(text) for text in w.narration)
+    for s in range(1, w.count + 1):
+        f = frame(w, s)
+        assert not SCRIPTS.search(f.title), (s, f.title)
+        if isinstance(f, Table):  # hovey-3.1 step 4: « j = 0 », « τ = 5/17 », not N₀(τ), τ₁
+            cells = [*f.header, *(c for row in f.rows for c in row)]
+            assert not [c for c in cells if SCRIPTS.search(c)], (s, cells)
+            continue
+        for la in f.layers:
+            # a label with a subscript is drawn at SUBSCRIPT_LABEL (3.1's knot labels T₀, T₄,
+            # T₅ too, which the figure draws at 17)
+            if isinstance(la, Label) and SCRIPTS.search(la.text):
+                assert la.size >= SUBSCRIPT_LABEL, (s, la.text, la.size)
+        if figure_id == "hovey-2.4" and 2 <= s <= 5:
+            lines = f.title.replace("\u00a0", " ").split("\n")
+            assert any(re.search(r"\d+ → \d+ control points", line) for line in lines), lines

@@ -121,7 +121,7 @@ def test_interpolation_narrates_chord_parameters_and_averaged_knot():
     assert "5 + 4 + 5 + 3 = 17" in w.narration[1]
     assert "C(5/17) = (3, 4)" in w.narration[-1]
     table = w.frames[3]
-    assert table.rows[1][0] == "τ₁ = 5/17"
+    assert table.rows[1][0] == "τ = 5/17"
     assert sum(float(v) for v in table.rows[1][1:6]) == pytest.approx(1.0, abs=1e-3)
 
 
@@ -295,6 +295,16 @@ def test_morph_frame_titles_break_between_formulas_not_inside_one(figure_id):
             assert text_size(line, NARRATION_3D)[0] <= scene.size[0] - 24, line
         numbers = re.findall(r"\d+\.\d+", w.narration[s - 1])
         assert all(n in w.heading(s) for n in numbers)  # one value, one spelling
+
+
+def test_square_to_triangle_titles_fill_the_band_every_step_keeps():
+    """hovey-5.9's titles had two lines in a band of three (render.scene3d.NARRATION_LINES),
+    an empty line over every step; they now give the rule the formula follows as well."""
+    w = walk("hovey-5.9")
+    for s in range(1, w.count + 1):
+        lines = frame(w, s).title.replace("\u00a0", " ").split("\n")
+        assert len(lines) == 3, lines
+        assert "every control point moves linearly in s;" in lines, lines
 
 
 @pytest.mark.parametrize("figure_id", ["hovey-5.9", "hovey-5.14"])
@@ -504,6 +514,11 @@ def test_extraction_de_casteljau_step_is_magnified_without_leaders():
         assert np.all((P[:, 0] >= x0) & (P[:, 0] <= x1) & (P[:, 1] >= y0) & (P[:, 1] <= y1))
     assert not [la for la in w.frames[5].layers if getattr(la, "role", None) == "leader"]
     assert "C(0.9)" in visible_texts(frame(w, 6))
+    # the panel takes the levels’ aspect: no empty band above or below them (a 5 : 3 box left
+    # the levels 45 % of its height)
+    levels = [la for la in w.frames[5].layers if getattr(la, "role", None) == "construction_line"]
+    ys = np.vstack([np.atleast_2d(la.points) for la in levels])[:, 1]
+    assert np.ptp(ys) / (y1 - y0) > 0.55, (np.ptp(ys), y0, y1)
 
 
 def test_interpolation_last_step_has_no_leader():
@@ -532,15 +547,16 @@ def test_interpolation_parameters_sit_by_their_names():
             return np.asarray(la.position[:2], float) + scale * np.asarray(la.offset, float)
 
         names = {la.text: centre(la) for la in labels if la.role == "sample_label"}
+        sizes = {la.text: la.size for la in labels if la.role == "sample_label"}
         assert names["Q₃"][0] < Q[3, 0] - 0.3, names["Q₃"]
         taus = [la for la in labels if la.role == "parameter"]
         assert len(taus) == (0 if s == 5 else 5), (s, [la.text for la in taus])
-        for la in taus:
-            k = "₀₁₂₃₄".index(la.text.split("τ")[1][0])
+        for la in taus:  # « τ = 9/17 »: the sample k by its parameter's value
+            k = ["0", "5/17", "9/17", "14/17", "1"].index(la.text.split("τ = ")[1])
             c = centre(la)
             if la.text.startswith(", "):  # on the name's line, right after it
                 name = names[f"Q{'₀₁₂₃₄'[k]}"]
-                name_w = label_box(Label(Q[k], f"Q{'₀₁₂₃₄'[k]}", size=16))[0]
+                name_w = label_box(Label(Q[k], f"Q{'₀₁₂₃₄'[k]}", size=sizes[f"Q{'₀₁₂₃₄'[k]}"]))[0]
                 start = c[0] - label_box(la)[0] / 2 * scale
                 assert abs(c[1] - name[1]) < 1e-6, la.text
                 assert 0 < (start - (name[0] + name_w / 2 * scale)) / scale < 8, la.text
