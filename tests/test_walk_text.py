@@ -345,3 +345,128 @@ def test_cao_14_frames_name_only_the_meshes_computed_so_far():
         title = graph.panels[0].title
         assert title.endswith("$n$ = " + ", ".join(map(str, ns[:s]))), (s, title)
     assert spec.make().panels[0].title.endswith("160, 320")  # the figure keeps all six
+
+
+# -- glyph sizes: no title text smaller than the tick digits ----------------------------------
+
+#: Unicode's sub- and superscript digits, signs and letters (N₀¹, Tᵢ₊₄, t²): drawn small
+UNICODE_SCRIPTS = "₀₁₂₃₄₅₆₇₈₉₊₋₌₍₎ₐₑₒₓₔₕₖₗₘₙₚₛₜᵢⱼ⁰¹²³⁴⁵⁶⁷⁸⁹⁺⁻⁼⁽⁾ⁱⁿ"
+FULL_SIZE = "0123456789+-=()aeoxəhklmnpstij0123456789+-=()in"
+
+
+def ink_height(char: str, size: float) -> float:
+    """The height in points of ``char``'s ink in DejaVu Sans at ``size`` points."""
+    from matplotlib.font_manager import FontProperties, findfont
+    from matplotlib.ft2font import FT2Font
+
+    font = FT2Font(findfont(FontProperties(family="DejaVu Sans")))
+    font.set_size(size, 72)
+    return font.load_char(ord(char)).height / 64  # 26.6 fixed point
+
+
+def glyph_sizes(line: str, size: float) -> list[tuple[str, float]]:
+    """(character, size in points it is set at) of every glyph of one line of a figure's text at
+    ``size``, as matplotlib draws it: mathtext's sub- and superscripts at 0.7 (0.49) of it, and a
+    Unicode sub- or superscript character at its ink height over that of the full-size one
+    (≈0.6: ``N₀¹`` at 16 pt draws its indices as if at ≈9.6 pt)."""
+    from matplotlib.cbook import is_math_text
+    from matplotlib.font_manager import FontProperties
+    from matplotlib.mathtext import MathTextParser
+
+    prop = FontProperties(family="DejaVu Sans", size=size)
+    if is_math_text(line):
+        parsed = MathTextParser("path").parse(line, 72, prop)
+        glyphs = [(chr(glyph[2]), glyph[1]) for glyph in parsed.glyphs]  # (font, size, code, …)
+    else:
+        glyphs = [(ch, size) for ch in line if not ch.isspace()]
+    sizes = []
+    for ch, pt in glyphs:
+        if ch in UNICODE_SCRIPTS:
+            full = FULL_SIZE[UNICODE_SCRIPTS.index(ch)]
+            pt *= ink_height(ch, 100) / ink_height(full, 100)
+        sizes.append((ch, pt))
+    return sizes
+
+
+def drawn_title(content):
+    """(text, font size) of the title a graph or diagram frame draws."""
+    from matplotlib import rc_context
+
+    from bsviz.figures import style
+    from bsviz.figures.description import Diagram
+    from bsviz.render.diagrams import diagram_figure
+    from bsviz.render.graphs import graph_figure
+
+    with rc_context(style.MPL_RC):
+        fig = diagram_figure(content) if isinstance(content, Diagram) else graph_figure(content)
+        if fig._suptitle is not None:  # a graph's (wrapped by its renderer, maybe)
+            return fig._suptitle.get_text(), fig._suptitle.get_fontsize()
+        words = content.title.split()  # a diagram's, in the lines its renderer broke it into
+        (title,) = [t for a in fig.axes for t in a.texts if t.get_text().split() == words]
+        return title.get_text(), title.get_fontsize()
+
+
+@pytest.mark.render
+def test_glyph_sizes_see_small_unicode_indices_and_mathtext_scripts():
+    """The helpers measure what the eye sees: N₀¹ at 16 pt has indices of ≈9–10 pt, $N_0^1$ at
+    18 pt of 12.6 pt (mathtext's 0.7), plain digits their own size."""
+    unicode = dict(glyph_sizes("N₀¹ = 1", 16))
+    assert unicode["N"] == unicode["1"] == 16 and 8.5 < unicode["₀"] < 10.5
+    assert 8.5 < unicode["¹"] < 10.5
+    math = glyph_sizes("Step 6: $N_0^1 = 1$", 18)
+    assert min(pt for _ch, pt in math) == pytest.approx(18 * 0.7)
+    assert dict(math)["S"] == 18
+
+
+HOVEY_CH1_WALKS = ["hovey-1.5", "hovey-1.6", "hovey-1.9", "hovey-1.17", "hovey-1.18",
+                   "hovey-1.19", "hovey-1.20"]  # fmt: skip
+
+
+@pytest.mark.render
+@pytest.mark.parametrize("figure_id", HOVEY_CH1_WALKS)
+def test_no_title_glyph_is_smaller_than_the_tick_digits(figure_id):
+    """The recursion and recovery walks' titles read « N₀¹ = t·N₀⁰ + … »: Unicode indices at
+    ≈0.6 of a 16-pt title, ≈9.6 pt, side by side, under the cells' 12-pt tick digits; now in
+    mathtext ($N_0^1$, stacked as in the cells' labels) at a size whose scripts are not smaller
+    than the ticks. Measured on the text and size the frame draws."""
+    from bsviz.figures import style
+
+    tick = style.MPL_RC["xtick.labelsize"]
+    walk = walk_of(select([figure_id])[0])
+    heights = set()
+    for s in range(1, walk.count + 1):
+        content = frame(walk, s)
+        text, size = drawn_title(content)
+        lines = text.split("\n")
+        for line in lines:
+            small = [(ch, round(pt, 1)) for ch, pt in glyph_sizes(line, size) if pt < tick]
+            assert not small, (figure_id, s, line, small)
+            assert not set(line) & set(UNICODE_SCRIPTS), (figure_id, s, line)
+            assert line.count("$") % 2 == 0, (figure_id, s, line)  # each line whole mathtext
+        heights.add(len(lines))
+    assert len(heights) == 1, heights  # every frame's title as many lines: nothing moves
+
+
+@pytest.mark.render
+def test_math_titles_break_between_formulas_never_inside_one():
+    """A mathtext title breaks at its spaces outside ``$…$`` and parentheses only, within the
+    width where it can, never after « the », « at », « is »; its own line breaks stay."""
+    from bsviz.render.graphs import math_lines, text_width
+
+    text = (
+        r"Step 10/11: $N_{1}^{2} = (t-1)/2\cdot N_{1}^{1} + (4-t)/2\cdot N_{2}^{1}$ (eq. 1.8); "
+        r"$N_{1}^{2}(5/2) = 3/4$ is the peak of the cell at $t = 5/2$ ($i = 0$)"
+    )
+    counts = []
+    for width in (3.0, 4.0, 5.0, 7.0, 9.0, 12.0, 20.0):
+        lines = math_lines(text, width, 18).split("\n")
+        counts.append(len(lines))
+        assert " ".join(lines) == text
+        for line in lines:
+            assert line.count("$") % 2 == 0, (width, lines)
+            assert line.count("(") == line.count(")"), (width, lines)
+            assert line.rsplit(" ", 1)[-1] not in ("the", "at", "is", "of"), (width, lines)
+            if " " in re.sub(r"\$[^$]*\$|\([^)]*\)", "", line).strip():  # two units or more
+                assert text_width(line, 18) <= (width - 0.5) * 72 + 1, (width, line)
+    assert counts[-1] == 1 and counts[0] > 3 and counts == sorted(counts, reverse=True)
+    assert math_lines("a $b$\nc", 20, 18) == "a $b$\nc"

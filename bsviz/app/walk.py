@@ -49,19 +49,38 @@ def wrap(text: str, width: int) -> str:
     return "\n".join(textwrap.wrap(text, width)) or text
 
 
-def _titled(content, title: str):
+def _titled(content, title: str, math: bool = False):
     """A copy of a frame's content with ``title`` (the narration) on top, never clipped: a plane
     scene's title is wrapped to its width by measured text and the image grows by the extra lines
-    (the plot keeps its scale, the labels their places); a graph's is wrapped at 100 characters."""
+    (the plot keeps its scale, the labels their places); a graph's is wrapped at 100 characters.
+    A mathtext title (``math``, :attr:`Walk.math_titles`) of a graph or diagram is set as
+    written, at :data:`MATH_TITLE_SIZE`, in lines its renderer measures."""
     content = copy.copy(content)
+    if math and isinstance(content, Graph | Diagram):
+        return _math_titled(content, title)
+    if isinstance(content, Diagram):  # its renderer wraps it, at its own size
+        return _math_titled(content, math_title(title), None)
     if isinstance(content, Scene):
         return _titled_scene(content, title)
     if isinstance(content, Panels):
         content.scenes = [_titled_scene(copy.copy(content.scenes[0]), title), *content.scenes[1:]]
     elif isinstance(content, Graph) and content.size is not None:
         content.title = graph_lines(math_title(title), content.size[0])
-    elif isinstance(content, Graph | Diagram | Table):  # the renderer wraps to its width
+    elif isinstance(content, Graph | Table):  # the renderer wraps to its width
         content.title = math_title(title)
+    return content
+
+
+#: The size of a walk's mathtext titles: mathtext sets sub- and superscripts at 0.7 of it, so
+#: at 18 pt they are 12.6 pt, not smaller than the graphs' 12-pt tick digits (the narration's
+#: Unicode N₀¹ drew its indices at ≈0.6 of the title, ≈9 pt, side by side).
+MATH_TITLE_SIZE = 18
+
+
+def _math_titled(content, title: str, size: float | None = MATH_TITLE_SIZE):
+    """``content`` (a graph or diagram) with ``title`` at ``size``: its renderer breaks it into
+    lines of measured width, never inside ``$…$`` (``render.graphs.math_lines``)."""
+    content.title, content.title_size = title, size
     return content
 
 
@@ -115,7 +134,7 @@ def frame(walk: Walk, s: int) -> Scene:
         raise BsvizError(f"step {s} does not exist; this walk has steps 1..{walk.count}")
     if walk.frames is not None:
         content = walk.frames[s - 1]
-        return _titled(content, walk.heading(s))
+        return _titled(content, walk.heading(s), walk.math_titles)
     scene = layered_frame(walk.scene, walk.step_of, s)
     return _titled(scene, walk.heading(s))
 

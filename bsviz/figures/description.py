@@ -123,6 +123,7 @@ class Graph(ShowsInline):
     cols: int = 1
     size: tuple[float, float] | None = None  # inches; None: the style's default for the layout
     title: str | None = None  # above all panels (a walk step's narration)
+    title_size: float | None = None  # points; None: the graphs' own (a walk's mathtext titles)
 
 
 @dataclass
@@ -173,6 +174,7 @@ class Diagram(ShowsInline):
     col_pitch: float = 2.0  # inches between cell centres
     row_pitch: float = 1.9
     title: str | None = None  # a walk step's narration, above everything
+    title_size: float | None = None  # points; None: the diagrams' own (FONT_SIZE + 3)
 
 
 # -- scenes (rendered by PyVista) ---------------------------------------------------------------
@@ -385,7 +387,10 @@ class Walk:
     of step s. ``results[s - 1]`` (optional) names the texts step s computes: no earlier frame
     shows them (tests check the descriptions). ``step_title`` heads each frame, filled with
     ``s``, ``count`` and ``text`` (the narration, or ``titles[s - 1]`` when given: a short
-    title for a frame whose narration is long): a walk in French gives its own.
+    title for a frame whose narration is long): a walk in French gives its own. With
+    ``math_titles`` the titles are matplotlib mathtext (``$N_0^1 = t N_0^0$``, indices stacked
+    as in the documents), set as written at a size whose sub- and superscripts are not smaller
+    than the tick digits (graph and diagram frames: ``bsviz.app.walk.MATH_TITLE_SIZE``).
     """
 
     scene: Content
@@ -395,6 +400,7 @@ class Walk:
     results: list[list[str]] = field(default_factory=list)
     step_title: str = "Step {s}/{count}: {text}"
     titles: list[str] | None = None
+    math_titles: bool = False
 
     def heading(self, s: int) -> str:
         """The title of step ``s``'s frame: its number and its title (default: its narration)."""

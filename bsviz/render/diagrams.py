@@ -12,7 +12,7 @@ from matplotlib.patches import FancyArrowPatch
 
 from bsviz.figures import style
 from bsviz.figures.description import Diagram, Series
-from bsviz.render.graphs import blank_page, draw_steps, is_steps, save_figure
+from bsviz.render.graphs import blank_page, draw_steps, is_steps, math_lines, save_figure
 
 LABEL_DY = 0.55  # label centre above the cell centre
 GRAPH_W, GRAPH_H = 1.3, 0.72  # the cell's graph
@@ -95,6 +95,40 @@ def _clipped(at_parent, at_child, link, frames: dict):
     return at_parent, at_child
 
 
+TITLE_TOP = 0.2  # inches above a walk step's title
+TITLE_SPACING = 1.3  # its lines' pitch, in font sizes
+
+
+def _left(diagram: Diagram) -> float:
+    """Inches from the left edge to the centre of the first column of cells."""
+    return 0.3 + HEADER_W * len(diagram.columns) + GRAPH_W / 2 + 0.2
+
+
+def diagram_width(diagram: Diagram) -> float:
+    """The width in inches of ``diagram``'s figure (its title is wrapped to it)."""
+    cols = [n.col for n in diagram.nodes]
+    return _left(diagram) + (max(cols) - min(cols)) * diagram.col_pitch + GRAPH_W / 2 + 0.5
+
+
+def title_lines(diagram: Diagram) -> str | None:
+    """A walk step's title in the lines it is drawn in (:func:`~bsviz.render.graphs.math_lines`
+    at the figure's width)."""
+    if not diagram.title:
+        return None
+    return math_lines(diagram.title, diagram_width(diagram), _title_size(diagram))
+
+
+def _title_size(diagram: Diagram) -> float:
+    return diagram.title_size or style.FONT_SIZE + 3
+
+
+def title_band(title: str | None, size: float) -> float:
+    """The inches ``title`` (its lines, at ``size``) takes at the top, a margin each side."""
+    if not title:
+        return 0.0
+    return TITLE_TOP + (title.count("\n") + 1) * TITLE_SPACING * size / 72 + 0.1
+
+
 def render_diagram(diagram: Diagram, path) -> None:
     """Draw a Cox–de Boor recursion diagram into ``path`` (:func:`diagram_figure`)."""
     with rc_context(style.MPL_RC):
@@ -107,10 +141,11 @@ def diagram_figure(diagram: Diagram):
     cp, rp = diagram.col_pitch, diagram.row_pitch
     cols = [n.col for n in diagram.nodes]
     rows = [n.row for n in diagram.nodes]
-    left = 0.3 + HEADER_W * len(diagram.columns) + GRAPH_W / 2 + 0.2
-    top = 0.35 + (0.95 if diagram.banner else 0.0) + LABEL_DY + 0.25
-    top += 0.6 if diagram.title else 0.0
-    width = left + (max(cols) - min(cols)) * cp + GRAPH_W / 2 + 0.5
+    left = _left(diagram)
+    title = title_lines(diagram)
+    band = title_band(title, _title_size(diagram))
+    top = 0.35 + (0.95 if diagram.banner else 0.0) + LABEL_DY + 0.25 + band
+    width = diagram_width(diagram)
     bottom_pad = GRAPH_H - GRAPH_TOP + TICKS_BELOW + 0.3
     down = row_offsets(diagram.nodes, rp)
     height = top + max(down.values()) + bottom_pad
@@ -125,20 +160,20 @@ def diagram_figure(diagram: Diagram):
         fig, ax = blank_page(width, height)
         fs = style.FONT_SIZE
 
-        if diagram.title:  # a walk step's narration, above the banner
+        if title:  # a walk step's narration, above the banner, in its lines
             ax.text(
                 width / 2,
-                height - 0.4,
-                diagram.title,
+                height - TITLE_TOP,
+                title,
                 ha="center",
-                va="center",
-                fontsize=fs + 3,
-                wrap=True,
+                va="top",
+                fontsize=_title_size(diagram),
+                linespacing=TITLE_SPACING,
             )
         if diagram.banner:
             ax.text(
                 width / 2,
-                height - 0.6 - (0.6 if diagram.title else 0.0),
+                height - 0.6 - band,
                 diagram.banner,
                 ha="center",
                 va="center",
@@ -150,7 +185,7 @@ def diagram_figure(diagram: Diagram):
                 },
             )
         if diagram.note:  # in a corner the cells leave empty
-            below_top = 0.3 + (1.1 if diagram.banner else 0.0)
+            below_top = 0.3 + (1.1 if diagram.banner else 0.0) + band  # under a title
             at_top = diagram.note_corner == "top right"
             ax.text(
                 width - 0.25, height - below_top if at_top else 0.25, diagram.note, ha="right",

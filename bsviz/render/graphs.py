@@ -7,6 +7,7 @@ in worker processes.
 
 from __future__ import annotations
 
+import functools
 from pathlib import Path
 
 import matplotlib
@@ -262,6 +263,90 @@ def _shares_x(graph: Graph) -> bool:
     )
 
 
+@functools.lru_cache(4096)
+def text_width(text: str, fontsize: float) -> float:
+    """The advance width in points of one line of ``text`` at ``fontsize`` as a figure's text
+    sets it: mathtext when it holds ``$…$`` (matplotlib's own rule), else DejaVu Sans."""
+    from matplotlib.cbook import is_math_text
+    from matplotlib.font_manager import FontProperties
+    from matplotlib.textpath import TextToPath
+
+    with rc_context(style.MPL_RC):
+        prop = FontProperties(family=style.MPL_RC["font.family"], size=fontsize)
+        w, _h, _d = TextToPath().get_text_width_height_descent(text, prop, is_math_text(text))
+    return float(w)
+
+
+#: Plain words that never end a line of a mathtext title: they go with what follows.
+_HELD_WORDS = frozenset({"the", "its", "their", "a", "an", "at", "is", "on", "of", "to", "in"})
+
+
+def _math_units(text: str) -> list[str]:
+    """``text`` cut at its spaces outside ``$…$`` and outside parentheses (« (eq. 1.8) »,
+    « ($i = 0$) »), a word of :data:`_HELD_WORDS` joined to the next."""
+    units, start, math, depth = [], 0, False, 0
+    for k, ch in enumerate(text):
+        if ch == "$" and (k == 0 or text[k - 1] != "\\"):
+            math = not math
+        elif not math and ch in "([{":
+            depth += 1
+        elif not math and ch in ")]}":
+            depth = max(0, depth - 1)
+        elif ch == " " and not math and depth == 0:
+            units.append(text[start:k])
+            start = k + 1
+    units.append(text[start:])
+    units = [u for u in units if u]
+    joined: list[str] = []
+    for unit in units:
+        if joined and joined[-1].rsplit(" ", 1)[-1].lower() in _HELD_WORDS:
+            joined[-1] = f"{joined[-1]} {unit}"
+        else:
+            joined.append(unit)
+    return joined
+
+
+def math_lines(text: str, width_in: float, fontsize: float) -> str:
+    """``text`` (with ``$…$`` mathtext) in as few lines as fit ``width_in`` inches less half an
+    inch at ``fontsize``, measured as drawn (:func:`text_width`), as even as they can be (the
+    least sum of squared widths); broken only between :func:`_math_units`, so each line is
+    whole mathtext and no formula or parenthesis is split. Its own line breaks are kept."""
+    room = (width_in - 0.5) * 72
+    space = text_width("a a", fontsize) - text_width("aa", fontsize)
+    lines = []
+    for part in text.split("\n"):
+        units = _math_units(part)
+        widths = [text_width(u, fontsize) for u in units]
+
+        def width(i, j, widths=widths):  # units i..j-1 on one line
+            return sum(widths[i:j]) + space * (j - i - 1)
+
+        count, used = 1, 0.0  # the greedy fill's line count
+        for k, w in enumerate(widths):
+            if k and used + space + w > room:
+                count, used = count + 1, w
+            else:
+                used += (space if k else 0.0) + w
+        m, inf = len(units), float("inf")
+        best = [[inf] * (m + 1) for _ in range(count + 1)]
+        cut = [[0] * (m + 1) for _ in range(count + 1)]
+        best[0][0] = 0.0
+        for n in range(1, count + 1):
+            for j in range(1, m + 1):
+                for i in range(j):
+                    w = width(i, j)
+                    if best[n - 1][i] == inf or (w > room and j - i > 1):
+                        continue
+                    if best[n - 1][i] + (w / room) ** 2 < best[n][j]:
+                        best[n][j], cut[n][j] = best[n - 1][i] + (w / room) ** 2, i
+        pieces, j = [], m
+        for n in range(count, 0, -1):
+            pieces.insert(0, " ".join(units[cut[n][j] : j]))
+            j = cut[n][j]
+        lines += pieces
+    return "\n".join(lines)
+
+
 def wrap_title(text: str, width_in: float, fontsize: float) -> str:
     """``text`` wrapped to lines that fit ``width_in`` inches at ``fontsize`` points (DejaVu
     Sans averages about 0.55 em a character; a margin of half an inch is kept). A reference
@@ -348,6 +433,10 @@ def graph_figure(graph: Graph) -> Figure:
     it over its axes, headed by the panel's title.
     """
     size = graph.size or (style.GRAPH_WIDTH, style.PANEL_HEIGHT * graph.rows + 0.4)
+    if graph.title and graph.title_size:  # the plots keep the size the figure gives them
+        title = math_lines(graph.title, size[0], graph.title_size)
+        extra = (title.count("\n") + 1) * 1.25 * graph.title_size / 72 + 0.1
+        size = (size[0], round((size[1] + extra) * style.DPI) / style.DPI)
     fig = Figure(figsize=size, layout="constrained")
     shared = _shares_x(graph)
     outside = [
@@ -381,7 +470,9 @@ def graph_figure(graph: Graph) -> Figure:
         _legend(legend_axes[k] if not inside else None, ax, panel, inside)
     for ax in axes[len(graph.panels) :]:
         ax.set_visible(False)
-    if graph.title:  # a walk step's narration, wrapped to the figure's width
+    if graph.title and graph.title_size:  # a walk's mathtext title, in measured lines
+        fig.suptitle(title, fontsize=graph.title_size)
+    elif graph.title:  # a walk step's narration, wrapped to the figure's width
         fs = style.FONT_SIZE + 2
         fig.suptitle(wrap_title(graph.title, size[0], fs), fontsize=fs)
     return fig

@@ -22,6 +22,19 @@ def bernstein_text(p: int, i: int) -> str:
     return (str(c) if c != 1 or not body else "") + (body or "")
 
 
+def bernstein_math(p: int, i: int) -> str:
+    """:func:`bernstein_text` in mathtext: ``3t^{2}(1-t)``."""
+
+    def power(base: str, e: int) -> str:
+        return "" if e == 0 else base if e == 1 else f"{base}^{{{e}}}"
+
+    c = comb(p, i)
+    body = power("t", i) + power("(1-t)", p - i)
+    if body == "(1-t)":
+        body = "1-t"  # alone, not a factor
+    return (str(c) if c != 1 or not body else "") + (body or "")
+
+
 @walk_for("hovey-1.17", "hovey-1.18", "hovey-1.19", "hovey-1.20")
 def recovery_walk(spec: FigureSpec) -> Walk:
     """Step i: N_i^p with B_i^p dotted over it; its peak B_i^p(i/p) as an exact fraction."""
@@ -34,13 +47,20 @@ def recovery_walk(spec: FigureSpec) -> Walk:
     for i, k in enumerate(bern):
         step_of[k] = i + 1
     knots = "{" + f"0×{p + 1}, 1×{p + 1}" + "}"
-    narration = []
+    math_knots = rf"\{{0{{\times}}{p + 1}, 1{{\times}}{p + 1}\}}"
+    narration, titles = [], []
     for i in range(p + 1):
         x = Fraction(i, p)
         peak = comb(p, i) * x**i * (1 - x) ** (p - i)
         narration.append(
             f"On T = {knots}: N_{i}^{p} = B_{i}^{p} = {bernstein_text(p, i)} (Table 1.1); "
             f"its peak at t = {x} is {peak}"
+        )
+        # the same in mathtext (N_i^p's indices stacked), broken after the formula
+        formula = rf"$N_{{{i}}}^{{{p}}} = B_{{{i}}}^{{{p}}} = {bernstein_math(p, i)}$"
+        titles.append(
+            rf"On $\mathsf{{T}} = {math_knots}$: {formula}"
+            f"\n(Table 1.1); its peak at $t = {x}$ is ${peak}$"
         )
     frames = graph_frames(graph, step_of, p + 1)
     legend = series[bern[0]].label
@@ -49,4 +69,6 @@ def recovery_walk(spec: FigureSpec) -> Walk:
             if s.y is series[bern[i]].y:
                 s.label = legend
     results = [[f"$N_{{{i}}}^{{{p}}}$"] for i in range(p + 1)]
-    return Walk(frames[-1], [], narration, frames=frames, results=results)
+    return Walk(
+        frames[-1], [], narration, frames=frames, results=results, titles=titles, math_titles=True
+    )

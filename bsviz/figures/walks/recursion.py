@@ -45,7 +45,49 @@ def cell_sentence(j: int, q: int, T=DIAGRAM_KNOTS) -> str:
     )
 
 
-def diagram_walk(diagram: Diagram, order: list[int], sentences: list[str], first: list[int]):
+def _math_name(j: int, q: int) -> str:
+    return f"N_{{{j}}}^{{{q}}}"
+
+
+def _knot(j: int) -> str:
+    return rf"\mathsf{{T}}_{{{j}}}"
+
+
+def _math_linear(num_knot: int, sign: int, den: int) -> str:
+    """:func:`_linear` in mathtext: ``t``, ``(t-1)/2``, ``(4-t)/3``."""
+    text = f"(t-{num_knot})" if sign > 0 else f"({num_knot}-t)"
+    if num_knot == 0 and sign > 0:
+        text = "t"
+    return text if den == 1 else f"{text}/{den}"
+
+
+def cell_title(j: int, q: int, T=DIAGRAM_KNOTS) -> str:
+    r""":func:`cell_sentence` in mathtext for the frame's title: eq. 1.8 with the numbers,
+    ``$N_0^1 = t\,N_0^0 + (2-t)\,N_1^0$``, the indices stacked as in the cells' labels."""
+    if q == 0:
+        return (
+            rf"${_math_name(j, 0)} = 1$ on $[{_knot(j)}, {_knot(j + 1)}) = [{T[j]}, {T[j + 1]})$,"
+            " 0 elsewhere (eq. 1.6)"
+        )
+    up = _math_linear(T[j], +1, T[j + q] - T[j])
+    right = _math_linear(T[j + q + 1], -1, T[j + q + 1] - T[j + 1])
+    mid = (T[j] + T[j + q + 1]) / 2
+    peak = basis_functions(T, q, np.array([mid]))[0, j]
+    times = r"\cdot " if "/" in up + right else r"\,"  # t/3·N, not t/3 N
+    return (
+        f"${_math_name(j, q)} = {up}{times}{_math_name(j, q - 1)} + "
+        f"{right}{times}{_math_name(j + 1, q - 1)}$ (eq. 1.8); "
+        f"${_math_name(j, q)}({fraction_text(mid)}) = {fraction_text(peak)}$"
+    )
+
+
+def diagram_walk(
+    diagram: Diagram,
+    order: list[int],
+    sentences: list[str],
+    first: list[int],
+    titles: list[str] | None = None,
+):
     """Frames of ``diagram``: step 1 shows the nodes ``first``, step s ≥ 2 adds ``order[s-2]``.
 
     A node's links appear with it; a node first needed as a link's parent (a knot cell) appears
@@ -84,7 +126,15 @@ def diagram_walk(diagram: Diagram, order: list[int], sentences: list[str], first
     results = [
         [diagram.nodes[k].text for k, v in step_of.items() if v == s] for s in range(1, count + 1)
     ]
-    return Walk(frames[-1], [], list(sentences), frames=frames, results=results)
+    return Walk(
+        frames[-1],
+        [],
+        list(sentences),
+        frames=frames,
+        results=results,
+        titles=titles,
+        math_titles=titles is not None,
+    )
 
 
 @walk_for("hovey-1.5", "hovey-1.6", "hovey-1.9")
@@ -96,16 +146,22 @@ def recursion_walk(spec: FigureSpec) -> Walk:
     if spec.id == "hovey-1.5":  # triangle: degree by degree, left to right
         order = [k for k, n in sorted(cells, key=lambda c: (c[1].degree, c[1].index))]
         first = knots
-        opening = (
-            f"The knots T_i … T_(i+4) = {', '.join(str(t) for t in DIAGRAM_KNOTS)} "
-            "(i = 0): the recursion starts from them"
+        knots = ", ".join(str(t) for t in DIAGRAM_KNOTS)
+        opening = f"The knots T_i … T_(i+4) = {knots} (i = 0): the recursion starts from them"
+        heading = (
+            rf"the knots $\mathsf{{T}}_i, \ldots, \mathsf{{T}}_{{i+4}} = {knots}$ ($i = 0$)"
+            " start the recursion"
         )
     else:  # grid: row p = q + j, right to left (N_(j+1)^(q−1) is to the right)
         order = [k for k, n in sorted(cells, key=lambda c: (c[1].degree + c[1].index, -c[1].index))]
         first = [knots[0]]
         opening = f"The knot T_i = {DIAGRAM_KNOTS[0]} (i = 0): the grid grows row by row"
-    sentences = [opening]
+        heading = (
+            rf"The knot $\mathsf{{T}}_i = {DIAGRAM_KNOTS[0]}$ ($i = 0$): the grid grows row by row"
+        )
+    sentences, titles = [opening], [heading]
     for k in order:
         n = diagram.nodes[k]
         sentences.append(cell_sentence(n.index, n.degree))
-    return diagram_walk(diagram, order, sentences, first)
+        titles.append(cell_title(n.index, n.degree))
+    return diagram_walk(diagram, order, sentences, first, titles)
