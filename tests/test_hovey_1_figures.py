@@ -364,7 +364,8 @@ def test_fig_1_22_drawn_peak_labels_clear_other_curves_in_the_rendered_pixels():
 @pytest.mark.parametrize("fid", ["hovey-1.17", "hovey-1.18", "hovey-1.19", "hovey-1.20"])
 def test_recovery_walk_steps_each_name_the_bernstein_circles_once(fid):
     """Every step of the Table 1.1 walk draws Bernstein circles and its legend says what they
-    are (from step 2 on the entry was gone while the circles stayed)."""
+    are (from step 2 on the entry was gone while the circles stayed): this step's B_i^p, as the
+    entry above it names this step's N_i^p (it read B_i^p, the earlier circles being faint)."""
     from bsviz.app.walk import walk_of
 
     (spec,) = select([fid])
@@ -372,7 +373,7 @@ def test_recovery_walk_steps_each_name_the_bernstein_circles_once(fid):
     p = len(frames) - 1
     for s, frame in enumerate(frames, start=1):
         labels = [x.label for x in frame.panels[0].series if x.role == "bernstein" and x.label]
-        assert labels == [rf"$B_i^{{{p}}}$ (Bernstein)"], s
+        assert labels == [rf"$B_{{{s - 1}}}^{{{p}}}$ (Bernstein)"], s
 
 
 @pytest.mark.parametrize("fid", ["hovey-1.11", "hovey-1.12", "hovey-1.15", "hovey-1.16"])

@@ -56,18 +56,18 @@ def recovery_walk(spec: FigureSpec) -> Walk:
             f"On T = {knots}: N_{i}^{p} = B_{i}^{p} = {bernstein_text(p, i)} (Table 1.1); "
             f"its peak at t = {x} is {peak}"
         )
-        # the same in mathtext (N_i^p's indices stacked), broken after the formula
+        # the same in mathtext (N_i^p's indices stacked): the formula and its table on one
+        # line, the knots and the peak on the next
         formula = rf"$N_{{{i}}}^{{{p}}} = B_{{{i}}}^{{{p}}} = {bernstein_math(p, i)}$"
         titles.append(
-            rf"On $\mathsf{{T}} = {math_knots}$: {formula}"
-            f"\n(Table 1.1); its peak at $t = {x}$ is ${peak}$"
+            f"{formula} (Table 1.1)\n"
+            rf"on $\mathsf{{T}} = {math_knots}$; its peak at $t = {x}$ is ${peak}$"
         )
     frames = graph_frames(graph, step_of, p + 1)
-    legend = series[bern[0]].label
     for i, frame in enumerate(frames):  # each step's legend names the circles of its B_i^p
         for s in frame.panels[0].series:
             if s.y is series[bern[i]].y:
-                s.label = legend
+                s.label = rf"$B_{{{i}}}^{{{p}}}$ (Bernstein)"
     results = [[f"$N_{{{i}}}^{{{p}}}$"] for i in range(p + 1)]
     return Walk(
         frames[-1], [], narration, frames=frames, results=results, titles=titles, math_titles=True
