@@ -96,6 +96,9 @@ def _clipped(at_parent, at_child, link, frames: dict):
 
 
 TITLE_TOP = 0.2  # inches above a walk step's title
+#: The banner of eq. 1.8 (Fig. 1.9): mathtext sets its sub- and superscripts at 0.7 of it,
+#: 12.6 pt, not under the cells' 12-pt tick digits (at 16 pt they were 11.2).
+BANNER_SIZE = 18
 TITLE_SPACING = 1.3  # its lines' pitch, in font sizes
 
 
@@ -177,7 +180,7 @@ def diagram_figure(diagram: Diagram):
                 diagram.banner,
                 ha="center",
                 va="center",
-                fontsize=fs + 3,
+                fontsize=BANNER_SIZE,
                 bbox={
                     "boxstyle": "round,pad=0.4",
                     "fc": style.themed("#eeeeee"),
