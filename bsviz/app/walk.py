@@ -49,10 +49,11 @@ def wrap(text: str, width: int) -> str:
     return "\n".join(textwrap.wrap(text, width)) or text
 
 
-def _titled(content, title: str, math: bool = False):
+def _titled(content, title: str, math: bool = False, size: float | None = None):
     """A copy of a frame's content with ``title`` (the narration) on top, never clipped: a plane
     scene's title is wrapped to its width by measured text and the image grows by the extra lines
-    (the plot keeps its scale, the labels their places); a graph's is wrapped at 100 characters.
+    (the plot keeps its scale, the labels their places), at font ``size`` (the walk's
+    :attr:`~bsviz.figures.description.Walk.title_size`); a graph's is wrapped at 100 characters.
     A mathtext title (``math``, :attr:`Walk.math_titles`) of a graph or diagram is set as
     written, at :data:`MATH_TITLE_SIZE`, in lines its renderer measures."""
     content = copy.copy(content)
@@ -61,9 +62,10 @@ def _titled(content, title: str, math: bool = False):
     if isinstance(content, Diagram):  # its renderer wraps it, at its own size
         return _math_titled(content, math_title(title), None)
     if isinstance(content, Scene):
-        return _titled_scene(content, title)
+        return _titled_scene(content, title, size)
     if isinstance(content, Panels):
-        content.scenes = [_titled_scene(copy.copy(content.scenes[0]), title), *content.scenes[1:]]
+        first = _titled_scene(copy.copy(content.scenes[0]), title, size)
+        content.scenes = [first, *content.scenes[1:]]
     elif isinstance(content, Graph) and content.size is not None:
         content.title = graph_lines(math_title(title), content.size[0])
     elif isinstance(content, Graph | Table):  # the renderer wraps to its width
@@ -134,9 +136,9 @@ def frame(walk: Walk, s: int) -> Scene:
         raise BsvizError(f"step {s} does not exist; this walk has steps 1..{walk.count}")
     if walk.frames is not None:
         content = walk.frames[s - 1]
-        return _titled(content, walk.heading(s), walk.math_titles)
+        return _titled(content, walk.heading(s), walk.math_titles, walk.title_size)
     scene = layered_frame(walk.scene, walk.step_of, s)
-    return _titled(scene, walk.heading(s))
+    return _titled(scene, walk.heading(s), size=walk.title_size)
 
 
 #: The font size a 3-D frame draws its wrapped title at (``render.scene3d.NARRATION_FONT``):
@@ -144,23 +146,24 @@ def frame(walk: Walk, s: int) -> Scene:
 NARRATION_3D = 14
 
 
-def _titled_scene(scene: Scene, title: str) -> Scene:
-    """``scene`` with ``title`` wrapped to its width; the image grows by the title's extra lines
-    so the plot keeps its scale and its labels their places."""
+def _titled_scene(scene: Scene, title: str, size: float | None = None) -> Scene:
+    """``scene`` with ``title`` wrapped to its width at font ``size`` (None: ``TITLE_SIZE``);
+    the image grows by the title's extra lines (and a larger title's taller band) so the plot
+    keeps its scale and its labels their places."""
     from bsviz.figures.description import View2D
     from bsviz.figures.layout import TITLE_SIZE, text_size, title_band
 
     W, H = scene.size
-    font = TITLE_SIZE if isinstance(scene.view, View2D) else NARRATION_3D
+    font = (size or TITLE_SIZE) if isinstance(scene.view, View2D) else NARRATION_3D
     measure = lambda line: text_size(line, font)[0]  # noqa: E731
     text = "\n".join(wrap_narration(title, W - 24, measure, balance=True))
     if not isinstance(scene.view, View2D):
         scene.title = text
         return scene
-    if text_size(text, TITLE_SIZE)[0] > W - 24:  # one long word: widen the image
-        W = int(text_size(text, TITLE_SIZE)[0]) + 24
-    H = H + title_band(text) - title_band(scene.title)
-    scene.title = text
+    if text_size(text, font)[0] > W - 24:  # one long word: widen the image
+        W = int(text_size(text, font)[0]) + 24
+    H = H + title_band(text, size) - title_band(scene.title, scene.title_size)
+    scene.title, scene.title_size = text, size
     scene.size = (W, H)
     return scene
 

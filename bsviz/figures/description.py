@@ -346,6 +346,7 @@ class Scene(ShowsInline):
     legend: bool = False
     editable: EditableCurve | None = None
     prepared: bool = False  # labels placed, canvas fitted (bsviz.figures.placement.prepare_scene)
+    title_size: float | None = None  # the title's font size (None: layout.TITLE_SIZE)
 
     def of_role(self, role: str) -> list:
         """The layers of one role (tests use it to find the curve, the knots, ...)."""
@@ -391,6 +392,9 @@ class Walk:
     ``math_titles`` the titles are matplotlib mathtext (``$N_0^1 = t N_0^0$``, indices stacked
     as in the documents), set as written at a size whose sub- and superscripts are not smaller
     than the tick digits (graph and diagram frames: ``bsviz.app.walk.MATH_TITLE_SIZE``).
+    ``title_size`` is the font size of a plane frame's title (None: ``layout.TITLE_SIZE``): a
+    walk whose labels are larger than that gives its own, so that the title does not read
+    small beside them.
     """
 
     scene: Content
@@ -401,6 +405,7 @@ class Walk:
     step_title: str = "Step {s}/{count}: {text}"
     titles: list[str] | None = None
     math_titles: bool = False
+    title_size: float | None = None
 
     def heading(self, s: int) -> str:
         """The title of step ``s``'s frame: its number and its title (default: its narration)."""

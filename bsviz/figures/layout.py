@@ -44,12 +44,17 @@ def title_drop(title) -> int:
     return 6 if any(c.isupper() and not c.isascii() for c in first) else 0
 
 
-def title_band(title) -> int:
-    """Pixels a title adds above the plot: ``title`` is a bool or the title's text."""
+def title_band(title, size: float | None = None) -> int:
+    """Pixels a title adds above the plot: ``title`` is a bool or the title's text, ``size``
+    its font size (None: :data:`TITLE_SIZE`); a larger title's band and line pitch grow with
+    its size (a walk's frame titles, :attr:`~bsviz.figures.description.Walk.title_size`)."""
     if not title:
         return 0
     lines = title.count("\n") + 1 if isinstance(title, str) else 1
-    return TITLE_BAND + TITLE_LINE * (lines - 1) + title_drop(title)
+    band, pitch = TITLE_BAND, TITLE_LINE
+    if size is not None and size != TITLE_SIZE:
+        band, pitch = round(TITLE_BAND * size / TITLE_SIZE), round(TITLE_LINE * size / TITLE_SIZE)
+    return band + pitch * (lines - 1) + title_drop(title)
 
 
 @dataclass
@@ -67,20 +72,21 @@ class Frame2D:
     y1: int
 
     @staticmethod
-    def margins(view, title) -> tuple[float, float, float, float]:
+    def margins(view, title, title_size=None) -> tuple[float, float, float, float]:
         """(left, right, bottom, top) pixels around the plot rectangle; ``title`` a bool or the
-        title text (each line after the first adds :data:`TITLE_LINE` pixels)."""
+        title text (each line after the first adds :data:`TITLE_LINE` pixels), ``title_size``
+        its font size (None: :data:`TITLE_SIZE`; :func:`title_band`)."""
         if not view.axes:  # nothing to label around the plot: a thin border of air
-            return 12, 12, 12, 12 + title_band(title)
+            return 12, 12, 12, 12 + title_band(title, title_size)
         top = MARGIN["top"] if view.top_margin is None else view.top_margin
-        top += title_band(title)
+        top += title_band(title, title_size)
         return MARGIN["left"], MARGIN["right"], MARGIN["bottom"], top
 
     @classmethod
-    def fitted_size(cls, view, size, title) -> tuple[int, int]:
+    def fitted_size(cls, view, size, title, title_size=None) -> tuple[int, int]:
         """``size`` shrunk so that the equal-aspect plot fills it: no empty bands."""
         W, H = size
-        left, right, bottom, top = cls.margins(view, title)
+        left, right, bottom, top = cls.margins(view, title, title_size)
         pw, ph = W - left - right, H - top - bottom
         xr = view.xlim[1] - view.xlim[0]
         yr = view.ylim[1] - view.ylim[0]
@@ -88,9 +94,9 @@ class Frame2D:
         return int(round(W - (pw - xr / s))), int(round(H - (ph - yr / s)))
 
     @classmethod
-    def fit(cls, view, size, title) -> Frame2D:
+    def fit(cls, view, size, title, title_size=None) -> Frame2D:
         W, H = size
-        left, right, bottom, top = cls.margins(view, title)
+        left, right, bottom, top = cls.margins(view, title, title_size)
         pw, ph = W - left - right, H - top - bottom
         xr = view.xlim[1] - view.xlim[0]
         yr = view.ylim[1] - view.ylim[0]

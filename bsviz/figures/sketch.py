@@ -77,6 +77,7 @@ class Sketch:
         self.pending: list[_Pending] = []
         self.step = 0
         self.legend = False
+        self.title_size: float | None = None  # the walk frames' title size (Walk.title_size)
 
     # -- steps ---------------------------------------------------------------------------------
     def begin_step(self, text: str, title: str | None = None) -> int:
@@ -199,4 +200,4 @@ class Sketch:
             titles = [
                 n if t is None else t for n, t in zip(self.narration, self.titles, strict=True)
             ]
-        return Walk(scene, steps, list(self.narration), titles=titles)
+        return Walk(scene, steps, list(self.narration), titles=titles, title_size=self.title_size)

@@ -127,7 +127,7 @@ def draw_title(plotter, scene: Scene) -> None:
         scene.title,
         scene.size[0] / 2,
         scene.size[1] - 10 - title_drop(scene.title),
-        TITLE_SIZE,
+        scene.title_size or TITLE_SIZE,
         style.TEXT,
         valign="top",
         line_spacing=TITLE_LINE_SPACING,
@@ -167,7 +167,7 @@ def render_scene_2d(scene: Scene, plotter: pv.Plotter) -> Frame2D:
     """
     scene = prepare_scene(scene)
     view = scene.view
-    frame = Frame2D.fit(view, scene.size, scene.title)
+    frame = Frame2D.fit(view, scene.size, scene.title, scene.title_size)
     if view.axes:
         _draw_axes_2d(plotter, frame, view)
     for k, layer in enumerate(scene.layers):

@@ -194,7 +194,7 @@ def draw_scene_2d(ax, scene: Scene) -> tuple[int, int]:
     as :func:`bsviz.render.scene.render_scene_2d` draws it; returns the PNG's (width, height)."""
     scene = prepare_scene(scene)
     view = scene.view
-    frame = Frame2D.fit(view, scene.size, scene.title)
+    frame = Frame2D.fit(view, scene.size, scene.title, scene.title_size)
     if view.axes:
         _axes(ax, frame, view)
     for k, layer in enumerate(scene.layers):
@@ -202,9 +202,8 @@ def draw_scene_2d(ax, scene: Scene) -> tuple[int, int]:
     if scene.title:
         W, H = scene.size
         top = H - 10 - title_drop(scene.title)  # lines TITLE_LINE apart, as in the PNG
-        _text(
-            ax, W / 2, top, scene.title, TITLE_SIZE, INK, va="top", linespacing=TITLE_LINE_SPACING
-        )
+        size = scene.title_size or TITLE_SIZE
+        _text(ax, W / 2, top, scene.title, size, INK, va="top", linespacing=TITLE_LINE_SPACING)
     if scene.legend:
         _legend(ax, scene)
     return tuple(int(v) for v in scene.size)
