@@ -36,6 +36,7 @@ from bsviz.figures.interval_sketches import (
 from bsviz.figures.layout import subscript
 from bsviz.figures.polar import (
     SUBSCRIPT_LABEL,
+    WALK_TITLE_SIZE,
     close_label,
     close_pending,
     corner_label,
@@ -220,6 +221,7 @@ def sketch_5_18b() -> Sketch:
     P, iv, j, t = fig_5_18_data()
     newP, _ = split_interval(P, iv, j, float(t))
     sk = labelled_open_cubic(f"(b) one interval split at t = {t}: A, B, C")
+    sk.title_size = WALK_TITLE_SIZE  # the walk's frame titles as large as its 22-px labels
     center = P.mean(axis=0)
     divisions = edge_division_points(P, iv)
     for pts in divisions:  # the d_{i-1}:d_i:d_{i+1} division points of (a), lightly
@@ -234,7 +236,7 @@ def sketch_5_18b() -> Sketch:
         sk.begin_step(
             f"{name} lies {t} along the {d_name(j)} part of {p_name(e)}{p_name(e + 1)} "
             f"({edge_frac:.3g} of the edge)",
-            f"{name} lies {t} along the split interval’s part of the {ORDINAL[k]} edge",
+            f"{name} lies {t} of the way along the split interval on the {ORDINAL[k]} edge",
         )
         sk.segment(a, b, color, width=3.0, role="split_segment")
         sk.points(q, color, size=13)
@@ -248,7 +250,7 @@ def sketch_5_18b() -> Sketch:
         sk.label(m, text, INTERVAL, SUBSCRIPT_LABEL, prefer=m - center, role="interval")
     sk.begin_step(
         "A, B, C replace P₁, P₂: P₀ A B C P₃ defines the same curve",
-        "A, B, C replace the two middle points: the same curve",
+        "A, B, C replace the two\u00a0middle\u00a0points: the same curve",  # one noun phrase
     )
     sk.polygon(newP, color=RESULT, **NEW)
     u = sum(iv.d[:j]) + float(t) * iv.d[j]  # the new knot, 1/3 into d_j
@@ -288,6 +290,7 @@ def fig_5_19() -> Sketch:
     sk = Sketch(
         view((-1.5, 15.5), (-2.0, 8.0)), (1400, None), "Interval halving, quadratic (eq. 5.3)"
     )
+    sk.title_size = WALK_TITLE_SIZE  # the walk's frame titles as large as its 22-px labels
     curve_with_ticks(sk, interval_curve(P, iv))
     sk.polygon(P)
     texts = [f"{p_name(i)} (d{subscript(i)}={fmt(x)})" for i, x in enumerate(iv.d)]
@@ -356,6 +359,7 @@ def sketch_5_20(walk: bool = False) -> Sketch:
     N = len(P)
     title = "Interval halving, periodic cubic (eq. 5.4, 5.5)"
     sk = Sketch(view((-1.4, 14.4), (-2, 10)), (1920, None), title)
+    sk.title_size = WALK_TITLE_SIZE  # the walk's frame titles as large as its 22-px labels
     curve_with_ticks(sk, interval_curve(P, iv))
     sk.polygon(P, closed=True)
     sk.labels_outward(P, [p_name(i) for i in range(N)], size=SUBSCRIPT_LABEL)

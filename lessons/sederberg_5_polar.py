@@ -21,6 +21,7 @@ from bsviz.figures import Panels, Source, Table, figure, load_json
 from bsviz.figures.polar import (
     SIZE,
     SUBSCRIPT_LABEL,
+    WALK_TITLE_SIZE,
     bezier_polygons,
     bezier_samples,
     close_pending,
@@ -234,9 +235,9 @@ def subdivision_sketch(walk: bool = False) -> Sketch:
     con = de_casteljau_steps(P, d["t"], symbol="t")
     draw_steps(sk, con, ratios=False, parents=walk)
     left, right = "P(0,0,0) P(0,0,t) P(0,t,t) P(t,t,t)", "P(t,t,t) P(t,t,1) P(t,1,1) P(1,1,1)"
-    nb = "\u00a0"  # no-break spaces: a wrapped title never splits a polygon
+    nb = "\u00a0"  # no-break spaces: a wrapped title never splits a polygon, nor « two halves »
     sk.begin_step(
-        f"The Bézier polygons of the two halves: {left.replace(' ', nb)} and "
+        f"The Bézier polygons of the two{nb}halves: {left.replace(' ', nb)} and "
         f"{right.replace(' ', nb)}"
     )
     pt = {str(lab): np.asarray(p, float) for lab, p in con.initial}
@@ -259,6 +260,10 @@ def subdivision_sketch(walk: bool = False) -> Sketch:
     return sk
 
 
+#: A no-break space: a wrapped frame title never splits the polygon it names.
+NB = "\u00a0"
+
+
 #: Ratio directions of Figures 5.6's walk and 5.7 where the usual ones crowd: P(4,4,5)'s goes
 #: above the edge, up and left, before its label (under the edge the curve runs too close).
 BOEHM_PREFER = {"P(4,4,5)": (None, (-0.6, 1.0))}
@@ -279,10 +284,12 @@ def boehm_sketch(first_only: bool, result: bool = True, walk: bool = False) -> S
     interior = {str(x) for x in con.result_labels[1:-1]}
     steps = [st for st in con.steps if str(st.label) in interior] if first_only else con.steps
     if first_only:  # the piece the algorithm extracts, over [3, 4]
-        sk.begin_step(
-            "The Bézier curve over [3,4] has the control points P(3,3,3), P(3,3,4), P(3,4,4), "
-            "P(4,4,4); the first step finds the two interior ones"
+        text = (
+            "The Bézier curve over [3,4] has the control points {}; the first step finds the "
+            "two interior ones"
         )
+        points = "P(3,3,3), P(3,3,4), P(3,4,4), P(4,4,4)"
+        sk.begin_step(text.format(points), text.format(points.replace(" ", NB)))  # title: one line
         sk.curve(c(np.linspace(3, 4, 48)), color=RESULT, width=5.0, role="extracted_piece")
         m = c(np.array([3.5]))[0]
         sk.label(m, "the piece over [3,4]", RESULT, 15, prefer=(0, -1), role="span")
@@ -302,9 +309,10 @@ def boehm_sketch(first_only: bool, result: bool = True, walk: bool = False) -> S
     if not first_only and result:
         if walk:  # the answer in a step of its own, not with P(4,4,4)
             names = ", ".join(str(lab) for lab in con.result_labels)
+            text = "The Bézier polygon over [3,4]: {} (pink) defines the B-spline there"
             sk.begin_step(
-                f"The Bézier polygon over [3,4]: {names} (pink) defines the B-spline there"
-            )
+                text.format(names), text.format(names.replace(" ", NB))
+            )  # title: one line
         sk.polygon(
             con.result, color=RESULT, dashed=False, markers=False, width=2.0, role="bezier_polygon"
         )
@@ -496,7 +504,8 @@ def insertion_sketch(walk: bool = False) -> Sketch:
         color = LEVEL_COLORS[st.level % len(LEVEL_COLORS)]
         sk.label(RATIO_LINES_5_12 - (0, 0.6 * k), line, color, 15, role="ratio", distance=0.0)
         sk.step = last
-    sk.begin_step("The new polygon (pink) P(0,0,0) … P(4,4,4) defines the same curve")
+    text = "The new polygon {} (pink): the same curve"  # the title names it on one line
+    sk.begin_step(text.format("P(0,0,0) … P(4,4,4)"), text.format(f"P(0,0,0){NB}…{NB}P(4,4,4)"))
     new = dict(color=RESULT, dashed=False, markers=False, width=2.5, role="new_polygon")
     sk.polygon(con.result, **new)
     return sk
@@ -519,6 +528,7 @@ def de_boor_sketch(walk: bool = False) -> Sketch:
     knots, n, P = main_cubic()
     title = f"de Boor algorithm at t = {DE_BOOR_T}: the span [4,5] enlarged"
     sk = Sketch(view((-1, 23), (-1, 13.5)), (1600, None), title)
+    sk.title_size = WALK_TITLE_SIZE  # the walk's frame titles as large as its 22-px labels
     c = polar_curve(knots, n, P)
     sk.curve(c(c.sample(96)), width=3.0)
     draw_control(sk, P, control_point_labels(knots, n), size=17)

@@ -246,12 +246,13 @@ def test_plane_frame_titles_are_balanced():
     cao-2's steps 2–7 put all but « P₀² = (0,96 ; 2,16) » on a first line 1300 px wide."""
     from bsviz.figures.layout import TITLE_SIZE, text_size
 
-    measure = lambda line: text_size(line, TITLE_SIZE)[0]  # noqa: E731
     widths = {}
     for figure_id, s, f in frame_titles():
         lines = f.title.split("\n")
         if not isinstance(f, Scene) or not isinstance(f.view, View2D) or len(lines) < 2:
             continue
+        size = f.title_size or TITLE_SIZE  # a walk may title its frames larger
+        measure = lambda line, size=size: text_size(line, size)[0]  # noqa: E731
         greedy = wrap_narration(" ".join(lines), f.size[0] - 24, measure)
         assert len(lines) == len(greedy), (figure_id, s, lines, greedy)
         widest = max(map(measure, lines))
@@ -504,3 +505,47 @@ def test_math_titles_break_between_formulas_never_inside_one():
                 assert text_width(line, 18) <= (width - 0.5) * 72 + 1, (width, line)
     assert counts[-1] == 1 and counts[0] > 3 and counts == sorted(counts, reverse=True)
     assert math_lines("a $b$\nc", 20, 18) == "a $b$\nc"
+
+
+SEDERBERG_WALKS = [
+    "sederberg-5.5", "sederberg-5.6", "sederberg-5.7", "sederberg-5.12", "sederberg-5.13",
+    "sederberg-5.18", "sederberg-5.19", "sederberg-5.20", "sederberg-5.21", "sederberg-5.22",
+    "sederberg-5.25", "sederberg-5.26",
+]  # fmt: skip
+
+
+def test_sederberg_frame_titles_are_no_smaller_than_their_labels():
+    """The 18-px titles of 5.13, 5.18–5.22, 5.25, 5.26 read small beside their 22-px labels:
+    those walks title their frames at 22 (Walk.title_size), and the plot keeps its place."""
+    from bsviz.figures.description import Label
+    from bsviz.figures.layout import TITLE_SIZE, Frame2D
+
+    for spec in select(SEDERBERG_WALKS):
+        w = walk_of(spec)
+        for s in range(1, w.count + 1):
+            f = frame(w, s)
+            labels = [la.size for la in f.layers if isinstance(la, Label) and la.role != "note"]
+            assert (f.title_size or TITLE_SIZE) >= max(labels), (spec.id, s, f.title_size)
+            before = w.frames[s - 1] if w.frames is not None else w.scene
+            a = Frame2D.fit(before.view, before.size, before.title, before.title_size)
+            b = Frame2D.fit(f.view, f.size, f.title, f.title_size)
+            assert (a.x0, a.y0, a.x1 - a.x0, a.y1 - a.y0) == (b.x0, b.y0, b.x1 - b.x0, b.y1 - b.y0)
+
+
+def test_sederberg_frame_titles_keep_noun_phrases_and_point_lists_whole():
+    """« the split | interval’s part » (5.18 steps 1–3), « the two | middle points » (5.18 step
+    4), « the two | halves » (5.5 step 7), and the polygons named point by point (5.6 step 1,
+    5.7 step 7, 5.12 step 4) were broken across the lines of their frame titles."""
+    whole = {
+        ("sederberg-5.5", 7): ["two halves"],
+        ("sederberg-5.6", 1): ["P(3,3,3), P(3,3,4), P(3,4,4), P(4,4,4)"],
+        ("sederberg-5.7", 7): ["P(3,3,3), P(3,3,4), P(3,4,4), P(4,4,4)"],
+        ("sederberg-5.12", 4): ["P(0,0,0) … P(4,4,4) (pink)"],
+        ("sederberg-5.18", 1): ["the split interval"],
+        ("sederberg-5.18", 4): ["the two middle points"],
+    }
+    for (figure_id, s), phrases in whole.items():
+        (spec,) = select([figure_id])
+        lines = frame(walk_of(spec), s).title.replace("\u00a0", " ").split("\n")
+        for phrase in phrases:
+            assert any(phrase in line for line in lines), (figure_id, s, lines)

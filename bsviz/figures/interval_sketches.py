@@ -16,6 +16,7 @@ from bsviz.figures.placement import prepare_scene
 from bsviz.figures.polar import (
     PANEL,
     SUBSCRIPT_LABEL,
+    WALK_TITLE_SIZE,
     bezier_samples,
     clip_polyline,
     close_label,
@@ -248,6 +249,7 @@ def closed_form_sketch(knots, P, title, size=(1400, None)) -> Sketch:
     """The cubic of Figures 5.25, 5.26 with its polygon labelled P_{i-1} … P_{i+4} and its
     knots k_{i-1} … k_{i+2} marked on the curve with their values."""
     sk = Sketch(view((-1.5, 16.5), (-1.5, 10.5)), size, title)
+    sk.title_size = WALK_TITLE_SIZE  # the walks' frame titles as large as their 22-px labels
     c = polar_curve(knots, 3, P)
     sk.curve(c(c.sample(96)), width=3.0)
     sk.polygon(P)

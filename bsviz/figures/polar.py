@@ -67,6 +67,10 @@ PANEL = (800, None)
 #: the digits of the scenes' 13-px tick labels (19 px; tests/test_sederberg_figures.py).
 TICK_SIZE = 13
 SUBSCRIPT_LABEL = 22
+#: The font size of the frame titles of the walks whose labels are :data:`SUBSCRIPT_LABEL`
+#: (5.13, 5.18–5.22, 5.25, 5.26): at the titles' usual 18 px they read small beside the 22-px
+#: labels on a projector; 5.5–5.7 and 5.12, labelled at 16–17 px, keep 18.
+WALK_TITLE_SIZE = SUBSCRIPT_LABEL
 
 # -- inputs -------------------------------------------------------------------------------------
 

@@ -10,7 +10,7 @@ from __future__ import annotations
 import numpy as np
 
 from bsviz.figures.description import FigureSpec, Walk
-from bsviz.figures.polar import intervals_data, periodic_data
+from bsviz.figures.polar import WALK_TITLE_SIZE, intervals_data, periodic_data
 from bsviz.figures.walks import fraction_text, walk_for
 from bsviz.geometry.intervals import KnotIntervals, elevate_degree_intervals, interval_curve
 
@@ -60,4 +60,5 @@ def elevation_walk(spec: FigureSpec) -> Walk:
         a, b = "abcd"[2 * k : 2 * k + 2]  # the panels' letters
         titles += [f"({a}) degree {iv.degree}", f"({b}) elevated to degree {iv.degree + 1}"]
     # one-line titles; the intervals, the new points and the check are in the narration
-    return Walk(scenes[-1], [], narration, frames=list(scenes), titles=titles)
+    frames = list(scenes)
+    return Walk(frames[-1], [], narration, frames=frames, titles=titles, title_size=WALK_TITLE_SIZE)

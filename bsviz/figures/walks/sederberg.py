@@ -26,15 +26,19 @@ def de_boor_numbers(walk: Walk) -> Walk:
     numeric = de_boor_steps(knots, n, P, t, symbol=None)
     symbolic = de_boor_steps(knots, n, P, t, symbol="t")
     narration, titles = [], []
+    # the frame titles one line at the walk's 22 px, 12 px clear of the 1526-px frame's edges
+    # (VTK draws them 1.7 % wider than measured): « P(3,4,t): (t−2)/3 = 5/6 of the way … », as
+    # the frame's ratio rows write it, without the numeric label and the point's coordinates,
+    # and the last one « is halfway » (its ratio t−4 = 1/2 is written in the frame)
     for sym, num in zip(symbolic.steps, numeric.steps, strict=True):
         a, b = sym.parents
         ratio = f"{sym.ratio_text.replace('-', '−')} = {fraction_text(num.ratio)}"
         narration.append(
             f"{sym.label} = {num.label} lies {ratio} of the way from {a} to {b}: {_pt(num.point)}"
         )
-        # the frame's title one line: without the numeric label and the point's coordinates
-        titles.append(f"{sym.label} lies {ratio} of the way from {a} to {b}")
+        titles.append(f"{sym.label}: {ratio} of the way from {a} to {b}")
     narration[-1] += f", the curve point C({fraction_text(t)})"
-    last = symbolic.steps[-1].label
-    titles[-1] = titles[-1].replace(f"{last} lies", f"{last} = C({fraction_text(t)}) lies", 1)
-    return Walk(walk.scene, walk.step_of, narration, titles=titles)
+    last, (a, b) = symbolic.steps[-1].label, symbolic.steps[-1].parents
+    assert numeric.steps[-1].ratio == 0.5  # t = 4.5 in [4, 5]: the last ratio t − 4 is 1/2
+    titles[-1] = f"{last} = C({fraction_text(t)}) is halfway from {a} to {b}"
+    return Walk(walk.scene, walk.step_of, narration, titles=titles, title_size=walk.title_size)
