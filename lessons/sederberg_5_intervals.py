@@ -18,7 +18,8 @@ import numpy as np
 
 from bsviz.figures import Panels, Source, figure
 from bsviz.figures.interval_sketches import (
-    INSET_5_24,
+    BOX_5_24,
+    MAGNIFY_5_24,
     NEW,
     aligned_row,
     elevated_scene,
@@ -30,7 +31,7 @@ from bsviz.figures.interval_sketches import (
     insertion_sketch,
     knot_ruler,
     labelled_open_cubic,
-    magnify,
+    magnified_panel,
     split_scenes,
 )
 from bsviz.figures.layout import subscript
@@ -497,7 +498,7 @@ def fig_5_23():
 )
 def fig_5_24():
     d = intervals_data("fig_5_24")
-    sketches, (P, iv), (E, _e, fresh, where) = split_scenes(d["parts"], d["split"], drop=6.0)
+    sketches, (P, iv), (E, _e, fresh, where) = split_scenes(d["parts"], d["split"])
     point = where[0]  # the triple knot t: 1 into the top interval
     b, c = sketches[1], sketches[2]
     b.label(point, "triple\nknot t", RESULT, 14, prefer=(0, -1), role="knot")
@@ -518,19 +519,21 @@ def fig_5_24():
     c.points(np.array(level1), LEVEL_COLORS[1], size=12, role="construction")
     c.segment(level2[0], level2[-1], LEVEL_COLORS[2], width=1.8, role="construction_line")
     c.points(np.array(level2), LEVEL_COLORS[2], size=12, role="construction")
-    # the two zero intervals and P(t,t,t) in a view of the triple knot's corner magnified 3×
-    # under the square (in the full view they crowded the curve round P(t,t,t))
+    # the two zero intervals and P(t,t,t) in a panel of their own beside (c), the triple knot's
+    # corner magnified 4× (in the full view they crowded the curve round P(t,t,t)); (a), (b)
+    # above (c) and it: an inset under (c) left a 265-px empty band under (a) and (b)
     zeros = [p for p in c.pending if p.text == "0"]
     c.pending = [p for p in c.pending if p.text != "0"]
-    box = magnify(c, *INSET_5_24)
+    m = magnified_panel(c, *BOX_5_24, MAGNIFY_5_24, f"the grey box of (c), ×{MAGNIFY_5_24}")
     for z in zeros:
-        at = box.to_target(z.position)
-        close_label(c, at, "0", z.color, z.size, z.prefer, role=z.role, cone=0.0)
+        close_label(m, z.position, "0", z.color, z.size, z.prefer, role=z.role, cone=0.0)
     # the 2 outside the curve, above its edge (the placer put it inside, round P(t,t,t))
     close_pending(c, "2", cone=0.0)
     # under its point inside the curve, clear of the lines that meet there
-    close_label(c, box.to_target(point), label, RESULT, 16, (0, -1), cone=0.7)
-    return Panels(aligned_row(sketches), cols=3)
+    close_label(m, point, label, RESULT, 16, (0, -1), cone=0.7)
+    # (a) and (b) side by side on one scale and data height (one pixel row per y); (c), in the
+    # row under them, cropped to what it draws
+    return Panels([*aligned_row(sketches[:2]), *aligned_row([c]), m.scene()], cols=2)
 
 
 @figure(

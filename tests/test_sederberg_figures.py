@@ -745,9 +745,10 @@ def test_5_23_5_24_split_names_new_points_and_de_boor_levels():
     (knot,) = b.of_role("new_knot")
     P, iv = square_data()
     assert np.allclose(knot.points[0], curve_points(P, iv, [1.0])[0], atol=1e-12)
-    a, b, c = scenes("sederberg-5.24")
+    a, b, c, m = scenes("sederberg-5.24")
     # the zeros in the magnified view, the 2 above its edge, then the placer's
-    assert texts(c, "interval") == ["0", "0", "2", "1", "d₁=1", "d₂=1", "d₃=1"]
+    assert texts(m, "interval") == ["0", "0"]
+    assert texts(c, "interval") == ["2", "1", "d₁=1", "d₂=1", "d₃=1"]
     (pt,) = c.of_role("de_boor_point")
     level1, level2 = c.of_role("construction")
     assert len(level1.points) == 3 and len(level2.points) == 2
@@ -761,12 +762,12 @@ def test_5_23_5_24_split_names_new_points_and_de_boor_levels():
 def test_5_23_5_24_panels_draw_the_square_on_one_pixel_row(figure_id):
     """The three panels share one scale and one data height, so the square's corners fall on
     the same pixel rows in (a), (b), (c) (cropped alone, 5.24 (c) was 34 px shorter and sat
-    high in its row, its top at the row's top)."""
+    high in its row, its top at the row's top); 5.24's (c) is in the row under (a), (b)."""
     from bsviz.figures.layout import Frame2D
 
     P, _iv = square_data()
     rows = []
-    for sc in scenes(figure_id):
+    for sc in scenes(figure_id)[: 3 if figure_id == "sederberg-5.23" else 2]:
         f = Frame2D.fit(sc.view, sc.size, sc.title)
         rows.append([f.to_px(*p)[1] for p in P])
         assert sc.size[1] == scenes(figure_id)[0].size[1]
@@ -787,7 +788,7 @@ def test_5_24_no_construction_line_between_p_ttt_and_its_label():
     and left, across the green line from its point), in the magnified view that names it."""
     from bsviz.figures.layout import Frame2D
 
-    c = scenes("sederberg-5.24")[2]
+    c = scenes("sederberg-5.24")[3]  # the magnified view of (c)'s grey box
     f = Frame2D.fit(c.view, c.size, c.title)
     (lab,) = [la for la in c.layers if isinstance(la, Label) and la.text == "P(t,t,t)"]
     a = np.array(f.to_px(*lab.position[:2]))
@@ -946,9 +947,9 @@ def test_5_24_p_ttt_in_the_result_colour_as_the_triple_knot():
     colour of (b)'s triple knot t, the same point (it was level 3's orange)."""
     from bsviz.figures.style import RESULT
 
-    _a, b, c = scenes("sederberg-5.24")
+    _a, b, c, m = scenes("sederberg-5.24")
     (knot,) = [la for la in b.layers if isinstance(la, Label) and la.role == "knot"]
-    (lab,) = [la for la in c.layers if isinstance(la, Label) and la.text == "P(t,t,t)"]
+    (lab,) = [la for la in m.layers if isinstance(la, Label) and la.text == "P(t,t,t)"]
     assert knot.color == lab.color == RESULT
     assert [m.color for m in c.of_role("de_boor_point")] == [RESULT]
 

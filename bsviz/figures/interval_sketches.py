@@ -10,7 +10,6 @@ from fractions import Fraction
 
 import numpy as np
 
-from bsviz.figures.description import Label
 from bsviz.figures.layout import Frame2D, subscript
 from bsviz.figures.placement import prepare_scene
 from bsviz.figures.polar import (
@@ -36,7 +35,7 @@ from bsviz.figures.polar import (
     view,
     zoom,
 )
-from bsviz.figures.sketch import Sketch, text_box
+from bsviz.figures.sketch import Sketch
 from bsviz.figures.style import INTERVAL, KNOT, LEVEL_COLORS, NOTE, RESULT, TEXT
 from bsviz.geometry.blossom import polar_curve
 from bsviz.geometry.constructions import boehm_steps, cubic_bezier_pieces, cubic_insert_knot
@@ -55,7 +54,8 @@ SPLIT = (680, None)  # Figures 5.23, 5.24: three panels in a row, cropped to ≤
 SPLIT_X = (-3.6, 11.6)  # room beside the square for the 22-px side intervals
 # Figure 5.24 (c): the box round its triple knot t (P(t,t,t), the two level-2 points, the level-1
 # point on the old edge), magnified 3× under the square around the centre given
-INSET_5_24 = ((1.2, 4.45), (4.8, 6.2), (4.0, -3.95), 3.0)
+#: Figure 5.24: the box round (c)'s triple knot corner, and its panel's magnification
+BOX_5_24, MAGNIFY_5_24 = ((1.2, 4.45), (4.8, 6.2)), 4
 KNOT_NAMES = ["kᵢ₋₂", "kᵢ₋₁", "kᵢ", "kᵢ₊₁", "kᵢ₊₂", "kᵢ₊₃"]  # knots[1:7] for piece i = 2
 
 
@@ -97,7 +97,7 @@ def split_scenes(parts, j=0, drop=0.0):
     """(a) the curve, (b) interval j written as ``parts`` with the knots they add marked on the
     curve, (c) the expanded form: the parts as bare numbers, the other intervals keep their
     names, the new control points marked in the result colour; (c)'s view reaches ``drop``
-    further down (room for an :class:`Inset`)."""
+    further down."""
     P, iv = square_data()
     v = view(SPLIT_X, (-1.6, 7.8))
     size = SUBSCRIPT_LABEL  # the subscripts as tall as the tick labels' digits
@@ -135,49 +135,32 @@ def split_scenes(parts, j=0, drop=0.0):
     return [a, b, c], (P, iv), (E, e, fresh, where)
 
 
-@dataclasses.dataclass(frozen=True)
-class Inset:
-    """The box ``lo``–``hi`` of a sketch drawn ``magnify`` times larger around ``centre``."""
+def magnified_panel(sk: Sketch, lo, hi, factor: int, title: str) -> Sketch:
+    """The box ``lo``–``hi`` of ``sk`` as a panel of its own, ``factor`` times ``sk``'s scale:
+    ``sk``'s lines clipped to the box (curves 1.5, other lines 1.25 times wider) and its points
+    inside it (1.5 times larger), in the box's own data coordinates, framed in grey as the box
+    is in ``sk`` (Figure 5.24's triple knot corner beside its panel (c), where an inset under
+    (c) left an empty band under (a) and (b)). Call it once the box's lines and points are
+    drawn; label the panel's points at their own positions."""
+    lo, hi = np.asarray(lo, float), np.asarray(hi, float)
+    scale = Frame2D.fit(sk.view, sk.size, sk.title).scale  # data units per pixel of sk
+    border = sum(Frame2D.margins(view(SPLIT_X, (0, 1)), None)[:2])  # left + right, no axes
+    width = int(round((hi[0] - lo[0]) / scale * factor + border))
+    panel = Sketch(view((lo[0], hi[0]), (lo[1], hi[1])), (width, None), title)
 
-    lo: np.ndarray
-    hi: np.ndarray
-    centre: np.ndarray
-    magnify: float
+    def same(p):
+        return np.asarray(p, float)[..., :2]
 
-    def to_target(self, p) -> np.ndarray:
-        """Where the inset shows ``p``: centre + magnify (p − the box's centre)."""
-        mid = (self.lo + self.hi) / 2
-        return self.centre + self.magnify * (np.asarray(p, float)[..., :2] - mid)
+    def inside(p):
+        return bool(np.all(same(p) >= lo) and np.all(same(p) <= hi))
 
-    def inside(self, p) -> bool:
-        """Whether ``p`` lies in the box."""
-        p = np.asarray(p, float)[:2]
-        return bool(np.all(p >= self.lo) and np.all(p <= self.hi))
-
-
-def magnify(sk: Sketch, lo, hi, centre, factor: float, size: int = 14) -> Inset:
-    """A magnified view of the box ``lo``–``hi`` of ``sk``, drawn around ``centre`` (an empty
-    part of the canvas): ``sk``'s lines clipped to the box and its points inside it, ``factor``
-    times larger (lines ×1.25, curves and points ×1.5 wider), the box framed in grey in both
-    places, the inset captioned "grey box magnified ×f" under it. Call it once the box's lines
-    and points are drawn; name the points in the inset with :meth:`Inset.to_target`."""
-    box = Inset(np.asarray(lo, float), np.asarray(hi, float), np.asarray(centre, float), factor)
-    copies = [
-        c
-        for layer in list(sk.layers)
-        for c in magnified_copies(layer, box.lo, box.hi, box.to_target, box.inside)
-    ]
-    for frame in magnifier_frames(box.lo, box.hi, box.to_target):
-        sk.add(frame)
-    for layer in copies:
-        sk.add(layer)
-    text = f"grey box magnified ×{fmt(factor)}"
-    bottom = box.to_target(box.lo)[1]
-    _w, h = text_box(text, size)
-    mid = box.to_target((box.lo + box.hi) / 2)[0]
-    sk.add(Label(np.array([mid, bottom]), text, NOTE, size, offset=(0.0, -h / 2 - 6),
-                 role="magnifier_caption", placed=True))  # fmt: skip
-    return box
+    for layer in list(sk.layers):
+        for copy in magnified_copies(layer, lo, hi, same, inside):
+            panel.add(copy)
+    region, frame = magnifier_frames(lo, hi, same)
+    sk.add(region)
+    panel.add(frame)
+    return panel
 
 
 def aligned_row(sketches) -> list:
