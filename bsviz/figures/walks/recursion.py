@@ -21,9 +21,9 @@ def _name(j: int, q: int) -> str:
     return f"N_{j}^{q}"
 
 
-def _linear(num_knot: int, sign: int, den: int) -> str:
-    """(t − a)/d or (a − t)/d with numbers; ``/1`` dropped."""
-    text = f"(t − {num_knot})" if sign > 0 else f"({num_knot} − t)"
+def _linear(num_knot: int, sign: int, den: int, minus: str = " − ") -> str:
+    """(t − a)/d or (a − t)/d with numbers; ``/1`` dropped; ``minus="-"`` for mathtext."""
+    text = f"(t{minus}{num_knot})" if sign > 0 else f"({num_knot}{minus}t)"
     if num_knot == 0 and sign > 0:
         text = "t"
     return text if den == 1 else f"{text}/{den}"
@@ -55,10 +55,7 @@ def _knot(j: int) -> str:
 
 def _math_linear(num_knot: int, sign: int, den: int) -> str:
     """:func:`_linear` in mathtext: ``t``, ``(t-1)/2``, ``(4-t)/3``."""
-    text = f"(t-{num_knot})" if sign > 0 else f"({num_knot}-t)"
-    if num_knot == 0 and sign > 0:
-        text = "t"
-    return text if den == 1 else f"{text}/{den}"
+    return _linear(num_knot, sign, den, minus="-")
 
 
 def cell_title(j: int, q: int, T=DIAGRAM_KNOTS) -> str:
