@@ -408,3 +408,16 @@ def test_a_3d_walk_title_is_wrapped_at_the_font_it_is_drawn_at():
     from bsviz.render.scene3d import NARRATION_FONT
 
     assert NARRATION_3D == NARRATION_FONT
+
+
+def test_a_wrapped_titles_band_holds_the_lines_its_walk_asks_for_not_a_fixed_three():
+    """render.scene3d kept a band of three lines over every wrapped title (NARRATION_LINES), so
+    a walk of two-line titles had an empty line over its box; the band now holds the frame's
+    ``title_lines`` (its walk's longest title) or the title's own lines, whichever is more."""
+    from bsviz.render.scene3d import title_band
+
+    two, three = "Step 1/2: s = 0:\nrow 1", "Step 1/2: s = 0:\nrow 1\nrow 2"
+    pitch = title_band((800, 900), three, 3) - title_band((800, 900), two, 2)
+    assert pitch > 20  # one line of 14-px text at the title's line spacing
+    assert title_band((800, 900), two, 3) == title_band((800, 900), three, 3)
+    assert title_band((800, 900), three, 2) == title_band((800, 900), three, 3)

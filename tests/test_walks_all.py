@@ -286,7 +286,7 @@ def test_morph_frame_titles_break_between_formulas_not_inside_one(figure_id):
     for s in range(1, w.count + 1):
         scene = frame(w, s)
         lines = scene.title.split("\n")
-        assert 2 <= len(lines) <= 3, lines  # render.scene3d.NARRATION_LINES: one band
+        assert 2 <= len(lines) <= 3, lines  # the band of the walk's longest (Scene.title_lines)
         formulas = re.findall(r"P\(2,0\)[^:;]*\)|x = [^,;]*[,;]", w.heading(s))
         assert formulas
         for formula in formulas:
@@ -305,6 +305,29 @@ def test_square_to_triangle_titles_fill_the_band_every_step_keeps():
         lines = frame(w, s).title.replace("\u00a0", " ").split("\n")
         assert len(lines) == 3, lines
         assert "every control point moves linearly in s;" in lines, lines
+
+
+def test_cylinder_to_sphere_titles_take_one_clause_a_line_in_every_step():
+    """hovey-5.14's balanced titles took two lines where the numbers are short (s = 0, 1/10,
+    1/2) and three where long, so every other step had an empty line over its box and the
+    title jumped; each step now gives row 1, row 2 and P(2,0) a line each."""
+    w = walk("hovey-5.14")
+    for s in range(1, w.count + 1):
+        lines = frame(w, s).title.replace("\u00a0", " ").split("\n")
+        assert len(lines) == 3, lines
+        assert "row 1 at x = 1 − s/4 = " in lines[0], lines
+        assert lines[1].startswith("row 2 at x = 2 − 5s/4 = "), lines
+        assert lines[2].startswith("P(2,0) = ("), lines
+
+
+@pytest.mark.parametrize("figure_id", ["hovey-5.9", "hovey-5.14"])
+def test_3d_frames_keep_the_band_of_their_walks_longest_title(figure_id):
+    """Every frame of a 3-D walk carries the line count of its walk's longest title
+    (``Scene.title_lines``: one camera for every step); it was a fixed band of three lines."""
+    w = walk(figure_id)
+    frames = [frame(w, s) for s in range(1, w.count + 1)]
+    longest = max(f.title.count("\n") + 1 for f in frames)
+    assert all(f.title_lines == longest for f in frames)
 
 
 @pytest.mark.parametrize("figure_id", ["hovey-5.9", "hovey-5.14"])

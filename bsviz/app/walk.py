@@ -23,6 +23,7 @@ from bsviz.figures.description import (
     Panels,
     Scene,
     Table,
+    View2D,
     Walk,
 )
 from bsviz.figures.notation import parse, to_unicode
@@ -114,10 +115,19 @@ def frame(walk: Walk, s: int) -> Scene:
     if not 1 <= s <= walk.count:
         raise BsvizError(f"step {s} does not exist; this walk has steps 1..{walk.count}")
     if walk.frames is not None:
-        content = walk.frames[s - 1]
-        return _titled(content, walk.heading(s))
+        content = _titled(walk.frames[s - 1], walk.heading(s))
+        if isinstance(content, Scene) and not isinstance(content.view, View2D):
+            # a 3-D frame's title band holds the walk's longest title: one camera for every
+            # step, and no empty line over the box where every title is shorter than three
+            content.title_lines = max(_title_lines(walk, k) for k in range(1, walk.count + 1))
+        return content
     scene = layered_frame(walk.scene, walk.step_of, s)
     return _titled(scene, walk.heading(s))
+
+
+def _title_lines(walk: Walk, s: int) -> int:
+    """How many lines step ``s``'s title takes once wrapped to its frame (:func:`_titled`)."""
+    return _titled(walk.frames[s - 1], walk.heading(s)).title.count("\n") + 1
 
 
 #: The font size a 3-D frame draws its wrapped title at (``render.scene3d.NARRATION_FONT``):
@@ -134,7 +144,9 @@ def _titled_scene(scene: Scene, title: str) -> Scene:
     W, H = scene.size
     font = TITLE_SIZE if isinstance(scene.view, View2D) else NARRATION_3D
     measure = lambda line: text_size(line, font)[0]  # noqa: E731
-    text = "\n".join(wrap_narration(title, W - 24, measure, balance=True))
+    # a line break of the title is kept (hovey-5.14: one clause a line), each part wrapped
+    lines = [x for part in title.split("\n") for x in wrap_narration(part, W - 24, measure, True)]
+    text = "\n".join(lines)
     if not isinstance(scene.view, View2D):
         scene.title = text
         return scene

@@ -344,6 +344,7 @@ class Scene(ShowsInline):
     legend: bool = False
     editable: EditableCurve | None = None
     prepared: bool = False  # labels placed, canvas fitted (bsviz.figures.placement.prepare_scene)
+    title_lines: int = 0  # lines a 3-D walk frame's title band holds: its walk's longest title
 
     def of_role(self, role: str) -> list:
         """The layers of one role (tests use it to find the curve, the knots, ...)."""

@@ -85,7 +85,6 @@ ISOLINE_WIDTH = 1.2  # the white isoparametric lines on a patch
 FIT_MARGIN = 14.0  # pixels kept free around the fitted box and its axis texts
 TITLE_FONTS = (18, 14)  # a scene title's font size: large images, and images ≤ SMALL pixels high
 NARRATION_FONT, NARRATION_TOP = 14, 8  # a walk step's narration (a title with line breaks)
-NARRATION_LINES = 3  # lines a narration's band holds, however few it has (the morph walks: 2–3)
 SMALL = 500
 MAX_FIT = 1.6  # the fit magnifies (or shrinks) the matplotlib-like framing at most this much
 FIT_PASSES = 3  # texts keep their pixel size, so the fit converges in a few passes
@@ -99,14 +98,15 @@ def title_font(size) -> int:
     return TITLE_FONTS[0] if size[1] > SMALL else TITLE_FONTS[1]
 
 
-def title_band(size, title=None) -> float:
+def title_band(size, title=None, lines: int = 0) -> float:
     """Pixels kept above the fitted content for a scene title (56 at font size 18); a walk
     step's wrapped narration (``title`` with line breaks, drawn at font 14 from
-    ``NARRATION_TOP`` px below the top) keeps the height of ``NARRATION_LINES`` lines (of more
-    if it has more) and 10 px under it: the steps of one walk keep one camera."""
+    ``NARRATION_TOP`` px below the top) keeps the height of ``lines`` lines (the walk's
+    longest title, ``Scene.title_lines``; its own if it has more) and 10 px under it: the steps
+    of one walk keep one camera, and a walk of two-line titles no band of three."""
     band = 2.4 * title_font(size) + 13.0
     if isinstance(title, str) and "\n" in title:
-        lines = max(title.count("\n") + 1, NARRATION_LINES)
+        lines = max(title.count("\n") + 1, lines)
         text = "\n".join([title] + ["Ag"] * (lines - title.count("\n") - 1))
         height = text_extent(text, NARRATION_FONT, TITLE_LINE_SPACING)[1]
         band = max(band, height + NARRATION_TOP + 10 - FIT_MARGIN)
@@ -425,13 +425,13 @@ def content_box(plotter, frame: Frame3D, axes: bool) -> np.ndarray:
     return np.concatenate([lo, hi])
 
 
-def fit_frame(plotter, frame: Frame3D, axes: bool, title: bool) -> None:
+def fit_frame(plotter, frame: Frame3D, axes: bool, title: bool, lines: int = 0) -> None:
     """Centre the box and its axis texts in the image and magnify them to fill it, leaving
     ``FIT_MARGIN`` pixels (and the title's band): the camera stays explicit, computed from the
     view's limits (not from the data, and never by VTK's reset_camera), so a live view does
-    not jump while a point is dragged inside the box."""
+    not jump while a point is dragged inside the box; a wrapped title's band holds ``lines``."""
     w, h = frame.size
-    top = h - FIT_MARGIN - (title_band(frame.size, title) if title else 0.0)
+    top = h - FIT_MARGIN - (title_band(frame.size, title, lines) if title else 0.0)
     for _ in range(FIT_PASSES):
         frame.apply(plotter)
         x0, y0, x1, y1 = content_box(plotter, frame, axes)
@@ -454,11 +454,12 @@ def fitted_scene(scene: Scene) -> Scene:
     frame.obstacles = marker_obstacles([scene])
     axes = getattr(scene.view, "axes", True)
     plotter = shared_plotter(scene.size)
-    fit_frame(plotter, frame, axes, scene.title)
+    fit_frame(plotter, frame, axes, scene.title, scene.title_lines)
     x0, y0, x1, y1 = content_box(plotter, frame, axes)
     W, H = scene.size
     w = x1 - x0 + 2 * FIT_MARGIN
-    h = y1 - y0 + 2 * FIT_MARGIN + (title_band(scene.size, scene.title) if scene.title else 0)
+    band = title_band(scene.size, scene.title, scene.title_lines) if scene.title else 0
+    h = y1 - y0 + 2 * FIT_MARGIN + band
     if scene.title:  # the title keeps its width (a narration was wrapped to the canvas's)
         w = max(w, text_extent(scene.title, title_font(scene.size))[0] + 2 * FIT_MARGIN)
     w, h = min(W, int(np.ceil(w))), min(H, int(np.ceil(h)))
@@ -492,7 +493,7 @@ def draw_furniture_3d(scene: Scene, plotter: pv.Plotter, obstacles=None) -> Fram
     else:
         disable_peeling(plotter)
     axes = getattr(scene.view, "axes", True)
-    fit_frame(plotter, frame, axes, scene.title)
+    fit_frame(plotter, frame, axes, scene.title, scene.title_lines)
     if axes:
         _draw_axes_3d(plotter, frame)
     return frame

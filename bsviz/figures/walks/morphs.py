@@ -44,8 +44,8 @@ def morph_walk(spec: FigureSpec) -> Walk:
             start, end = square_to_triangle_net(0.0)[2, 0], square_to_triangle_net(1.0)[2, 0]
             formula = f"P(2,0) = (1{NB}−{NB}s)·{_pt(start)} + s·{_pt(end)} = {_pt(net[2, 0])}"
             text = f"s = {s}: every control point moves linearly in s; {formula}"
-            # the rule as well as the formula: three lines, the band every step keeps
-            # (render.scene3d.NARRATION_LINES), with no empty line under two
+            # the rule as well as the formula: three lines, the band the walk's longest title
+            # sets (Scene.title_lines), with no empty line under two
             title = f"{head} {_held('every control point moves linearly in s;')} {_held(formula)}"
             moving.append(net[2, 0])
         else:
@@ -55,7 +55,9 @@ def morph_walk(spec: FigureSpec) -> Walk:
             point = f"P(2,0){NB}={NB}{_pt(A[2, 0])}"
             moving.append(A[2, 0])
             text = f"s = {s}: {row1}, {row2}; {point}"
-            title = f"{head} {_held(row1 + ',')} {_held(row2 + ';')} {point}"
+            # one clause a line: every step three lines (a balanced wrap gave two where the
+            # numbers are short, three where long: the title jumped and left an empty line)
+            title = f"{head} {_held(row1 + ',')}\n{_held(row2 + ';')}\n{point}"
             if s == 1:
                 text += f": row{NB}2 has coalesced at the pole"
                 title += f": row{NB}2 has coalesced at the pole"
