@@ -549,6 +549,27 @@ def test_interpolation_last_step_has_no_leader():
     assert not [la for la in frame(w, 6).layers if getattr(la, "role", None) == "leader"]
 
 
+def test_interpolation_last_step_names_a_sample_and_its_knot_in_one_label():
+    """hovey-3.1 step 6 drew « Q₀ » and « T₀ » side by side at (0, 0) (read « Q₀ T₀ »), and
+    « Q₄ », « T₅ » at (−4, −3); each is now one label « Q₀ = C(T₀) » in the knot's colour,
+    nearer its own point than any other sample, and no two labels of one point say Q and T."""
+    from bsviz.figures.description import Label
+    from bsviz.figures.layout import Frame2D
+
+    w = walk("hovey-3.1")
+    scene = frame(w, 6)
+    Q = np.array([(0, 0), (3, 4), (-1, 4), (-4, 0), (-4, -3)], float)
+    scale = Frame2D.fit(scene.view, scene.size, scene.title).scale
+    labels = {la.text: la for la in scene.layers if isinstance(la, Label)}
+    for k, t in ((0, 0), (4, 5)):
+        la = labels[f"Q{chr(0x2080 + k)} = C(T{chr(0x2080 + t)})"]
+        assert la.role == "knot_label"
+        assert f"Q{chr(0x2080 + k)}" not in labels and f"T{chr(0x2080 + t)}" not in labels
+        centre = np.asarray(la.position[:2], float) + scale * np.asarray(la.offset, float)
+        assert np.argmin(np.hypot(*(Q - centre).T)) == k, (la.text, centre)
+    assert "T₄" in labels  # a knot that is no sample keeps its name
+
+
 def test_interpolation_parameters_sit_by_their_names():
     """hovey-3.1 steps 2 and 3: no leader (on main τ₃ took one, at Q₃ among the chords); each
     τ_k either follows its name on the name's line, joined by a comma ("Q₂, τ₂ = 9/17"), or sits

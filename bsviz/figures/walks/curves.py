@@ -58,6 +58,9 @@ SAMPLE_CLEAR = 16.0
 #: passes 0.35 units left of it: at the placer's first ring (a gap of 19 px) it fitted only
 #: to the right, among the chords, where its τ label then needed a leader.
 NAME_SIDE = {3: ((-1.0, 0.6), 32.0)}
+#: The side of a sample shared by a knot where the last step's « Q₄ = C(T₅) » goes: Q₄'s end
+#: of the curve rises from it, so right of it is free (its outward side is the plot's edge)
+SHARED_SIDE = {4: (1.0, 0.0)}
 
 
 def _named_parameters(scene, step_of: list[int], last: int):
@@ -136,6 +139,33 @@ def _named_parameters(scene, step_of: list[int], last: int):
     # the τ labels and any leader the last round drew (its fixed labels have none): step 2
     new = [la for la in b.layers if is_tau(la) or getattr(la, "role", None) == "leader"]
     return dataclasses.replace(a, layers=[*a.layers, *new]), [*a_steps, *[2] * len(new)]
+
+
+def _one_name_a_point(last, Q):
+    """The last step with one label where a knot's point is a sample: « Q₀ = C(T₀) » (the
+    curve passes through the sample at its parameter, eq. 3.1) in the knot's colour, instead
+    of the names « Q₀ » and « T₀ » side by side at one point, which read « Q₀ T₀ ». The merged
+    label is placed against the labels kept where they were, on the free side of the curve's
+    end (``direction``: ``SHARED_SIDE``); the control point's name there (P₀ = Q₀ at a clamped
+    end) is placed again after it."""
+    layers = list(last.layers)
+    merged, moved = [], []
+    for la in [la for la in layers if getattr(la, "role", None) == "knot_label"]:
+        at = np.asarray(la.position, float)[:2]
+        k = next((k for k, q in enumerate(Q) if np.allclose(q, at, atol=1e-9)), None)
+        if k is None:
+            continue
+        here = [x for x in layers if isinstance(x, Label)
+                and np.allclose(np.asarray(x.position, float)[:2], at, atol=1e-9)]  # fmt: skip
+        layers = [x for x in layers if all(x is not h for h in here)]
+        direction = SHARED_SIDE.get(k, None)
+        merged.append(dataclasses.replace(la, text=f"Q{sub(k)} = C({la.text})", placed=False,
+                                          direction=direction))  # fmt: skip
+        moved += [dataclasses.replace(x, placed=False, offset=(0.0, 0.0), direction=(0.0, -1.0))
+                  for x in here if x.text.startswith("P")]  # fmt: skip
+    if not merged:
+        return last
+    return prepare_scene(dataclasses.replace(last, layers=layers + merged + moved, prepared=False))
 
 
 @walk_for("hovey-3.1")
@@ -227,7 +257,7 @@ def interpolation_walk(spec: FigureSpec) -> Walk:
     # the curve through the named samples, its control points and knots, without step 2's
     # chords, their lengths and the τ labels, so nothing faint is left around Q_k
     frames[SOLVED - 1] = without(("parameter",), SOLVED)
-    frames[-1] = without(STEP_2_ONLY, count)
+    frames[-1] = _one_name_a_point(without(STEP_2_ONLY, count), Q)
 
     N = basis_functions(T, p, tau)
     # rows named by their parameter, columns by j (« τ₁ = 5/17 », « N₀(τ) » set subscripts
