@@ -523,6 +523,24 @@ def test_de_casteljau_of_degree_9_names_each_point_on_its_side_of_the_curve():
         assert np.dot(np.asarray(label.offset, float)[:2], side) > 0, s
 
 
+@pytest.mark.parametrize("theme", ["light", "dark"])
+def test_extraction_de_casteljau_levels_differ_from_every_polygon_of_their_frame(theme):
+    """hovey-2.4 step 6: the third level was purple, the colour of element 4's faint Bézier
+    polygon under it; no level, nor its faint mix, is now the colour of another polygon."""
+    from bsviz.figures import style
+    from bsviz.figures.walks import faint_color
+
+    with style.look(theme):
+        w = walk("hovey-2.4")
+        layers = frame(w, 6).layers
+        levels = {la.color for la in layers if getattr(la, "role", None) == "construction_line"}
+        others = {la.color for la in layers if getattr(la, "role", None) == "bezier_polygon"}
+        assert len(levels) == 3 and others
+        themed = {style.themed(c) for c in others}
+        for c in levels:
+            assert style.themed(c) not in themed and faint_color(c) not in others, (c, others)
+
+
 def test_extraction_de_casteljau_step_is_magnified_without_leaders():
     """hovey-2.4 step 6: the levels in a view about twice the full one's scale, every level
     point inside it, nothing drawn outside it, and no label needing a leader."""

@@ -144,8 +144,9 @@ def extraction_walk(spec: FigureSpec) -> Walk:
         f"{p} levels, each point halfway along its segment, end at {_pt(point)} = "
         f"C({_num(t_mid)}), the B-spline’s own point"
     )
+    colors = level_colors(basis_color(mid))
     for r, level in enumerate(levels[1:], start=1):
-        color = LEVEL_COLORS[(r - 1) % len(LEVEL_COLORS)]
+        color = colors[(r - 1) % len(colors)]
         if len(level) > 1:
             sk.polygon(level, color, dashed=False, markers=False, width=1.6,
                        role="construction_line")  # fmt: skip
@@ -185,6 +186,16 @@ def extraction_walk(spec: FigureSpec) -> Walk:
     return Walk(frames[-1], [], walk.narration, frames=frames, results=results, titles=walk.titles)
 
 
+def level_colors(element: str) -> list[str]:
+    """The de Casteljau levels' colours (``LEVEL_COLORS``) without the element's own colour
+    (in the current theme): element 4 is purple, as the third level was, so that level read as
+    an edge of its faint Bézier polygon (Cao eq. 1.3's levels drawn over that polygon)."""
+    from bsviz.figures import style
+
+    own = style.themed(element)
+    return [c for c in LEVEL_COLORS if style.themed(c) != own]
+
+
 def _inside(P, box) -> np.ndarray:
     x0, x1, y0, y1 = box
     return (P[:, 0] >= x0) & (P[:, 0] <= x1) & (P[:, 1] >= y0) & (P[:, 1] <= y1)
@@ -221,8 +232,9 @@ def _magnified(view, C, Q, levels, point, name: str, color: str):
         zs.polygon(run, color, dashed=False, markers=False, width=2.6, role="bezier_polygon")
     zs.points(Q[_inside(Q, box)], color, 13.0, hollow=True, role="control_points")
     zs.begin_step("levels")
+    colors = level_colors(color)
     for r, level in enumerate(levels[1:], start=1):
-        c = LEVEL_COLORS[(r - 1) % len(LEVEL_COLORS)]
+        c = colors[(r - 1) % len(colors)]
         if len(level) > 1:
             zs.polygon(level, c, dashed=False, markers=False, width=1.6, role="construction_line")
         zs.points(level, c, 10.0)
