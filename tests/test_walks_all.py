@@ -286,7 +286,7 @@ def test_morph_frame_titles_break_between_formulas_not_inside_one(figure_id):
     for s in range(1, w.count + 1):
         scene = frame(w, s)
         lines = scene.title.split("\n")
-        assert 2 <= len(lines) <= 3, lines  # render.scene3d.NARRATION_LINES: one band
+        assert 2 <= len(lines) <= 3, lines  # the band of the walk's longest (Scene.title_lines)
         formulas = re.findall(r"P\(2,0\)[^:;]*\)|x = [^,;]*[,;]", w.heading(s))
         assert formulas
         for formula in formulas:
@@ -305,6 +305,29 @@ def test_square_to_triangle_titles_fill_the_band_every_step_keeps():
         lines = frame(w, s).title.replace("\u00a0", " ").split("\n")
         assert len(lines) == 3, lines
         assert "every control point moves linearly in s;" in lines, lines
+
+
+def test_cylinder_to_sphere_titles_take_one_clause_a_line_in_every_step():
+    """hovey-5.14's balanced titles took two lines where the numbers are short (s = 0, 1/10,
+    1/2) and three where long, so every other step had an empty line over its box and the
+    title jumped; each step now gives row 1, row 2 and P(2,0) a line each."""
+    w = walk("hovey-5.14")
+    for s in range(1, w.count + 1):
+        lines = frame(w, s).title.replace("\u00a0", " ").split("\n")
+        assert len(lines) == 3, lines
+        assert "row 1 at x = 1 − s/4 = " in lines[0], lines
+        assert lines[1].startswith("row 2 at x = 2 − 5s/4 = "), lines
+        assert lines[2].startswith("P(2,0) = ("), lines
+
+
+@pytest.mark.parametrize("figure_id", ["hovey-5.9", "hovey-5.14"])
+def test_3d_frames_keep_the_band_of_their_walks_longest_title(figure_id):
+    """Every frame of a 3-D walk carries the line count of its walk's longest title
+    (``Scene.title_lines``: one camera for every step); it was a fixed band of three lines."""
+    w = walk(figure_id)
+    frames = [frame(w, s) for s in range(1, w.count + 1)]
+    longest = max(f.title.count("\n") + 1 for f in frames)
+    assert all(f.title_lines == longest for f in frames)
 
 
 @pytest.mark.parametrize("figure_id", ["hovey-5.9", "hovey-5.14"])
@@ -500,6 +523,24 @@ def test_de_casteljau_of_degree_9_names_each_point_on_its_side_of_the_curve():
         assert np.dot(np.asarray(label.offset, float)[:2], side) > 0, s
 
 
+@pytest.mark.parametrize("theme", ["light", "dark"])
+def test_extraction_de_casteljau_levels_differ_from_every_polygon_of_their_frame(theme):
+    """hovey-2.4 step 6: the third level was purple, the colour of element 4's faint Bézier
+    polygon under it; no level, nor its faint mix, is now the colour of another polygon."""
+    from bsviz.figures import style
+    from bsviz.figures.walks import faint_color
+
+    with style.look(theme):
+        w = walk("hovey-2.4")
+        layers = frame(w, 6).layers
+        levels = {la.color for la in layers if getattr(la, "role", None) == "construction_line"}
+        others = {la.color for la in layers if getattr(la, "role", None) == "bezier_polygon"}
+        assert len(levels) == 3 and others
+        themed = {style.themed(c) for c in others}
+        for c in levels:
+            assert style.themed(c) not in themed and faint_color(c) not in others, (c, others)
+
+
 def test_extraction_de_casteljau_step_is_magnified_without_leaders():
     """hovey-2.4 step 6: the levels in a view about twice the full one's scale, every level
     point inside it, nothing drawn outside it, and no label needing a leader."""
@@ -524,6 +565,27 @@ def test_extraction_de_casteljau_step_is_magnified_without_leaders():
 def test_interpolation_last_step_has_no_leader():
     w = walk("hovey-3.1")
     assert not [la for la in frame(w, 6).layers if getattr(la, "role", None) == "leader"]
+
+
+def test_interpolation_last_step_names_a_sample_and_its_knot_in_one_label():
+    """hovey-3.1 step 6 drew « Q₀ » and « T₀ » side by side at (0, 0) (read « Q₀ T₀ »), and
+    « Q₄ », « T₅ » at (−4, −3); each is now one label « Q₀ = C(T₀) » in the knot's colour,
+    nearer its own point than any other sample, and no two labels of one point say Q and T."""
+    from bsviz.figures.description import Label
+    from bsviz.figures.layout import Frame2D
+
+    w = walk("hovey-3.1")
+    scene = frame(w, 6)
+    Q = np.array([(0, 0), (3, 4), (-1, 4), (-4, 0), (-4, -3)], float)
+    scale = Frame2D.fit(scene.view, scene.size, scene.title).scale
+    labels = {la.text: la for la in scene.layers if isinstance(la, Label)}
+    for k, t in ((0, 0), (4, 5)):
+        la = labels[f"Q{chr(0x2080 + k)} = C(T{chr(0x2080 + t)})"]
+        assert la.role == "knot_label"
+        assert f"Q{chr(0x2080 + k)}" not in labels and f"T{chr(0x2080 + t)}" not in labels
+        centre = np.asarray(la.position[:2], float) + scale * np.asarray(la.offset, float)
+        assert np.argmin(np.hypot(*(Q - centre).T)) == k, (la.text, centre)
+    assert "T₄" in labels  # a knot that is no sample keeps its name
 
 
 def test_interpolation_parameters_sit_by_their_names():
