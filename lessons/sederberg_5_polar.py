@@ -265,8 +265,18 @@ NB = "\u00a0"
 
 
 #: Ratio directions of Figures 5.6's walk and 5.7 where the usual ones crowd: P(4,4,5)'s goes
-#: above the edge, up and left, before its label (under the edge the curve runs too close).
-BOEHM_PREFER = {"P(4,4,5)": (None, (-0.6, 1.0))}
+#: above the edge, up and left, before its label (under the edge the curve runs too close);
+#: P(2,3,3)'s under its label, outside, and P(3,3,3)'s label up and left, its ratio under it,
+#: so each ratio lies on its point's far side from the other (inside, side by side under the
+#: segment joining them, 2/3 and 1/2 could be read as either point's).
+BOEHM_PREFER = {
+    "P(4,4,5)": (None, (-0.6, 1.0)),
+    "P(2,3,3)": (None, (-0.4, -1.0)),
+    "P(3,3,3)": ((-0.6, 1.0), None),
+}
+#: Figure 5.7's note on P(4,4,5), two lines under the arch's apex: above the polygon it took
+#: a band of its own, empty in the walk's frames before P(4,4,5)'s step.
+NOTE_5_7 = (11.8, 6.8)
 
 
 def boehm_sketch(first_only: bool, result: bool = True, walk: bool = False) -> Sketch:
@@ -296,10 +306,10 @@ def boehm_sketch(first_only: bool, result: bool = True, walk: bool = False) -> S
     draw_steps(sk, con, steps, prefer=BOEHM_PREFER, parents=walk)
     if not first_only:  # the note with P(4,4,5), in the walk too (step k + 1 draws steps[k])
         k = next(k for k, st in enumerate(con.steps) if str(st.label) == "P(4,4,5)")
-        p, last, sk.step = np.asarray(con.steps[k].point, float), sk.step, k + 1
+        last, sk.step = sk.step, k + 1
         sk.label(
-            p + [0, 2.2],
-            "P(4,4,5): 1/3 of the way (the book prints 2/3)",
+            NOTE_5_7,
+            "P(4,4,5): 1/3 of the way\n(the book prints 2/3)",
             NOTE,
             14,
             role="note",
@@ -310,9 +320,11 @@ def boehm_sketch(first_only: bool, result: bool = True, walk: bool = False) -> S
         if walk:  # the answer in a step of its own, not with P(4,4,4)
             names = ", ".join(str(lab) for lab in con.result_labels)
             text = "The Bézier polygon over [3,4]: {} (pink) defines the B-spline there"
+            # the frame title on one line, as every other step's (on two the last frame grew)
+            ends = f"{con.result_labels[0]}{NB}…{NB}{con.result_labels[-1]}"
             sk.begin_step(
-                text.format(names), text.format(names.replace(" ", NB))
-            )  # title: one line
+                text.format(names), f"The pink Bézier polygon {ends} defines the curve over [3,4]"
+            )
         sk.polygon(
             con.result, color=RESULT, dashed=False, markers=False, width=2.0, role="bezier_polygon"
         )

@@ -211,6 +211,56 @@ def test_5_7_second_step_and_bezier_equals_bspline():
     assert sorted(texts(sc, "ratio")) == ["1/2", "1/2", "1/3", "1/3", "2/3", "2/3"]
 
 
+def _box_gap(centre, half, q) -> float:
+    """Pixels from the point ``q`` to the label box (``centre``, ``half`` sizes)."""
+    return float(np.hypot(*np.maximum(np.abs(np.asarray(q) - centre) - half, 0.0)))
+
+
+@pytest.mark.parametrize("walk", [False, True])
+def test_5_7_each_ratio_and_name_nearest_its_own_point(walk):
+    """Every ratio and name of 5.7's construction points (the figure, and its walk's frames,
+    which draw the parent edges too) is at least twice as near its own point as any other
+    construction point, without a leader: P(2,3,3)'s 2/3 and P(3,3,3)'s 1/2 sat side by side
+    under the segment joining them, the 2/3 15.8 px from its point and 25.5 from P(3,3,3)."""
+    from bsviz.figures.layout import Frame2D, label_box
+
+    (spec,) = select(["sederberg-5.7"])
+    sc = spec.steps().scene if walk else content("sederberg-5.7")
+    f = Frame2D.fit(sc.view, sc.size, sc.title)
+    px = lambda p: np.array(f.to_px(float(p[0]), float(p[1])))  # noqa: E731
+    points = [px(p) for m in sc.of_role("construction") for p in np.atleast_2d(m.points)]
+    assert len(points) == 6 and not sc.of_role("leader")
+    checked = 0
+    for lab in (la for la in sc.layers if isinstance(la, Label)):
+        a = px(lab.position)
+        if lab.role not in ("label", "ratio") or not any(np.allclose(a, q) for q in points):
+            continue
+        c, half = a + np.asarray(lab.offset), np.asarray(label_box(lab)) / 2
+        own = _box_gap(c, half, a)
+        other = min(_box_gap(c, half, q) for q in points if not np.allclose(q, a))
+        assert own <= 35 and other >= 1.5 * own, (lab.text, own, other)
+        if lab.role == "ratio":
+            assert other >= 2.5 * own, (lab.text, own, other)
+        checked += 1
+    assert checked == 12  # six names, six ratios
+
+
+def test_5_7_no_empty_band_before_the_note_step():
+    """The book's-2/3 note lies inside the polygon's box (under the arch), not in a band of
+    its own above P(3,4,5)'s name that the walk's first three frames showed empty; and every
+    walk frame has the figure's size (the last title on one line)."""
+    from bsviz.app.walk import frame
+
+    sc = content("sederberg-5.7")
+    (note,) = [la for la in sc.layers if isinstance(la, Label) and la.role == "note"]
+    ys = [p[1] for p in sc.of_role("control_polygon")[0].points]
+    assert min(ys) < note.position[1] < max(ys)
+    (spec,) = select(["sederberg-5.7"])
+    walk = spec.steps()
+    sizes = {frame(walk, s).size for s in range(1, walk.count + 1)}
+    assert sizes == {sc.size}
+
+
 def test_5_8_double_knot_is_C1_and_degenerate_piece_is_a_point():
     knots, n, P = main_cubic()
     a, b = scenes("sederberg-5.8")
@@ -691,7 +741,7 @@ def test_5_25_knots_and_ratios_written_match_the_points():
 
 def test_5_7_5_9_departures_from_the_text_are_written_on_the_figures():
     (sc7,) = scenes("sederberg-5.7")
-    assert texts(sc7, "note") == ["P(4,4,5): 1/3 of the way (the book prints 2/3)"]
+    assert texts(sc7, "note") == ["P(4,4,5): 1/3 of the way\n(the book prints 2/3)"]
     knots, n, P = main_cubic()
     con = boehm_steps(knots, n, P, (3, 4))
     (st,) = [s for s in con.steps if str(s.label) == "P(4,4,5)"]
@@ -701,7 +751,7 @@ def test_5_7_5_9_departures_from_the_text_are_written_on_the_figures():
     walk = spec.steps()
     step = {lay.text: k for lay, k in zip(walk.scene.layers, walk.step_of, strict=True)
             if isinstance(lay, Label)}  # fmt: skip
-    assert step["P(4,4,5): 1/3 of the way (the book prints 2/3)"] == step["P(4,4,5)"] == 4
+    assert step["P(4,4,5): 1/3 of the way\n(the book prints 2/3)"] == step["P(4,4,5)"] == 4
     # 5.6's walk is the first step only (the piece, P(3,3,4), P(3,4,4)): the pink Bézier
     # polygon is 5.7's to announce, in a step of its own, not drawn unannounced with P(4,4,4)
     (spec6,) = select(["sederberg-5.6"])

@@ -539,7 +539,7 @@ def test_sederberg_frame_titles_keep_noun_phrases_and_point_lists_whole():
     whole = {
         ("sederberg-5.5", 7): ["two halves"],
         ("sederberg-5.6", 1): ["P(3,3,3), P(3,3,4), P(3,4,4), P(4,4,4)"],
-        ("sederberg-5.7", 7): ["P(3,3,3), P(3,3,4), P(3,4,4), P(4,4,4)"],
+        ("sederberg-5.7", 7): ["P(3,3,3) … P(4,4,4)"],  # one line, as its other frames
         ("sederberg-5.12", 4): ["P(0,0,0) … P(4,4,4) (pink)"],
         ("sederberg-5.18", 1): ["the split interval"],
         ("sederberg-5.18", 4): ["the two middle points"],
