@@ -277,6 +277,10 @@ def fraction(x) -> Fraction:
     return Fraction(x).limit_denominator(64)
 
 
+#: Where Figure 5.19's note on the new knots and intervals is centred, under the arch.
+NOTE_5_19 = (5.3, 1.3)
+
+
 @figure(
     "Interval halving for a non-uniform quadratic B-spline curve",
     "Cutting every knot interval in half generalises Chaikin’s algorithm: each edge gets two new "
@@ -321,9 +325,11 @@ def fig_5_19() -> Sketch:
     sk.points(curve_points(P, iv, mids), RESULT, size=12, hollow=True, role="new_knot")
     _, e = halve_intervals(P, iv)
     halves = ", ".join(fmt(x) for x in e.d)
+    # the note in two lines in the empty middle under the arch (the list whole on the second):
+    # in a band under the polygon it left 80 px empty in the walk's first eight frames
     sk.label(
-        (9.6, -1.55),
-        f"pink ○: new knots; intervals now {halves}",
+        NOTE_5_19,
+        f"pink ○: new knots; intervals now\n{halves}",
         RESULT,
         14,
         role="note",

@@ -901,6 +901,36 @@ def test_5_18_5_19_intervals_and_new_knots_shown():
     assert poly.color == RESULT
 
 
+def test_5_19_note_inside_the_box_of_the_rest():
+    """5.19's note on the new knots and intervals (its last walk step) lies inside the box of
+    everything else drawn, under the arch, its list of intervals whole on one line: below the
+    polygon it took an 80-px band that the walk's frames 1–8 showed empty."""
+    from bsviz.figures.layout import Frame2D, label_box
+
+    (sc,) = scenes("sederberg-5.19")
+    f = Frame2D.fit(sc.view, sc.size, sc.title)
+    boxes, note = [], None
+    for la in sc.layers:
+        if isinstance(la, Label):
+            c = np.array(f.to_px(*la.position[:2])) + np.asarray(la.offset)
+            half = np.asarray(label_box(la)) / 2
+            box = np.concatenate([c - half, c + half])
+            if la.role == "note":
+                note = box
+                assert la.text.split("\n")[-1].startswith("0.5, 1, 1,")
+                continue
+        elif len(getattr(la, "points", ())):
+            P = np.asarray(la.points, float)[:, :2]
+            P = np.column_stack(f.to_px(P[:, 0], P[:, 1]))
+            box = np.concatenate([P.min(axis=0), P.max(axis=0)])
+        else:
+            continue
+        boxes.append(box)
+    B = np.array(boxes)
+    assert note is not None
+    assert (note[:2] >= B[:, :2].min(axis=0)).all() and (note[2:] <= B[:, 2:].max(axis=0)).all()
+
+
 def test_5_4_ruler_values_on_one_side_polar_labels_on_the_other():
     (sc,) = scenes("sederberg-5.4")
     ticks = [lay for lay in sc.layers if isinstance(lay, Label) and lay.role == "tick_label"]
