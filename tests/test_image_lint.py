@@ -11,7 +11,9 @@ Checked on the PNG itself, whatever drew it:
 * **anti-aliasing** — of the neighbouring pixel pairs that differ by more than 100 grey levels,
   at most 40% jump straight from near-white (≥ 245) to dark (≤ 140): anti-aliased strokes pass
   through intermediate greys. Measured: PyVista scenes without anti-aliasing score 0.08–0.40
-  soft pairs, with SSAA 0.70–0.90; matplotlib graphs 0.68–0.77.
+  soft pairs, with SSAA 0.70–0.90; matplotlib graphs 0.68–0.77; tables of text alone 0.59–0.65
+  (hinted glyph stems sit on pixel edges: hovey-3.1's walk table, 0.59). The bar sits between
+  the aliased scenes' highest and the text tables' lowest.
 
 Images that still fail are marked ``xfail(strict=True)`` with the reason, so fixing one turns its
 mark into an error that asks for the mark to go.
@@ -26,7 +28,7 @@ from bsviz.app.lessons import all_figures
 
 pytestmark = pytest.mark.render
 
-SOFTNESS = 0.6
+SOFTNESS = 0.5
 FILL = 0.75
 
 # id (or "id/step-NN") -> why it still fails; owned by other parts of issue #10.
