@@ -111,7 +111,7 @@ def split_scenes(parts, j=0, drop=0.0):
     c_b = interval_curve(P, iv)
     curve_with_ticks(b, c_b, size=13)
     b.polygon(P, closed=True)
-    interval_label_edges(b, P, texts[:j] + [f"{d_name(j)} = {written}"] + texts[j + 1 :], size=size)
+    interval_label_edges(b, P, texts[:j] + [f"{d_name(j)}={written}"] + texts[j + 1 :], size=size)
     s, _ = unwrap(P, iv)
     sums = np.cumsum(parts)[:-1]
     new_knots = sorted({float(s[iv.offset + j] + x) for x in sums})
