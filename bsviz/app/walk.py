@@ -224,34 +224,23 @@ def _balanced(units: list[str], count: int, width: float, measure) -> list[list[
     """``units`` in ``count`` lines no wider than ``width``, as even as they can be (the least
     sum of the squared widths) and broken after a clause where that costs little
     (:data:`CLAUSE_BREAK`); a last line of one short word is refused. None if none fits."""
+    from bsviz.figures.layout import balanced_breaks
+
     m = len(units)
     size = [[0.0] * (m + 1) for _ in range(m + 1)]  # size[i][j]: units i..j-1 on one line
     for i in range(m):
         for j in range(i + 1, m + 1):
             size[i][j] = measure(" ".join(units[i:j]))
-    inf = float("inf")
-    best = [[inf] * (m + 1) for _ in range(count + 1)]  # best[k][j]: units :j in k lines
-    cut = [[0] * (m + 1) for _ in range(count + 1)]
-    best[0][0] = 0.0
-    for k in range(1, count + 1):
-        for j in range(1, m + 1):
-            for i in range(j):
-                if best[k - 1][i] == inf or size[i][j] > width:
-                    continue
-                cost = best[k - 1][i] + (size[i][j] / width) ** 2
-                if j < m and units[j - 1].endswith((",", ";", ":")):
-                    cost -= CLAUSE_BREAK
-                if j == m and j - i == 1 and k > 1 and size[i][j] < LAST_LINE * width:
-                    continue  # a lone short word last
-                if cost < best[k][j]:
-                    best[k][j], cut[k][j] = cost, i
-    if best[count][m] == inf:
-        return None
-    lines, j = [], m
-    for k in range(count, 0, -1):
-        lines.insert(0, units[cut[k][j] : j])
-        j = cut[k][j]
-    return lines
+
+    def fits(i, j):  # no wider than the line, and not a lone short word last
+        lone = j == m and j - i == 1 and i > 0 and size[i][j] < LAST_LINE * width
+        return size[i][j] <= width and not lone
+
+    def bonus(j):
+        return CLAUSE_BREAK if j < m and units[j - 1].endswith((",", ";", ":")) else 0.0
+
+    breaks = balanced_breaks(m, count, lambda i, j: size[i][j], width, fits, bonus)
+    return None if breaks is None else [units[i:j] for i, j in breaks]
 
 
 def _filled(units: list[str], width: float, measure) -> list[list[str]]:

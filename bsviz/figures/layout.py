@@ -37,6 +37,36 @@ def wrap_text(text: str, width: float, size: float = TITLE_SIZE) -> str:
     return "\n".join(lines)
 
 
+def balanced_breaks(m: int, count: int, size, width: float, fits, bonus=None):
+    """The even breaking of ``m`` units into ``count`` lines: the (first, past-last) unit indices
+    of each line, for the least sum of the squared line widths (``size(i, j)``, units i..j-1 on
+    one line, as parts of ``width``) less ``bonus(j)`` for a line ending before unit j (a
+    clause), over the lines ``fits(i, j)`` allows; None if none does. Ties go to the earliest
+    break. It serves the walk titles (``app.walk.wrap_narration``) and the mathtext titles
+    (``render.graphs.math_lines``)."""
+    inf = float("inf")
+    best = [[inf] * (m + 1) for _ in range(count + 1)]  # best[k][j]: units :j in k lines
+    cut = [[0] * (m + 1) for _ in range(count + 1)]
+    best[0][0] = 0.0
+    for k in range(1, count + 1):
+        for j in range(1, m + 1):
+            for i in range(j):
+                if best[k - 1][i] == inf or not fits(i, j):
+                    continue
+                cost = best[k - 1][i] + (size(i, j) / width) ** 2
+                if bonus is not None:
+                    cost -= bonus(j)
+                if cost < best[k][j]:
+                    best[k][j], cut[k][j] = cost, i
+    if best[count][m] == inf:
+        return None
+    lines, j = [], m
+    for k in range(count, 0, -1):
+        lines.insert(0, (cut[k][j], j))
+        j = cut[k][j]
+    return lines
+
+
 def title_drop(title) -> int:
     """Pixels a title is moved down when its first line has an accented capital (« Étape »):
     the accent rises above the font's ascent, where the title's top would otherwise be."""

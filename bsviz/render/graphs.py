@@ -23,6 +23,7 @@ from matplotlib.transforms import ScaledTranslation, blended_transform_factory  
 
 from bsviz.figures import style  # noqa: E402
 from bsviz.figures.description import Graph, Panel, Series  # noqa: E402
+from bsviz.figures.layout import balanced_breaks  # noqa: E402
 
 # no dates or versions in the files, so that two renders are the same bytes
 METADATA = {"png": {"Software": None}, "svg": {"Date": None}, "pdf": {"CreationDate": None}}
@@ -327,23 +328,10 @@ def math_lines(text: str, width_in: float, fontsize: float) -> str:
                 count, used = count + 1, w
             else:
                 used += (space if k else 0.0) + w
-        m, inf = len(units), float("inf")
-        best = [[inf] * (m + 1) for _ in range(count + 1)]
-        cut = [[0] * (m + 1) for _ in range(count + 1)]
-        best[0][0] = 0.0
-        for n in range(1, count + 1):
-            for j in range(1, m + 1):
-                for i in range(j):
-                    w = width(i, j)
-                    if best[n - 1][i] == inf or (w > room and j - i > 1):
-                        continue
-                    if best[n - 1][i] + (w / room) ** 2 < best[n][j]:
-                        best[n][j], cut[n][j] = best[n - 1][i] + (w / room) ** 2, i
-        pieces, j = [], m
-        for n in range(count, 0, -1):
-            pieces.insert(0, " ".join(units[cut[n][j] : j]))
-            j = cut[n][j]
-        lines += pieces
+        breaks = balanced_breaks(
+            len(units), count, width, room, lambda i, j: j - i == 1 or width(i, j) <= room
+        )
+        lines += [" ".join(units[i:j]) for i, j in breaks]
     return "\n".join(lines)
 
 
