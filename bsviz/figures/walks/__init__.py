@@ -52,6 +52,16 @@ _MODULES = (
 _loaded = False
 
 
+#: A no-break space: the title wrapper (``app.walk.wrap_narration``) breaks at ASCII spaces only.
+NB = "\u00a0"
+
+
+def held(text: str) -> str:
+    """``text`` with no-break spaces: a phrase or formula a frame title never breaks inside
+    (« à t = 2/5 | de leur segment » read as two, « over | [0, 0.2] »)."""
+    return text.replace(" ", NB)
+
+
 def walk_for(*ids: str):
     """Register the decorated ``fn(spec) -> Walk`` as the walk of the figures ``ids``."""
 

@@ -16,7 +16,7 @@ import numpy as np
 from bsviz.figures import style
 from bsviz.figures.description import FigureSpec, Graph, Panel, Series, Walk
 from bsviz.figures.i18n import Texts, fixed, number, speaking
-from bsviz.figures.walks import fraction_text, graph_frames, walk_for
+from bsviz.figures.walks import fraction_text, graph_frames, held, walk_for
 from bsviz.geometry.fit import spline_approximation
 from bsviz.geometry.knots import span_samples
 
@@ -117,11 +117,6 @@ def _approximation_walk() -> Walk:
     results = [[rf"$S_f$, $n = {n}$"] for n in STEPS_N]
     return Walk(frames[-1], [], narration, frames=frames, results=results, titles=titles,
                 step_title=_("Step {s}/{count}: {text}"))  # fmt: skip
-
-
-def held(text: str) -> str:
-    """``text`` with no-break spaces: a formula or phrase a title never breaks."""
-    return text.replace(" ", "\u00a0")
 
 
 def refinement_title(values: dict, exceeded: bool, fall: float | None) -> str:

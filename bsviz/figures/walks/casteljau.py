@@ -31,7 +31,7 @@ from bsviz.figures.polar import (
 from bsviz.figures.recipe import load_json
 from bsviz.figures.sketch import Sketch, text_box
 from bsviz.figures.style import LEVEL_COLORS, NOTE, RESULT
-from bsviz.figures.walks import FAINT, layered_frame, walk_for
+from bsviz.figures.walks import FAINT, held, layered_frame, walk_for
 from bsviz.geometry.constructions import de_casteljau_steps
 
 T = Fraction(2, 5)
@@ -87,12 +87,6 @@ def magnifier_text(level: int, n: int) -> str:
         return _("; magnified: {name} on the curve, {t} of the way from {a} to {b}",
                  name=cao_name(0, n), t=str(T), a=a, b=b)  # fmt: skip
     return ""
-
-
-def held(text: str) -> str:
-    """``text`` with no-break spaces: a phrase a title never breaks (« à t = 2/5 | de leur
-    segment » read as two)."""
-    return text.replace(" ", "\u00a0")
 
 
 def level_title(level: int, n: int, count: int, name: str, point: str) -> str:

@@ -13,16 +13,9 @@ from bsviz.figures.placement import prepare_scene
 from bsviz.figures.polar import SUBSCRIPT_LABEL
 from bsviz.figures.recipe import load_json
 from bsviz.figures.style import CONTROL, SAMPLE, TEXT
-from bsviz.figures.walks import faint_color, fraction_text, scene_frames, walk_for
+from bsviz.figures.walks import NB, faint_color, fraction_text, held, scene_frames, walk_for
 from bsviz.geometry.basis import basis_functions
 from bsviz.geometry.fit import fit_knots, interpolate, sample_parameters
-
-NB = "\u00a0"  # a no-break space: a frame title never breaks inside a noun phrase
-
-
-def _held(text: str) -> str:
-    """``text`` with no-break spaces: a frame title breaks around it, never inside it."""
-    return text.replace(" ", NB)
 
 
 def _point(p) -> str:
@@ -353,9 +346,9 @@ def elements_walk(spec: FigureSpec) -> Walk:
                 f"{_point(P[j])}; its middle is {middle}"
             )
             titles.append(
-                _held(f"Element {k} runs") + " " + _held(f"from {_point(a)} to {_point(b)},")
-                + " " + _held(f"pulled toward the control point {_point(P[j])};") + " "
-                + _held(f"its middle is {middle}")
+                held(f"Element {k} runs") + " " + held(f"from {_point(a)} to {_point(b)},")
+                + " " + held(f"pulled toward the control point {_point(P[j])};") + " "
+                + held(f"its middle is {middle}")
             )  # fmt: skip
         else:
             narration.append(

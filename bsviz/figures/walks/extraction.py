@@ -19,7 +19,7 @@ from bsviz.figures.polar import clip_polyline
 from bsviz.figures.recipe import load_json
 from bsviz.figures.sketch import Sketch
 from bsviz.figures.style import CONTROL, CURVE, KNOT, LEVEL_COLORS, RESULT, basis_color
-from bsviz.figures.walks import layered_frame, scene_frames, walk_for
+from bsviz.figures.walks import NB, held, layered_frame, scene_frames, walk_for
 from bsviz.geometry.casteljau import bezier_curve, de_casteljau
 from bsviz.geometry.curve import BSplineCurve
 
@@ -27,12 +27,6 @@ _SUPER = "⁰¹²³⁴⁵⁶⁷⁸⁹"
 _COUNT = {5: "five"}
 _WORDS = {1: "once", 2: "twice", 3: "three times", 4: "four times"}
 _ORDINAL = {1: "first", 2: "second", 3: "third", 4: "fourth", 5: "fifth"}
-NB = "\u00a0"  # a no-break space: a frame title never breaks inside what it holds
-
-
-def _held(text: str) -> str:
-    """``text`` with no-break spaces: a frame title breaks around it, never inside it."""
-    return text.replace(" ", NB)
 
 
 def _num(x: float) -> str:
@@ -114,7 +108,7 @@ def extraction_walk(spec: FigureSpec) -> Walk:
         # names each element's five points (« the five points over [0.6, 0.8], [0.8, 1] »),
         # « over [0, 0.2] » held whole
         short = (
-            f"the five points {over[0]} and {_held(f'the five {over[1]}')} are those "
+            f"the five points {over[0]} and {held(f'the five {over[1]}')} are those "
             "two elements’ Bézier points"
             if last
             else f"the five points {over[0]} are that element’s Bézier points"

@@ -9,21 +9,15 @@ import numpy as np
 
 from bsviz.figures.description import FigureSpec, Markers, Walk
 from bsviz.figures.style import RESULT
-from bsviz.figures.walks import walk_for
+from bsviz.figures.walks import NB, held, walk_for
 from bsviz.geometry.shapes import half_cylinder_to_sphere_nets, square_to_triangle_net
 
 MOVING = 27.0  # pixels: the ring round the control point a step's title follows, P(2,0)
-NB = "\u00a0"  # a no-break space: a wrapped narration never splits a point or a difference
 
 
 def _pt(p) -> str:
     """``(0, 0.95, 0)`` with no-break spaces: a wrapped narration never splits a point."""
     return "(" + f",{NB}".join(f"{float(v):.6g}" for v in p) + ")"
-
-
-def _held(text: str) -> str:
-    """``text`` with no-break spaces only: a frame title wraps around it, never inside it."""
-    return text.replace(" ", NB)
 
 
 @walk_for("hovey-5.9", "hovey-5.14")
@@ -38,7 +32,7 @@ def morph_walk(spec: FigureSpec) -> Walk:
     narration, titles, moving = [], [], []
     for i in range(count):
         s = Fraction(i, count - 1)
-        head = _held(f"s = {s}:")
+        head = held(f"s = {s}:")
         if spec.id == "hovey-5.9":
             net = square_to_triangle_net(float(s))
             start, end = square_to_triangle_net(0.0)[2, 0], square_to_triangle_net(1.0)[2, 0]
@@ -46,7 +40,7 @@ def morph_walk(spec: FigureSpec) -> Walk:
             text = f"s = {s}: every control point moves linearly in s; {formula}"
             # the rule as well as the formula: three lines, the band the walk's longest title
             # sets (Scene.title_lines), with no empty line under two
-            title = f"{head} {_held('every control point moves linearly in s;')} {_held(formula)}"
+            title = f"{head} {held('every control point moves linearly in s;')} {held(formula)}"
             moving.append(net[2, 0])
         else:
             A, _ = half_cylinder_to_sphere_nets(float(s))
@@ -57,7 +51,7 @@ def morph_walk(spec: FigureSpec) -> Walk:
             text = f"s = {s}: {row1}, {row2}; {point}"
             # one clause a line: every step three lines (a balanced wrap gave two where the
             # numbers are short, three where long: the title jumped and left an empty line)
-            title = f"{head} {_held(row1 + ',')}\n{_held(row2 + ';')}\n{point}"
+            title = f"{head} {held(row1 + ',')}\n{held(row2 + ';')}\n{point}"
             if s == 1:
                 text += f": row{NB}2 has coalesced at the pole"
                 title += f": row{NB}2 has coalesced at the pole"
