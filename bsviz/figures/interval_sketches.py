@@ -52,9 +52,8 @@ from bsviz.geometry.knots import format_number as fmt
 NEW = dict(dashed=False, markers=False, width=2.0, role="new_polygon")  # a construction's result
 SPLIT = (680, None)  # Figures 5.23, 5.24: three panels in a row, cropped to ≤ 1920 px in all
 SPLIT_X = (-3.6, 11.6)  # room beside the square for the 22-px side intervals
-# Figure 5.24 (c): the box round its triple knot t (P(t,t,t), the two level-2 points, the level-1
-# point on the old edge), magnified 3× under the square around the centre given
-#: Figure 5.24: the box round (c)'s triple knot corner, and its panel's magnification
+#: Figure 5.24: the box round (c)'s triple knot corner (P(t,t,t), the two level-2 points, the
+#: level-1 point on the old edge), and its panel's magnification
 BOX_5_24, MAGNIFY_5_24 = ((1.2, 4.45), (4.8, 6.2)), 4
 KNOT_NAMES = ["kᵢ₋₂", "kᵢ₋₁", "kᵢ", "kᵢ₊₁", "kᵢ₊₂", "kᵢ₊₃"]  # knots[1:7] for piece i = 2
 
@@ -93,11 +92,10 @@ def elevated_scene(P, iv, title, v, closed, **options):
     return sk.scene()
 
 
-def split_scenes(parts, j=0, drop=0.0):
+def split_scenes(parts, j=0):
     """(a) the curve, (b) interval j written as ``parts`` with the knots they add marked on the
     curve, (c) the expanded form: the parts as bare numbers, the other intervals keep their
-    names, the new control points marked in the result colour; (c)'s view reaches ``drop``
-    further down."""
+    names, the new control points marked in the result colour."""
     P, iv = square_data()
     v = view(SPLIT_X, (-1.6, 7.8))
     size = SUBSCRIPT_LABEL  # the subscripts as tall as the tick labels' digits
@@ -119,8 +117,7 @@ def split_scenes(parts, j=0, drop=0.0):
     b.points(where, RESULT, size=14, role="new_knot")
     E, e = expand_split_interval(P, iv, j, parts)
     m = len(parts)
-    v_c = view(SPLIT_X, (-1.6 - drop, 7.8))
-    c = Sketch(v_c, SPLIT, f"(c) expanded: {fmt(iv.d[j])} → {written}")
+    c = Sketch(v, SPLIT, f"(c) expanded: {fmt(iv.d[j])} → {written}")
     curve_with_ticks(c, interval_curve(E, e), size=13)
     c.polygon(E, closed=True)
     names = iter(texts[:j] + texts[j + 1 :])
